@@ -1,0 +1,63 @@
+// Field lines of the potential (paper 4.1, "Field Lines"): from a point of R \ S up the
+// gradient towards S. Parametrised by arc length in content pixels, so the distance mode
+// (equation 4) reads distances straight off the trace.
+//
+// Integrators: euler (the paper's, fixed step), rk4 (fixed step; the reference), and
+// adaptive (Bogacki–Shampine 3(2) with step control: long steps where lines are straight,
+// short ones where they bend). Crossings of a target potential are located inside the
+// last step on its cubic Hermite interpolant, so the end point does not depend on where a
+// step happened to land.
+#pragma once
+
+#include "potential_field.hpp"
+
+#include <vector>
+
+namespace bubbles::warp {
+
+enum class Integrator { euler, rk4, adaptive };
+
+struct TraceOptions {
+    Integrator integrator = Integrator::adaptive;
+    double step_cells = 0.25;      // euler and rk4
+    double tolerance_cells = 3e-3; // adaptive: local error per step
+    double max_step_cells = 8;     // adaptive
+    int max_steps = 20000;
+};
+
+struct PathPoint {
+    Vec2 x;
+    Vec2 direction; // unit tangent
+    double s;       // arc length from the start
+};
+
+class FieldLineTracer {
+public:
+    FieldLineTracer(const PotentialField& field, const TraceOptions& options);
+
+    // The point of p's field line where the potential reaches target (p itself if it is
+    // already there).
+    Vec2 to_potential(const Vec2& p, double target) const;
+    // The whole line from p to ∂S; path.back().s is the distance D_PS along it.
+    void to_focus(const Vec2& p, std::vector<PathPoint>& path) const;
+
+    // A point of a recorded path at arc length s (clamped to the path).
+    static Vec2 point_at(const std::vector<PathPoint>& path, double s);
+
+private:
+    Vec2 direction(const Vec2& x, const FieldSample& sample) const;
+    Vec2 direction(const Vec2& x) const { return direction(x, field_.sample(x)); }
+    Vec2 steepest_probe(const Vec2& x) const;
+    Vec2 march(const Vec2& p, double target, std::vector<PathPoint>* path) const;
+    Vec2 locate_crossing(const PathPoint& a, const PathPoint& b, double target, bool linear) const;
+
+    const PotentialField& field_;
+    TraceOptions options_;
+    double cell_ = 1;
+    double tiny_gradient_ = 0;
+};
+
+// Cubic Hermite point between two path points.
+Vec2 hermite(const PathPoint& a, const PathPoint& b, double tau);
+
+} // namespace bubbles::warp

@@ -1,0 +1,99 @@
+// Plain 2D geometry shared by every part of warp/ (and by sensing/ and the compositor).
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace bubbles::warp {
+
+using Vec2 = Eigen::Vector2d;
+using Polygon = std::vector<Vec2>;
+
+inline bool is_finite(const Vec2& p) {
+    return std::isfinite(p.x()) && std::isfinite(p.y());
+}
+
+inline double cross(const Vec2& a, const Vec2& b) {
+    return a.x() * b.y() - a.y() * b.x();
+}
+
+// Axis-aligned rectangle [x0, x1] × [y0, y1].
+struct Rect {
+    double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+
+    static Rect from_size(double w, double h) { return {0, 0, w, h}; }
+    double width() const { return x1 - x0; }
+    double height() const { return y1 - y0; }
+    Vec2 center() const { return {(x0 + x1) / 2, (y0 + y1) / 2}; }
+    bool valid() const {
+        return std::isfinite(x0) && std::isfinite(y0) && std::isfinite(x1) && std::isfinite(y1) &&
+               x1 > x0 && y1 > y0;
+    }
+    bool contains(const Vec2& p, double margin = 0) const {
+        return p.x() >= x0 - margin && p.x() <= x1 + margin && p.y() >= y0 - margin &&
+               p.y() <= y1 + margin;
+    }
+    bool strictly_contains(const Vec2& p, double margin) const {
+        return p.x() > x0 + margin && p.x() < x1 - margin && p.y() > y0 + margin &&
+               p.y() < y1 - margin;
+    }
+    Vec2 clamp(const Vec2& p) const {
+        return {std::clamp(p.x(), x0, x1), std::clamp(p.y(), y0, y1)};
+    }
+    Rect united(const Rect& o) const {
+        return {std::min(x0, o.x0), std::min(y0, o.y0), std::max(x1, o.x1), std::max(y1, o.y1)};
+    }
+    Rect grown(double d) const { return {x0 - d, y0 - d, x1 + d, y1 + d}; }
+};
+
+Rect bounding_box(const Polygon& points);
+
+// Shoelace formula; positive for counter-clockwise order in a y-up frame.
+double signed_area(const Polygon& points);
+
+// Even-odd rule; points exactly on an edge may go either way.
+bool polygon_contains(const Polygon& points, const Vec2& p);
+
+// Distance from p to the polygon's boundary.
+double distance_to_boundary(const Polygon& points, const Vec2& p);
+
+// Proper or touching intersection of the closed segments ab and cd.
+bool segments_intersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+
+// Sorted x where the closed polygon crosses the horizontal line y = y0 (half-open rule, so
+// a vertex on the line is counted once per crossing). Used to classify whole rows at once.
+void row_crossings(const Polygon& points, double y0, std::vector<double>& out);
+// The same for a vertical line x = x0, returning sorted y.
+void column_crossings(const Polygon& points, double x0, std::vector<double>& out);
+
+// A similarity transform p ↦ s·Rot(θ)·p + t.
+struct Similarity {
+    double scale = 1;
+    double angle = 0; // radians
+    Vec2 translation = Vec2::Zero();
+
+    Vec2 apply(const Vec2& p) const {
+        const double c = std::cos(angle) * scale, s = std::sin(angle) * scale;
+        return {c * p.x() - s * p.y() + translation.x(), s * p.x() + c * p.y() + translation.y()};
+    }
+    Similarity inverse() const {
+        Similarity inv;
+        inv.scale = 1 / scale;
+        inv.angle = -angle;
+        inv.translation = Vec2::Zero();
+        inv.translation = -inv.apply(translation);
+        return inv;
+    }
+    // (this ∘ other)(p) = this(other(p))
+    Similarity compose(const Similarity& other) const {
+        Similarity r;
+        r.scale = scale * other.scale;
+        r.angle = angle + other.angle;
+        r.translation = apply(other.translation);
+        return r;
+    }
+};
+
+} // namespace bubbles::warp

@@ -1,0 +1,42 @@
+#pragma once
+
+#include "potential_solver.hpp"
+
+namespace bubbles::warp {
+
+// Conjugate gradients with one symmetric multigrid V-cycle as preconditioner. The coarse
+// grids are not nested in the fine one (field sizes need not be 2^k + 1): each spans R
+// with about half the nodes, re-discretises S with its own sub-cell crossings, and is
+// reached by bilinear interpolation and its transpose.
+class MultigridSolver final : public PotentialSolver {
+public:
+    SolveStats solve(const Shape& S, const FieldSystem& system, std::vector<double>& u,
+                     double tolerance, int max_iterations) override;
+
+    struct Axis {
+        std::vector<int> cell;      // per fine node: coarse cell index
+        std::vector<double> weight; // per fine node: position in that cell, 0..1
+    };
+    struct Level {
+        GridGeometry grid;
+        FieldSystem owned; // coarse levels; level 0 uses the caller's system
+        const FieldSystem* system = nullptr;
+        std::vector<double> b, e, r;   // residual equation of the V-cycle
+        std::vector<double> x;         // full-multigrid solution of this level's own problem
+        Axis to_coarse_x, to_coarse_y; // transfer to the next coarser level
+        double restrict_scale = 1;
+    };
+
+private:
+    void prepare(const Shape& S, const FieldSystem& fine);
+    void precondition(const std::vector<double>& r, std::vector<double>& z);
+    void vcycle(size_t level);
+    void restrict_residual(size_t level);
+    void prolong_correction(size_t level);
+    void full_multigrid(std::vector<double>& u);
+
+    std::vector<Level> levels_;
+    std::vector<double> r_, z_, p_, ap_;
+};
+
+} // namespace bubbles::warp
