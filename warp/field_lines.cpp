@@ -56,10 +56,12 @@ Vec2 FieldLineTracer::locate_crossing(const PathPoint& a, const PathPoint& b, do
     // Illinois variant of regula falsi on the Hermite interpolant.
     int side = 0;
     double tau = -flo / (fhi - flo);
-    for (int it = 0; it < 30; ++it) {
+    // The crossing is wanted to about 1e-6 of a step (steps are at most a few cells).
+    const double f_tol = 1e-9 * (V_S - V_R);
+    for (int it = 0; it < 12; ++it) {
         tau = std::clamp((lo * fhi - hi * flo) / (fhi - flo), lo, hi);
         const double f = field_.potential(hermite(a, b, tau)) - target;
-        if (std::abs(f) < 1e-13 || hi - lo < 1e-10) break;
+        if (std::abs(f) < f_tol || hi - lo < 1e-6) break;
         if (f < 0) {
             lo = tau;
             flo = f;

@@ -20,7 +20,7 @@ enum class Integrator { euler, rk4, adaptive };
 struct TraceOptions {
     Integrator integrator = Integrator::adaptive;
     double step_cells = 0.25;      // euler and rk4
-    double tolerance_cells = 3e-3; // adaptive: local error per step
+    double tolerance_cells = 1e-2; // adaptive: local error per step
     double max_step_cells = 8;     // adaptive
     int max_steps = 20000;
 };
