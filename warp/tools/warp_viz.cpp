@@ -166,7 +166,7 @@ void potential_picture(const ShapeFile& f, const WarpParams& params,
                 colour_map(V, r, g, b);
                 // Iso-potential lines every 5% of the range make the field's shape readable.
                 const double band = std::abs(std::remainder(V, 0.05));
-                const double shade = V < 1 && band < 0.003 ? 0.75 : 1.0;
+                const double shade = V < 0.999 && band < 0.003 ? 0.75 : 1.0;
                 px[y * stride + x] = 0xff000000u | (static_cast<uint32_t>(r * shade * 255) << 16) |
                                      (static_cast<uint32_t>(g * shade * 255) << 8) |
                                      static_cast<uint32_t>(b * shade * 255);
