@@ -18,8 +18,6 @@ enum class ErrorCode {
     bad_parameter,
 };
 
-const char* error_code_name(ErrorCode code);
-
 struct Error {
     ErrorCode code;
     std::string message;

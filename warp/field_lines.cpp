@@ -51,11 +51,11 @@ Vec2 FieldLineTracer::locate_crossing(const PathPoint& a, const PathPoint& b, do
     const double fa = field_.potential(a.x) - target;
     const double fb = field_.potential(b.x) - target;
     if (fb <= fa) return b.x;
-    double lo = 0, hi = 1, flo = fa, fhi = fb;
     if (linear) return a.x + (b.x - a.x) * std::clamp(-fa / (fb - fa), 0.0, 1.0);
     // Illinois variant of regula falsi on the Hermite interpolant.
+    double lo = 0, hi = 1, flo = fa, fhi = fb;
     int side = 0;
-    double tau = -flo / (fhi - flo);
+    double tau = 0;
     // The crossing is wanted to about 1e-6 of a step (steps are at most a few cells).
     const double f_tol = 1e-9 * (V_S - V_R);
     for (int it = 0; it < 12; ++it) {
@@ -100,9 +100,8 @@ Vec2 FieldLineTracer::march(const Vec2& p, double target, std::vector<PathPoint>
         // found where the interpolant is accurate.
         double h_try = h;
         const double slope = s0.gradient.norm();
-        if (slope > tiny_gradient_)
+        if (adaptive && slope > tiny_gradient_)
             h_try = std::min(h_try, std::max(0.5 * cell_, 1.5 * (target - V0) / slope));
-        if (!adaptive) h_try = h;
 
         Vec2 x1;
         double err = 0;

@@ -10,7 +10,6 @@ constexpr double min_theta = 1e-3; // keeps 1/θ finite for nodes lying on ∂S
 
 void FieldSystem::rebuild(const Shape& S, const GridGeometry& grid) {
     grid_ = grid;
-    unknowns_ = 0;
     broken_.clear();
     special_[0].clear();
     special_[1].clear();
@@ -67,7 +66,6 @@ void FieldSystem::rebuild(const Shape& S, const GridGeometry& grid) {
         for (int i = 1; i < M - 1; ++i) {
             const int idx = grid.index(i, j);
             if (kind_[idx] != NodeKind::unknown) continue;
-            ++unknowns_;
             double d = 0, b = 0;
             for (int dir = 0; dir < 4; ++dir) {
                 const int nb = idx + step[dir];

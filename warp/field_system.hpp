@@ -62,7 +62,6 @@ public:
     // Fraction of the link from node n towards its neighbour in direction d at which ∂S is
     // crossed, or no_crossing.
     double crossing(int n, Direction d) const { return theta_[d][n]; }
-    size_t unknown_count() const { return unknowns_; }
 
     // out = A u (0 at nodes that are not unknowns).
     void apply(const double* u, double* out) const;
@@ -96,7 +95,6 @@ private:
     std::vector<SpecialNode> special_[2];        // nodes with broken links, per colour
     std::vector<double> crossings_;              // scratch for rebuild()
     mutable std::vector<double> special_before_; // scratch for relax_colour()
-    size_t unknowns_ = 0;
 };
 
 } // namespace bubbles::warp

@@ -1,7 +1,6 @@
 # warp/: pure geometry, Eigen only. No wlroots header may appear here.
 warp_sources = files(
   'curve_ops.cpp',
-  'error.cpp',
   'field_lines.cpp',
   'field_system.cpp',
   'geometry.cpp',

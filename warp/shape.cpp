@@ -174,14 +174,6 @@ Shape Shape::resampled_by_spacing(double spacing) const {
     return resampled(static_cast<size_t>(std::clamp(count, 3.0, 65536.0)));
 }
 
-Shape Shape::transformed(const Similarity& t) const {
-    Polygon pts;
-    pts.reserve(points_.size());
-    for (const Vec2& p : points_) pts.push_back(t.apply(p));
-    auto made = make(std::move(pts));
-    return made ? std::move(made).value() : *this;
-}
-
 Shape Shape::translated(const Vec2& d) const {
     Polygon pts = points_;
     for (Vec2& p : pts) p += d;

@@ -32,7 +32,6 @@ public:
     // Evenly spaced points along the outline by arc length (at least 3).
     Shape resampled(size_t count) const;
     Shape resampled_by_spacing(double spacing) const;
-    Shape transformed(const Similarity& t) const;
     Shape translated(const Vec2& d) const;
 
 private:
