@@ -41,8 +41,8 @@ Vec2 FieldLineTracer::steepest_probe(const Vec2& x) const {
 }
 
 Vec2 FieldLineTracer::direction(const Vec2& x, const FieldSample& sample) const {
-    const double n = sample.gradient.norm();
-    if (n > tiny_gradient_) return sample.gradient / n;
+    const double n2 = sample.gradient.squaredNorm();
+    if (n2 > tiny_gradient_ * tiny_gradient_) return sample.gradient * (1 / std::sqrt(n2));
     return steepest_probe(x);
 }
 

@@ -21,33 +21,36 @@ void FieldSystem::rebuild(const Shape& S, const GridGeometry& grid) {
     diag_.assign(n, 0);
     inv_diag_.assign(n, 0);
     rhs_.assign(n, 0);
+    unknown_.assign(n, 0);
     for (auto& t : theta_) t.assign(n, no_crossing);
 
     // Rows: classify nodes by crossing parity and record the horizontal link crossings.
-    std::vector<double>& xs = crossings_;
+    rows_.compute(S.points(), ScanlineCrossings::Axis::rows, grid.R.y0, grid.hy, N);
     for (int j = 0; j < N; ++j) {
-        row_crossings(S.points(), grid.y(j), xs);
+        const double* xs = rows_.begin(j);
+        const size_t count = rows_.size(j);
         size_t next = 0; // first crossing strictly right of the current node
         for (int i = 0; i < M; ++i) {
             const double x = grid.x(i);
-            while (next < xs.size() && xs[next] <= x) ++next;
+            while (next < count && xs[next] <= x) ++next;
             const int idx = grid.index(i, j);
             if (next % 2 == 1) kind_[idx] = NodeKind::focus;
-            if (next < xs.size() && i + 1 < M && xs[next] < grid.x(i + 1))
+            if (next < count && i + 1 < M && xs[next] < grid.x(i + 1))
                 theta_[east][idx] = std::max(min_theta, ((xs[next] - x) / grid.hx));
             if (next > 0 && i > 0 && xs[next - 1] > grid.x(i - 1))
                 theta_[west][idx] = std::max(min_theta, ((x - xs[next - 1]) / grid.hx));
         }
     }
-    std::vector<double>& ys = crossings_;
+    columns_.compute(S.points(), ScanlineCrossings::Axis::columns, grid.R.x0, grid.hx, M);
     for (int i = 0; i < M; ++i) {
-        column_crossings(S.points(), grid.x(i), ys);
+        const double* ys = columns_.begin(i);
+        const size_t count = columns_.size(i);
         size_t next = 0;
         for (int j = 0; j < N; ++j) {
             const double y = grid.y(j);
-            while (next < ys.size() && ys[next] <= y) ++next;
+            while (next < count && ys[next] <= y) ++next;
             const int idx = grid.index(i, j);
-            if (next < ys.size() && j + 1 < N && ys[next] < grid.y(j + 1))
+            if (next < count && j + 1 < N && ys[next] < grid.y(j + 1))
                 theta_[north][idx] = std::max(min_theta, ((ys[next] - y) / grid.hy));
             if (next > 0 && j > 0 && ys[next - 1] > grid.y(j - 1))
                 theta_[south][idx] = std::max(min_theta, ((y - ys[next - 1]) / grid.hy));
@@ -86,6 +89,7 @@ void FieldSystem::rebuild(const Shape& S, const GridGeometry& grid) {
             }
             diag_[idx] = d;
             inv_diag_[idx] = 1 / d;
+            unknown_[idx] = 1;
             rhs_[idx] = b;
         }
     }
@@ -101,7 +105,10 @@ void FieldSystem::rebuild(const Shape& S, const GridGeometry& grid) {
     }
 }
 
-void FieldSystem::apply(const double* u, double* out) const {
+// out = offset + sign · A u, over the whole grid in one branch-free pass: unknown_ is 0 off
+// the unknowns, and offset (b, or nothing) is 0 there too.
+void FieldSystem::apply_affine(const double* u, const double* offset, double sign,
+                               double* out) const {
     const int M = grid_.M, N = grid_.N;
     std::fill(out, out + M, 0.0);
     for (int j = 1; j < N - 1; ++j) {
@@ -109,19 +116,21 @@ void FieldSystem::apply(const double* u, double* out) const {
         out[row] = 0;
         for (int i = 1; i < M - 1; ++i) {
             const int n = row + i;
-            const double v = diag_[n] * u[n] - neighbour_sum(u, n);
-            out[n] = kind_[n] == NodeKind::unknown ? v : 0.0;
+            const double Au = unknown_[n] * (diag_[n] * u[n] - neighbour_sum(u, n));
+            out[n] = (offset ? offset[n] : 0.0) + sign * Au;
         }
         out[row + M - 1] = 0;
     }
     std::fill(out + (N - 1) * M, out + N * M, 0.0);
-    for (const Link& l : broken_) out[l.node] += l.coef * u[l.neighbour];
+    for (const Link& l : broken_) out[l.node] += sign * l.coef * u[l.neighbour];
+}
+
+void FieldSystem::apply(const double* u, double* out) const {
+    apply_affine(u, nullptr, 1, out);
 }
 
 void FieldSystem::residual(const double* u, const double* b, double* r) const {
-    apply(u, r);
-    const size_t n = grid_.size();
-    for (size_t k = 0; k < n; ++k) r[k] = kind_[k] == NodeKind::unknown ? b[k] - r[k] : 0.0;
+    apply_affine(u, b, -1, r);
 }
 
 void FieldSystem::relax_colour(double* u, const double* b, int colour, double omega) const {

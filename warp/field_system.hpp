@@ -78,6 +78,7 @@ private:
         int node, neighbour;
         double coef; // coupling the uniform stencil applies but the true matrix does not
     };
+    void apply_affine(const double* u, const double* offset, double sign, double* out) const;
     double neighbour_sum(const double* u, int n) const {
         return cx_ * (u[n + 1] + u[n - 1]) + cy_ * (u[n + grid_.M] + u[n - grid_.M]);
     }
@@ -86,6 +87,7 @@ private:
     double cx_ = 1, cy_ = 1; // 1/hx², 1/hy²
     std::vector<NodeKind> kind_;
     std::vector<double> diag_, inv_diag_, rhs_;
+    std::vector<double> unknown_; // 1 on the unknowns, 0 elsewhere
     std::vector<double> theta_[4];
     struct SpecialNode {
         int node;
@@ -93,7 +95,7 @@ private:
     };
     std::vector<Link> broken_;                   // sorted by node
     std::vector<SpecialNode> special_[2];        // nodes with broken links, per colour
-    std::vector<double> crossings_;              // scratch for rebuild()
+    ScanlineCrossings rows_, columns_;           // scratch for rebuild()
     mutable std::vector<double> special_before_; // scratch for relax_colour()
 };
 

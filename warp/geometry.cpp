@@ -74,28 +74,36 @@ bool segments_intersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2&
     return false;
 }
 
-namespace {
-template <int Along, int Across>
-void axis_crossings(const Polygon& points, double level, std::vector<double>& out) {
-    out.clear();
+void ScanlineCrossings::compute(const Polygon& points, Axis axis, double origin, double spacing,
+                                int count) {
+    const int across = axis == Axis::rows ? 1 : 0, along = 1 - across;
     const size_t n = points.size();
-    for (size_t i = 0, j = n - 1; i < n; j = i++) {
-        const double ai = points[i][Across], aj = points[j][Across];
-        if ((ai > level) != (aj > level)) {
-            const double t = (level - ai) / (aj - ai);
-            out.push_back(points[i][Along] + t * (points[j][Along] - points[i][Along]));
+    start_.assign(static_cast<size_t>(count) + 1, 0);
+    // Calls fn(line, crossing) for every line the edge j → i crosses.
+    auto for_crossings = [&](size_t i, size_t j, auto&& fn) {
+        const double ai = points[i][across], aj = points[j][across];
+        const double lo = std::min(ai, aj), hi = std::max(ai, aj);
+        // The range is widened by one line each way and every line is tested exactly, so
+        // rounding in the division cannot drop or double a crossing.
+        const int k0 = std::max(0, static_cast<int>(std::ceil((lo - origin) / spacing)) - 1);
+        const int k1 =
+            std::min(count - 1, static_cast<int>(std::floor((hi - origin) / spacing)) + 1);
+        for (int k = k0; k <= k1; ++k) {
+            const double level = origin + k * spacing;
+            if ((ai > level) != (aj > level)) {
+                const double t = (level - ai) / (aj - ai);
+                fn(k, points[i][along] + t * (points[j][along] - points[i][along]));
+            }
         }
-    }
-    std::sort(out.begin(), out.end());
-}
-} // namespace
-
-void row_crossings(const Polygon& points, double y0, std::vector<double>& out) {
-    axis_crossings<0, 1>(points, y0, out);
-}
-
-void column_crossings(const Polygon& points, double x0, std::vector<double>& out) {
-    axis_crossings<1, 0>(points, x0, out);
+    };
+    for (size_t i = 0, j = n - 1; i < n; j = i++)
+        for_crossings(i, j, [&](int k, double) { ++start_[k + 1]; });
+    for (int k = 0; k < count; ++k) start_[k + 1] += start_[k];
+    at_.resize(static_cast<size_t>(start_[count]));
+    fill_.assign(start_.begin(), start_.end() - 1);
+    for (size_t i = 0, j = n - 1; i < n; j = i++)
+        for_crossings(i, j, [&](int k, double x) { at_[fill_[k]++] = x; });
+    for (int k = 0; k < count; ++k) std::sort(at_.begin() + start_[k], at_.begin() + start_[k + 1]);
 }
 
 } // namespace bubbles::warp

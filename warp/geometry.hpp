@@ -62,11 +62,26 @@ double distance_to_boundary(const Polygon& points, const Vec2& p);
 // Proper or touching intersection of the closed segments ab and cd.
 bool segments_intersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
 
-// Sorted x where the closed polygon crosses the horizontal line y = y0 (half-open rule, so
-// a vertex on the line is counted once per crossing). Used to classify whole rows at once.
-void row_crossings(const Polygon& points, double y0, std::vector<double>& out);
-// The same for a vertical line x = x0, returning sorted y.
-void column_crossings(const Polygon& points, double x0, std::vector<double>& out);
+// Where a closed polygon crosses each of a family of evenly spaced lines: the horizontal
+// lines y = origin + k·spacing (Axis::rows, crossings are x) or the vertical lines
+// x = origin + k·spacing (Axis::columns, crossings are y), k = 0 … count − 1. The half-open
+// rule counts a vertex on a line once per crossing, so the parity of the crossings left of
+// a point tells whether it is inside. Each edge visits only the lines it spans, so a whole
+// grid costs O(edges + crossings) rather than O(edges × lines).
+class ScanlineCrossings {
+public:
+    enum class Axis { rows, columns };
+    void compute(const Polygon& points, Axis axis, double origin, double spacing, int count);
+    // Sorted crossings of line k.
+    const double* begin(int k) const { return at_.data() + start_[k]; }
+    const double* end(int k) const { return at_.data() + start_[k + 1]; }
+    size_t size(int k) const { return static_cast<size_t>(start_[k + 1] - start_[k]); }
+
+private:
+    std::vector<int> start_; // line → first crossing in at_
+    std::vector<double> at_;
+    std::vector<int> fill_;
+};
 
 // A similarity transform p ↦ s·Rot(θ)·p + t.
 struct Similarity {

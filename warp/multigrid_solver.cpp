@@ -22,6 +22,22 @@ MultigridSolver::Axis make_axis(int fine_n, double fine_h, int coarse_n, double 
         a.cell[i] = c;
         a.weight[i] = std::clamp(t - c, 0.0, 1.0);
     }
+    a.gather_start.assign(static_cast<size_t>(coarse_n) + 1, 0);
+    for (int i = 0; i < fine_n; ++i) {
+        ++a.gather_start[a.cell[i] + 1];
+        ++a.gather_start[a.cell[i] + 2];
+    }
+    for (int c = 0; c < coarse_n; ++c) a.gather_start[c + 1] += a.gather_start[c];
+    a.gather_index.resize(static_cast<size_t>(a.gather_start[coarse_n]));
+    a.gather_weight.resize(a.gather_index.size());
+    std::vector<int> fill(a.gather_start.begin(), a.gather_start.end() - 1);
+    for (int i = 0; i < fine_n; ++i) {
+        const int c = a.cell[i];
+        a.gather_index[fill[c]] = i;
+        a.gather_weight[fill[c]++] = 1 - a.weight[i];
+        a.gather_index[fill[c + 1]] = i;
+        a.gather_weight[fill[c + 1]++] = a.weight[i];
+    }
     return a;
 }
 
@@ -71,6 +87,7 @@ void MultigridSolver::prepare(const Shape& S, const FieldSystem& fine) {
             levels_[l].to_coarse_x = make_axis(f.M, f.hx, c.M, c.hx);
             levels_[l].to_coarse_y = make_axis(f.N, f.hy, c.N, c.hy);
             levels_[l].restrict_scale = (f.hx * f.hy) / (c.hx * c.hy);
+            levels_[l].half.assign(static_cast<size_t>(f.N) * c.M, 0);
         }
         const size_t n = g0.size();
         r_.assign(n, 0);
@@ -85,47 +102,55 @@ void MultigridSolver::prepare(const Shape& S, const FieldSystem& fine) {
     }
 }
 
+// r_c = scale · Pᵀ r_f, along x into fine rows × coarse columns, then along y.
 void MultigridSolver::restrict_residual(size_t l) {
     Level& f = levels_[l];
     Level& c = levels_[l + 1];
-    std::fill(c.b.begin(), c.b.end(), 0.0);
-    const int Mf = f.grid.M, Nf = f.grid.N, Mc = c.grid.M;
-    for (int j = 1; j < Nf - 1; ++j) {
-        const int cj = f.to_coarse_y.cell[j];
-        const double ty = f.to_coarse_y.weight[j];
-        for (int i = 1; i < Mf - 1; ++i) {
-            const double r = f.r[j * Mf + i] * f.restrict_scale;
-            if (r == 0) continue;
-            const int ci = f.to_coarse_x.cell[i];
-            const double tx = f.to_coarse_x.weight[i];
-            double* row0 = &c.b[cj * Mc + ci];
-            double* row1 = row0 + Mc;
-            row0[0] += (1 - tx) * (1 - ty) * r;
-            row0[1] += tx * (1 - ty) * r;
-            row1[0] += (1 - tx) * ty * r;
-            row1[1] += tx * ty * r;
+    const int Mf = f.grid.M, Nf = f.grid.N, Mc = c.grid.M, Nc = c.grid.N;
+    const Axis& ax = f.to_coarse_x;
+    const Axis& ay = f.to_coarse_y;
+    for (int j = 0; j < Nf; ++j) {
+        const double* rf = &f.r[static_cast<size_t>(j) * Mf];
+        double* h = &f.half[static_cast<size_t>(j) * Mc];
+        for (int ci = 0; ci < Mc; ++ci) {
+            double sum = 0;
+            for (int k = ax.gather_start[ci]; k < ax.gather_start[ci + 1]; ++k)
+                sum += ax.gather_weight[k] * rf[ax.gather_index[k]];
+            h[ci] = sum;
+        }
+    }
+    for (int cj = 0; cj < Nc; ++cj) {
+        double* out = &c.b[static_cast<size_t>(cj) * Mc];
+        std::fill(out, out + Mc, 0.0);
+        for (int k = ay.gather_start[cj]; k < ay.gather_start[cj + 1]; ++k) {
+            const double w = ay.gather_weight[k] * f.restrict_scale;
+            const double* h = &f.half[static_cast<size_t>(ay.gather_index[k]) * Mc];
+            for (int ci = 0; ci < Mc; ++ci) out[ci] += w * h[ci];
         }
     }
     c.system->mask(c.b.data());
 }
 
+// e_f += P e_c on the unknowns: along y into fine rows × coarse columns, then along x.
 void MultigridSolver::prolong_correction(size_t l) {
     Level& f = levels_[l];
     const Level& c = levels_[l + 1];
     const int Mf = f.grid.M, Nf = f.grid.N, Mc = c.grid.M;
+    const Axis& ax = f.to_coarse_x;
+    const Axis& ay = f.to_coarse_y;
     const auto& kinds = f.system->kinds();
     for (int j = 1; j < Nf - 1; ++j) {
-        const int cj = f.to_coarse_y.cell[j];
-        const double ty = f.to_coarse_y.weight[j];
+        const double ty = ay.weight[j];
+        const double* row0 = &c.e[static_cast<size_t>(ay.cell[j]) * Mc];
+        const double* row1 = row0 + Mc;
+        double* h = &f.half[static_cast<size_t>(j) * Mc];
+        for (int ci = 0; ci < Mc; ++ci) h[ci] = (1 - ty) * row0[ci] + ty * row1[ci];
+        double* e = &f.e[static_cast<size_t>(j) * Mf];
+        const NodeKind* k = &kinds[static_cast<size_t>(j) * Mf];
         for (int i = 1; i < Mf - 1; ++i) {
-            const int n = j * Mf + i;
-            if (kinds[n] != NodeKind::unknown) continue;
-            const int ci = f.to_coarse_x.cell[i];
-            const double tx = f.to_coarse_x.weight[i];
-            const double* row0 = &c.e[cj * Mc + ci];
-            const double* row1 = row0 + Mc;
-            f.e[n] += (1 - ty) * ((1 - tx) * row0[0] + tx * row0[1]) +
-                      ty * ((1 - tx) * row1[0] + tx * row1[1]);
+            const double tx = ax.weight[i];
+            const double v = (1 - tx) * h[ax.cell[i]] + tx * h[ax.cell[i] + 1];
+            e[i] += k[i] == NodeKind::unknown ? v : 0.0;
         }
     }
 }

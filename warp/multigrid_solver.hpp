@@ -13,9 +13,14 @@ public:
     SolveStats solve(const Shape& S, const FieldSystem& system, std::vector<double>& u,
                      double tolerance, int max_iterations) override;
 
+    // The 1-D linear interpolation between a coarse and a fine axis; the 2-D transfers are
+    // its tensor product, applied one axis at a time.
     struct Axis {
         std::vector<int> cell;      // per fine node: coarse cell index
         std::vector<double> weight; // per fine node: position in that cell, 0..1
+        // The transpose, per coarse node: the fine nodes it gathers from, with weights.
+        std::vector<int> gather_start, gather_index;
+        std::vector<double> gather_weight;
     };
     struct Level {
         GridGeometry grid;
@@ -25,6 +30,7 @@ public:
         std::vector<double> x;         // full-multigrid solution of this level's own problem
         Axis to_coarse_x, to_coarse_y; // transfer to the next coarser level
         double restrict_scale = 1;
+        std::vector<double> half; // fine rows × coarse columns, between the two axes
     };
 
 private:

@@ -10,6 +10,8 @@ constexpr double min_extrapolation_theta = 0.1;
 
 void PotentialField::assign(const FieldSystem& system, const std::vector<double>& u) {
     grid_ = system.grid();
+    inv_hx_ = 1 / grid_.hx;
+    inv_hy_ = 1 / grid_.hy;
     const GridGeometry& g = grid_;
     const int M = g.M, N = g.N;
     const size_t n = g.size();

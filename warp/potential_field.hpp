@@ -28,7 +28,7 @@ public:
 
     FieldSample sample(const Vec2& p) const {
         const GridGeometry& g = grid_;
-        const double fx = (p.x() - g.R.x0) / g.hx, fy = (p.y() - g.R.y0) / g.hy;
+        const double fx = (p.x() - g.R.x0) * inv_hx_, fy = (p.y() - g.R.y0) * inv_hy_;
         const int i = std::clamp(static_cast<int>(fx), 0, g.M - 2);
         const int j = std::clamp(static_cast<int>(fy), 0, g.N - 2);
         const double tx = std::clamp(fx - i, 0.0, 1.0), ty = std::clamp(fy - j, 0.0, 1.0);
@@ -49,6 +49,7 @@ private:
         double E, gx, gy;
     };
     GridGeometry grid_;
+    double inv_hx_ = 1, inv_hy_ = 1;
     std::vector<double> values_;
     std::vector<double> extended_;
     std::vector<Node> nodes_;

@@ -105,14 +105,15 @@ WarpParams pipeline_defaults(SolverKind solver, WarpParams base) {
 
 std::vector<uint8_t> vertices_inside(const Shape& S, const Rect& R, int W, int H) {
     std::vector<uint8_t> inside(static_cast<size_t>(W) * H, 0);
-    std::vector<double> xs;
+    ScanlineCrossings rows;
+    rows.compute(S.points(), ScanlineCrossings::Axis::rows, R.y0, R.height() / (H - 1), H);
     for (int j = 0; j < H; ++j) {
-        const double y = R.y0 + R.height() * j / (H - 1);
-        row_crossings(S.points(), y, xs);
+        const double* xs = rows.begin(j);
+        const size_t count = rows.size(j);
         size_t next = 0;
         for (int i = 0; i < W; ++i) {
             const double x = R.x0 + R.width() * i / (W - 1);
-            while (next < xs.size() && xs[next] <= x) ++next;
+            while (next < count && xs[next] <= x) ++next;
             inside[static_cast<size_t>(j) * W + i] = next % 2;
         }
     }
