@@ -11,6 +11,7 @@
 
 #include "potential_field.hpp"
 
+#include <span>
 #include <vector>
 
 namespace bubbles::warp {
@@ -38,6 +39,11 @@ public:
     // The point of p's field line where the potential reaches target (p itself if it is
     // already there).
     Vec2 to_potential(const Vec2& p, double target) const;
+    // The same for many points at once: out[k] for points[k] and targets[k]. The adaptive
+    // integrator advances several lines in lock step, so the CPU overlaps their
+    // independent field samples instead of waiting on one line's chain of dependent steps.
+    void to_potential(std::span<const Vec2> points, std::span<const double> targets,
+                      std::span<Vec2> out) const;
     // The whole line from p to ∂S; path.back().s is the distance D_PS along it.
     void to_focus(const Vec2& p, std::vector<PathPoint>& path) const;
 
@@ -48,8 +54,22 @@ private:
     Vec2 direction(const Vec2& x, const FieldSample& sample) const;
     Vec2 direction(const Vec2& x) const { return direction(x, field_.sample(x)); }
     Vec2 steepest_probe(const Vec2& x) const;
-    Vec2 march(const Vec2& p, double target, std::vector<PathPoint>* path) const;
-    Vec2 locate_crossing(const PathPoint& a, const PathPoint& b, double target, bool linear) const;
+    struct Request {
+        Vec2 p;
+        double target;
+        std::vector<PathPoint>* path; // null: only the end point is wanted
+    };
+    // Fixed-step integrators (euler, rk4), one line.
+    Vec2 march(const Request& r) const;
+    // The adaptive integrator, any number of lines.
+    void march_adaptive(std::span<const Request> requests, std::span<Vec2> out) const;
+    struct Crossing {
+        double target;
+        double Va, Vb;           // the potential at both ends of the step
+        double slope_a, slope_b; // |∇V| at both ends
+    };
+    Vec2 locate_crossing(const PathPoint& a, const PathPoint& b, const Crossing& c,
+                         bool linear) const;
 
     const PotentialField& field_;
     TraceOptions options_;

@@ -97,7 +97,7 @@ WarpParams pipeline_defaults(SolverKind solver, WarpParams base) {
         base.trace.integrator = Integrator::euler;
         base.trace.step_cells = 0.25;
     } else {
-        base.tolerance = 1e-6;
+        base.tolerance = 3e-5;
         base.trace.integrator = Integrator::adaptive;
     }
     return base;
@@ -183,6 +183,10 @@ Result<Warp> Warper::compute(const Shape& S, const Rect& R, const WarpParams& pa
     std::optional<FieldLineTracer> tracer;
     if (use_field) tracer.emplace(*out.field, params.trace);
     std::vector<PathPoint> path;
+    // Potential mode traces every line in one batch (see FieldLineTracer); these collect it.
+    std::vector<size_t> batch_vertex;
+    std::vector<Vec2> batch_start, batch_end;
+    std::vector<double> batch_target;
     for (int j = 0; j < H; ++j) {
         for (int i = 0; i < W; ++i) {
             const size_t k = static_cast<size_t>(j) * W + i;
@@ -193,7 +197,11 @@ Result<Warp> Warper::compute(const Shape& S, const Rect& R, const WarpParams& pa
                 case ContextMode::potential: {
                     const double V_P = out.field->potential(P);
                     const double V_M = project_potential(V_S, V_P, params.V_delta);
-                    if (V_M > V_P) Q = tracer->to_potential(P, V_M);
+                    if (V_M > V_P) {
+                        batch_vertex.push_back(k);
+                        batch_start.push_back(P);
+                        batch_target.push_back(V_M);
+                    }
                     break;
                 }
                 case ContextMode::distance: {
@@ -209,6 +217,14 @@ Result<Warp> Warper::compute(const Shape& S, const Rect& R, const WarpParams& pa
                 }
             }
             warped[k] = is_finite(Q) ? R.clamp(Q) : P;
+        }
+    }
+    if (!batch_vertex.empty()) {
+        batch_end.resize(batch_vertex.size());
+        tracer->to_potential(batch_start, batch_target, batch_end);
+        for (size_t b = 0; b < batch_vertex.size(); ++b) {
+            const Vec2& Q = batch_end[b];
+            if (is_finite(Q)) warped[batch_vertex[b]] = R.clamp(Q);
         }
     }
     out.mesh = WarpMesh(W, H, R, std::move(warped));
