@@ -13,18 +13,19 @@ void FieldSystem::rebuild(const Shape& S, const GridGeometry& grid) {
     broken_.clear();
     special_[0].clear();
     special_[1].clear();
+    cuts_.clear();
     const int M = grid.M, N = grid.N;
     const size_t n = grid.size();
     cx_ = 1 / (grid.hx * grid.hx);
     cy_ = 1 / (grid.hy * grid.hy);
     kind_.assign(n, NodeKind::unknown);
-    diag_.assign(n, 0);
-    inv_diag_.assign(n, 0);
-    rhs_.assign(n, 0);
-    unknown_.assign(n, 0);
-    for (auto& t : theta_) t.assign(n, no_crossing);
+    cut_flags_.assign(n, 0);
+    auto add_cut = [&](int node, Direction d, double theta) {
+        cuts_.push_back({node, d, std::max(min_theta, theta)});
+        cut_flags_[node] |= static_cast<uint8_t>(1u << d);
+    };
 
-    // Rows: classify nodes by crossing parity and record the horizontal link crossings.
+    // Rows: classify nodes by crossing parity and record the horizontal links ∂S cuts.
     rows_.compute(S.points(), ScanlineCrossings::Axis::rows, grid.R.y0, grid.hy, N);
     for (int j = 0; j < N; ++j) {
         const double* xs = rows_.begin(j);
@@ -36,9 +37,9 @@ void FieldSystem::rebuild(const Shape& S, const GridGeometry& grid) {
             const int idx = grid.index(i, j);
             if (next % 2 == 1) kind_[idx] = NodeKind::focus;
             if (next < count && i + 1 < M && xs[next] < grid.x(i + 1))
-                theta_[east][idx] = std::max(min_theta, ((xs[next] - x) / grid.hx));
+                add_cut(idx, east, (xs[next] - x) / grid.hx);
             if (next > 0 && i > 0 && xs[next - 1] > grid.x(i - 1))
-                theta_[west][idx] = std::max(min_theta, ((x - xs[next - 1]) / grid.hx));
+                add_cut(idx, west, (x - xs[next - 1]) / grid.hx);
         }
     }
     columns_.compute(S.points(), ScanlineCrossings::Axis::columns, grid.R.x0, grid.hx, M);
@@ -51,48 +52,61 @@ void FieldSystem::rebuild(const Shape& S, const GridGeometry& grid) {
             while (next < count && ys[next] <= y) ++next;
             const int idx = grid.index(i, j);
             if (next < count && j + 1 < N && ys[next] < grid.y(j + 1))
-                theta_[north][idx] = std::max(min_theta, ((ys[next] - y) / grid.hy));
+                add_cut(idx, north, (ys[next] - y) / grid.hy);
             if (next > 0 && j > 0 && ys[next - 1] > grid.y(j - 1))
-                theta_[south][idx] = std::max(min_theta, ((y - ys[next - 1]) / grid.hy));
+                add_cut(idx, south, (y - ys[next - 1]) / grid.hy);
         }
+    }
+    for (int i = 0; i < M; ++i) {
+        kind_[grid.index(i, 0)] = NodeKind::border;
+        kind_[grid.index(i, N - 1)] = NodeKind::border;
     }
     for (int j = 0; j < N; ++j) {
-        for (int i = 0; i < M; ++i) {
-            if (i == 0 || j == 0 || i == M - 1 || j == N - 1)
-                kind_[grid.index(i, j)] = NodeKind::border;
-        }
+        kind_[grid.index(0, j)] = NodeKind::border;
+        kind_[grid.index(M - 1, j)] = NodeKind::border;
     }
 
+    // The regular five-point stencil on every unknown (a border neighbour at a full cell
+    // counts like any other), then the corrections where a link is cut or meets S.
+    const double d0 = 2 * cx_ + 2 * cy_;
+    diag_.resize(n);
+    inv_diag_.resize(n);
+    rhs_.resize(n);
+    unknown_.resize(n);
+    for (size_t k = 0; k < n; ++k) {
+        const bool u = kind_[k] == NodeKind::unknown;
+        diag_[k] = u ? d0 : 0.0;
+        inv_diag_[k] = u ? 1 / d0 : 0.0;
+        rhs_[k] = 0;
+        unknown_[k] = u ? 1.0 : 0.0;
+    }
     const int step[4] = {1, -1, M, -M};
     const double coef[4] = {cx_, cx_, cy_, cy_};
+    for (const Cut& c : cuts_) {
+        if (kind_[c.node] != NodeKind::unknown) continue;
+        diag_[c.node] += coef[c.direction] * (1 / c.theta - 1);
+        rhs_[c.node] += coef[c.direction] / c.theta * V_S;
+        const int nb = c.node + step[c.direction];
+        if (kind_[nb] == NodeKind::unknown) broken_.push_back({c.node, nb, coef[c.direction]});
+    }
+    // Uncut links to a Dirichlet node: V_R on ∂R, and V_S where the row parity and the
+    // column crossings disagree by rounding right at a vertex of S.
     for (int j = 1; j < N - 1; ++j) {
         for (int i = 1; i < M - 1; ++i) {
             const int idx = grid.index(i, j);
             if (kind_[idx] != NodeKind::unknown) continue;
-            double d = 0, b = 0;
-            for (int dir = 0; dir < 4; ++dir) {
-                const int nb = idx + step[dir];
-                const double theta = theta_[dir][idx];
-                if (theta < 1.0) {
-                    d += coef[dir] / theta;
-                    b += coef[dir] / theta * V_S;
-                    if (kind_[nb] == NodeKind::unknown) broken_.push_back({idx, nb, coef[dir]});
-                } else if (kind_[nb] == NodeKind::border) {
-                    d += coef[dir];
-                    b += coef[dir] * V_R;
-                } else if (kind_[nb] == NodeKind::focus) {
-                    d += coef[dir];
-                    b += coef[dir] * V_S;
-                } else {
-                    d += coef[dir];
-                }
+            for (int d = 0; d < 4; ++d) {
+                if (cut_flags_[idx] & (1u << d)) continue;
+                const NodeKind k = kind_[idx + step[d]];
+                if (k == NodeKind::border)
+                    rhs_[idx] += coef[d] * V_R;
+                else if (k == NodeKind::focus)
+                    rhs_[idx] += coef[d] * V_S;
             }
-            diag_[idx] = d;
-            inv_diag_[idx] = 1 / d;
-            unknown_[idx] = 1;
-            rhs_[idx] = b;
         }
     }
+    for (const Cut& c : cuts_)
+        if (kind_[c.node] == NodeKind::unknown) inv_diag_[c.node] = 1 / diag_[c.node];
     std::sort(broken_.begin(), broken_.end(),
               [](const Link& a, const Link& b) { return a.node < b.node; });
     for (size_t k = 0; k < broken_.size();) {

@@ -47,7 +47,13 @@ struct GridGeometry {
 // links between two unknowns that pass through a thin part of S are corrected separately.
 class FieldSystem {
 public:
-    static constexpr double no_crossing = 2.0;
+    // A grid link cut by ∂S: from node towards its neighbour in direction, at the fraction
+    // theta of its length.
+    struct Cut {
+        int node;
+        Direction direction;
+        double theta;
+    };
 
     FieldSystem() = default;
     FieldSystem(const Shape& S, const GridGeometry& grid) { rebuild(S, grid); }
@@ -59,9 +65,7 @@ public:
     NodeKind kind(int n) const { return kind_[n]; }
     const std::vector<NodeKind>& kinds() const { return kind_; }
     const std::vector<double>& rhs() const { return rhs_; }
-    // Fraction of the link from node n towards its neighbour in direction d at which ∂S is
-    // crossed, or no_crossing.
-    double crossing(int n, Direction d) const { return theta_[d][n]; }
+    const std::vector<Cut>& cuts() const { return cuts_; }
 
     // out = A u (0 at nodes that are not unknowns).
     void apply(const double* u, double* out) const;
@@ -88,7 +92,8 @@ private:
     std::vector<NodeKind> kind_;
     std::vector<double> diag_, inv_diag_, rhs_;
     std::vector<double> unknown_; // 1 on the unknowns, 0 elsewhere
-    std::vector<double> theta_[4];
+    std::vector<Cut> cuts_;
+    std::vector<uint8_t> cut_flags_; // per node: bit d set when its link in direction d is cut
     struct SpecialNode {
         int node;
         size_t first, last; // its links in broken_

@@ -11,6 +11,7 @@ namespace {
 
 constexpr int coarsest_nodes = 5;
 constexpr int coarsest_sweeps = 12;
+constexpr double warm_enough = 2e-5;
 
 MultigridSolver::Axis make_axis(int fine_n, double fine_h, int coarse_n, double coarse_h) {
     MultigridSolver::Axis a;
@@ -242,17 +243,45 @@ SolveStats MultigridSolver::solve(const Shape& S, const FieldSystem& system, std
                                   double tolerance, int max_iterations) {
     prepare(S, system);
     system.mask(u.data());
-    if (std::all_of(u.begin(), u.end(), [](double v) { return v == 0; })) full_multigrid(u);
     const std::vector<double>& b = system.rhs();
     const double b_norm = std::max(norm2(b), 1e-300);
     SolveStats stats;
     system.residual(u.data(), b.data(), r_.data());
     stats.relative_residual = norm2(r_) / b_norm;
-    if (stats.relative_residual <= tolerance) return stats;
+    // A previous field is a good start only after a small edit; after a larger one (or from
+    // nothing) full multigrid gets closer, for about the cost of two V-cycles.
+    if (stats.relative_residual > warm_enough) {
+        full_multigrid(u);
+        system.residual(u.data(), b.data(), r_.data());
+        stats.relative_residual = norm2(r_) / b_norm;
+    }
+    // Plain V-cycles on the residual equation: after full multigrid one or two reach the
+    // tolerance. Should a cycle cut the residual by less than this, conjugate gradients
+    // with the same cycle as preconditioner take over (they cannot stall on a mode the
+    // cycle handles badly).
+    constexpr double stall = 0.3;
+    while (stats.relative_residual > tolerance && stats.iterations < max_iterations) {
+        precondition(r_, z_);
+        for (size_t k = 0; k < u.size(); ++k) u[k] += z_[k];
+        system.residual(u.data(), b.data(), r_.data());
+        const double before = stats.relative_residual;
+        stats.relative_residual = norm2(r_) / b_norm;
+        ++stats.iterations;
+        if (stats.relative_residual > stall * before) {
+            conjugate_gradients(system, u, b_norm, tolerance, max_iterations, stats);
+            break;
+        }
+    }
+    return stats;
+}
+
+void MultigridSolver::conjugate_gradients(const FieldSystem& system, std::vector<double>& u,
+                                          double b_norm, double tolerance, int max_iterations,
+                                          SolveStats& stats) {
     precondition(r_, z_);
     p_ = z_;
     double rz = dot(r_, z_);
-    for (int it = 1; it <= max_iterations; ++it) {
+    while (stats.relative_residual > tolerance && stats.iterations < max_iterations) {
         system.apply(p_.data(), ap_.data());
         const double pap = dot(p_, ap_);
         if (!(pap > 0)) break; // the residual is already at rounding level
@@ -261,7 +290,7 @@ SolveStats MultigridSolver::solve(const Shape& S, const FieldSystem& system, std
             u[k] += alpha * p_[k];
             r_[k] -= alpha * ap_[k];
         }
-        stats.iterations = it;
+        ++stats.iterations;
         stats.relative_residual = norm2(r_) / b_norm;
         if (stats.relative_residual <= tolerance) break;
         precondition(r_, z_);
@@ -270,7 +299,6 @@ SolveStats MultigridSolver::solve(const Shape& S, const FieldSystem& system, std
         rz = rz_next;
         for (size_t k = 0; k < u.size(); ++k) p_[k] = z_[k] + beta * p_[k];
     }
-    return stats;
 }
 
 } // namespace bubbles::warp

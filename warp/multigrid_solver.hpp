@@ -4,7 +4,8 @@
 
 namespace bubbles::warp {
 
-// Conjugate gradients with one symmetric multigrid V-cycle as preconditioner. The coarse
+// Geometric multigrid: full multigrid from cold, then V-cycles, with conjugate gradients
+// (the V-cycle as preconditioner) taking over should the cycles stall. The coarse
 // grids are not nested in the fine one (field sizes need not be 2^k + 1): each spans R
 // with about half the nodes, re-discretises S with its own sub-cell crossings, and is
 // reached by bilinear interpolation and its transpose.
@@ -40,6 +41,8 @@ private:
     void restrict_residual(size_t level);
     void prolong_correction(size_t level);
     void full_multigrid(std::vector<double>& u);
+    void conjugate_gradients(const FieldSystem& system, std::vector<double>& u, double b_norm,
+                             double tolerance, int max_iterations, SolveStats& stats);
 
     std::vector<Level> levels_;
     std::vector<double> r_, z_, p_, ap_;

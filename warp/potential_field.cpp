@@ -31,35 +31,41 @@ void PotentialField::assign(const FieldSystem& system, const std::vector<double>
     }
     extended_ = values_;
     std::vector<double>& E = extended_;
+    // Each cut link from an outer node into S extrapolates that node's value through the
+    // crossing to the inner node; an inner node with several takes their θ-weighted mean
+    // (a crossing right next to the outer node extrapolates least reliably).
+    ghost_sum_.resize(n, 0.0);
+    ghost_weight_.resize(n, 0.0);
     const int step[4] = {1, -1, M, -M};
-    const Direction back[4] = {west, east, south, north};
-    for (int j = 1; j < N - 1; ++j) {
-        for (int i = 1; i < M - 1; ++i) {
-            const int k = g.index(i, j);
-            if (system.kind(k) != NodeKind::focus) continue;
-            double sum = 0, weight = 0;
-            for (int d = 0; d < 4; ++d) {
-                const int nb = k + step[d];
-                if (system.kind(nb) != NodeKind::unknown) continue;
-                // The crossing as seen from the outer node, looking back at this one.
-                const double theta = system.crossing(nb, back[d]);
-                if (theta >= 1) continue;
-                const double t = std::max(theta, min_extrapolation_theta);
-                sum += theta * (values_[nb] + (V_S - values_[nb]) / t);
-                weight += theta;
-            }
-            if (weight > 0) E[k] = sum / weight;
-        }
+    for (const FieldSystem::Cut& c : system.cuts()) {
+        const int inner = c.node + step[c.direction];
+        if (system.kind(c.node) != NodeKind::unknown || system.kind(inner) != NodeKind::focus)
+            continue;
+        const double t = std::max(c.theta, min_extrapolation_theta);
+        ghost_sum_[inner] += c.theta * (values_[c.node] + (V_S - values_[c.node]) / t);
+        ghost_weight_[inner] += c.theta;
     }
+    for (const FieldSystem::Cut& c : system.cuts()) {
+        const int inner = c.node + step[c.direction];
+        if (ghost_weight_[inner] > 0) E[inner] = ghost_sum_[inner] / ghost_weight_[inner];
+    }
+    for (const FieldSystem::Cut& c : system.cuts()) {
+        const int inner = c.node + step[c.direction];
+        ghost_sum_[inner] = ghost_weight_[inner] = 0; // the scratch stays all zero between uses
+    }
+    // Central differences inside, one-sided on ∂R.
     nodes_.resize(n);
+    const double ix2 = 1 / (2 * g.hx), iy2 = 1 / (2 * g.hy), ix = 1 / g.hx, iy = 1 / g.hy;
     for (int j = 0; j < N; ++j) {
-        for (int i = 0; i < M; ++i) {
-            const int k = g.index(i, j);
-            const int ie = std::min(i + 1, M - 1), iw = std::max(i - 1, 0);
-            const int jn = std::min(j + 1, N - 1), js = std::max(j - 1, 0);
-            nodes_[k] = {E[k], (E[g.index(ie, j)] - E[g.index(iw, j)]) / ((ie - iw) * g.hx),
-                         (E[g.index(i, jn)] - E[g.index(i, js)]) / ((jn - js) * g.hy)};
-        }
+        const double* e = &E[static_cast<size_t>(j) * M];
+        const double* up = j + 1 < N ? e + M : e;
+        const double* down = j > 0 ? e - M : e;
+        const double sy = (j + 1 < N && j > 0) ? iy2 : iy;
+        Node* out = &nodes_[static_cast<size_t>(j) * M];
+        out[0] = {e[0], (e[1] - e[0]) * ix, (up[0] - down[0]) * sy};
+        for (int i = 1; i < M - 1; ++i)
+            out[i] = {e[i], (e[i + 1] - e[i - 1]) * ix2, (up[i] - down[i]) * sy};
+        out[M - 1] = {e[M - 1], (e[M - 1] - e[M - 2]) * ix, (up[M - 1] - down[M - 1]) * sy};
     }
 }
 

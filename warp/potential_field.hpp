@@ -52,6 +52,7 @@ private:
     double inv_hx_ = 1, inv_hy_ = 1;
     std::vector<double> values_;
     std::vector<double> extended_;
+    std::vector<double> ghost_sum_, ghost_weight_; // scratch, all zero between assign()s
     std::vector<Node> nodes_;
 };
 

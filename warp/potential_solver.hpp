@@ -1,8 +1,9 @@
 // Solvers for the FieldSystem, behind one interface so the warp can run either:
 //   paper — successive over-relaxation with Chebyshev acceleration, as in paper section
 //           4.1; kept as the reference and as the benchmark's baseline.
-//   fast  — conjugate gradients preconditioned by a geometric multigrid V-cycle whose
-//           coarse levels re-discretise S, warm-started from the previous field.
+//   fast  — geometric multigrid whose coarse levels re-discretise S (full multigrid from
+//           cold, the previous field when warm), backed by multigrid-preconditioned
+//           conjugate gradients.
 #pragma once
 
 #include "field_system.hpp"
