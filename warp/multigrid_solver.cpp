@@ -250,17 +250,23 @@ SolveStats MultigridSolver::solve(const Shape& S, const FieldSystem& system, std
     stats.relative_residual = norm2(r_) / b_norm;
     // A previous field is a good start only after a small edit; after a larger one (or from
     // nothing) full multigrid gets closer, for about the cost of two V-cycles.
+    bool cycle_required = false;
     if (stats.relative_residual > warm_enough) {
         full_multigrid(u);
         system.residual(u.data(), b.data(), r_.data());
         stats.relative_residual = norm2(r_) / b_norm;
+        // Full multigrid leaves its error mostly in smooth modes, which the residual
+        // underweights: one V-cycle after it always pays.
+        cycle_required = true;
     }
     // Plain V-cycles on the residual equation: after full multigrid one or two reach the
     // tolerance. Should a cycle cut the residual by less than this, conjugate gradients
     // with the same cycle as preconditioner take over (they cannot stall on a mode the
     // cycle handles badly).
     constexpr double stall = 0.3;
-    while (stats.relative_residual > tolerance && stats.iterations < max_iterations) {
+    while ((stats.relative_residual > tolerance || cycle_required) &&
+           stats.iterations < max_iterations) {
+        cycle_required = false;
         precondition(r_, z_);
         for (size_t k = 0; k < u.size(); ++k) u[k] += z_[k];
         system.residual(u.data(), b.data(), r_.data());

@@ -97,7 +97,7 @@ WarpParams pipeline_defaults(SolverKind solver, WarpParams base) {
         base.trace.integrator = Integrator::euler;
         base.trace.step_cells = 0.25;
     } else {
-        base.tolerance = 1e-5;
+        base.tolerance = 3e-5;
         base.trace.integrator = Integrator::adaptive;
     }
     return base;
