@@ -4,12 +4,20 @@
 
 namespace bubbles::warp {
 
-Vec2 hermite(const PathPoint& a, const PathPoint& b, double tau) {
-    const double h = b.s - a.s;
-    const double t2 = tau * tau, t3 = t2 * tau;
-    return (2 * t3 - 3 * t2 + 1) * a.x + (t3 - 2 * t2 + tau) * h * a.direction +
-           (-2 * t3 + 3 * t2) * b.x + (t3 - t2) * h * b.direction;
+namespace {
+// q^(1/3), the step-size factor of a third-order pair, to the few digits a step controller
+// needs, without a libm call on the tracer's critical path: a rational seed and two Halley
+// steps. Outside [1e-3, 100] the controller clamps the factor anyway.
+double step_factor(double q) {
+    q = std::clamp(q, 1e-3, 100.0);
+    double x = (1 + 2 * q) / (2 + q);
+    for (int k = 0; k < 2; ++k) {
+        const double x3 = x * x * x;
+        x *= (x3 + 2 * q) / (2 * x3 + q);
+    }
+    return x;
 }
+} // namespace
 
 FieldLineTracer::FieldLineTracer(const PotentialField& field, const TraceOptions& options)
     : field_(field)
@@ -38,12 +46,6 @@ Vec2 FieldLineTracer::steepest_probe(const Vec2& x) const {
         }
     }
     return best > 0 ? best_dir : Vec2::Zero();
-}
-
-Vec2 FieldLineTracer::direction(const Vec2& x, const FieldSample& sample) const {
-    const double n2 = sample.gradient.squaredNorm();
-    if (n2 > tiny_gradient_ * tiny_gradient_) return sample.gradient * (1 / std::sqrt(n2));
-    return steepest_probe(x);
 }
 
 Vec2 FieldLineTracer::locate_crossing(const PathPoint& a, const PathPoint& b, const Crossing& c,
@@ -220,7 +222,7 @@ void FieldLineTracer::march_adaptive(std::span<const Request> requests, std::spa
                 ln.h_try *
                 (-5.0 / 72 * k1 + 1.0 / 12 * ln.k2 + 1.0 / 9 * ln.k3 - 1.0 / 8 * ln.k4).norm();
             if (err > tol && ln.h_try > h_min) {
-                ln.h = std::max(h_min, ln.h_try * std::max(0.2, 0.9 * std::cbrt(tol / err)));
+                ln.h = std::max(h_min, ln.h_try * std::max(0.2, 0.9 * step_factor(tol / err)));
                 continue;
             }
             const Vec2& x = ln.cur.x;
@@ -242,7 +244,7 @@ void FieldLineTracer::march_adaptive(std::span<const Request> requests, std::spa
             if (r.path) r.path->push_back(next);
             ln.cur = next;
             ln.s0 = ln.s1;
-            const double grow = err > 0 ? 0.9 * std::cbrt(tol / err) : 4.0;
+            const double grow = err > 0 ? 0.9 * step_factor(tol / err) : 4.0;
             ln.h = std::clamp(ln.h_try * std::min(4.0, grow), h_min, h_max);
         }
     }

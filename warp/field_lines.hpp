@@ -51,7 +51,11 @@ public:
     static Vec2 point_at(const std::vector<PathPoint>& path, double s);
 
 private:
-    Vec2 direction(const Vec2& x, const FieldSample& sample) const;
+    Vec2 direction(const Vec2& x, const FieldSample& sample) const {
+        const double n2 = sample.gradient.squaredNorm();
+        if (n2 > tiny_gradient_ * tiny_gradient_) return sample.gradient * (1 / std::sqrt(n2));
+        return steepest_probe(x);
+    }
     Vec2 direction(const Vec2& x) const { return direction(x, field_.sample(x)); }
     Vec2 steepest_probe(const Vec2& x) const;
     struct Request {
@@ -78,6 +82,11 @@ private:
 };
 
 // Cubic Hermite point between two path points.
-Vec2 hermite(const PathPoint& a, const PathPoint& b, double tau);
+inline Vec2 hermite(const PathPoint& a, const PathPoint& b, double tau) {
+    const double h = b.s - a.s;
+    const double t2 = tau * tau, t3 = t2 * tau;
+    return (2 * t3 - 3 * t2 + 1) * a.x + (t3 - 2 * t2 + tau) * h * a.direction +
+           (-2 * t3 + 3 * t2) * b.x + (t3 - t2) * h * b.direction;
+}
 
 } // namespace bubbles::warp
