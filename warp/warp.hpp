@@ -27,7 +27,7 @@ struct WarpParams {
     int field_M = 100, field_N = 75; // potential field nodes
     int grid_W = 40, grid_H = 30;    // warping grid vertices
     ContextMode mode = ContextMode::potential;
-    double V_delta = 0.05; // equation 3, in the units of V_S and V_R
+    double V_delta = 0.12; // equation 3, in the units of V_S and V_R
     double D_delta = 40;   // equation 4, content pixels
     SolverKind solver = SolverKind::fast;
     // Relative residual the solver stops at, and the tracer; pipeline_defaults() gives the

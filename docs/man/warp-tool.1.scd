@@ -36,7 +36,7 @@ a simple polygon of at least three points with an area, inside the rectangle.
 *--vdelta* _V_
 	Context by potential difference (equation 3 of the paper). The potentials are
 	V_S = 0.1 on S and V_R = 0 on the border of R; small values clip to S, large ones
-	give back the rectangle (default 0.05).
+	give back the rectangle (default 0.12).
 
 *--ddelta* _D_
 	Context of constrained width: no content point lies farther than D pixels from S

@@ -15,7 +15,8 @@ inline Warp compute_or_fail(const Shape& S, const WarpParams& p, const Rect& R =
     return std::move(r).value();
 }
 
-inline WarpParams fast_params(ContextMode mode = ContextMode::potential, double delta = 0.05) {
+inline WarpParams fast_params(ContextMode mode = ContextMode::potential,
+                              double delta = WarpParams{}.V_delta) {
     WarpParams p = pipeline_defaults(SolverKind::fast);
     p.mode = mode;
     if (mode == ContextMode::potential)

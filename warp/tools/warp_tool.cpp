@@ -18,7 +18,7 @@ const char* usage =
     "\n"
     "  --field MxN        potential field nodes (default 100x75)\n"
     "  --grid WxH         warping grid vertices (default 40x30)\n"
-    "  --vdelta V         context by potential difference, equation 3 (default 0.05)\n"
+    "  --vdelta V         context by potential difference, equation 3 (default 0.12)\n"
     "  --ddelta D         context of constrained width D pixels, equation 4\n"
     "  --mode M           potential, distance or convex\n"
     "  --solver S         paper (SOR + Euler) or fast (multigrid CG + adaptive RK; default)\n"

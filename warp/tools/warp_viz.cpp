@@ -274,7 +274,7 @@ int run(int argc, char** argv) {
     warped_picture(content.get(), f, params, dir / "checkerboard.png");
 
     std::vector<std::pair<std::string, WarpParams>> series;
-    for (double v : {0.002, 0.01, 0.05, 0.1, 0.5, 1e6}) {
+    for (double v : {0.002, 0.01, 0.05, 0.12, 0.5, 1e6}) {
         WarpParams p = params;
         p.mode = ContextMode::potential;
         p.V_delta = v;
