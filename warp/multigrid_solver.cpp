@@ -23,21 +23,22 @@ MultigridSolver::Axis make_axis(int fine_n, double fine_h, int coarse_n, double 
         a.cell[i] = c;
         a.weight[i] = std::clamp(t - c, 0.0, 1.0);
     }
-    a.gather_start.assign(static_cast<size_t>(coarse_n) + 1, 0);
+    // The fine nodes feeding coarse node c lie in its two cells, so they are consecutive;
+    // at a ratio of about 2 there are at most 5 of them.
+    a.first.assign(static_cast<size_t>(coarse_n), fine_n);
+    a.taps_weight.assign(static_cast<size_t>(coarse_n), {});
     for (int i = 0; i < fine_n; ++i) {
-        ++a.gather_start[a.cell[i] + 1];
-        ++a.gather_start[a.cell[i] + 2];
+        a.first[a.cell[i]] = std::min(a.first[a.cell[i]], i);
+        a.first[a.cell[i] + 1] = std::min(a.first[a.cell[i] + 1], i);
     }
-    for (int c = 0; c < coarse_n; ++c) a.gather_start[c + 1] += a.gather_start[c];
-    a.gather_index.resize(static_cast<size_t>(a.gather_start[coarse_n]));
-    a.gather_weight.resize(a.gather_index.size());
-    std::vector<int> fill(a.gather_start.begin(), a.gather_start.end() - 1);
+    for (int c = 0; c < coarse_n; ++c)
+        a.first[c] = std::clamp(a.first[c], 0, std::max(0, fine_n - MultigridSolver::Axis::taps));
     for (int i = 0; i < fine_n; ++i) {
         const int c = a.cell[i];
-        a.gather_index[fill[c]] = i;
-        a.gather_weight[fill[c]++] = 1 - a.weight[i];
-        a.gather_index[fill[c + 1]] = i;
-        a.gather_weight[fill[c + 1]++] = a.weight[i];
+        a.taps_weight[c][std::clamp(i - a.first[c], 0, MultigridSolver::Axis::taps - 1)] +=
+            1 - a.weight[i];
+        a.taps_weight[c + 1][std::clamp(i - a.first[c + 1], 0, MultigridSolver::Axis::taps - 1)] +=
+            a.weight[i];
     }
     return a;
 }
@@ -114,18 +115,19 @@ void MultigridSolver::restrict_residual(size_t l) {
         const double* rf = &f.r[static_cast<size_t>(j) * Mf];
         double* h = &f.half[static_cast<size_t>(j) * Mc];
         for (int ci = 0; ci < Mc; ++ci) {
-            double sum = 0;
-            for (int k = ax.gather_start[ci]; k < ax.gather_start[ci + 1]; ++k)
-                sum += ax.gather_weight[k] * rf[ax.gather_index[k]];
-            h[ci] = sum;
+            const double* r = rf + ax.first[ci];
+            const auto& w = ax.taps_weight[ci];
+            h[ci] = (w[0] * r[0] + w[1] * r[1]) + (w[2] * r[2] + w[3] * r[3]) +
+                    (w[4] * r[4] + w[5] * r[5]);
         }
     }
     for (int cj = 0; cj < Nc; ++cj) {
         double* out = &c.b[static_cast<size_t>(cj) * Mc];
         std::fill(out, out + Mc, 0.0);
-        for (int k = ay.gather_start[cj]; k < ay.gather_start[cj + 1]; ++k) {
-            const double w = ay.gather_weight[k] * f.restrict_scale;
-            const double* h = &f.half[static_cast<size_t>(ay.gather_index[k]) * Mc];
+        for (int t = 0; t < Axis::taps; ++t) {
+            const double w = ay.taps_weight[cj][t] * f.restrict_scale;
+            if (w == 0) continue;
+            const double* h = &f.half[static_cast<size_t>(ay.first[cj] + t) * Mc];
             for (int ci = 0; ci < Mc; ++ci) out[ci] += w * h[ci];
         }
     }

@@ -2,6 +2,8 @@
 
 #include "potential_solver.hpp"
 
+#include <array>
+
 namespace bubbles::warp {
 
 // Geometric multigrid: full multigrid from cold, then V-cycles, with conjugate gradients
@@ -19,9 +21,11 @@ public:
     struct Axis {
         std::vector<int> cell;      // per fine node: coarse cell index
         std::vector<double> weight; // per fine node: position in that cell, 0..1
-        // The transpose, per coarse node: the fine nodes it gathers from, with weights.
-        std::vector<int> gather_start, gather_index;
-        std::vector<double> gather_weight;
+        // The transpose, per coarse node c: it gathers from the fine nodes first[c] …
+        // first[c] + taps − 1 with these weights (zero where a node does not contribute).
+        static constexpr int taps = 6;
+        std::vector<int> first;
+        std::vector<std::array<double, taps>> taps_weight;
     };
     struct Level {
         GridGeometry grid;
