@@ -73,12 +73,13 @@ void FieldSystem::rebuild(const Shape& S, const GridGeometry& grid) {
     inv_diag_.resize(n);
     rhs_.resize(n);
     unknown_.resize(n);
+    const double inv_d0 = 1 / d0;
     for (size_t k = 0; k < n; ++k) {
-        const bool u = kind_[k] == NodeKind::unknown;
-        diag_[k] = u ? d0 : 0.0;
-        inv_diag_[k] = u ? 1 / d0 : 0.0;
+        const double u = kind_[k] == NodeKind::unknown ? 1.0 : 0.0;
+        diag_[k] = u * d0;
+        inv_diag_[k] = u * inv_d0;
         rhs_[k] = 0;
-        unknown_[k] = u ? 1.0 : 0.0;
+        unknown_[k] = u;
     }
     const int step[4] = {1, -1, M, -M};
     const double coef[4] = {cx_, cx_, cy_, cy_};
