@@ -59,7 +59,7 @@ Vec2 FieldLineTracer::locate_crossing(const PathPoint& a, const PathPoint& b, co
     const double h = b.s - a.s;
     const double da = c.slope_a * h, db = c.slope_b * h;
     double guess = -fa / (fb - fa);
-    for (int it = 0; it < 4; ++it) {
+    for (int it = 0; it < 2; ++it) {
         const double t = guess, t2 = t * t, t3 = t2 * t;
         const double v = (2 * t3 - 3 * t2 + 1) * fa + (t3 - 2 * t2 + t) * da +
                          (-2 * t3 + 3 * t2) * fb + (t3 - t2) * db;
@@ -73,9 +73,9 @@ Vec2 FieldLineTracer::locate_crossing(const PathPoint& a, const PathPoint& b, co
     double lo = 0, hi = 1, flo = fa, fhi = fb;
     int side = 0;
     double tau = guess;
-    // The crossing is wanted to 1e-4 of a cell: that much potential at the end's slope.
-    const double f_tol = 1e-4 * cell_ * std::max(c.slope_b, tiny_gradient_);
-    const double tau_tol = 1e-4 * cell_ / std::max(h, 1e-300);
+    // The crossing is wanted to 1e-3 of a cell: that much potential at the end's slope.
+    const double f_tol = 1e-3 * cell_ * std::max(c.slope_b, tiny_gradient_);
+    const double tau_tol = 1e-3 * cell_ / std::max(h, 1e-300);
     for (int it = 0; it < 12; ++it) {
         if (it > 0) tau = std::clamp((lo * fhi - hi * flo) / (fhi - flo), lo, hi);
         const double f = field_.potential(hermite(a, b, tau)) - c.target;
