@@ -154,13 +154,20 @@ void FieldSystem::relax_colour(double* u, const double* b, int colour, double om
     std::vector<double>& before = special_before_;
     before.clear();
     for (const SpecialNode& s : special) before.push_back(u[s.node]);
-    for (int j = 1; j < N - 1; ++j) {
-        const int row = j * M;
-        for (int i = 1 + ((j + 1 + colour) & 1); i < M - 1; i += 2) {
-            const int n = row + i;
-            // inv_diag_ and b are 0 off the unknowns, so those nodes stay at 0.
-            const double gs = (b[n] + neighbour_sum(u, n)) * inv_diag_[n];
-            u[n] += omega * (gs - u[n]);
+    // inv_diag_ and b are 0 off the unknowns, so those nodes stay at 0. Plain Gauss–Seidel
+    // (multigrid's smoother) gets a loop of its own without the over-relaxation.
+    const double* inv = inv_diag_.data();
+    if (omega == 1.0) {
+        for (int j = 1; j < N - 1; ++j) {
+            const int row = j * M;
+            for (int n = row + 1 + ((j + 1 + colour) & 1); n < row + M - 1; n += 2)
+                u[n] = (b[n] + neighbour_sum(u, n)) * inv[n];
+        }
+    } else {
+        for (int j = 1; j < N - 1; ++j) {
+            const int row = j * M;
+            for (int n = row + 1 + ((j + 1 + colour) & 1); n < row + M - 1; n += 2)
+                u[n] += omega * ((b[n] + neighbour_sum(u, n)) * inv[n] - u[n]);
         }
     }
     // Redo the nodes whose uniform update used a coupling through S that A does not have.
@@ -174,8 +181,7 @@ void FieldSystem::relax_colour(double* u, const double* b, int colour, double om
 
 void FieldSystem::mask(double* v) const {
     const size_t n = grid_.size();
-    for (size_t k = 0; k < n; ++k)
-        if (kind_[k] != NodeKind::unknown) v[k] = 0;
+    for (size_t k = 0; k < n; ++k) v[k] = unknown_[k] != 0 ? v[k] : 0.0;
 }
 
 } // namespace bubbles::warp
