@@ -120,32 +120,35 @@ void FieldSystem::rebuild(const Shape& S, const GridGeometry& grid) {
     }
 }
 
-// out = offset + sign · A u, over the whole grid in one branch-free pass: unknown_ is 0 off
-// the unknowns, and offset (b, or nothing) is 0 there too.
-void FieldSystem::apply_affine(const double* u, const double* offset, double sign,
-                               double* out) const {
+template <bool Residual>
+void FieldSystem::apply_affine(const double* u, const double* b, double* out) const {
     const int M = grid_.M, N = grid_.N;
+    const double* diag = diag_.data();
+    const double* unknown = unknown_.data();
     std::fill(out, out + M, 0.0);
     for (int j = 1; j < N - 1; ++j) {
         const int row = j * M;
         out[row] = 0;
-        for (int i = 1; i < M - 1; ++i) {
-            const int n = row + i;
-            const double Au = unknown_[n] * (diag_[n] * u[n] - neighbour_sum(u, n));
-            out[n] = (offset ? offset[n] : 0.0) + sign * Au;
+        for (int n = row + 1; n < row + M - 1; ++n) {
+            const double Au = unknown[n] * (diag[n] * u[n] - neighbour_sum(u, n));
+            if constexpr (Residual)
+                out[n] = b[n] - Au;
+            else
+                out[n] = Au;
         }
         out[row + M - 1] = 0;
     }
     std::fill(out + (N - 1) * M, out + N * M, 0.0);
+    const double sign = Residual ? -1.0 : 1.0;
     for (const Link& l : broken_) out[l.node] += sign * l.coef * u[l.neighbour];
 }
 
 void FieldSystem::apply(const double* u, double* out) const {
-    apply_affine(u, nullptr, 1, out);
+    apply_affine<false>(u, nullptr, out);
 }
 
 void FieldSystem::residual(const double* u, const double* b, double* r) const {
-    apply_affine(u, b, -1, r);
+    apply_affine<true>(u, b, r);
 }
 
 void FieldSystem::relax_colour(double* u, const double* b, int colour, double omega) const {

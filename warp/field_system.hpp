@@ -82,7 +82,9 @@ private:
         int node, neighbour;
         double coef; // coupling the uniform stencil applies but the true matrix does not
     };
-    void apply_affine(const double* u, const double* offset, double sign, double* out) const;
+    // out = A u, or with Residual out = b − A u, over the whole grid in one branch-free pass
+    // (unknown_ and b are 0 off the unknowns).
+    template <bool Residual> void apply_affine(const double* u, const double* b, double* out) const;
     double neighbour_sum(const double* u, int n) const {
         return cx_ * (u[n + 1] + u[n - 1]) + cy_ * (u[n + grid_.M] + u[n - grid_.M]);
     }
