@@ -182,11 +182,15 @@ Result<Warp> Warper::compute(const Shape& S, const Rect& R, const WarpParams& pa
     const Vec2 centre = S.centroid();
     std::optional<FieldLineTracer> tracer;
     if (use_field) tracer.emplace(*out.field, params.trace);
-    std::vector<PathPoint> path;
+    std::vector<PathPoint>& path = path_;
     // Potential mode traces every line in one batch (see FieldLineTracer); these collect it.
-    std::vector<size_t> batch_vertex;
-    std::vector<Vec2> batch_start, batch_end;
-    std::vector<double> batch_target;
+    std::vector<size_t>& batch_vertex = batch_vertex_;
+    std::vector<Vec2>& batch_start = batch_start_;
+    std::vector<Vec2>& batch_end = batch_end_;
+    std::vector<double>& batch_target = batch_target_;
+    batch_vertex.clear();
+    batch_start.clear();
+    batch_target.clear();
     for (int j = 0; j < H; ++j) {
         for (int i = 0; i < W; ++i) {
             const size_t k = static_cast<size_t>(j) * W + i;

@@ -78,6 +78,11 @@ private:
     std::vector<std::shared_ptr<PotentialField>> fields_;
     std::shared_ptr<PotentialField> last_field_;
     bool have_last_ = false; // last_field_ holds the last solution (for a warm start)
+    // Scratch of the tracing pass.
+    std::vector<PathPoint> path_;
+    std::vector<size_t> batch_vertex_;
+    std::vector<Vec2> batch_start_, batch_end_;
+    std::vector<double> batch_target_;
 };
 
 // Marks which vertices of a W×H grid over R lie inside S, row by row.
