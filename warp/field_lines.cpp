@@ -73,9 +73,11 @@ Vec2 FieldLineTracer::locate_crossing(const PathPoint& a, const PathPoint& b, co
     double lo = 0, hi = 1, flo = fa, fhi = fb;
     int side = 0;
     double tau = guess;
-    // The crossing is wanted to 1e-3 of a cell: that much potential at the end's slope.
-    const double f_tol = 1e-3 * cell_ * std::max(c.slope_b, tiny_gradient_);
-    const double tau_tol = 1e-3 * cell_ / std::max(h, 1e-300);
+    // The crossing is wanted to 1e-4 of a cell (that much potential at the end's slope):
+    // the outermost rows of a strongly compressed ring lie closer together than that, and a
+    // coarser crossing can fold their sliver triangles.
+    const double f_tol = 1e-4 * cell_ * std::max(c.slope_b, tiny_gradient_);
+    const double tau_tol = 1e-4 * cell_ / std::max(h, 1e-300);
     for (int it = 0; it < 12; ++it) {
         if (it > 0) tau = std::clamp((lo * fhi - hi * flo) / (fhi - flo), lo, hi);
         const double f = field_.potential(hermite(a, b, tau)) - c.target;
