@@ -65,6 +65,29 @@ TEST(Warp, NoInvertedTrianglesInPotentialMode) {
     }
 }
 
+TEST(Warp, NoFoldsAtTheDefaultOnEveryBenchmarkGrid) {
+    // The paper's table-1 fields and grids, each shape as given and moved by one field cell
+    // (warp-bench's cold and warm cases).
+    for (auto [M, N] : {std::pair{80, 60}, {100, 75}, {120, 90}, {160, 120}}) {
+        for (auto [W, H] : {std::pair{20, 15}, {40, 30}, {60, 45}}) {
+            for (const char* name : shape_names) {
+                WarpParams p = fast_params();
+                p.field_M = M;
+                p.field_N = N;
+                p.grid_W = W;
+                p.grid_H = H;
+                const Shape S = demo_shape(name, test_rect);
+                const Shape moved = S.translated({test_rect.width() / (M - 1), 0});
+                for (const Shape* shape : {&S, &moved}) {
+                    const Warp w = compute_or_fail(*shape, p);
+                    EXPECT_EQ(w.mesh.flipped_triangles(), 0)
+                        << name << " field " << M << "x" << N << " grid " << W << "x" << H;
+                }
+            }
+        }
+    }
+}
+
 TEST(Warp, NoInvertedTrianglesInDistanceModeWithAWideRing) {
     // Narrower rings fold near R's corners, where field lines of very different lengths
     // converge; the reference warp folds there too, so the mapping itself does (see the
