@@ -2,6 +2,7 @@ warp_test_exe = executable('warp-tests',
   'warp/test_shape.cpp',
   'warp/test_warp.cpp',
   'warp/test_curve_ops.cpp',
+  'warp/test_field.cpp',
   dependencies : [warp_dep, gtest_dep])
 test('warp', warp_test_exe, suite : 'warp', timeout : 300)
 

@@ -14,6 +14,7 @@ void FieldSystem::rebuild(const Shape& S, const GridGeometry& grid) {
     special_[0].clear();
     special_[1].clear();
     cuts_.clear();
+    disagree_.clear();
     const int M = grid.M, N = grid.N;
     const size_t n = grid.size();
     cx_ = 1 / (grid.hx * grid.hx);
@@ -36,7 +37,9 @@ void FieldSystem::rebuild(const Shape& S, const GridGeometry& grid) {
             while (next < count && xs[next] <= x) ++next;
             const int idx = grid.index(i, j);
             if (next % 2 == 1) kind_[idx] = NodeKind::focus;
-            if (next < count && i + 1 < M && xs[next] < grid.x(i + 1))
+            // A link owns the crossings in (x_i, x_i+1]: one exactly on a node cuts the
+            // links on both sides of it, so no link between S and the rest goes uncut.
+            if (next < count && i + 1 < M && xs[next] <= grid.x(i + 1))
                 add_cut(idx, east, (xs[next] - x) / grid.hx);
             if (next > 0 && i > 0 && xs[next - 1] > grid.x(i - 1))
                 add_cut(idx, west, (x - xs[next - 1]) / grid.hx);
@@ -51,7 +54,10 @@ void FieldSystem::rebuild(const Shape& S, const GridGeometry& grid) {
             const double y = grid.y(j);
             while (next < count && ys[next] <= y) ++next;
             const int idx = grid.index(i, j);
-            if (next < count && j + 1 < N && ys[next] < grid.y(j + 1))
+            // Rows and columns classify a node alike except by rounding right at a vertex
+            // of S; only there can a vertical link join S without a cut.
+            if ((next % 2 == 1) != (kind_[idx] == NodeKind::focus)) disagree_.push_back(idx);
+            if (next < count && j + 1 < N && ys[next] <= grid.y(j + 1))
                 add_cut(idx, north, (ys[next] - y) / grid.hy);
             if (next > 0 && j > 0 && ys[next - 1] > grid.y(j - 1))
                 add_cut(idx, south, (y - ys[next - 1]) / grid.hy);
@@ -90,20 +96,20 @@ void FieldSystem::rebuild(const Shape& S, const GridGeometry& grid) {
         const int nb = c.node + step[c.direction];
         if (kind_[nb] == NodeKind::unknown) broken_.push_back({c.node, nb, coef[c.direction]});
     }
-    // Uncut links to a Dirichlet node: V_R on ∂R, and V_S where the row parity and the
-    // column crossings disagree by rounding right at a vertex of S.
-    for (int j = 1; j < N - 1; ++j) {
-        for (int i = 1; i < M - 1; ++i) {
-            const int idx = grid.index(i, j);
-            if (kind_[idx] != NodeKind::unknown) continue;
-            for (int d = 0; d < 4; ++d) {
-                if (cut_flags_[idx] & (1u << d)) continue;
-                const NodeKind k = kind_[idx + step[d]];
-                if (k == NodeKind::border)
-                    rhs_[idx] += coef[d] * V_R;
-                else if (k == NodeKind::focus)
-                    rhs_[idx] += coef[d] * V_S;
-            }
+    // Uncut links to a Dirichlet node. To ∂R: nothing to add while V_R is 0. To S: only
+    // around the nodes that rows and columns classify differently.
+    static_assert(V_R == 0, "a nonzero V_R needs its border terms in rhs_");
+    std::vector<int>& check = disagree_;
+    const size_t candidates = check.size();
+    for (size_t k = 0; k < candidates; ++k)
+        for (int d = 0; d < 4; ++d) check.push_back(check[k] + step[d]);
+    std::sort(check.begin(), check.end());
+    check.erase(std::unique(check.begin(), check.end()), check.end());
+    for (const int idx : check) {
+        if (idx < 0 || static_cast<size_t>(idx) >= n || kind_[idx] != NodeKind::unknown) continue;
+        for (int d = 0; d < 4; ++d) {
+            if (cut_flags_[idx] & (1u << d)) continue;
+            if (kind_[idx + step[d]] == NodeKind::focus) rhs_[idx] += coef[d] * V_S;
         }
     }
     for (const Cut& c : cuts_)

@@ -96,6 +96,7 @@ private:
     std::vector<double> unknown_; // 1 on the unknowns, 0 elsewhere
     std::vector<Cut> cuts_;
     std::vector<uint8_t> cut_flags_; // per node: bit d set when its link in direction d is cut
+    std::vector<int> disagree_;      // scratch for rebuild()
     struct SpecialNode {
         int node;
         size_t first, last; // its links in broken_

@@ -45,14 +45,33 @@ void PotentialField::assign(const FieldSystem& system, const std::vector<double>
         ghost_sum_[inner] += c.theta * (values_[c.node] + (V_S - values_[c.node]) / t);
         ghost_weight_[inner] += c.theta;
     }
+    // First layer: the inner ends of the cuts (marked with weight −1 once done).
+    ghosts_.clear();
     for (const FieldSystem::Cut& c : system.cuts()) {
         const int inner = c.node + step[c.direction];
-        if (ghost_weight_[inner] > 0) E[inner] = ghost_sum_[inner] / ghost_weight_[inner];
+        if (!(ghost_weight_[inner] > 0)) continue;
+        E[inner] = ghost_sum_[inner] / ghost_weight_[inner];
+        ghost_sum_[inner] = 0;
+        ghost_weight_[inner] = -1;
+        ghosts_.push_back(inner);
     }
-    for (const FieldSystem::Cut& c : system.cuts()) {
-        const int inner = c.node + step[c.direction];
-        ghost_sum_[inner] = ghost_weight_[inner] = 0; // the scratch stays all zero between uses
+    // Second layer: nodes of S next to a first-layer ghost continue its trend one more
+    // cell. Without them a cut cell would mix extrapolated values with plain V_S at the
+    // node diagonal to its outer one, and the interpolant would reach V_S well inside S.
+    second_.clear();
+    for (const int gnode : ghosts_) {
+        for (int d = 0; d < 4; ++d) {
+            const int nb = gnode + step[d];
+            if (system.kind(nb) != NodeKind::focus || ghost_weight_[nb] < 0) continue;
+            if (ghost_weight_[nb] == 0) second_.push_back(nb);
+            ghost_sum_[nb] += 2 * E[gnode] - E[gnode - step[d]];
+            ghost_weight_[nb] += 1;
+        }
     }
+    for (const int nb : second_) E[nb] = std::max(V_S, ghost_sum_[nb] / ghost_weight_[nb]);
+    // The scratch stays all zero between uses.
+    for (const int nb : second_) ghost_sum_[nb] = ghost_weight_[nb] = 0;
+    for (const int gnode : ghosts_) ghost_weight_[gnode] = 0;
     // Central differences inside, one-sided on ∂R.
     nodes_.resize(n);
     const double ix2 = 1 / (2 * g.hx), iy2 = 1 / (2 * g.hy), ix = 1 / g.hx, iy = 1 / g.hy;

@@ -53,6 +53,7 @@ private:
     std::vector<double> values_;
     std::vector<double> extended_;
     std::vector<double> ghost_sum_, ghost_weight_; // scratch, all zero between assign()s
+    std::vector<int> ghosts_, second_;             // scratch: the two layers of ghost nodes
     std::vector<Node> nodes_;
 };
 
