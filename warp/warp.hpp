@@ -41,7 +41,7 @@ struct WarpParams {
 };
 
 // The tolerance and tracer that go with a solver: SOR + Euler as in the paper, or
-// multigrid-CG + adaptive Runge–Kutta.
+// multigrid + adaptive Runge–Kutta.
 WarpParams pipeline_defaults(SolverKind solver, WarpParams base = {});
 
 struct WarpStats {
