@@ -26,6 +26,7 @@ FieldLineTracer::FieldLineTracer(const PotentialField& field, const TraceOptions
     cell_ = std::min(g.hx, g.hy);
     const double extent = std::max(g.R.width(), g.R.height());
     tiny_gradient_ = 1e-9 * (V_S - V_R) / extent;
+    stall_rise_ = 1e-13 * (V_S - V_R);
 }
 
 // Where the gradient vanishes (R's corners, where two border edges meet, and saddles of the
@@ -129,7 +130,7 @@ Vec2 FieldLineTracer::march(const Request& r) const {
             if (r.path) r.path->push_back({hit, direction(hit), cur.s + (hit - x).norm()});
             return hit;
         }
-        if (next.direction.isZero() || (x1 - x).norm() < 1e-12 * cell_) break; // stuck
+        if (!(s1.V > s0.V + stall_rise_) || next.direction.isZero()) break; // see march_adaptive
         if (r.path) r.path->push_back(next);
         cur = next;
         s0 = s1;
@@ -238,9 +239,13 @@ void FieldLineTracer::march_adaptive(std::span<const Request> requests, std::spa
                 finish(ln, hit);
                 continue;
             }
-            if (next.direction.isZero() || (ln.x1 - x).norm() < 1e-12 * cell_ ||
-                ++ln.steps >= options_.max_steps || next.s >= max_length) {
-                finish(ln, next.direction.isZero() ? x : ln.x1);
+            // A step that does not climb has met a local maximum of the interpolated field
+            // (the continuous field has none; the discrete one can, within a cell of ∂S):
+            // the line ends there instead of oscillating across it.
+            const bool stalled = !(ln.s1.V > ln.s0.V + stall_rise_);
+            if (stalled || next.direction.isZero() || ++ln.steps >= options_.max_steps ||
+                next.s >= max_length) {
+                finish(ln, stalled || next.direction.isZero() ? x : ln.x1);
                 continue;
             }
             if (r.path) r.path->push_back(next);

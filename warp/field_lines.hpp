@@ -79,6 +79,7 @@ private:
     TraceOptions options_;
     double cell_ = 1;
     double tiny_gradient_ = 0;
+    double stall_rise_ = 0; // a step that climbs less than this has stalled
 };
 
 // Cubic Hermite point between two path points.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <random>
 #include <string>
 
@@ -267,4 +268,49 @@ TEST(Warp, EveryOutputIsFinite) {
             for (const Vec2& q : w.mesh.warped()) ASSERT_TRUE(is_finite(q));
         }
     }
+}
+
+TEST(Warp, RandomShapesAndParametersGiveFiniteMeshesOrErrors) {
+    // Random star-shaped outlines anywhere in R (some of them touching or leaving it) and
+    // random parameters over their whole valid range: a result is always finite, the
+    // inverse lookup never returns a non-finite point, and bad input is an error.
+    std::mt19937 rng(2024);
+    std::uniform_real_distribution<double> unit(0, 1);
+    int computed = 0;
+    for (int trial = 0; trial < 60; ++trial) {
+        const int n = 3 + static_cast<int>(unit(rng) * 60);
+        const Vec2 c(unit(rng) * 800, unit(rng) * 600);
+        const double r = 5 + unit(rng) * 300;
+        Polygon pts;
+        for (int k = 0; k < n; ++k) {
+            const double t = 2 * std::numbers::pi * k / n;
+            const double rr = r * (0.3 + 0.7 * unit(rng));
+            pts.emplace_back(c.x() + rr * std::cos(t), c.y() + rr * std::sin(t));
+        }
+        auto S = Shape::make(pts);
+        if (!S) continue;
+        WarpParams p = fast_params(static_cast<ContextMode>(trial % 3), 1);
+        p.V_delta = std::pow(10.0, -6 + 12 * unit(rng));
+        p.D_delta = std::pow(10.0, -2 + 5 * unit(rng));
+        p.field_M = 5 + static_cast<int>(unit(rng) * 120);
+        p.field_N = 5 + static_cast<int>(unit(rng) * 90);
+        p.grid_W = 2 + static_cast<int>(unit(rng) * 50);
+        p.grid_H = 2 + static_cast<int>(unit(rng) * 40);
+        Warper w;
+        auto result = w.compute(*S, test_rect, p);
+        if (!result) {
+            EXPECT_EQ(result.error().code, ErrorCode::shape_outside_rect) << result.error().message;
+            continue;
+        }
+        ++computed;
+        for (const Vec2& q : result->mesh.warped()) ASSERT_TRUE(is_finite(q)) << "trial " << trial;
+        const InverseLookup inverse(result->mesh);
+        for (int k = 0; k < 50; ++k) {
+            const auto xy = inverse.content_at({unit(rng) * 900 - 50, unit(rng) * 700 - 50});
+            if (xy) {
+                ASSERT_TRUE(is_finite(*xy));
+            }
+        }
+    }
+    EXPECT_GT(computed, 10);
 }
