@@ -90,12 +90,15 @@ TEST(Warp, NoFoldsAtTheDefaultOnEveryBenchmarkGrid) {
 }
 
 TEST(Warp, NoInvertedTrianglesInDistanceModeWithAWideRing) {
-    // Narrower rings fold near R's corners, where field lines of very different lengths
-    // converge; the reference warp folds there too, so the mapping itself does (see the
-    // architecture notes). Wide rings on the blob and the kidney do not.
-    for (const char* name : {"blob", "kidney"}) {
+    // Narrower rings fold where neighbouring field lines have very different lengths: near
+    // R's corners, and on the star where one line runs deep into a bay while its neighbour
+    // ends at an arm's tip. The reference warp folds at the same triangles, so that is the
+    // mapping (equation 4 on a piecewise-linear mesh), not the numerics (docs/warp.md).
+    const std::pair<const char*, std::vector<double>> cases[] = {
+        {"blob", {80, 160, 320, 640}}, {"kidney", {80, 160, 320, 640}}, {"star", {640, 1280}}};
+    for (const auto& [name, widths] : cases) {
         const Shape S = demo_shape(name, test_rect);
-        for (double d : {160.0, 320.0, 640.0}) {
+        for (double d : widths) {
             const Warp dist = compute_or_fail(S, fast_params(ContextMode::distance, d));
             EXPECT_EQ(dist.mesh.flipped_triangles(), 0) << name << " distance D_delta=" << d;
         }
@@ -143,7 +146,8 @@ TEST(Warp, InverseOfForwardIsIdentity) {
     std::uniform_real_distribution<double> ux(0, 800), uy(0, 600);
     for (const char* name : shape_names) {
         for (ContextMode mode : {ContextMode::potential, ContextMode::distance}) {
-            if (mode == ContextMode::distance && std::string(name) == "star") continue; // folds
+            if (mode == ContextMode::distance && std::string(name) == "star")
+                continue; // folds at 320
             const Warp w =
                 compute_or_fail(demo_shape(name, test_rect),
                                 fast_params(mode, mode == ContextMode::potential ? 0.05 : 320));
