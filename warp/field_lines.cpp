@@ -162,7 +162,7 @@ void FieldLineTracer::march_adaptive(std::span<const Request> requests, std::spa
 
     Lane lane[lanes];
     size_t next_request = 0;
-    // Starts the next request that needs tracing in lane l; false when none is left.
+    // Starts the next request that needs tracing in this lane; false when none is left.
     auto refill = [&](Lane& ln) {
         while (next_request < requests.size()) {
             const size_t k = next_request++;
