@@ -1,4 +1,4 @@
-project('bubbles', 'cpp',
+project('bubbles', 'cpp', 'c',
   version : '0.1.0',
   license : 'MIT',
   meson_version : '>= 1.0.0',
@@ -22,7 +22,12 @@ cairo_dep = dependency('cairo', include_type : 'system')
 gtest_dep = dependency('gtest', main : true, include_type : 'system')
 thread_dep = dependency('threads')
 
+project_include = include_directories('.', 'protocols')
+
 subdir('warp')
+subdir('protocols')
+subdir('compositor')
+subdir('clients')
 subdir('tests')
 
 scdoc = find_program('scdoc', required : false)

@@ -1,0 +1,89 @@
+#include "bubble.hpp"
+
+#include <algorithm>
+
+namespace bubbles {
+
+warp::Shape default_focus_shape(const std::string& name, double width, double height) {
+    const warp::Rect R = warp::Rect::from_size(width, height);
+    if (name == "rect") {
+        // A rectangle inset from R, so that a context ring remains.
+        const double mx = width * 0.12, my = height * 0.12;
+        auto s = warp::Shape::make(
+            {{mx, my}, {width - mx, my}, {width - mx, height - my}, {mx, height - my}});
+        if (s) return *s;
+    }
+    return warp::demo_shape(name == "rect" ? "blob" : name, R);
+}
+
+const char* region_name(BubbleRegion region) {
+    switch (region) {
+    case BubbleRegion::focus:
+        return "S";
+    case BubbleRegion::context:
+        return "C";
+    case BubbleRegion::none:
+        break;
+    }
+    return "none";
+}
+
+Bubble::Bubble(uint32_t id, Content& content, std::string focus_shape, warp::WarpParams params)
+    : id_(id)
+    , content_(&content)
+    , focus_shape_(std::move(focus_shape))
+    , params_(params) {}
+
+bool Bubble::update_size(int width, int height) {
+    if (width < 8 || height < 8) return false;
+    if (warp_ && geometry_->content_w == width && geometry_->content_h == height) return false;
+    auto g =
+        warp::BubbleGeometry::make(width, height, default_focus_shape(focus_shape_, width, height));
+    if (!g) {
+        wlr_log(WLR_ERROR, "bubble %u: no geometry for %dx%d: %s", id_, width, height,
+                g.error().message.c_str());
+        return false;
+    }
+    geometry_.emplace(std::move(*g));
+    recompute();
+    return warp_.has_value();
+}
+
+void Bubble::recompute() {
+    auto w = warper_.compute(geometry_->S, geometry_->R, params_);
+    if (!w) {
+        // The old warp (if any) stays: the bubble keeps being drawn as it was.
+        wlr_log(WLR_ERROR, "bubble %u: warp failed: %s", id_, w.error().message.c_str());
+        return;
+    }
+    warp_ = std::move(*w);
+    inverse_ = std::make_unique<warp::InverseLookup>(warp_->mesh);
+}
+
+ContentHit Bubble::hit(const warp::Vec2& table) const {
+    ContentHit h;
+    if (!warp_) return h;
+    // The warped point (u, v), in the content frame where the mesh lives.
+    const warp::Vec2 uv = content_to_table().inverse().apply(table);
+    const auto content = inverse_->content_at(uv);
+    if (!content) return h;
+    h.content = *content;
+    h.region = geometry_->S.contains(uv) ? BubbleRegion::focus : BubbleRegion::context;
+    return h;
+}
+
+warp::Polygon Bubble::outline_table() const {
+    warp::Polygon out;
+    if (!warp_) return out;
+    const warp::Similarity m = content_to_table();
+    for (const auto& p : warp_->mesh.outline()) out.push_back(m.apply(p));
+    return out;
+}
+
+warp::Rect Bubble::table_bounds() const {
+    const warp::Polygon outline = outline_table();
+    if (outline.empty()) return {};
+    return warp::bounding_box(outline);
+}
+
+} // namespace bubbles

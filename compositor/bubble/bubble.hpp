@@ -1,0 +1,73 @@
+// A display bubble: one content, warped by the potential-field mapping of paper 4.1 and
+// placed on the table by a pose. The same warp mesh serves drawing and input.
+#pragma once
+
+#include "content.hpp"
+#include "warp/curve_ops.hpp"
+#include "warp/warp.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+namespace bubbles {
+
+// Where a table point falls on a bubble.
+enum class BubbleRegion { none, focus, context };
+
+struct ContentHit {
+    BubbleRegion region = BubbleRegion::none;
+    warp::Vec2 content = warp::Vec2::Zero(); // content coordinates
+};
+
+class Bubble {
+public:
+    Bubble(uint32_t id, Content& content, std::string focus_shape, warp::WarpParams params);
+
+    uint32_t id() const { return id_; }
+    Content& content() const { return *content_; }
+
+    // Follows the content's size: a new size gives a new R and the focus shape fitted to it.
+    // Returns true when the warp changed.
+    bool update_size(int width, int height);
+    bool has_warp() const { return warp_.has_value(); }
+    const warp::Warp& warp() const { return *warp_; }
+    // Valid once the bubble has a warp.
+    const warp::BubbleGeometry& geometry() const { return *geometry_; }
+    const warp::WarpParams& params() const { return params_; }
+
+    // Local frame → table.
+    const warp::Similarity& pose() const { return pose_; }
+    void set_pose(const warp::Similarity& pose) { pose_ = pose; }
+    // Content coordinates → table: the bubble's local placement, then its pose.
+    warp::Similarity content_to_table() const {
+        return geometry_ ? pose_.compose(geometry_->content_to_local) : pose_;
+    }
+
+    // Inverse mapping for input: table → pose⁻¹ → M⁻¹ → content coordinates.
+    ContentHit hit(const warp::Vec2& table) const;
+    // ∂C₂ in table coordinates.
+    warp::Polygon outline_table() const;
+    // The table box that the bubble covers (empty without a warp).
+    warp::Rect table_bounds() const;
+
+private:
+    void recompute();
+
+    uint32_t id_;
+    Content* content_;
+    std::string focus_shape_;
+    warp::WarpParams params_;
+    std::optional<warp::BubbleGeometry> geometry_;
+    warp::Similarity pose_;
+    warp::Warper warper_;
+    std::optional<warp::Warp> warp_;
+    std::unique_ptr<warp::InverseLookup> inverse_;
+};
+
+// The focus shape a new bubble of the given content size starts with.
+warp::Shape default_focus_shape(const std::string& name, double width, double height);
+
+const char* region_name(BubbleRegion region);
+
+} // namespace bubbles

@@ -1,0 +1,45 @@
+// What a bubble shows: an xdg toplevel or an Xwayland window (later also lights and
+// remote desktops). The bubble code talks to every kind of content through this interface,
+// so moving, drawing and input are written once.
+#pragma once
+
+#include "compositor/wlr.hpp"
+
+#include <functional>
+#include <string>
+
+namespace bubbles {
+
+class Content {
+public:
+    virtual ~Content() = default;
+
+    virtual const char* kind() const = 0;
+    virtual std::string app_id() const = 0;
+    virtual std::string title() const = 0;
+    // The main surface; null once the client is gone.
+    virtual wlr_surface* surface() const = 0;
+    // The window geometry in the main surface's coordinates: the content rectangle R₀ that
+    // the bubble warps (client-side shadows lie outside it).
+    virtual wlr_box geometry() const = 0;
+
+    // Every surface of the window (main, subsurfaces, popups) back to front, with the
+    // content coordinates of its top-left corner.
+    using SurfaceVisitor = std::function<void(wlr_surface*, double x, double y)>;
+    virtual void for_each_surface(const SurfaceVisitor& visit) const = 0;
+    // The surface under a content point and the point in that surface's coordinates.
+    virtual wlr_surface* surface_at(double x, double y, double& sx, double& sy) const = 0;
+
+    virtual void set_activated(bool activated) = 0;
+    // Asks the client to close the window.
+    virtual void close() = 0;
+    // Tells the client the size the bubble gives it (0 lets it choose).
+    virtual void configure(int width, int height) = 0;
+    // The client whose surfaces these are, to match seat requests.
+    wl_client* client() const {
+        wlr_surface* s = surface();
+        return s ? wl_resource_get_client(s->resource) : nullptr;
+    }
+};
+
+} // namespace bubbles

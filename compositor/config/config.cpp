@@ -1,0 +1,230 @@
+#include "config.hpp"
+
+#include <charconv>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+
+namespace bubbles {
+
+std::string Config::Problem::text() const {
+    return file + ":" + std::to_string(line) + ": " + message;
+}
+
+namespace {
+
+std::vector<std::string> split_words(const std::string& line) {
+    std::vector<std::string> words;
+    std::istringstream in(line);
+    std::string w;
+    while (in >> w) words.push_back(w);
+    return words;
+}
+
+std::string rest_after_first_word(const std::string& line) {
+    const size_t start = line.find_first_not_of(" \t");
+    const size_t gap = line.find_first_of(" \t", start);
+    if (gap == std::string::npos) return {};
+    const size_t rest = line.find_first_not_of(" \t", gap);
+    if (rest == std::string::npos) return {};
+    size_t end = line.find_last_not_of(" \t\r");
+    return line.substr(rest, end - rest + 1);
+}
+
+template <typename T> std::optional<T> parse_number(const std::string& s) {
+    T v{};
+    const char* end = s.data() + s.size();
+    auto [p, ec] = std::from_chars(s.data(), end, v);
+    if (ec != std::errc() || p != end) return std::nullopt;
+    return v;
+}
+
+// A line that starts with '#' is a comment, and so is the rest of a line from a '#' that
+// follows a blank and is followed by one: `background #202830` keeps its colour.
+std::string strip_comment(const std::string& line) {
+    const size_t first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#') return {};
+    for (size_t i = first + 1; i < line.size(); ++i) {
+        const bool after_blank = line[i - 1] == ' ' || line[i - 1] == '\t';
+        const bool before_blank = i + 1 == line.size() || line[i + 1] == ' ' || line[i + 1] == '\t';
+        if (line[i] == '#' && after_blank && before_blank) return line.substr(0, i);
+    }
+    return line;
+}
+
+using Words = std::vector<std::string>;
+// Returns an error message, empty on success.
+using Directive = std::function<std::string(Config&, const Words&, const std::string& rest)>;
+
+std::string want_args(const Words& w, size_t n) {
+    if (w.size() - 1 != n)
+        return "'" + w[0] + "' takes " + std::to_string(n) + " argument" + (n == 1 ? "" : "s");
+    return {};
+}
+
+std::string int_in(const Words& w, int lo, int hi, int& out) {
+    if (auto e = want_args(w, 1); !e.empty()) return e;
+    auto v = parse_number<int>(w[1]);
+    if (!v || *v < lo || *v > hi)
+        return "'" + w[0] + "' wants a whole number from " + std::to_string(lo) + " to " +
+               std::to_string(hi) + ", not '" + w[1] + "'";
+    out = *v;
+    return {};
+}
+
+const std::map<std::string, Directive>& directives() {
+    static const std::map<std::string, Directive> table = {
+        {"keyboard-layout",
+         [](Config& c, const Words& w, const std::string&) {
+             if (auto e = want_args(w, 1); !e.empty()) return e;
+             c.keyboard.layout = w[1];
+             return std::string();
+         }},
+        {"keyboard-variant",
+         [](Config& c, const Words& w, const std::string&) {
+             if (auto e = want_args(w, 1); !e.empty()) return e;
+             c.keyboard.variant = w[1];
+             return std::string();
+         }},
+        {"keyboard-options",
+         [](Config& c, const Words& w, const std::string&) {
+             if (auto e = want_args(w, 1); !e.empty()) return e;
+             c.keyboard.options = w[1];
+             return std::string();
+         }},
+        {"keyboard-model",
+         [](Config& c, const Words& w, const std::string&) {
+             if (auto e = want_args(w, 1); !e.empty()) return e;
+             c.keyboard.model = w[1];
+             return std::string();
+         }},
+        {"repeat-rate",
+         [](Config& c, const Words& w, const std::string&) {
+             return int_in(w, 0, 1000, c.keyboard.repeat_rate);
+         }},
+        {"repeat-delay",
+         [](Config& c, const Words& w, const std::string&) {
+             return int_in(w, 1, 10000, c.keyboard.repeat_delay);
+         }},
+        {"focus-shape",
+         [](Config& c, const Words& w, const std::string&) {
+             if (auto e = want_args(w, 1); !e.empty()) return e;
+             static const char* names[] = {"blob", "kidney", "star", "rect"};
+             for (const char* n : names)
+                 if (w[1] == n) {
+                     c.focus_shape = w[1];
+                     return std::string();
+                 }
+             return "unknown focus shape '" + w[1] + "' (blob, kidney, star or rect)";
+         }},
+        {"vdelta",
+         [](Config& c, const Words& w, const std::string&) {
+             if (auto e = want_args(w, 1); !e.empty()) return e;
+             char* end = nullptr;
+             const double v = std::strtod(w[1].c_str(), &end);
+             if (end != w[1].c_str() + w[1].size() || !(v >= 1e-4 && v <= 1e6))
+                 return "'vdelta' wants a number from 0.0001 to 1000000, not '" + w[1] + "'";
+             c.V_delta = v;
+             return std::string();
+         }},
+        {"background",
+         [](Config& c, const Words& w, const std::string&) {
+             if (auto e = want_args(w, 1); !e.empty()) return e;
+             const std::string& v = w[1];
+             if (v.size() != 7 || v[0] != '#')
+                 return "'background' wants a colour #rrggbb, not '" + v + "'";
+             uint32_t value = 0;
+             auto [p, ec] = std::from_chars(v.data() + 1, v.data() + v.size(), value, 16);
+             if (ec != std::errc() || p != v.data() + v.size())
+                 return "'background' wants a colour #rrggbb, not '" + v + "'";
+             c.background = 0xff000000u | value;
+             return std::string();
+         }},
+        {"headless-size",
+         [](Config& c, const Words& w, const std::string&) {
+             if (auto e = want_args(w, 1); !e.empty()) return e;
+             const size_t x = w[1].find('x');
+             auto wd = parse_number<int>(w[1].substr(0, x));
+             auto ht =
+                 x == std::string::npos ? std::nullopt : parse_number<int>(w[1].substr(x + 1));
+             if (!wd || !ht || *wd < 64 || *ht < 64 || *wd > 16384 || *ht > 16384)
+                 return "'headless-size' wants WIDTHxHEIGHT (64 to 16384), not '" + w[1] + "'";
+             c.headless_width = *wd;
+             c.headless_height = *ht;
+             return std::string();
+         }},
+        {"xwayland",
+         [](Config& c, const Words& w, const std::string&) {
+             if (auto e = want_args(w, 1); !e.empty()) return e;
+             if (w[1] != "on" && w[1] != "off")
+                 return "'xwayland' wants on or off, not '" + w[1] + "'";
+             c.xwayland = w[1] == "on";
+             return std::string();
+         }},
+        {"exec",
+         [](Config& c, const Words&, const std::string& rest) {
+             if (rest.empty()) return std::string("'exec' wants a command");
+             c.autostart.push_back(rest);
+             return std::string();
+         }},
+    };
+    return table;
+}
+
+} // namespace
+
+Config Config::parse(const std::string& text, const std::string& name) {
+    Config c;
+    c.source = name;
+    std::istringstream in(text);
+    std::string line;
+    int number = 0;
+    while (std::getline(in, line)) {
+        ++number;
+        line = strip_comment(line);
+        const Words words = split_words(line);
+        if (words.empty()) continue;
+        const auto it = directives().find(words[0]);
+        if (it == directives().end()) {
+            c.problems.push_back({name, number, "unknown directive '" + words[0] + "'"});
+            continue;
+        }
+        if (std::string error = it->second(c, words, rest_after_first_word(line)); !error.empty())
+            c.problems.push_back({name, number, error});
+    }
+    return c;
+}
+
+std::optional<std::string> Config::find_file() {
+    namespace fs = std::filesystem;
+    std::vector<fs::path> candidates;
+    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg)
+        candidates.push_back(fs::path(xdg) / "bubbles/config");
+    else if (const char* home = std::getenv("HOME"); home && *home)
+        candidates.push_back(fs::path(home) / ".config/bubbles/config");
+    candidates.push_back("/etc/xdg/bubbles/config");
+    for (const auto& p : candidates) {
+        std::error_code ec;
+        if (fs::is_regular_file(p, ec)) return p.string();
+    }
+    return std::nullopt;
+}
+
+Config Config::load(const std::optional<std::string>& explicit_path) {
+    const std::optional<std::string> path = explicit_path ? explicit_path : find_file();
+    if (!path) return Config{};
+    std::ifstream in(*path);
+    if (!in) {
+        Config c;
+        c.problems.push_back({*path, 0, "cannot be read"});
+        return c;
+    }
+    std::stringstream text;
+    text << in.rdbuf();
+    return parse(text.str(), *path);
+}
+
+} // namespace bubbles

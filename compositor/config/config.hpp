@@ -1,0 +1,45 @@
+// The user's configuration: one directive a line, `name value...`, `#` starts a comment.
+// A line-based format (as sway's) rather than TOML because a bad line must be reported with
+// its file and line and skipped while every other line still applies; a TOML parser rejects
+// the whole file at its first error.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace bubbles {
+
+struct KeyboardConfig {
+    std::string layout, variant, options, model;
+    int repeat_rate = 25;   // keys per second
+    int repeat_delay = 600; // milliseconds
+};
+
+struct Config {
+    KeyboardConfig keyboard;
+    std::string focus_shape = "blob"; // a demo shape name or `rect`
+    double V_delta = 0.12;
+    uint32_t background = 0xff202830; // ARGB
+    int headless_width = 1920, headless_height = 1080;
+    bool xwayland = true;
+    std::vector<std::string> autostart;
+
+    struct Problem {
+        std::string file;
+        int line = 0;
+        std::string message;
+        std::string text() const;
+    };
+    std::vector<Problem> problems; // lines that were skipped
+    std::string source;            // the file read, empty for the defaults
+
+    // Parses text as if it were the file `name`.
+    static Config parse(const std::string& text, const std::string& name);
+    // $XDG_CONFIG_HOME/bubbles/config, else ~/.config/bubbles/config, else
+    // /etc/xdg/bubbles/config; the defaults when none exists.
+    static Config load(const std::optional<std::string>& explicit_path);
+    static std::optional<std::string> find_file();
+};
+
+} // namespace bubbles

@@ -1,0 +1,151 @@
+#include "control_server.hpp"
+
+#include "bubbles-control-unstable-v1-protocol.h"
+#include "compositor/input/seat.hpp"
+#include "compositor/server.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace bubbles {
+
+namespace {
+
+using nlohmann::json;
+
+json points_json(const warp::Polygon& points) {
+    json out = json::array();
+    for (const auto& p : points) out.push_back({p.x(), p.y()});
+    return out;
+}
+
+// A Wayland message holds at most 4096 bytes; answers go out in pieces well below that.
+constexpr size_t chunk_size = 2048;
+
+void answer(wl_client* client, uint32_t version, uint32_t id, const std::string* text,
+            uint32_t error_code, const std::string& message) {
+    wl_resource* result = wl_resource_create(client, &zbubbles_control_result_v1_interface,
+                                             static_cast<int>(version), id);
+    if (!result) {
+        wl_client_post_no_memory(client);
+        return;
+    }
+    if (text) {
+        for (size_t at = 0; at < text->size(); at += chunk_size)
+            zbubbles_control_result_v1_send_data(result, text->substr(at, chunk_size).c_str());
+        zbubbles_control_result_v1_send_done(result);
+    } else {
+        zbubbles_control_result_v1_send_failed(result, error_code, message.c_str());
+    }
+    wl_resource_destroy(result);
+}
+
+ControlServer* control_of(wl_resource* resource) {
+    return static_cast<ControlServer*>(wl_resource_get_user_data(resource));
+}
+
+const struct zbubbles_control_v1_interface control_impl = {
+    .destroy = [](wl_client*, wl_resource* resource) { wl_resource_destroy(resource); },
+    .list =
+        [](wl_client* client, wl_resource* resource, uint32_t id) {
+            const std::string text = control_of(resource)->list_json();
+            answer(client, static_cast<uint32_t>(wl_resource_get_version(resource)), id, &text, 0,
+                   "");
+        },
+    .map_point =
+        [](wl_client* client, wl_resource* resource, uint32_t id, uint32_t bubble, wl_fixed_t x,
+           wl_fixed_t y) {
+            std::string text;
+            const uint32_t version = static_cast<uint32_t>(wl_resource_get_version(resource));
+            if (control_of(resource)->map_json(bubble, wl_fixed_to_double(x), wl_fixed_to_double(y),
+                                               text))
+                answer(client, version, id, &text, 0, "");
+            else
+                answer(client, version, id, nullptr,
+                       ZBUBBLES_CONTROL_RESULT_V1_ERROR_UNKNOWN_BUBBLE, text);
+        },
+};
+
+} // namespace
+
+ControlServer::ControlServer(Server& server)
+    : server_(server)
+    , global_(wl_global_create(server.display, &zbubbles_control_v1_interface, 1, this,
+                               &ControlServer::bind)) {}
+
+ControlServer::~ControlServer() {
+    wl_global_destroy(global_);
+}
+
+void ControlServer::bind(wl_client* client, void* data, uint32_t version, uint32_t id) {
+    wl_resource* resource =
+        wl_resource_create(client, &zbubbles_control_v1_interface, static_cast<int>(version), id);
+    if (!resource) {
+        wl_client_post_no_memory(client);
+        return;
+    }
+    wl_resource_set_implementation(resource, &control_impl, data, nullptr);
+}
+
+std::string ControlServer::list_json() const {
+    json out = json::array();
+    for (const auto& b : server_.bubbles()) {
+        const Content& c = b->content();
+        json entry = {
+            {"id", b->id()},
+            {"kind", c.kind()},
+            {"app_id", c.app_id()},
+            {"title", c.title()},
+            {"focused", server_.seat->focused() == b.get()},
+            {"pose",
+             {{"x", b->pose().translation.x()},
+              {"y", b->pose().translation.y()},
+              {"rotation", b->pose().angle},
+              {"scale", b->pose().scale}}},
+        };
+        if (b->has_warp()) {
+            const warp::BubbleGeometry& g = b->geometry();
+            entry["content"] = {{"width", g.content_w}, {"height", g.content_h}};
+            entry["rect"] = {
+                {"x", g.R.x0}, {"y", g.R.y0}, {"width", g.R.width()}, {"height", g.R.height()}};
+            entry["shape"] = points_json(g.S.points());
+            entry["vdelta"] = b->params().V_delta;
+            entry["ddelta"] = b->params().D_delta;
+            entry["mode"] = warp::context_mode_name(b->params().mode);
+            entry["outline"] = points_json(b->outline_table());
+            const warp::Rect t = b->table_bounds();
+            entry["bounds"] = {
+                {"x", t.x0}, {"y", t.y0}, {"width", t.width()}, {"height", t.height()}};
+        } else {
+            entry["rect"] = nullptr;
+            entry["shape"] = nullptr;
+            entry["outline"] = nullptr;
+        }
+        out.push_back(std::move(entry));
+    }
+    return out.dump();
+}
+
+bool ControlServer::map_json(uint32_t id, double x, double y, std::string& out) const {
+    const Bubble* b = server_.find_bubble(id);
+    if (!b) {
+        out = "no bubble " + std::to_string(id);
+        return false;
+    }
+    const ContentHit hit = b->hit({x, y});
+    if (hit.region == BubbleRegion::none) {
+        out = "null";
+        return true;
+    }
+    const wlr_box geo = b->content().geometry();
+    const warp::Vec2 surface = b->geometry().surface_point(hit.content);
+    out = json{{"bubble", id},
+               {"region", region_name(hit.region)},
+               {"x", surface.x() + geo.x},
+               {"y", surface.y() + geo.y},
+               {"content_x", hit.content.x()},
+               {"content_y", hit.content.y()}}
+              .dump();
+    return true;
+}
+
+} // namespace bubbles

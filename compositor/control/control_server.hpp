@@ -1,0 +1,30 @@
+// The server side of bubbles-control-unstable-v1: queries and operations for bubblectl,
+// scripts and tests. Answers are JSON; failures are events, never disconnects.
+#pragma once
+
+#include "compositor/wlr.hpp"
+
+#include <string>
+
+namespace bubbles {
+
+class Server;
+
+class ControlServer {
+public:
+    explicit ControlServer(Server& server);
+    ~ControlServer();
+
+    // The JSON documents the requests answer with (also used by the tests of this module).
+    std::string list_json() const;
+    // Null (the JSON literal) when the point is off the bubble; an error message when the
+    // bubble does not exist.
+    bool map_json(uint32_t id, double x, double y, std::string& out) const;
+
+private:
+    static void bind(wl_client* client, void* data, uint32_t version, uint32_t id);
+    Server& server_;
+    wl_global* global_;
+};
+
+} // namespace bubbles

@@ -1,0 +1,355 @@
+#include "seat.hpp"
+
+#include "compositor/server.hpp"
+#include "compositor/shell/layer_shell.hpp"
+
+#include <linux/input-event-codes.h>
+
+namespace bubbles {
+
+struct Seat::Keyboard {
+    Keyboard(Seat& owner, wlr_input_device* dev, bool is_virtual)
+        : seat(owner)
+        , device(dev)
+        , virtual_device(is_virtual) {
+        wlr_keyboard* kb = dev->keyboard;
+        modifiers.connect(&kb->events.modifiers, [this](void*) {
+            wlr_seat_set_keyboard(seat.wlr, device);
+            wlr_seat_keyboard_notify_modifiers(seat.wlr, &device->keyboard->modifiers);
+        });
+        key.connect(&kb->events.key,
+                    [this](void* data) { handle_key(static_cast<wlr_event_keyboard_key*>(data)); });
+    }
+
+    void handle_key(wlr_event_keyboard_key* event) {
+        wlr_keyboard* kb = device->keyboard;
+        bool handled = false;
+        if (event->state == WL_KEYBOARD_KEY_STATE_PRESSED && kb->xkb_state) {
+            const uint32_t keycode = event->keycode + 8;
+            const xkb_keysym_t* syms = nullptr;
+            const int n = xkb_state_key_get_syms(kb->xkb_state, keycode, &syms);
+            const uint32_t mods = wlr_keyboard_get_modifiers(kb);
+            for (int i = 0; i < n; ++i) handled = seat.handle_binding(syms[i], mods) || handled;
+        }
+        if (handled) return;
+        wlr_seat_set_keyboard(seat.wlr, device);
+        wlr_seat_keyboard_notify_key(seat.wlr, event->time_msec, event->keycode, event->state);
+    }
+
+    Seat& seat;
+    wlr_input_device* device;
+    bool virtual_device;
+    Listener modifiers, key, destroy;
+};
+
+Seat::Seat(Server& server)
+    : wlr(wlr_seat_create(server.display, "seat0"))
+    , cursor(wlr_cursor_create())
+    , server_(server)
+    , xcursor_(wlr_xcursor_manager_create(nullptr, 24))
+    , relative_(wlr_relative_pointer_manager_v1_create(server.display))
+    , constraints_(wlr_pointer_constraints_v1_create(server.display)) {
+    wlr_cursor_attach_output_layout(cursor, server.output_layout);
+    wlr_xcursor_manager_load(xcursor_, 1);
+
+    new_input_.connect(&server.backend->events.new_input,
+                       [this](void* data) { add_input(static_cast<wlr_input_device*>(data)); });
+    auto* vptr = wlr_virtual_pointer_manager_v1_create(server.display);
+    new_virtual_pointer_.connect(&vptr->events.new_virtual_pointer, [this](void* data) {
+        auto* ev = static_cast<wlr_virtual_pointer_v1_new_pointer_event*>(data);
+        wlr_input_device* dev = &ev->new_pointer->input_device;
+        add_input(dev);
+        if (ev->suggested_output) wlr_cursor_map_input_to_output(cursor, dev, ev->suggested_output);
+    });
+    auto* vkbd = wlr_virtual_keyboard_manager_v1_create(server.display);
+    new_virtual_keyboard_.connect(&vkbd->events.new_virtual_keyboard, [this](void* data) {
+        add_keyboard(&static_cast<wlr_virtual_keyboard_v1*>(data)->input_device, true);
+    });
+
+    motion_.connect(&cursor->events.motion, [this](void* data) {
+        auto* ev = static_cast<wlr_event_pointer_motion*>(data);
+        wlr_relative_pointer_manager_v1_send_relative_motion(
+            relative_, wlr, uint64_t(ev->time_msec) * 1000, ev->delta_x, ev->delta_y,
+            ev->unaccel_dx, ev->unaccel_dy);
+        // A locked pointer stays where it is; the client still gets relative motion.
+        if (active_constraint_ && active_constraint_->type == WLR_POINTER_CONSTRAINT_V1_LOCKED)
+            return;
+        wlr_cursor_move(cursor, ev->device, ev->delta_x, ev->delta_y);
+        pointer_moved(ev->time_msec);
+    });
+    motion_absolute_.connect(&cursor->events.motion_absolute, [this](void* data) {
+        auto* ev = static_cast<wlr_event_pointer_motion_absolute*>(data);
+        double lx = 0, ly = 0;
+        wlr_cursor_absolute_to_layout_coords(cursor, ev->device, ev->x, ev->y, &lx, &ly);
+        wlr_relative_pointer_manager_v1_send_relative_motion(
+            relative_, wlr, uint64_t(ev->time_msec) * 1000, lx - cursor->x, ly - cursor->y,
+            lx - cursor->x, ly - cursor->y);
+        wlr_cursor_warp_closest(cursor, ev->device, lx, ly);
+        pointer_moved(ev->time_msec);
+    });
+    button_.connect(&cursor->events.button, [this](void* data) {
+        auto* ev = static_cast<wlr_event_pointer_button*>(data);
+        if (ev->state == WLR_BUTTON_PRESSED) {
+            // Focus follows click, and the clicked bubble comes to the front.
+            const InputTarget t = target_at({cursor->x, cursor->y});
+            if (t.bubble) {
+                server_.raise(*t.bubble);
+                focus(t.bubble);
+            }
+        }
+        wlr_seat_pointer_notify_button(wlr, ev->time_msec, ev->button, ev->state);
+    });
+    axis_.connect(&cursor->events.axis, [this](void* data) {
+        auto* ev = static_cast<wlr_event_pointer_axis*>(data);
+        wlr_seat_pointer_notify_axis(wlr, ev->time_msec, ev->orientation, ev->delta,
+                                     ev->delta_discrete, ev->source);
+    });
+    frame_.connect(&cursor->events.frame, [this](void*) { wlr_seat_pointer_notify_frame(wlr); });
+
+    // Touch points run through the same inverse mapping, each staying with the bubble it
+    // went down on.
+    touch_down_.connect(&cursor->events.touch_down, [this](void* data) {
+        auto* ev = static_cast<wlr_event_touch_down*>(data);
+        double lx = 0, ly = 0;
+        wlr_cursor_absolute_to_layout_coords(cursor, ev->device, ev->x, ev->y, &lx, &ly);
+        const InputTarget t = target_at({lx, ly});
+        if (!t.surface) return;
+        if (t.bubble) {
+            server_.raise(*t.bubble);
+            focus(t.bubble);
+        }
+        touch_bubbles_[ev->touch_id] = t.bubble;
+        wlr_seat_touch_notify_down(wlr, t.surface, ev->time_msec, ev->touch_id, t.sx, t.sy);
+    });
+    touch_motion_.connect(&cursor->events.touch_motion, [this](void* data) {
+        auto* ev = static_cast<wlr_event_touch_motion*>(data);
+        double lx = 0, ly = 0;
+        wlr_cursor_absolute_to_layout_coords(cursor, ev->device, ev->x, ev->y, &lx, &ly);
+        const auto it = touch_bubbles_.find(ev->touch_id);
+        if (it == touch_bubbles_.end() || !it->second) return;
+        const ContentHit h = it->second->hit({lx, ly});
+        if (h.region == BubbleRegion::none) return;
+        const wlr_box geo = it->second->content().geometry();
+        wlr_seat_touch_notify_motion(wlr, ev->time_msec, ev->touch_id, h.content.x() + geo.x,
+                                     h.content.y() + geo.y);
+    });
+    touch_up_.connect(&cursor->events.touch_up, [this](void* data) {
+        auto* ev = static_cast<wlr_event_touch_up*>(data);
+        touch_bubbles_.erase(ev->touch_id);
+        wlr_seat_touch_notify_up(wlr, ev->time_msec, ev->touch_id);
+    });
+    touch_frame_.connect(&cursor->events.touch_frame,
+                         [this](void*) { wlr_seat_touch_notify_frame(wlr); });
+    touch_cancel_.connect(&cursor->events.touch_cancel, [this](void*) { touch_bubbles_.clear(); });
+
+    request_cursor_.connect(&wlr->events.request_set_cursor, [this](void* data) {
+        auto* ev = static_cast<wlr_seat_pointer_request_set_cursor_event*>(data);
+        // The cursor image comes from the client under the pointer, and only from it.
+        if (wlr->pointer_state.focused_client == ev->seat_client)
+            wlr_cursor_set_surface(cursor, ev->surface, ev->hotspot_x, ev->hotspot_y);
+    });
+    request_selection_.connect(&wlr->events.request_set_selection, [this](void* data) {
+        auto* ev = static_cast<wlr_seat_request_set_selection_event*>(data);
+        wlr_seat_set_selection(wlr, ev->source, ev->serial);
+    });
+    request_primary_.connect(&wlr->events.request_set_primary_selection, [this](void* data) {
+        auto* ev = static_cast<wlr_seat_request_set_primary_selection_event*>(data);
+        wlr_seat_set_primary_selection(wlr, ev->source, ev->serial);
+    });
+    request_drag_.connect(&wlr->events.request_start_drag, [this](void* data) {
+        auto* ev = static_cast<wlr_seat_request_start_drag_event*>(data);
+        if (wlr_seat_validate_pointer_grab_serial(wlr, ev->origin, ev->serial))
+            wlr_seat_start_pointer_drag(wlr, ev->drag, ev->serial);
+        else
+            wlr_data_source_destroy(ev->drag->source);
+    });
+    new_constraint_.connect(&constraints_->events.new_constraint,
+                            [this](void*) { activate_constraint(); });
+    update_capabilities();
+}
+
+Seat::~Seat() {
+    keyboards_.clear();
+    device_destroy_.clear();
+    wlr_xcursor_manager_destroy(xcursor_);
+    wlr_cursor_destroy(cursor);
+}
+
+void Seat::add_input(wlr_input_device* device) {
+    switch (device->type) {
+    case WLR_INPUT_DEVICE_KEYBOARD:
+        add_keyboard(device, false);
+        return;
+    case WLR_INPUT_DEVICE_POINTER:
+        ++pointers_;
+        break;
+    case WLR_INPUT_DEVICE_TOUCH:
+        has_touch_ = true;
+        break;
+    default:
+        return;
+    }
+    wlr_cursor_attach_input_device(cursor, device);
+    auto l = std::make_unique<Listener>();
+    Listener* raw = l.get();
+    device_destroy_.push_back(std::move(l));
+    raw->connect(&device->events.destroy, [this, raw, type = device->type](void*) {
+        if (type == WLR_INPUT_DEVICE_POINTER) --pointers_;
+        update_capabilities();
+        device_destroy_.remove_if([raw](const auto& x) { return x.get() == raw; });
+    });
+    update_capabilities();
+}
+
+void Seat::add_keyboard(wlr_input_device* device, bool virtual_device) {
+    auto kb = std::make_unique<Keyboard>(*this, device, virtual_device);
+    Keyboard* k = kb.get();
+    keyboards_.push_back(std::move(kb));
+    // A virtual keyboard brings its own keymap; real ones take the configured one.
+    if (!virtual_device) {
+        const KeyboardConfig& c = server_.config.keyboard;
+        xkb_rule_names names{};
+        names.layout = c.layout.empty() ? nullptr : c.layout.c_str();
+        names.variant = c.variant.empty() ? nullptr : c.variant.c_str();
+        names.options = c.options.empty() ? nullptr : c.options.c_str();
+        names.model = c.model.empty() ? nullptr : c.model.c_str();
+        xkb_context* ctx = xkb_context_new(XKB_CONTEXT_NO_FLAGS);
+        xkb_keymap* keymap = xkb_keymap_new_from_names(ctx, &names, XKB_KEYMAP_COMPILE_NO_FLAGS);
+        if (!keymap) {
+            wlr_log(WLR_ERROR,
+                    "keyboard: layout '%s' variant '%s' does not compile; using the default",
+                    c.layout.c_str(), c.variant.c_str());
+            keymap = xkb_keymap_new_from_names(ctx, nullptr, XKB_KEYMAP_COMPILE_NO_FLAGS);
+        }
+        if (keymap) wlr_keyboard_set_keymap(device->keyboard, keymap);
+        xkb_keymap_unref(keymap);
+        xkb_context_unref(ctx);
+        wlr_keyboard_set_repeat_info(device->keyboard, c.repeat_rate, c.repeat_delay);
+    }
+    k->destroy.connect(&device->events.destroy, [this, k](void*) {
+        keyboards_.remove_if([k](const auto& x) { return x.get() == k; });
+        update_capabilities();
+    });
+    wlr_seat_set_keyboard(wlr, device);
+    update_capabilities();
+}
+
+void Seat::apply_keyboard_config() {
+    std::vector<wlr_input_device*> real;
+    for (const auto& k : keyboards_)
+        if (!k->virtual_device) real.push_back(k->device);
+    // Rebuilding the keyboard state is simplest done by re-adding each real keyboard.
+    keyboards_.remove_if([](const auto& k) { return !k->virtual_device; });
+    for (wlr_input_device* d : real) add_keyboard(d, false);
+}
+
+void Seat::update_capabilities() {
+    uint32_t caps = WL_SEAT_CAPABILITY_POINTER; // the cursor exists even without a mouse
+    if (!keyboards_.empty()) caps |= WL_SEAT_CAPABILITY_KEYBOARD;
+    if (has_touch_) caps |= WL_SEAT_CAPABILITY_TOUCH;
+    wlr_seat_set_capabilities(wlr, caps);
+}
+
+InputTarget Seat::target_at(const warp::Vec2& table) const {
+    InputTarget t;
+    if ((t.surface = server_.layer_shell->surface_at(table, LayerShell::Band::above, t.sx, t.sy)))
+        return t;
+    ContentHit hit;
+    if (Bubble* b = server_.bubble_at(table, &hit)) {
+        t.bubble = b;
+        t.surface = b->content().surface_at(hit.content.x(), hit.content.y(), t.sx, t.sy);
+        if (t.surface) return t;
+        // On the bubble but not on a surface (an input region): nothing takes the point,
+        // and nothing beneath it either.
+        return t;
+    }
+    t.surface = server_.layer_shell->surface_at(table, LayerShell::Band::below, t.sx, t.sy);
+    return t;
+}
+
+void Seat::pointer_moved(uint32_t time_msec) {
+    wlr_idle_notify_activity(server_.idle, wlr);
+    const InputTarget t = target_at({cursor->x, cursor->y});
+    pointer_bubble_ = t.bubble;
+    if (!t.surface) {
+        wlr_xcursor_manager_set_cursor_image(xcursor_, "left_ptr", cursor);
+        wlr_seat_pointer_clear_focus(wlr);
+        return;
+    }
+    if (wlr->pointer_state.focused_surface != t.surface) {
+        wlr_seat_pointer_notify_enter(wlr, t.surface, t.sx, t.sy);
+        activate_constraint();
+    }
+    wlr_seat_pointer_notify_motion(wlr, time_msec, t.sx, t.sy);
+}
+
+void Seat::activate_constraint() {
+    wlr_surface* s = wlr->pointer_state.focused_surface;
+    wlr_pointer_constraint_v1* c =
+        s ? wlr_pointer_constraints_v1_constraint_for_surface(constraints_, s, wlr) : nullptr;
+    if (c == active_constraint_) return;
+    if (active_constraint_) wlr_pointer_constraint_v1_send_deactivated(active_constraint_);
+    active_constraint_ = c;
+    constraint_destroy_.disconnect();
+    if (c) {
+        wlr_pointer_constraint_v1_send_activated(c);
+        constraint_destroy_.connect(&c->events.destroy, [this](void*) {
+            active_constraint_ = nullptr;
+            constraint_destroy_.disconnect();
+        });
+    }
+}
+
+void Seat::focus(Bubble* bubble) {
+    if (bubble == focused_) return;
+    if (focused_) focused_->content().set_activated(false);
+    focused_ = bubble;
+    if (wlr_surface* exclusive = server_.layer_shell->exclusive_keyboard()) {
+        wlr_seat_keyboard_notify_enter(wlr, exclusive, nullptr, 0, nullptr);
+        return;
+    }
+    if (!bubble || !bubble->content().surface()) {
+        wlr_seat_keyboard_clear_focus(wlr);
+        return;
+    }
+    bubble->content().set_activated(true);
+    wlr_keyboard* kb = wlr_seat_get_keyboard(wlr);
+    if (kb)
+        wlr_seat_keyboard_notify_enter(wlr, bubble->content().surface(), kb->keycodes,
+                                       kb->num_keycodes, &kb->modifiers);
+    else
+        wlr_seat_keyboard_notify_enter(wlr, bubble->content().surface(), nullptr, 0, nullptr);
+}
+
+void Seat::bubble_going(Bubble& bubble) {
+    if (pointer_bubble_ == &bubble) pointer_bubble_ = nullptr;
+    for (auto& [id, b] : touch_bubbles_)
+        if (b == &bubble) b = nullptr;
+    if (focused_ != &bubble) return;
+    focused_ = nullptr;
+    // The next bubble down takes the keyboard, as in a stacking window manager.
+    Bubble* next = nullptr;
+    for (const auto& b : server_.bubbles())
+        if (b.get() != &bubble && &b->content() != &bubble.content()) next = b.get();
+    focus(next);
+}
+
+bool Seat::handle_binding(xkb_keysym_t sym, uint32_t modifiers) {
+    // VT switching on a session (DRM from a TTY).
+    if (sym >= XKB_KEY_XF86Switch_VT_1 && sym <= XKB_KEY_XF86Switch_VT_12) {
+        if (wlr_session* session = wlr_backend_get_session(server_.backend)) {
+            wlr_session_change_vt(session,
+                                  static_cast<unsigned>(sym - XKB_KEY_XF86Switch_VT_1 + 1));
+            return true;
+        }
+        return false;
+    }
+    const uint32_t ctrl_alt = WLR_MODIFIER_CTRL | WLR_MODIFIER_ALT;
+    if ((modifiers & ctrl_alt) == ctrl_alt && sym == XKB_KEY_BackSpace) {
+        server_.terminate();
+        return true;
+    }
+    return false;
+}
+
+} // namespace bubbles

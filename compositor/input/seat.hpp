@@ -1,0 +1,70 @@
+// The seat: pointer, keyboard and touch, real (libinput) and virtual. Every pointer and
+// touch point runs the bubble's mapping backwards (table → pose⁻¹ → M⁻¹ → surface), so an
+// app inside a warped bubble gets the coordinates of what is drawn under the pointer.
+#pragma once
+
+#include "compositor/bubble/bubble.hpp"
+#include "compositor/util/listener.hpp"
+#include "compositor/wlr.hpp"
+
+#include <list>
+#include <map>
+#include <memory>
+
+namespace bubbles {
+
+class Server;
+
+// Where an input point lands.
+struct InputTarget {
+    Bubble* bubble = nullptr; // null for layer surfaces
+    wlr_surface* surface = nullptr;
+    double sx = 0, sy = 0; // surface-local
+};
+
+class Seat {
+public:
+    explicit Seat(Server& server);
+    ~Seat();
+
+    // Keyboard focus to a bubble's content (null: nobody); focus follows click.
+    void focus(Bubble* bubble);
+    Bubble* focused() const { return focused_; }
+    // A bubble is about to be destroyed: forget it.
+    void bubble_going(Bubble& bubble);
+    void apply_keyboard_config();
+
+    InputTarget target_at(const warp::Vec2& table) const;
+
+    wlr_seat* const wlr;
+    wlr_cursor* const cursor;
+
+private:
+    struct Keyboard;
+    void add_input(wlr_input_device* device);
+    void add_keyboard(wlr_input_device* device, bool virtual_device);
+    void pointer_moved(uint32_t time_msec);
+    void update_capabilities();
+    bool handle_binding(xkb_keysym_t sym, uint32_t modifiers);
+    void activate_constraint();
+
+    Server& server_;
+    wlr_xcursor_manager* xcursor_;
+    wlr_relative_pointer_manager_v1* relative_;
+    wlr_pointer_constraints_v1* constraints_;
+    wlr_pointer_constraint_v1* active_constraint_ = nullptr;
+    Bubble* focused_ = nullptr;
+    Bubble* pointer_bubble_ = nullptr;
+    std::map<int32_t, Bubble*> touch_bubbles_;
+    std::list<std::unique_ptr<Keyboard>> keyboards_;
+    int pointers_ = 0;
+    bool has_touch_ = false;
+    Listener new_input_, new_virtual_pointer_, new_virtual_keyboard_, new_constraint_;
+    Listener motion_, motion_absolute_, button_, axis_, frame_;
+    Listener touch_down_, touch_up_, touch_motion_, touch_frame_, touch_cancel_;
+    Listener request_cursor_, request_selection_, request_primary_, request_drag_, start_drag_;
+    Listener constraint_destroy_;
+    std::list<std::unique_ptr<Listener>> device_destroy_;
+};
+
+} // namespace bubbles

@@ -1,0 +1,55 @@
+wlroots_dep = dependency('wlroots', version : ['>= 0.15.0', '< 0.16.0'], include_type : 'system')
+wayland_server_dep = dependency('wayland-server', include_type : 'system')
+xkbcommon_dep = dependency('xkbcommon', include_type : 'system')
+pixman_dep = dependency('pixman-1', include_type : 'system')
+gles2_dep = dependency('glesv2', include_type : 'system')
+egl_dep = dependency('egl', include_type : 'system')
+libinput_dep = dependency('libinput', include_type : 'system')
+xcb_dep = dependency('xcb', include_type : 'system')
+
+embed_text = find_program(meson.project_source_root() / 'scripts/embed-text')
+shader_headers = []
+foreach shader : ['mesh.vert', 'mesh.frag', 'mesh_external.frag']
+  name = shader.replace('.', '_')
+  shader_headers += custom_target(name,
+    input : 'render/shaders' / shader,
+    output : name + '.hpp',
+    command : [embed_text, 'shader_' + name, '@INPUT@', '@OUTPUT@'])
+endforeach
+
+# The CPU half of painting, free of wlroots, so that it can be tested and measured alone.
+render_core = static_library('bubbles-render-core',
+  'render/draw_mesh.cpp', 'render/mesh_raster.cpp',
+  include_directories : project_include,
+  dependencies : [eigen_dep])
+render_core_dep = declare_dependency(link_with : [render_core, warp_lib],
+  include_directories : project_include, dependencies : [eigen_dep])
+
+config_lib = static_library('bubbles-config', 'config/config.cpp', include_directories : project_include)
+config_dep = declare_dependency(link_with : config_lib, include_directories : project_include)
+
+compositor_sources = files(
+  'bubble/bubble.cpp',
+  'control/control_server.cpp',
+  'input/seat.cpp',
+  'main.cpp',
+  'output/output.cpp',
+  'render/gles2_painter.cpp',
+  'render/painter.cpp',
+  'render/pixman_painter.cpp',
+  'server.cpp',
+  'shell/layer_shell.cpp',
+  'shell/xdg_shell.cpp',
+  'shell/xwayland_shell.cpp',
+)
+
+bubbles_exe = executable('bubbles',
+  compositor_sources, server_protocol_sources, shader_headers,
+  include_directories : project_include,
+  cpp_args : ['-DBUBBLES_VERSION="' + meson.project_version() + '"', '-DWLR_USE_UNSTABLE'],
+  dependencies : [wlroots_dep, wayland_server_dep, xkbcommon_dep, pixman_dep, gles2_dep, egl_dep,
+                  libinput_dep, xcb_dep, json_dep, render_core_dep, config_dep, warp_dep],
+  install : true)
+
+install_data(meson.project_source_root() / 'data/bubbles.desktop',
+  install_dir : get_option('datadir') / 'wayland-sessions')

@@ -1,0 +1,130 @@
+#include "output.hpp"
+
+#include "compositor/server.hpp"
+#include "compositor/shell/layer_shell.hpp"
+
+#include <chrono>
+#include <ctime>
+
+namespace bubbles {
+
+Output::Output(Server& server, wlr_output* output)
+    : wlr(output)
+    , server_(server)
+    , damage_(wlr_output_damage_create(output)) {
+    frame_.connect(&damage_->events.frame, [this](void*) { render(); });
+    mode_.connect(&wlr->events.mode, [this](void*) { damage_whole(); });
+    destroy_.connect(&wlr->events.destroy, [this](void*) { server_.remove_output(*this); });
+}
+
+Output::~Output() {
+    frame_.disconnect();
+    // The damage helper is the output's; it goes with it.
+}
+
+warp::Similarity Output::table_to_output() const {
+    wlr_box box{};
+    if (const wlr_box* b_ = wlr_output_layout_get_box(server_.output_layout, wlr)) box = *b_;
+    warp::Similarity m;
+    m.scale = wlr->scale;
+    m.translation = {-box.x * wlr->scale, -box.y * wlr->scale};
+    return m;
+}
+
+void Output::damage_whole() {
+    wlr_output_damage_add_whole(damage_);
+}
+
+void Output::damage_table(const warp::Rect& t) {
+    const warp::Similarity m = table_to_output();
+    const warp::Vec2 a = m.apply({t.x0, t.y0}), b = m.apply({t.x1, t.y1});
+    wlr_box box{static_cast<int>(std::floor(a.x())) - 1, static_cast<int>(std::floor(a.y())) - 1,
+                static_cast<int>(std::ceil(b.x() - a.x())) + 3,
+                static_cast<int>(std::ceil(b.y() - a.y())) + 3};
+    wlr_output_damage_add_box(damage_, &box);
+}
+
+void Output::damage_content(const Bubble& bubble, const warp::Rect& content_rect) {
+    const render::PixelBox p = render::damage_through_warp(
+        bubble.warp().mesh, table_to_output().compose(bubble.content_to_table()), content_rect);
+    if (p.empty()) return;
+    wlr_box box{p.x0, p.y0, p.x1 - p.x0, p.y1 - p.y0};
+    wlr_output_damage_add_box(damage_, &box);
+}
+
+void Output::render() {
+    bool needs_frame = false;
+    pixman_region32_t damage;
+    pixman_region32_init(&damage);
+    if (!wlr_output_damage_attach_render(damage_, &needs_frame, &damage)) {
+        pixman_region32_fini(&damage);
+        return;
+    }
+    timespec now{};
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    if (!needs_frame) {
+        pixman_region32_fini(&damage);
+        wlr_output_rollback(wlr);
+        server_.frame_done(*this, now);
+        return;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    wlr_renderer* r = server_.renderer;
+    wlr_renderer_begin(r, static_cast<uint32_t>(wlr->width), static_cast<uint32_t>(wlr->height));
+    server_.painter->begin_frame(wlr);
+
+    const uint32_t bg = server_.config.background;
+    const float background[4] = {((bg >> 16) & 0xff) / 255.0f, ((bg >> 8) & 0xff) / 255.0f,
+                                 (bg & 0xff) / 255.0f, 1.0f};
+    int n = 0;
+    const pixman_box32_t* rects = pixman_region32_rectangles(&damage, &n);
+    for (int i = 0; i < n; ++i) {
+        wlr_box box{rects[i].x1, rects[i].y1, rects[i].x2 - rects[i].x1, rects[i].y2 - rects[i].y1};
+        wlr_renderer_scissor(r, &box);
+        wlr_renderer_clear(r, background);
+    }
+    wlr_renderer_scissor(r, nullptr);
+    server_.layer_shell->render(*this, LayerShell::Band::below, damage);
+
+    const pixman_box32_t* extents = pixman_region32_extents(&damage);
+    const render::PixelBox damaged{extents->x1, extents->y1, extents->x2, extents->y2};
+    const warp::Similarity table_to_out = table_to_output();
+    for (const auto& bubble : server_.bubbles()) {
+        if (!bubble->has_warp()) continue;
+        mesh_.build(bubble->warp().mesh, table_to_out.compose(bubble->content_to_table()));
+        if (mesh_.bounds.intersect(damaged).empty()) continue;
+        textures_.clear();
+        bubble->content().for_each_surface([&](wlr_surface* s, double x, double y) {
+            if (wlr_texture* tex = wlr_surface_get_texture(s))
+                textures_.push_back(
+                    {tex, x, y, double(s->current.width), double(s->current.height)});
+        });
+        server_.painter->draw_bubble(mesh_, textures_, damage);
+    }
+
+    server_.layer_shell->render(*this, LayerShell::Band::above, damage);
+    wlr_output_render_software_cursors(wlr, &damage);
+    server_.painter->end_frame();
+    wlr_renderer_end(r);
+
+    int width = 0, height = 0;
+    wlr_output_transformed_resolution(wlr, &width, &height);
+    pixman_region32_t frame_damage;
+    pixman_region32_init(&frame_damage);
+    wlr_region_transform(&frame_damage, &damage_->current,
+                         wlr_output_transform_invert(wlr->transform), width, height);
+    wlr_output_set_damage(wlr, &frame_damage);
+    pixman_region32_fini(&frame_damage);
+    pixman_region32_fini(&damage);
+
+    server_.surfaces_sampled(*this);
+    if (!wlr_output_commit(wlr)) wlr_log(WLR_DEBUG, "output %s: commit failed", wlr->name);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    ++stats_.frames;
+    stats_.last_render_ms = ms;
+    stats_.total_render_ms += ms;
+    server_.frame_done(*this, now);
+}
+
+} // namespace bubbles

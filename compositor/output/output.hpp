@@ -1,0 +1,49 @@
+// One output (a projector, a monitor, a headless buffer): its own frame loop, since
+// wlr_scene cannot draw meshes. Each frame repaints only the damaged region: background,
+// the layers below, bubbles back to front, the layers above, cursors.
+#pragma once
+
+#include "compositor/bubble/bubble.hpp"
+#include "compositor/render/painter.hpp"
+#include "compositor/util/listener.hpp"
+#include "compositor/wlr.hpp"
+
+#include <vector>
+
+namespace bubbles {
+
+class Server;
+
+struct FrameStats {
+    long frames = 0;
+    double last_render_ms = 0;
+    double total_render_ms = 0;
+};
+
+class Output {
+public:
+    Output(Server& server, wlr_output* output);
+    ~Output();
+
+    void damage_whole();
+    void damage_table(const warp::Rect& table_box);
+    // A content rectangle of a bubble, through its warp.
+    void damage_content(const Bubble& bubble, const warp::Rect& content_rect);
+    // Table → output buffer pixels.
+    warp::Similarity table_to_output() const;
+
+    wlr_output* const wlr;
+    const FrameStats& stats() const { return stats_; }
+
+private:
+    void render();
+
+    Server& server_;
+    wlr_output_damage* damage_;
+    Listener frame_, destroy_, mode_;
+    render::DrawMesh mesh_; // reused for every bubble
+    std::vector<render::SurfaceTexture> textures_;
+    FrameStats stats_;
+};
+
+} // namespace bubbles

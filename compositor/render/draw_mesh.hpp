@@ -1,0 +1,41 @@
+// The triangles a painter draws for one bubble: every warping-grid vertex with its place on
+// the output (warped, then posed) and its content point. Both painters draw exactly this
+// mesh, and input is mapped back through the same warp mesh, so what is seen is what is hit.
+#pragma once
+
+#include "warp/geometry.hpp"
+#include "warp/warp_mesh.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace bubbles::render {
+
+struct MeshVertex {
+    float x, y; // output pixels
+    float s, t; // content pixels
+};
+
+struct PixelBox {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0; // half-open
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+    PixelBox intersect(const PixelBox& o) const;
+    PixelBox unite(const PixelBox& o) const;
+};
+
+struct DrawMesh {
+    std::vector<MeshVertex> vertices;
+    std::vector<warp::Triangle> triangles;
+    PixelBox bounds; // output pixels covered by any triangle
+
+    // Refills the mesh from a warp mesh and the map from the bubble's local frame to the
+    // output. Keeps its storage between calls.
+    void build(const warp::WarpMesh& mesh, const warp::Similarity& local_to_output);
+};
+
+// The output pixels that a content rectangle can reach: the posed bounding box of the warped
+// grid cells it overlaps. A client's damage becomes output damage this way.
+PixelBox damage_through_warp(const warp::WarpMesh& mesh, const warp::Similarity& local_to_output,
+                             const warp::Rect& content_damage);
+
+} // namespace bubbles::render

@@ -1,0 +1,393 @@
+#include "server.hpp"
+
+#include "control/control_server.hpp"
+#include "input/seat.hpp"
+#include "output/output.hpp"
+#include "shell/layer_shell.hpp"
+#include "shell/xdg_shell.hpp"
+#include "shell/xwayland_shell.hpp"
+
+#include <algorithm>
+#include <csignal>
+#include <cstdlib>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace bubbles {
+
+Server::Server(Config cfg)
+    : config(std::move(cfg)) {
+    display = wl_display_create();
+    loop = wl_display_get_event_loop(display);
+}
+
+Server::~Server() {
+    if (!display) return;
+    // Clients go first, so that their resources are released while the globals exist.
+    wl_display_destroy_clients(display);
+    control.reset();
+    xwayland.reset();
+    layer_shell.reset();
+    xdg_shell.reset();
+    bubbles_.clear();
+    seat.reset();
+    outputs.clear();
+    new_output_.disconnect();
+    layout_change_.disconnect();
+    output_apply_.disconnect();
+    output_test_.disconnect();
+    xdg_activation_request_.disconnect();
+    if (backend) wlr_backend_destroy(backend);
+    painter.reset();
+    if (allocator) wlr_allocator_destroy(allocator);
+    if (renderer) wlr_renderer_destroy(renderer);
+    if (output_layout) wlr_output_layout_destroy(output_layout);
+    wl_display_destroy(display);
+}
+
+bool Server::start(std::string& error) {
+    backend = wlr_backend_autocreate(display);
+    if (!backend) {
+        error = "no backend could be created (set WLR_BACKENDS=headless to run without a display)";
+        return false;
+    }
+    renderer = wlr_renderer_autocreate(backend);
+    if (!renderer) {
+        error = "no renderer could be created (WLR_RENDERER=pixman renders on the CPU)";
+        return false;
+    }
+    wlr_renderer_init_wl_display(renderer, display);
+    painter = render::Painter::create(renderer);
+    if (!painter) {
+        error = "the renderer is neither pixman nor GLES2";
+        return false;
+    }
+    allocator = wlr_allocator_autocreate(backend, renderer);
+    if (!allocator) {
+        error = "no buffer allocator for this backend and renderer";
+        return false;
+    }
+
+    compositor = wlr_compositor_create(display, renderer);
+    wlr_data_device_manager_create(display);
+    wlr_data_control_manager_v1_create(display);
+    wlr_primary_selection_v1_device_manager_create(display);
+    output_layout = wlr_output_layout_create();
+    wlr_xdg_output_manager_v1_create(display, output_layout);
+    wlr_screencopy_manager_v1_create(display);
+    wlr_viewporter_create(display);
+    wlr_gamma_control_manager_v1_create(display);
+    presentation = wlr_presentation_create(display, backend);
+    idle = wlr_idle_create(display);
+    idle_inhibit = wlr_idle_inhibit_v1_create(display);
+    foreign_toplevels = wlr_foreign_toplevel_manager_v1_create(display);
+    xdg_activation_ = wlr_xdg_activation_v1_create(display);
+    xdg_activation_request_.connect(&xdg_activation_->events.request_activate, [this](void* data) {
+        auto* event = static_cast<wlr_xdg_activation_v1_request_activate_event*>(data);
+        if (!wlr_surface_is_xdg_surface(event->surface)) return;
+        for (const auto& b : bubbles_)
+            if (b->content().surface() == event->surface) {
+                raise(*b);
+                seat->focus(b.get());
+                return;
+            }
+    });
+
+    output_manager = wlr_output_manager_v1_create(display);
+    const auto apply = [this](void* data, bool test_only) {
+        auto* config_in = static_cast<wlr_output_configuration_v1*>(data);
+        bool ok = true;
+        wlr_output_configuration_head_v1* head;
+        wl_list_for_each(head, &config_in->heads, link) {
+            wlr_output* o = head->state.output;
+            wlr_output_enable(o, head->state.enabled);
+            if (head->state.enabled) {
+                if (head->state.mode)
+                    wlr_output_set_mode(o, head->state.mode);
+                else
+                    wlr_output_set_custom_mode(o, head->state.custom_mode.width,
+                                               head->state.custom_mode.height,
+                                               head->state.custom_mode.refresh);
+                wlr_output_set_scale(o, head->state.scale);
+                wlr_output_set_transform(o, head->state.transform);
+            }
+            ok = ok && (test_only ? wlr_output_test(o) : wlr_output_commit(o));
+            if (test_only) wlr_output_rollback(o);
+            if (!test_only && head->state.enabled)
+                wlr_output_layout_add(output_layout, o, head->state.x, head->state.y);
+        }
+        if (ok)
+            wlr_output_configuration_v1_send_succeeded(config_in);
+        else
+            wlr_output_configuration_v1_send_failed(config_in);
+        wlr_output_configuration_v1_destroy(config_in);
+        if (!test_only) damage_whole();
+    };
+    output_apply_.connect(&output_manager->events.apply, [apply](void* d) { apply(d, false); });
+    output_test_.connect(&output_manager->events.test, [apply](void* d) { apply(d, true); });
+    layout_change_.connect(&output_layout->events.change,
+                           [this](void*) { publish_output_configuration(); });
+
+    // Bubbles are frameless: clients are told the server decorates, and nothing is drawn.
+    wlr_server_decoration_manager_set_default_mode(wlr_server_decoration_manager_create(display),
+                                                   WLR_SERVER_DECORATION_MANAGER_MODE_SERVER);
+
+    seat = std::make_unique<Seat>(*this);
+    xdg_shell = std::make_unique<XdgShell>(*this);
+    layer_shell = std::make_unique<LayerShell>(*this);
+    control = std::make_unique<ControlServer>(*this);
+
+    new_output_.connect(&backend->events.new_output,
+                        [this](void* data) { handle_new_output(static_cast<wlr_output*>(data)); });
+
+    const char* socket = wl_display_add_socket_auto(display);
+    if (!socket) {
+        error = "no Wayland socket could be opened (is XDG_RUNTIME_DIR set and writable?)";
+        return false;
+    }
+    socket_ = socket;
+    if (!wlr_backend_start(backend)) {
+        error = "the backend does not start";
+        return false;
+    }
+    setenv("WAYLAND_DISPLAY", socket_.c_str(), 1);
+    if (config.xwayland) {
+        xwayland = std::make_unique<XwaylandShell>(*this);
+        if (!xwayland->ok()) xwayland.reset();
+    }
+    for (const auto& p : config.problems)
+        wlr_log(WLR_ERROR, "config: %s (line skipped)", p.text().c_str());
+    return true;
+}
+
+void Server::reload_config() {
+    Config fresh =
+        Config::load(config.source.empty() ? std::nullopt : std::optional(config.source));
+    for (const auto& p : fresh.problems)
+        wlr_log(WLR_ERROR, "config: %s (line skipped)", p.text().c_str());
+    // Autostart commands ran once at start; a reload does not start them again.
+    config = std::move(fresh);
+    seat->apply_keyboard_config();
+    damage_whole();
+    wlr_log(WLR_INFO, "configuration reloaded; %zu bubbles kept", bubbles_.size());
+}
+
+void Server::spawn(const std::string& command) const {
+    const pid_t pid = fork();
+    if (pid < 0) {
+        wlr_log(WLR_ERROR, "cannot start '%s'", command.c_str());
+        return;
+    }
+    if (pid == 0) {
+        // A grandchild, so that nobody has to reap it.
+        setsid();
+        sigset_t set;
+        sigemptyset(&set);
+        sigprocmask(SIG_SETMASK, &set, nullptr);
+        if (fork() == 0) {
+            execl("/bin/sh", "/bin/sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+            _exit(127);
+        }
+        _exit(0);
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+}
+
+void Server::handle_new_output(wlr_output* o) {
+    wlr_output_init_render(o, allocator, renderer);
+    if (wlr_output_mode* mode = wlr_output_preferred_mode(o)) wlr_output_set_mode(o, mode);
+    if (wlr_output_is_headless(o))
+        wlr_output_set_custom_mode(o, config.headless_width, config.headless_height, 0);
+    wlr_output_enable(o, true);
+    if (!wlr_output_commit(o)) {
+        wlr_log(WLR_ERROR, "output %s does not start", o->name);
+        return;
+    }
+    outputs.push_back(std::make_unique<Output>(*this, o));
+    wlr_output_layout_add_auto(output_layout, o);
+    wlr_log(WLR_INFO, "output %s: %dx%d", o->name, o->width, o->height);
+}
+
+void Server::remove_output(Output& output) {
+    outputs.remove_if([&](const auto& o) { return o.get() == &output; });
+    publish_output_configuration();
+}
+
+void Server::publish_output_configuration() {
+    wlr_output_configuration_v1* cfg = wlr_output_configuration_v1_create();
+    for (const auto& out : outputs) {
+        wlr_output_configuration_head_v1* head =
+            wlr_output_configuration_head_v1_create(cfg, out->wlr);
+        wlr_box box{};
+        if (const wlr_box* b_ = wlr_output_layout_get_box(output_layout, out->wlr)) box = *b_;
+        head->state.enabled = out->wlr->enabled;
+        head->state.x = box.x;
+        head->state.y = box.y;
+    }
+    wlr_output_manager_v1_set_configuration(output_manager, cfg);
+}
+
+warp::Rect Server::table_box() const {
+    wlr_box box{};
+    if (const wlr_box* b_ = wlr_output_layout_get_box(output_layout, nullptr)) box = *b_;
+    if (box.width <= 0 || box.height <= 0)
+        return {0, 0, double(config.headless_width), double(config.headless_height)};
+    return {double(box.x), double(box.y), double(box.x + box.width), double(box.y + box.height)};
+}
+
+Bubble* Server::add_bubble(Content& content) {
+    const wlr_box geo = content.geometry();
+    warp::WarpParams params;
+    params.V_delta = config.V_delta;
+    auto bubble = std::make_unique<Bubble>(next_bubble_id_++, content, config.focus_shape, params);
+    if (!bubble->update_size(geo.width, geo.height))
+        wlr_log(WLR_INFO, "bubble %u: waits for a usable size (now %dx%d)", bubble->id(), geo.width,
+                geo.height);
+    place(*bubble);
+    Bubble* b = bubble.get();
+    bubbles_.push_back(std::move(bubble));
+    damage_bubble(*b);
+    wlr_log(WLR_INFO, "bubble %u: %s '%s' (%s)", b->id(), content.kind(), content.app_id().c_str(),
+            content.title().c_str());
+    return b;
+}
+
+// New bubbles go where they overlap the others least, nearest the table's centre when
+// several spots are equally free. (The layout engine will refine this with obstacles.)
+void Server::place(Bubble& bubble) {
+    const warp::Rect table = table_box();
+    const double w = bubble.has_warp() ? bubble.geometry().content_w : 400;
+    const double h = bubble.has_warp() ? bubble.geometry().content_h : 300;
+    const double span_x = std::max(0.0, table.width() - w),
+                 span_y = std::max(0.0, table.height() - h);
+    const int steps = 12;
+    double best_cost = INFINITY;
+    warp::Vec2 best(table.x0 + span_x / 2, table.y0 + span_y / 2);
+    for (int j = 0; j <= steps; ++j) {
+        for (int i = 0; i <= steps; ++i) {
+            const warp::Vec2 at(table.x0 + span_x * i / steps, table.y0 + span_y * j / steps);
+            const warp::Rect mine{at.x(), at.y(), at.x() + w, at.y() + h};
+            double overlap = 0;
+            for (const auto& other : bubbles_) {
+                const warp::Rect o = other->table_bounds();
+                const double ox = std::min(mine.x1, o.x1) - std::max(mine.x0, o.x0);
+                const double oy = std::min(mine.y1, o.y1) - std::max(mine.y0, o.y0);
+                if (ox > 0 && oy > 0) overlap += ox * oy;
+            }
+            const warp::Vec2 centre = table.center() - mine.center();
+            const double cost = overlap + 1e-3 * centre.squaredNorm();
+            if (cost < best_cost) {
+                best_cost = cost;
+                best = at;
+            }
+        }
+    }
+    warp::Similarity pose;
+    pose.translation = {std::round(best.x()), std::round(best.y())};
+    bubble.set_pose(pose);
+}
+
+void Server::remove_bubbles_of(const Content& content) {
+    for (auto it = bubbles_.begin(); it != bubbles_.end();) {
+        if (&(*it)->content() == &content) {
+            damage_bubble(**it);
+            seat->bubble_going(**it);
+            wlr_log(WLR_INFO, "bubble %u: removed", (*it)->id());
+            it = bubbles_.erase(it);
+        } else {
+            ++it;
+        }
+    }
+}
+
+Bubble* Server::find_bubble(uint32_t id) const {
+    for (const auto& b : bubbles_)
+        if (b->id() == id) return b.get();
+    return nullptr;
+}
+
+Bubble* Server::bubble_of(const Content& content) const {
+    for (const auto& b : bubbles_)
+        if (&b->content() == &content) return b.get();
+    return nullptr;
+}
+
+Bubble* Server::bubble_at(const warp::Vec2& table, ContentHit* hit) const {
+    for (auto it = bubbles_.rbegin(); it != bubbles_.rend(); ++it) {
+        const ContentHit h = (*it)->hit(table);
+        if (h.region == BubbleRegion::none) continue;
+        if (hit) *hit = h;
+        return it->get();
+    }
+    return nullptr;
+}
+
+void Server::raise(Bubble& bubble) {
+    auto it = std::find_if(bubbles_.begin(), bubbles_.end(),
+                           [&](const auto& b) { return b.get() == &bubble; });
+    if (it == bubbles_.end() || it + 1 == bubbles_.end()) return;
+    auto owned = std::move(*it);
+    bubbles_.erase(it);
+    bubbles_.push_back(std::move(owned));
+    damage_bubble(bubble);
+}
+
+void Server::content_committed(const Content& content, wlr_surface* surface) {
+    for (const auto& b : bubbles_) {
+        if (&b->content() != &content) continue;
+        const wlr_box geo = content.geometry();
+        const warp::Rect before = b->table_bounds();
+        if (b->update_size(geo.width, geo.height)) {
+            damage_table(before);
+            damage_bubble(*b);
+            continue;
+        }
+        if (!b->has_warp()) continue;
+        // Only what the client redrew, mapped through the warp.
+        double sx = 0, sy = 0;
+        bool found = false;
+        content.for_each_surface([&](wlr_surface* s, double x, double y) {
+            if (s == surface) sx = x, sy = y, found = true;
+        });
+        if (!found) continue;
+        pixman_region32_t damage;
+        pixman_region32_init(&damage);
+        wlr_surface_get_effective_damage(surface, &damage);
+        const pixman_box32_t* e = pixman_region32_extents(&damage);
+        const bool empty = !pixman_region32_not_empty(&damage);
+        const warp::Rect content_damage{sx + e->x1, sy + e->y1, sx + e->x2, sy + e->y2};
+        pixman_region32_fini(&damage);
+        if (empty) continue;
+        for (const auto& out : outputs) out->damage_content(*b, content_damage);
+    }
+}
+
+void Server::damage_table(const warp::Rect& box) {
+    if (!(box.x1 > box.x0)) return;
+    for (const auto& out : outputs) out->damage_table(box);
+}
+
+void Server::damage_bubble(const Bubble& bubble) {
+    damage_table(bubble.table_bounds());
+}
+
+void Server::damage_whole() {
+    for (const auto& out : outputs) out->damage_whole();
+}
+
+void Server::surfaces_sampled(Output& output) {
+    for (const auto& b : bubbles_)
+        b->content().for_each_surface([&](wlr_surface* s, double, double) {
+            wlr_presentation_surface_sampled_on_output(presentation, s, output.wlr);
+        });
+}
+
+void Server::frame_done(Output& output, const timespec& when) {
+    for (const auto& b : bubbles_)
+        b->content().for_each_surface(
+            [&](wlr_surface* s, double, double) { wlr_surface_send_frame_done(s, &when); });
+    layer_shell->frame_done(output, when);
+}
+
+} // namespace bubbles

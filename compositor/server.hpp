@@ -1,0 +1,104 @@
+// The one Server: the Wayland display, the wlroots backend and renderer, every protocol
+// global, the outputs, the seat, and the bubbles in stacking order. All of it lives on the
+// main thread's event loop.
+#pragma once
+
+#include "bubble/bubble.hpp"
+#include "config/config.hpp"
+#include "render/draw_mesh.hpp"
+#include "render/painter.hpp"
+#include "util/listener.hpp"
+#include "wlr.hpp"
+
+#include <list>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace bubbles {
+
+class Output;
+class Seat;
+class XdgShell;
+class XwaylandShell;
+class LayerShell;
+class ControlServer;
+
+class Server {
+public:
+    explicit Server(Config config);
+    ~Server();
+    Server(const Server&) = delete;
+    Server& operator=(const Server&) = delete;
+
+    // Opens the socket and starts the backend; false with a message on failure.
+    bool start(std::string& error);
+    void run() { wl_display_run(display); }
+    void terminate() { wl_display_terminate(display); }
+    const std::string& socket() const { return socket_; }
+    // Re-reads the configuration (SIGHUP); every bubble stays.
+    void reload_config();
+    // Runs a shell command with the compositor's environment.
+    void spawn(const std::string& command) const;
+
+    void remove_output(Output& output);
+
+    // Bubbles
+    Bubble* add_bubble(Content& content);
+    void remove_bubbles_of(const Content& content);
+    Bubble* find_bubble(uint32_t id) const;
+    Bubble* bubble_of(const Content& content) const;
+    Bubble* bubble_at(const warp::Vec2& table, ContentHit* hit = nullptr) const;
+    void raise(Bubble& bubble);
+    // The client's size changed, or its surfaces committed.
+    void content_committed(const Content& content, wlr_surface* surface);
+    const std::vector<std::unique_ptr<Bubble>>& bubbles() const { return bubbles_; }
+
+    // Damage, in table coordinates.
+    void damage_table(const warp::Rect& box);
+    void damage_bubble(const Bubble& bubble);
+    void damage_whole();
+    // The bounding box of every output, in table coordinates.
+    warp::Rect table_box() const;
+
+    // Presentation feedback for the surfaces an output is about to show (before its
+    // commit), and frame callbacks once it has.
+    void surfaces_sampled(Output& output);
+    void frame_done(Output& output, const timespec& when);
+
+    wl_display* display = nullptr;
+    wl_event_loop* loop = nullptr;
+    wlr_backend* backend = nullptr;
+    wlr_renderer* renderer = nullptr;
+    wlr_allocator* allocator = nullptr;
+    wlr_compositor* compositor = nullptr;
+    wlr_output_layout* output_layout = nullptr;
+    wlr_presentation* presentation = nullptr;
+    wlr_idle* idle = nullptr;
+    wlr_idle_inhibit_manager_v1* idle_inhibit = nullptr;
+    wlr_foreign_toplevel_manager_v1* foreign_toplevels = nullptr;
+    wlr_output_manager_v1* output_manager = nullptr;
+    std::unique_ptr<render::Painter> painter;
+    Config config;
+
+    std::list<std::unique_ptr<Output>> outputs;
+    std::unique_ptr<Seat> seat;
+    std::unique_ptr<XdgShell> xdg_shell;
+    std::unique_ptr<XwaylandShell> xwayland;
+    std::unique_ptr<LayerShell> layer_shell;
+    std::unique_ptr<ControlServer> control;
+
+private:
+    void handle_new_output(wlr_output* output);
+    void publish_output_configuration();
+    void place(Bubble& bubble);
+
+    std::string socket_;
+    uint32_t next_bubble_id_ = 1;
+    std::vector<std::unique_ptr<Bubble>> bubbles_; // back to front
+    Listener new_output_, layout_change_, output_apply_, output_test_;
+    Listener xdg_activation_request_;
+    wlr_xdg_activation_v1* xdg_activation_ = nullptr;
+};
+
+} // namespace bubbles

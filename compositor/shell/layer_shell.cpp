@@ -1,0 +1,176 @@
+#include "layer_shell.hpp"
+
+#include "compositor/output/output.hpp"
+#include "compositor/server.hpp"
+
+namespace bubbles {
+
+LayerShell::LayerShell(Server& server)
+    : server_(server)
+    , shell_(wlr_layer_shell_v1_create(server.display)) {
+    new_surface_.connect(&shell_->events.new_surface, [this](void* data) {
+        auto* surface = static_cast<wlr_layer_surface_v1*>(data);
+        if (!surface->output) {
+            if (server_.outputs.empty()) {
+                wlr_layer_surface_v1_destroy(surface);
+                return;
+            }
+            surface->output = server_.outputs.front()->wlr;
+        }
+        auto layer = std::make_unique<Layer>();
+        Layer* l = layer.get();
+        l->surface = surface;
+        layers_.push_back(std::move(layer));
+        l->commit.connect(&surface->surface->events.commit, [this, l](void*) {
+            arrange(l->surface->output);
+            server_.damage_table({double(l->box.x), double(l->box.y),
+                                  double(l->box.x + l->box.width),
+                                  double(l->box.y + l->box.height)});
+        });
+        l->map.connect(&surface->events.map, [this](void*) { server_.damage_whole(); });
+        l->unmap.connect(&surface->events.unmap, [this](void*) { server_.damage_whole(); });
+        l->destroy.connect(&surface->events.destroy, [this, l](void*) {
+            wlr_output* out = l->surface->output;
+            layers_.remove_if([l](const auto& x) { return x.get() == l; });
+            server_.damage_whole();
+            if (out) arrange(out);
+        });
+    });
+}
+
+LayerShell::~LayerShell() {
+    layers_.clear();
+}
+
+LayerShell::Band LayerShell::band_of(const Layer& layer) {
+    const auto kind = layer.surface->current.layer;
+    return kind == ZWLR_LAYER_SHELL_V1_LAYER_TOP || kind == ZWLR_LAYER_SHELL_V1_LAYER_OVERLAY
+               ? Band::above
+               : Band::below;
+}
+
+// Places each layer surface of an output by its anchors, size and margins.
+void LayerShell::arrange(wlr_output* output) {
+    wlr_box out{};
+    if (const wlr_box* b_ = wlr_output_layout_get_box(server_.output_layout, output)) out = *b_;
+    for (const auto& l : layers_) {
+        if (l->surface->output != output) continue;
+        const auto& s = l->surface->current;
+        const bool left = s.anchor & ZWLR_LAYER_SURFACE_V1_ANCHOR_LEFT;
+        const bool right = s.anchor & ZWLR_LAYER_SURFACE_V1_ANCHOR_RIGHT;
+        const bool top = s.anchor & ZWLR_LAYER_SURFACE_V1_ANCHOR_TOP;
+        const bool bottom = s.anchor & ZWLR_LAYER_SURFACE_V1_ANCHOR_BOTTOM;
+        const auto place = [](bool lo, bool hi, int extent, uint32_t desired, int m_lo, int m_hi,
+                              int& pos, int& size) {
+            size = desired ? static_cast<int>(desired) : extent - m_lo - m_hi;
+            if (lo && !hi)
+                pos = m_lo;
+            else if (hi && !lo)
+                pos = extent - size - m_hi;
+            else
+                pos = (extent - size) / 2;
+        };
+        wlr_box box{};
+        place(left, right, out.width, s.desired_width, static_cast<int>(s.margin.left),
+              static_cast<int>(s.margin.right), box.x, box.width);
+        place(top, bottom, out.height, s.desired_height, static_cast<int>(s.margin.top),
+              static_cast<int>(s.margin.bottom), box.y, box.height);
+        box.x += out.x;
+        box.y += out.y;
+        l->box = box;
+        if (l->surface->added &&
+            (s.actual_width != uint32_t(box.width) || s.actual_height != uint32_t(box.height)))
+            wlr_layer_surface_v1_configure(l->surface, static_cast<uint32_t>(box.width),
+                                           static_cast<uint32_t>(box.height));
+    }
+}
+
+void LayerShell::render(Output& output, Band band, const pixman_region32_t& damage) {
+    wlr_renderer* r = server_.renderer;
+    const warp::Similarity to_output = output.table_to_output();
+    int n = 0;
+    const pixman_box32_t* rects =
+        pixman_region32_rectangles(const_cast<pixman_region32_t*>(&damage), &n);
+    // Background first, then bottom (or top, then overlay): the layer order of the protocol.
+    for (int pass = 0; pass < 2; ++pass) {
+        for (const auto& l : layers_) {
+            if (l->surface->output != output.wlr || !l->surface->mapped || band_of(*l) != band)
+                continue;
+            const auto kind = l->surface->current.layer;
+            const bool first = kind == ZWLR_LAYER_SHELL_V1_LAYER_BACKGROUND ||
+                               kind == ZWLR_LAYER_SHELL_V1_LAYER_TOP;
+            if (first != (pass == 0)) continue;
+            struct Ctx {
+                wlr_renderer* r;
+                wlr_output* out;
+                warp::Vec2 origin;
+                double scale;
+                const pixman_box32_t* rects;
+                int n;
+            } ctx{r,
+                  output.wlr,
+                  to_output.apply({double(l->box.x), double(l->box.y)}),
+                  to_output.scale,
+                  rects,
+                  n};
+            wlr_layer_surface_v1_for_each_surface(
+                l->surface,
+                [](wlr_surface* s, int sx, int sy, void* data) {
+                    auto* c = static_cast<Ctx*>(data);
+                    wlr_texture* tex = wlr_surface_get_texture(s);
+                    if (!tex) return;
+                    wlr_box box{static_cast<int>(c->origin.x() + sx * c->scale),
+                                static_cast<int>(c->origin.y() + sy * c->scale),
+                                static_cast<int>(s->current.width * c->scale),
+                                static_cast<int>(s->current.height * c->scale)};
+                    float matrix[9];
+                    wlr_matrix_project_box(matrix, &box, WL_OUTPUT_TRANSFORM_NORMAL, 0,
+                                           c->out->transform_matrix);
+                    for (int i = 0; i < c->n; ++i) {
+                        wlr_box clip{c->rects[i].x1, c->rects[i].y1,
+                                     c->rects[i].x2 - c->rects[i].x1,
+                                     c->rects[i].y2 - c->rects[i].y1};
+                        wlr_renderer_scissor(c->r, &clip);
+                        wlr_render_texture_with_matrix(c->r, tex, matrix, 1.0f);
+                    }
+                    wlr_renderer_scissor(c->r, nullptr);
+                },
+                &ctx);
+        }
+    }
+}
+
+void LayerShell::frame_done(Output& output, const timespec& when) {
+    for (const auto& l : layers_) {
+        if (l->surface->output != output.wlr || !l->surface->mapped) continue;
+        wlr_layer_surface_v1_for_each_surface(
+            l->surface,
+            [](wlr_surface* s, int, int, void* data) {
+                wlr_surface_send_frame_done(s, static_cast<const timespec*>(data));
+            },
+            const_cast<timespec*>(&when));
+    }
+}
+
+wlr_surface* LayerShell::surface_at(const warp::Vec2& table, Band band, double& sx,
+                                    double& sy) const {
+    for (auto it = layers_.rbegin(); it != layers_.rend(); ++it) {
+        const Layer& l = **it;
+        if (!l.surface->mapped || band_of(l) != band) continue;
+        if (wlr_surface* s = wlr_layer_surface_v1_surface_at(l.surface, table.x() - l.box.x,
+                                                             table.y() - l.box.y, &sx, &sy))
+            return s;
+    }
+    return nullptr;
+}
+
+wlr_surface* LayerShell::exclusive_keyboard() const {
+    for (const auto& l : layers_)
+        if (l->surface->mapped && band_of(*l) == Band::above &&
+            l->surface->current.keyboard_interactive ==
+                ZWLR_LAYER_SURFACE_V1_KEYBOARD_INTERACTIVITY_EXCLUSIVE)
+            return l->surface->surface;
+    return nullptr;
+}
+
+} // namespace bubbles

@@ -1,0 +1,184 @@
+#include "xdg_shell.hpp"
+
+#include "compositor/input/seat.hpp"
+#include "compositor/server.hpp"
+
+namespace bubbles {
+
+// A popup (menu, tooltip) of a toplevel, or of another popup: its commits damage the
+// bubble, and its own popups are followed too.
+struct XdgToplevel::Popup {
+    Popup(XdgToplevel& owner, wlr_xdg_surface* xdg)
+        : tracker(xdg->surface,
+                  [&owner](wlr_surface* s) { owner.server_.content_committed(owner, s); }) {
+        new_popup.connect(&xdg->events.new_popup, [&owner](void* data) {
+            owner.add_popup(static_cast<wlr_xdg_surface*>(data));
+        });
+        destroy.connect(&xdg->events.destroy, [&owner, this](void*) {
+            if (Bubble* b = owner.server_.bubble_of(owner)) owner.server_.damage_bubble(*b);
+            owner.popups_.remove_if([this](const auto& p) { return p.get() == this; });
+        });
+        // Map and unmap show or hide it: the whole bubble is redrawn.
+        map.connect(&xdg->events.map, [&owner](void*) {
+            if (Bubble* b = owner.server_.bubble_of(owner)) owner.server_.damage_bubble(*b);
+        });
+        unmap.connect(&xdg->events.unmap, [&owner](void*) {
+            if (Bubble* b = owner.server_.bubble_of(owner)) owner.server_.damage_bubble(*b);
+        });
+    }
+    SurfaceTracker tracker;
+    Listener new_popup, destroy, map, unmap;
+};
+
+XdgToplevel::XdgToplevel(Server& server, wlr_xdg_surface* xdg)
+    : server_(server)
+    , xdg_(xdg) {
+    map_.connect(&xdg->events.map, [this](void*) { handle_map(); });
+    unmap_.connect(&xdg->events.unmap, [this](void*) { handle_unmap(); });
+    new_popup_.connect(&xdg->events.new_popup,
+                       [this](void* data) { add_popup(static_cast<wlr_xdg_surface*>(data)); });
+    set_title_.connect(&xdg->toplevel->events.set_title, [this](void*) {
+        if (handle_) wlr_foreign_toplevel_handle_v1_set_title(handle_, title().c_str());
+    });
+    set_app_id_.connect(&xdg->toplevel->events.set_app_id, [this](void*) {
+        if (handle_) wlr_foreign_toplevel_handle_v1_set_app_id(handle_, app_id().c_str());
+    });
+    // A bubble is neither maximised nor fullscreen (yet), but the protocol wants an answer.
+    const auto answer = [this](void*) {
+        if (xdg_->added) wlr_xdg_surface_schedule_configure(xdg_);
+    };
+    request_maximize_.connect(&xdg->toplevel->events.request_maximize, answer);
+    request_fullscreen_.connect(&xdg->toplevel->events.request_fullscreen, answer);
+    request_minimize_.connect(&xdg->toplevel->events.request_minimize, [](void*) {});
+    tracker_ = std::make_unique<SurfaceTracker>(xdg->surface, [this](wlr_surface* s) {
+        if (mapped_) server_.content_committed(*this, s);
+    });
+}
+
+XdgToplevel::~XdgToplevel() {
+    handle_unmap();
+}
+
+std::string XdgToplevel::app_id() const {
+    return xdg_->toplevel && xdg_->toplevel->app_id ? xdg_->toplevel->app_id : "";
+}
+
+std::string XdgToplevel::title() const {
+    return xdg_->toplevel && xdg_->toplevel->title ? xdg_->toplevel->title : "";
+}
+
+wlr_box XdgToplevel::geometry() const {
+    wlr_box box{};
+    wlr_xdg_surface_get_geometry(xdg_, &box);
+    return box;
+}
+
+void XdgToplevel::for_each_surface(const SurfaceVisitor& visit) const {
+    const wlr_box geo = geometry();
+    struct Context {
+        const SurfaceVisitor* visit;
+        wlr_box geo;
+    } ctx{&visit, geo};
+    wlr_xdg_surface_for_each_surface(
+        xdg_,
+        [](wlr_surface* s, int sx, int sy, void* data) {
+            auto* c = static_cast<Context*>(data);
+            (*c->visit)(s, sx - c->geo.x, sy - c->geo.y);
+        },
+        &ctx);
+}
+
+wlr_surface* XdgToplevel::surface_at(double x, double y, double& sx, double& sy) const {
+    const wlr_box geo = geometry();
+    return wlr_xdg_surface_surface_at(xdg_, x + geo.x, y + geo.y, &sx, &sy);
+}
+
+void XdgToplevel::set_activated(bool activated) {
+    wlr_xdg_toplevel_set_activated(xdg_, activated);
+    if (handle_) wlr_foreign_toplevel_handle_v1_set_activated(handle_, activated);
+}
+
+void XdgToplevel::close() {
+    wlr_xdg_toplevel_send_close(xdg_);
+}
+
+void XdgToplevel::configure(int width, int height) {
+    wlr_xdg_toplevel_set_size(xdg_, width, height);
+}
+
+void XdgToplevel::add_popup(wlr_xdg_surface* popup) {
+    // Keep the popup inside the content rectangle, which is all the bubble shows.
+    const wlr_box geo = geometry();
+    wlr_box box{geo.x, geo.y, geo.width, geo.height};
+    if (popup->popup) wlr_xdg_popup_unconstrain_from_box(popup->popup, &box);
+    popups_.push_back(std::make_unique<Popup>(*this, popup));
+}
+
+void XdgToplevel::handle_map() {
+    if (mapped_) return;
+    mapped_ = true;
+    handle_ = wlr_foreign_toplevel_handle_v1_create(server_.foreign_toplevels);
+    wlr_foreign_toplevel_handle_v1_set_title(handle_, title().c_str());
+    wlr_foreign_toplevel_handle_v1_set_app_id(handle_, app_id().c_str());
+    handle_request_activate_.connect(&handle_->events.request_activate, [this](void*) {
+        if (Bubble* b = server_.bubble_of(*this)) {
+            server_.raise(*b);
+            server_.seat->focus(b);
+        }
+    });
+    handle_request_close_.connect(&handle_->events.request_close, [this](void*) { close(); });
+    Bubble* bubble = server_.add_bubble(*this);
+    server_.seat->focus(bubble);
+}
+
+void XdgToplevel::handle_unmap() {
+    if (!mapped_) return;
+    mapped_ = false;
+    server_.remove_bubbles_of(*this);
+    handle_request_activate_.disconnect();
+    handle_request_close_.disconnect();
+    if (handle_) wlr_foreign_toplevel_handle_v1_destroy(handle_);
+    handle_ = nullptr;
+}
+
+XdgShell::XdgShell(Server& server)
+    : server_(server)
+    , shell_(wlr_xdg_shell_create(server.display))
+    , decorations_(wlr_xdg_decoration_manager_v1_create(server.display)) {
+    new_surface_.connect(&shell_->events.new_surface, [this](void* data) {
+        auto* xdg = static_cast<wlr_xdg_surface*>(data);
+        if (xdg->role != WLR_XDG_SURFACE_ROLE_TOPLEVEL) return; // popups follow their parent
+        toplevels_.push_back(std::make_unique<XdgToplevel>(server_, xdg));
+        XdgToplevel* toplevel = toplevels_.back().get();
+        auto destroy = std::make_unique<Listener>();
+        Listener* l = destroy.get();
+        toplevel_destroy_.push_back(std::move(destroy));
+        l->connect(&xdg->events.destroy, [this, toplevel, l](void*) {
+            toplevels_.remove_if([toplevel](const auto& t) { return t.get() == toplevel; });
+            toplevel_destroy_.remove_if([l](const auto& x) { return x.get() == l; });
+        });
+    });
+    new_decoration_.connect(&decorations_->events.new_toplevel_decoration, [this](void* data) {
+        auto* deco = static_cast<wlr_xdg_toplevel_decoration_v1*>(data);
+        auto entry = std::make_unique<Decoration>();
+        Decoration* d = entry.get();
+        decoration_listeners_.push_back(std::move(entry));
+        const auto server_side = [deco](void*) {
+            wlr_xdg_toplevel_decoration_v1_set_mode(
+                deco, WLR_XDG_TOPLEVEL_DECORATION_V1_MODE_SERVER_SIDE);
+        };
+        d->request_mode.connect(&deco->events.request_mode, server_side);
+        d->destroy.connect(&deco->events.destroy, [this, d](void*) {
+            decoration_listeners_.remove_if([d](const auto& x) { return x.get() == d; });
+        });
+        server_side(nullptr);
+    });
+}
+
+XdgShell::~XdgShell() {
+    toplevel_destroy_.clear();
+    toplevels_.clear();
+    decoration_listeners_.clear();
+}
+
+} // namespace bubbles

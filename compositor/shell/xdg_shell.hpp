@@ -1,0 +1,68 @@
+// xdg-shell: every toplevel becomes a bubble when it maps; its popups and subsurfaces are
+// drawn inside the same bubble and take input there. Decorations are negotiated as
+// server-side, and none are drawn: bubbles are frameless.
+#pragma once
+
+#include "compositor/bubble/content.hpp"
+#include "compositor/util/listener.hpp"
+#include "surface_tracker.hpp"
+
+#include <list>
+#include <memory>
+
+namespace bubbles {
+
+class Server;
+
+class XdgToplevel final : public Content {
+public:
+    XdgToplevel(Server& server, wlr_xdg_surface* xdg);
+    ~XdgToplevel() override;
+
+    const char* kind() const override { return "xdg"; }
+    std::string app_id() const override;
+    std::string title() const override;
+    wlr_surface* surface() const override { return xdg_->surface; }
+    wlr_box geometry() const override;
+    void for_each_surface(const SurfaceVisitor& visit) const override;
+    wlr_surface* surface_at(double x, double y, double& sx, double& sy) const override;
+    void set_activated(bool activated) override;
+    void close() override;
+    void configure(int width, int height) override;
+
+private:
+    struct Popup;
+    void add_popup(wlr_xdg_surface* popup);
+    void handle_map();
+    void handle_unmap();
+
+    Server& server_;
+    wlr_xdg_surface* xdg_;
+    wlr_foreign_toplevel_handle_v1* handle_ = nullptr;
+    bool mapped_ = false;
+    std::unique_ptr<SurfaceTracker> tracker_;
+    std::list<std::unique_ptr<Popup>> popups_;
+    Listener map_, unmap_, destroy_, new_popup_, set_title_, set_app_id_;
+    Listener request_maximize_, request_fullscreen_, request_minimize_;
+    Listener handle_request_activate_, handle_request_close_;
+};
+
+class XdgShell {
+public:
+    explicit XdgShell(Server& server);
+    ~XdgShell();
+
+private:
+    Server& server_;
+    wlr_xdg_shell* shell_;
+    wlr_xdg_decoration_manager_v1* decorations_;
+    std::list<std::unique_ptr<XdgToplevel>> toplevels_;
+    std::list<std::unique_ptr<Listener>> toplevel_destroy_;
+    struct Decoration {
+        Listener destroy, request_mode;
+    };
+    std::list<std::unique_ptr<Decoration>> decoration_listeners_;
+    Listener new_surface_, new_decoration_;
+};
+
+} // namespace bubbles

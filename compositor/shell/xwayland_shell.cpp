@@ -1,0 +1,175 @@
+#include "xwayland_shell.hpp"
+
+#include "compositor/input/seat.hpp"
+#include "compositor/server.hpp"
+
+#include <cstdlib>
+
+namespace bubbles {
+
+XwaylandWindow::XwaylandWindow(XwaylandShell& shell, wlr_xwayland_surface* xsurface)
+    : shell_(shell)
+    , xsurface_(xsurface) {
+    map_.connect(&xsurface->events.map, [this](void*) { handle_map(); });
+    unmap_.connect(&xsurface->events.unmap, [this](void*) { handle_unmap(); });
+    request_configure_.connect(&xsurface->events.request_configure, [this](void* data) {
+        auto* ev = static_cast<wlr_xwayland_surface_configure_event*>(data);
+        // The size is the client's to choose; its place on the X root is the compositor's.
+        wlr_xwayland_surface_configure(xsurface_, override_redirect() ? ev->x : xsurface_->x,
+                                       override_redirect() ? ev->y : xsurface_->y, ev->width,
+                                       ev->height);
+    });
+    set_title_.connect(&xsurface->events.set_title, [](void*) {});
+    request_activate_.connect(&xsurface->events.request_activate, [this](void*) {
+        if (Bubble* b = shell_.server.bubble_of(*this)) shell_.server.seat->focus(b);
+    });
+}
+
+XwaylandWindow::~XwaylandWindow() {
+    handle_unmap();
+}
+
+std::string XwaylandWindow::app_id() const {
+    return xsurface_->class_ ? xsurface_->class_ : "";
+}
+std::string XwaylandWindow::title() const {
+    return xsurface_->title ? xsurface_->title : "";
+}
+
+wlr_box XwaylandWindow::geometry() const {
+    wlr_surface* s = xsurface_->surface;
+    return {0, 0, s ? s->current.width : xsurface_->width,
+            s ? s->current.height : xsurface_->height};
+}
+
+void XwaylandWindow::for_each_surface(const SurfaceVisitor& visit) const {
+    if (!xsurface_->surface) return;
+    const auto visit_tree = [&](wlr_surface* root, double ox, double oy) {
+        struct Ctx {
+            const SurfaceVisitor* visit;
+            double ox, oy;
+        } ctx{&visit, ox, oy};
+        wlr_surface_for_each_surface(
+            root,
+            [](wlr_surface* s, int sx, int sy, void* data) {
+                auto* c = static_cast<Ctx*>(data);
+                (*c->visit)(s, c->ox + sx, c->oy + sy);
+            },
+            &ctx);
+    };
+    visit_tree(xsurface_->surface, 0, 0);
+    for (const auto& w : shell_.windows)
+        if (w->owner == this && w->mapped() && w->surface())
+            visit_tree(w->surface(), w->xsurface()->x - xsurface_->x,
+                       w->xsurface()->y - xsurface_->y);
+}
+
+wlr_surface* XwaylandWindow::surface_at(double x, double y, double& sx, double& sy) const {
+    for (auto it = shell_.windows.rbegin(); it != shell_.windows.rend(); ++it) {
+        const XwaylandWindow& w = **it;
+        if (w.owner != this || !w.mapped() || !w.surface()) continue;
+        const double ox = w.xsurface()->x - xsurface_->x, oy = w.xsurface()->y - xsurface_->y;
+        if (wlr_surface* s = wlr_surface_surface_at(w.surface(), x - ox, y - oy, &sx, &sy))
+            return s;
+    }
+    return xsurface_->surface ? wlr_surface_surface_at(xsurface_->surface, x, y, &sx, &sy)
+                              : nullptr;
+}
+
+void XwaylandWindow::set_activated(bool activated) {
+    wlr_xwayland_surface_activate(xsurface_, activated);
+    if (activated) {
+        wlr_xwayland_surface_restack(xsurface_, nullptr, XCB_STACK_MODE_ABOVE);
+        shell_.last_focused = this;
+    }
+}
+
+void XwaylandWindow::close() {
+    wlr_xwayland_surface_close(xsurface_);
+}
+
+void XwaylandWindow::configure(int width, int height) {
+    if (width > 0 && height > 0)
+        wlr_xwayland_surface_configure(xsurface_, xsurface_->x, xsurface_->y,
+                                       static_cast<uint16_t>(width), static_cast<uint16_t>(height));
+}
+
+void XwaylandWindow::handle_map() {
+    if (mapped_) return;
+    mapped_ = true;
+    Server& server = shell_.server;
+    tracker_ =
+        std::make_unique<SurfaceTracker>(xsurface_->surface, [this, &server](wlr_surface* s) {
+            const Content* target = owner ? static_cast<Content*>(owner) : this;
+            server.content_committed(*target, s);
+        });
+    if (override_redirect()) {
+        // Drawn inside the bubble of its parent window, or of the window last focused.
+        for (wlr_xwayland_surface* p = xsurface_->parent; p && !owner; p = p->parent)
+            for (const auto& w : shell_.windows)
+                if (w->xsurface() == p && !w->override_redirect()) owner = w.get();
+        if (!owner) owner = shell_.last_focused;
+        if (owner)
+            if (Bubble* b = server.bubble_of(*owner)) server.damage_bubble(*b);
+        return;
+    }
+    Bubble* bubble = server.add_bubble(*this);
+    // The window sits on the X root where its bubble sits on the table, so that X's idea of
+    // which windows overlap matches the table's, near enough for its own stacking.
+    const warp::Vec2 at = bubble->pose().translation;
+    wlr_xwayland_surface_configure(xsurface_, static_cast<int16_t>(at.x()),
+                                   static_cast<int16_t>(at.y()), xsurface_->width,
+                                   xsurface_->height);
+    server.seat->focus(bubble);
+}
+
+void XwaylandWindow::handle_unmap() {
+    if (!mapped_) return;
+    mapped_ = false;
+    tracker_.reset();
+    Server& server = shell_.server;
+    if (shell_.last_focused == this) shell_.last_focused = nullptr;
+    if (override_redirect()) {
+        if (owner)
+            if (Bubble* b = server.bubble_of(*owner)) server.damage_bubble(*b);
+        owner = nullptr;
+        return;
+    }
+    for (const auto& w : shell_.windows)
+        if (w->owner == this) w->owner = nullptr;
+    server.remove_bubbles_of(*this);
+}
+
+XwaylandShell::XwaylandShell(Server& srv)
+    : server(srv)
+    , xwayland_(wlr_xwayland_create(srv.display, srv.compositor, true)) {
+    if (!xwayland_) {
+        wlr_log(WLR_ERROR, "Xwayland is not available; X11 applications will not start");
+        return;
+    }
+    setenv("DISPLAY", xwayland_->display_name, 1);
+    ready_.connect(&xwayland_->events.ready,
+                   [this](void*) { wlr_xwayland_set_seat(xwayland_, server.seat->wlr); });
+    new_surface_.connect(&xwayland_->events.new_surface, [this](void* data) {
+        auto* xs = static_cast<wlr_xwayland_surface*>(data);
+        windows.push_back(std::make_unique<XwaylandWindow>(*this, xs));
+        XwaylandWindow* w = windows.back().get();
+        auto destroy = std::make_unique<Listener>();
+        Listener* l = destroy.get();
+        destroy_listeners_.push_back(std::move(destroy));
+        l->connect(&xs->events.destroy, [this, w, l](void*) {
+            windows.remove_if([w](const auto& x) { return x.get() == w; });
+            destroy_listeners_.remove_if([l](const auto& x) { return x.get() == l; });
+        });
+    });
+}
+
+XwaylandShell::~XwaylandShell() {
+    destroy_listeners_.clear();
+    windows.clear();
+    new_surface_.disconnect();
+    ready_.disconnect();
+    if (xwayland_) wlr_xwayland_destroy(xwayland_);
+}
+
+} // namespace bubbles

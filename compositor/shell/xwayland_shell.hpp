@@ -1,0 +1,66 @@
+// Xwayland: each managed X11 window becomes a bubble; override-redirect windows (menus,
+// tooltips) are drawn inside the bubble of the window they belong to.
+#pragma once
+
+#include "compositor/bubble/content.hpp"
+#include "compositor/util/listener.hpp"
+#include "surface_tracker.hpp"
+
+#include <list>
+#include <memory>
+
+namespace bubbles {
+
+class Server;
+class XwaylandShell;
+
+class XwaylandWindow final : public Content {
+public:
+    XwaylandWindow(XwaylandShell& shell, wlr_xwayland_surface* xsurface);
+    ~XwaylandWindow() override;
+
+    const char* kind() const override { return "xwayland"; }
+    std::string app_id() const override;
+    std::string title() const override;
+    wlr_surface* surface() const override { return xsurface_->surface; }
+    wlr_box geometry() const override;
+    void for_each_surface(const SurfaceVisitor& visit) const override;
+    wlr_surface* surface_at(double x, double y, double& sx, double& sy) const override;
+    void set_activated(bool activated) override;
+    void close() override;
+    void configure(int width, int height) override;
+
+    wlr_xwayland_surface* xsurface() const { return xsurface_; }
+    bool override_redirect() const { return xsurface_->override_redirect; }
+    bool mapped() const { return mapped_; }
+    // The managed window an override-redirect one is drawn in.
+    XwaylandWindow* owner = nullptr;
+
+private:
+    void handle_map();
+    void handle_unmap();
+
+    XwaylandShell& shell_;
+    wlr_xwayland_surface* xsurface_;
+    bool mapped_ = false;
+    std::unique_ptr<SurfaceTracker> tracker_;
+    Listener map_, unmap_, request_configure_, set_title_, request_activate_;
+};
+
+class XwaylandShell {
+public:
+    explicit XwaylandShell(Server& server);
+    ~XwaylandShell();
+    bool ok() const { return xwayland_ != nullptr; }
+
+    Server& server;
+    std::list<std::unique_ptr<XwaylandWindow>> windows;
+    XwaylandWindow* last_focused = nullptr;
+
+private:
+    wlr_xwayland* xwayland_;
+    std::list<std::unique_ptr<Listener>> destroy_listeners_;
+    Listener ready_, new_surface_;
+};
+
+} // namespace bubbles

@@ -1,0 +1,59 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<protocol name="bubbles_control_unstable_v1">
+  <copyright>
+    Copyright the bubbles authors. MIT licence.
+  </copyright>
+  <interface name="zbubbles_control_v1" version="1">
+    <description summary="drive and inspect a bubbles compositor">
+      The compositor's programming interface: bubblectl, tests and scripts use it. Every
+      request answers through a result object of its own, so a request that fails (an
+      unknown bubble, a bad argument) reports an error there and the client stays connected.
+      Answers are JSON documents; they may be longer than one Wayland message and arrive in
+      chunks.
+    </description>
+    <request name="destroy" type="destructor">
+      <description summary="release the control object"/>
+    </request>
+    <request name="list">
+      <description summary="every bubble, back to front">
+        The answer is a JSON array with one object per bubble: id, app_id, title, pose,
+        rect, shape, vdelta, mode and outline (in table coordinates).
+      </description>
+      <arg name="result" type="new_id" interface="zbubbles_control_result_v1"/>
+    </request>
+    <request name="map_point">
+      <description summary="a table point to the content under it">
+        The answer is a JSON object with the bubble id, the region (S, C or none), and the
+        surface-local point of the client, or null where the point is off the bubble.
+      </description>
+      <arg name="result" type="new_id" interface="zbubbles_control_result_v1"/>
+      <arg name="bubble" type="uint"/>
+      <arg name="x" type="fixed"/>
+      <arg name="y" type="fixed"/>
+    </request>
+  </interface>
+
+  <interface name="zbubbles_control_result_v1" version="1">
+    <description summary="the answer to one control request">
+      Zero or more data events, then exactly one of done or failed; the compositor destroys
+      the object after that.
+    </description>
+    <event name="data">
+      <description summary="the next chunk of the JSON answer"/>
+      <arg name="chunk" type="string"/>
+    </event>
+    <event name="done">
+      <description summary="the answer is complete"/>
+    </event>
+    <enum name="error">
+      <entry name="unknown_bubble" value="1"/>
+      <entry name="invalid_argument" value="2"/>
+      <entry name="failed" value="3"/>
+    </enum>
+    <event name="failed">
+      <description summary="the request failed"/>
+      <arg name="code" type="uint" enum="error"/>
+      <arg name="message" type="string"/>
+    </event>
+  </interface>
+</protocol>

@@ -1,0 +1,31 @@
+# Protocol code: the XML that bubbles owns or carries, and the system protocols whose headers
+# wlroots' own headers include.
+wayland_scanner = find_program(dependency('wayland-scanner', native : true).get_variable('wayland_scanner'))
+wl_protocol_dir = dependency('wayland-protocols').get_variable('pkgdatadir')
+
+server_protocols = {
+  'xdg-shell' : wl_protocol_dir / 'stable/xdg-shell/xdg-shell.xml',
+  'pointer-constraints-unstable-v1' : wl_protocol_dir / 'unstable/pointer-constraints/pointer-constraints-unstable-v1.xml',
+  'wlr-layer-shell-unstable-v1' : files('wlr-layer-shell-unstable-v1.xml')[0],
+  'bubbles-control-unstable-v1' : files('bubbles-control-unstable-v1.xml')[0],
+}
+
+server_protocol_sources = []
+foreach name, xml : server_protocols
+  server_protocol_sources += custom_target(name + '-server-header',
+    input : xml, output : name + '-protocol.h',
+    command : [wayland_scanner, 'server-header', '@INPUT@', '@OUTPUT@'])
+endforeach
+# Only the project's own protocol needs its interface code here; wlroots carries the rest.
+server_protocol_sources += custom_target('bubbles-control-server-code',
+  input : 'bubbles-control-unstable-v1.xml', output : 'bubbles-control-unstable-v1-protocol.c',
+  command : [wayland_scanner, 'private-code', '@INPUT@', '@OUTPUT@'])
+
+client_protocol_sources = [
+  custom_target('bubbles-control-client-header',
+    input : 'bubbles-control-unstable-v1.xml', output : 'bubbles-control-unstable-v1-client-protocol.h',
+    command : [wayland_scanner, 'client-header', '@INPUT@', '@OUTPUT@']),
+  custom_target('bubbles-control-client-code',
+    input : 'bubbles-control-unstable-v1.xml', output : 'bubbles-control-unstable-v1-client-protocol.c',
+    command : [wayland_scanner, 'private-code', '@INPUT@', '@OUTPUT@']),
+]
