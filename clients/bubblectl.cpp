@@ -69,6 +69,12 @@ void print_human(const std::string& command, const nlohmann::json& doc) {
                         b["title"].get<std::string>().substr(0, 30).c_str(),
                         b["pose"]["x"].get<double>(), b["pose"]["y"].get<double>());
         }
+    } else if (command == "map-surface") {
+        if (doc.is_null())
+            std::printf("outside the content\n");
+        else
+            std::printf("%s: table (%.2f, %.2f)\n", doc["region"].get<std::string>().c_str(),
+                        doc["x"].get<double>(), doc["y"].get<double>());
     } else if (command == "map") {
         if (doc.is_null())
             std::printf("off the bubble\n");
@@ -98,7 +104,8 @@ int main(int argc, char** argv) {
         return 2;
     }
     const std::string& command = args[0];
-    if (!(command == "list" && args.size() == 1) && !(command == "map" && args.size() == 4)) {
+    const bool mapping = command == "map" || command == "map-surface";
+    if (!(command == "list" && args.size() == 1) && !(mapping && args.size() == 4)) {
         std::fprintf(stderr, "bubblectl: unknown command or wrong arguments: %s\n",
                      command.c_str());
         usage(stderr);
@@ -106,7 +113,7 @@ int main(int argc, char** argv) {
     }
     unsigned long id = 0;
     double x = 0, y = 0;
-    if (command == "map") {
+    if (mapping) {
         char* end = nullptr;
         id = std::strtoul(args[1].c_str(), &end, 10);
         if (!end || *end || !parse_double(args[2].c_str(), x) ||
@@ -133,11 +140,16 @@ int main(int argc, char** argv) {
     }
 
     Answer answer;
-    zbubbles_control_result_v1* result =
-        command == "list"
-            ? zbubbles_control_v1_list(globals.control)
-            : zbubbles_control_v1_map_point(globals.control, static_cast<uint32_t>(id),
-                                            wl_fixed_from_double(x), wl_fixed_from_double(y));
+    zbubbles_control_result_v1* result = nullptr;
+    if (command == "list")
+        result = zbubbles_control_v1_list(globals.control);
+    else if (command == "map")
+        result = zbubbles_control_v1_map_point(globals.control, static_cast<uint32_t>(id),
+                                               wl_fixed_from_double(x), wl_fixed_from_double(y));
+    else
+        result =
+            zbubbles_control_v1_map_surface_point(globals.control, static_cast<uint32_t>(id),
+                                                  wl_fixed_from_double(x), wl_fixed_from_double(y));
     zbubbles_control_result_v1_add_listener(result, &result_listener, &answer);
     while (!answer.finished)
         if (wl_display_dispatch(display) < 0) {

@@ -115,6 +115,8 @@ int main(int argc, char** argv) {
         wl_event_loop_add_signal(server.loop, SIGHUP, on_signal, &server),
     };
     std::printf("WAYLAND_DISPLAY=%s\n", server.socket().c_str());
+    if (const char* x = std::getenv("DISPLAY"); x && server.xwayland)
+        std::printf("DISPLAY=%s\n", x);
     std::fflush(stdout);
     wlr_log(WLR_INFO, "running on WAYLAND_DISPLAY=%s", server.socket().c_str());
 

@@ -31,6 +31,17 @@
       <arg name="x" type="fixed"/>
       <arg name="y" type="fixed"/>
     </request>
+    <request name="map_surface_point">
+      <description summary="a point of the client's main surface to the table">
+        The forward mapping: surface-local coordinates through the warp and the pose. The
+        answer is a JSON object with the bubble id, the region (S or C) and the table point,
+        or null where the point is outside the bubble's content.
+      </description>
+      <arg name="result" type="new_id" interface="zbubbles_control_result_v1"/>
+      <arg name="bubble" type="uint"/>
+      <arg name="x" type="fixed"/>
+      <arg name="y" type="fixed"/>
+    </request>
   </interface>
 
   <interface name="zbubbles_control_result_v1" version="1">

@@ -21,11 +21,19 @@ server_protocol_sources += custom_target('bubbles-control-server-code',
   input : 'bubbles-control-unstable-v1.xml', output : 'bubbles-control-unstable-v1-protocol.c',
   command : [wayland_scanner, 'private-code', '@INPUT@', '@OUTPUT@'])
 
-client_protocol_sources = [
-  custom_target('bubbles-control-client-header',
-    input : 'bubbles-control-unstable-v1.xml', output : 'bubbles-control-unstable-v1-client-protocol.h',
-    command : [wayland_scanner, 'client-header', '@INPUT@', '@OUTPUT@']),
-  custom_target('bubbles-control-client-code',
-    input : 'bubbles-control-unstable-v1.xml', output : 'bubbles-control-unstable-v1-client-protocol.c',
-    command : [wayland_scanner, 'private-code', '@INPUT@', '@OUTPUT@']),
-]
+# Client code: bubblectl's control protocol, and the virtual pointer of the test clients.
+client_protocols = {
+  'bubbles-control-unstable-v1' : 'bubbles-control-unstable-v1.xml',
+  'wlr-virtual-pointer-unstable-v1' : 'wlr-virtual-pointer-unstable-v1.xml',
+}
+client_protocol_code = {}
+foreach name, xml : client_protocols
+  client_protocol_code += {name : [
+    custom_target(name + '-client-header', input : xml, output : name + '-client-protocol.h',
+      command : [wayland_scanner, 'client-header', '@INPUT@', '@OUTPUT@']),
+    custom_target(name + '-client-code', input : xml, output : name + '-client-protocol.c',
+      command : [wayland_scanner, 'private-code', '@INPUT@', '@OUTPUT@']),
+  ]}
+endforeach
+client_protocol_sources = client_protocol_code['bubbles-control-unstable-v1']
+virtual_pointer_client_sources = client_protocol_code['wlr-virtual-pointer-unstable-v1']

@@ -16,3 +16,24 @@ test('warp-cli', warp_cli_test_exe, suite : 'warp', timeout : 300,
     'WARP_VIZ=' + warp_viz.full_path(),
   ],
   depends : [warp_tool, warp_bench, warp_viz])
+
+# The real compositor, headless on pixman, with real clients.
+gtk_dep = dependency('gtk+-3.0', include_type : 'system')
+gtk_buttons = executable('gtk-buttons', 'clients/gtk_buttons.c', dependencies : [gtk_dep],
+  c_args : ['-Wno-pedantic'])
+pointer_script = executable('pointer-script', 'clients/pointer_script.c', virtual_pointer_client_sources,
+  dependencies : [wayland_client_dep])
+
+compositor_test_exe = executable('compositor-tests',
+  'compositor/harness.cpp', 'compositor/picture_checks.cpp',
+  'compositor/test_clients.cpp', 'compositor/test_input.cpp',
+  dependencies : [gtest_dep, json_dep, cairo_dep])
+test('compositor', compositor_test_exe, suite : 'compositor', timeout : 600, is_parallel : false,
+  env : [
+    'BUBBLES=' + bubbles_exe.full_path(),
+    'BUBBLECTL=' + bubblectl.full_path(),
+    'GTK_BUTTONS=' + gtk_buttons.full_path(),
+    'POINTER_SCRIPT=' + pointer_script.full_path(),
+    'BUBBLES_ARTEFACTS=' + meson.current_build_dir() / 'artefacts',
+  ],
+  depends : [bubbles_exe, bubblectl, gtk_buttons, pointer_script])

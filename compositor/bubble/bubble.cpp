@@ -68,8 +68,23 @@ ContentHit Bubble::hit(const warp::Vec2& table) const {
     const auto content = inverse_->content_at(uv);
     if (!content) return h;
     h.content = *content;
+    h.surface = geometry_->surface_point(*content);
     h.region = geometry_->S.contains(uv) ? BubbleRegion::focus : BubbleRegion::context;
     return h;
+}
+
+std::optional<warp::Vec2> Bubble::table_point(const warp::Vec2& surface_content) const {
+    if (!warp_) return std::nullopt;
+    const auto uv = warp_->mesh.forward(surface_content + geometry_->focus_offset);
+    if (!uv) return std::nullopt;
+    return content_to_table().apply(*uv);
+}
+
+BubbleRegion Bubble::region_of_content(const warp::Vec2& surface_content) const {
+    if (!warp_) return BubbleRegion::none;
+    const warp::Vec2 p = surface_content + geometry_->focus_offset;
+    if (!geometry_->R.contains(p)) return BubbleRegion::none;
+    return geometry_->S.contains(p) ? BubbleRegion::focus : BubbleRegion::context;
 }
 
 warp::Polygon Bubble::outline_table() const {

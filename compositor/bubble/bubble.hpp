@@ -17,7 +17,8 @@ enum class BubbleRegion { none, focus, context };
 
 struct ContentHit {
     BubbleRegion region = BubbleRegion::none;
-    warp::Vec2 content = warp::Vec2::Zero(); // content coordinates
+    warp::Vec2 content = warp::Vec2::Zero(); // the mesh's content frame
+    warp::Vec2 surface = warp::Vec2::Zero(); // the same less the focus offset: the client's frame
 };
 
 class Bubble {
@@ -46,6 +47,10 @@ public:
 
     // Inverse mapping for input: table → pose⁻¹ → M⁻¹ → content coordinates.
     ContentHit hit(const warp::Vec2& table) const;
+    // The forward mapping for a point of the content (texture) frame: focus offset, M, pose.
+    // None outside R.
+    std::optional<warp::Vec2> table_point(const warp::Vec2& surface_content) const;
+    BubbleRegion region_of_content(const warp::Vec2& surface_content) const;
     // ∂C₂ in table coordinates.
     warp::Polygon outline_table() const;
     // The table box that the bubble covers (empty without a warp).

@@ -75,32 +75,21 @@ std::string int_in(const Words& w, int lo, int hi, int& out) {
     return {};
 }
 
+// A keyboard setting that is one word (an XKB layout, variant, option list or model).
+Directive keyboard_word(std::string KeyboardConfig::*field) {
+    return [field](Config& c, const Words& w, const std::string&) {
+        if (auto e = want_args(w, 1); !e.empty()) return e;
+        c.keyboard.*field = w[1];
+        return std::string();
+    };
+}
+
 const std::map<std::string, Directive>& directives() {
     static const std::map<std::string, Directive> table = {
-        {"keyboard-layout",
-         [](Config& c, const Words& w, const std::string&) {
-             if (auto e = want_args(w, 1); !e.empty()) return e;
-             c.keyboard.layout = w[1];
-             return std::string();
-         }},
-        {"keyboard-variant",
-         [](Config& c, const Words& w, const std::string&) {
-             if (auto e = want_args(w, 1); !e.empty()) return e;
-             c.keyboard.variant = w[1];
-             return std::string();
-         }},
-        {"keyboard-options",
-         [](Config& c, const Words& w, const std::string&) {
-             if (auto e = want_args(w, 1); !e.empty()) return e;
-             c.keyboard.options = w[1];
-             return std::string();
-         }},
-        {"keyboard-model",
-         [](Config& c, const Words& w, const std::string&) {
-             if (auto e = want_args(w, 1); !e.empty()) return e;
-             c.keyboard.model = w[1];
-             return std::string();
-         }},
+        {"keyboard-layout", keyboard_word(&KeyboardConfig::layout)},
+        {"keyboard-variant", keyboard_word(&KeyboardConfig::variant)},
+        {"keyboard-options", keyboard_word(&KeyboardConfig::options)},
+        {"keyboard-model", keyboard_word(&KeyboardConfig::model)},
         {"repeat-rate",
          [](Config& c, const Words& w, const std::string&) {
              return int_in(w, 0, 1000, c.keyboard.repeat_rate);

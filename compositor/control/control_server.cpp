@@ -43,6 +43,18 @@ ControlServer* control_of(wl_resource* resource) {
     return static_cast<ControlServer*>(wl_resource_get_user_data(resource));
 }
 
+// Both directions of point mapping answer the same way: JSON, or an unknown bubble.
+template <bool (ControlServer::*query)(uint32_t, double, double, std::string&) const>
+void map_request(wl_client* client, wl_resource* resource, uint32_t id, uint32_t bubble,
+                 wl_fixed_t x, wl_fixed_t y) {
+    std::string text;
+    const uint32_t version = static_cast<uint32_t>(wl_resource_get_version(resource));
+    if ((control_of(resource)->*query)(bubble, wl_fixed_to_double(x), wl_fixed_to_double(y), text))
+        answer(client, version, id, &text, 0, "");
+    else
+        answer(client, version, id, nullptr, ZBUBBLES_CONTROL_RESULT_V1_ERROR_UNKNOWN_BUBBLE, text);
+}
+
 const struct zbubbles_control_v1_interface control_impl = {
     .destroy = [](wl_client*, wl_resource* resource) { wl_resource_destroy(resource); },
     .list =
@@ -51,18 +63,8 @@ const struct zbubbles_control_v1_interface control_impl = {
             answer(client, static_cast<uint32_t>(wl_resource_get_version(resource)), id, &text, 0,
                    "");
         },
-    .map_point =
-        [](wl_client* client, wl_resource* resource, uint32_t id, uint32_t bubble, wl_fixed_t x,
-           wl_fixed_t y) {
-            std::string text;
-            const uint32_t version = static_cast<uint32_t>(wl_resource_get_version(resource));
-            if (control_of(resource)->map_json(bubble, wl_fixed_to_double(x), wl_fixed_to_double(y),
-                                               text))
-                answer(client, version, id, &text, 0, "");
-            else
-                answer(client, version, id, nullptr,
-                       ZBUBBLES_CONTROL_RESULT_V1_ERROR_UNKNOWN_BUBBLE, text);
-        },
+    .map_point = map_request<&ControlServer::map_json>,
+    .map_surface_point = map_request<&ControlServer::map_surface_json>,
 };
 
 } // namespace
@@ -137,13 +139,33 @@ bool ControlServer::map_json(uint32_t id, double x, double y, std::string& out) 
         return true;
     }
     const wlr_box geo = b->content().geometry();
-    const warp::Vec2 surface = b->geometry().surface_point(hit.content);
+    const warp::Vec2& surface = hit.surface;
     out = json{{"bubble", id},
                {"region", region_name(hit.region)},
                {"x", surface.x() + geo.x},
                {"y", surface.y() + geo.y},
                {"content_x", hit.content.x()},
                {"content_y", hit.content.y()}}
+              .dump();
+    return true;
+}
+
+bool ControlServer::map_surface_json(uint32_t id, double x, double y, std::string& out) const {
+    const Bubble* b = server_.find_bubble(id);
+    if (!b) {
+        out = "no bubble " + std::to_string(id);
+        return false;
+    }
+    const wlr_box geo = b->content().geometry();
+    const auto table = b->table_point({x - geo.x, y - geo.y});
+    if (!table) {
+        out = "null";
+        return true;
+    }
+    out = json{{"bubble", id},
+               {"region", region_name(b->region_of_content({x - geo.x, y - geo.y}))},
+               {"x", table->x()},
+               {"y", table->y()}}
               .dump();
     return true;
 }

@@ -20,6 +20,8 @@ public:
     // Null (the JSON literal) when the point is off the bubble; an error message when the
     // bubble does not exist.
     bool map_json(uint32_t id, double x, double y, std::string& out) const;
+    // The other direction: a surface-local point to the table.
+    bool map_surface_json(uint32_t id, double x, double y, std::string& out) const;
 
 private:
     static void bind(wl_client* client, void* data, uint32_t version, uint32_t id);

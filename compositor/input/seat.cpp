@@ -14,6 +14,7 @@ struct Seat::Keyboard {
         , virtual_device(is_virtual) {
         wlr_keyboard* kb = dev->keyboard;
         modifiers.connect(&kb->events.modifiers, [this](void*) {
+            if (!device->keyboard->keymap) return;
             wlr_seat_set_keyboard(seat.wlr, device);
             wlr_seat_keyboard_notify_modifiers(seat.wlr, &device->keyboard->modifiers);
         });
@@ -130,8 +131,8 @@ Seat::Seat(Server& server)
         const ContentHit h = it->second->hit({lx, ly});
         if (h.region == BubbleRegion::none) return;
         const wlr_box geo = it->second->content().geometry();
-        wlr_seat_touch_notify_motion(wlr, ev->time_msec, ev->touch_id, h.content.x() + geo.x,
-                                     h.content.y() + geo.y);
+        wlr_seat_touch_notify_motion(wlr, ev->time_msec, ev->touch_id, h.surface.x() + geo.x,
+                                     h.surface.y() + geo.y);
     });
     touch_up_.connect(&cursor->events.touch_up, [this](void* data) {
         auto* ev = static_cast<wlr_event_touch_up*>(data);
@@ -227,10 +228,15 @@ void Seat::add_keyboard(wlr_input_device* device, bool virtual_device) {
         wlr_keyboard_set_repeat_info(device->keyboard, c.repeat_rate, c.repeat_delay);
     }
     k->destroy.connect(&device->events.destroy, [this, k](void*) {
-        keyboards_.remove_if([k](const auto& x) { return x.get() == k; });
-        update_capabilities();
+        // This handler lives in k, which the removal destroys: nothing captured after it.
+        Seat* self = this;
+        self->keyboards_.remove_if([k](const auto& x) { return x.get() == k; });
+        self->update_capabilities();
     });
-    wlr_seat_set_keyboard(wlr, device);
+    // A keyboard becomes the seat's only once it has a keymap: wlroots would otherwise hand
+    // clients an invalid keymap fd, and libwayland then drops every later event to them. A
+    // virtual keyboard sets its keymap before its first key, and the key makes it current.
+    if (device->keyboard->keymap) wlr_seat_set_keyboard(wlr, device);
     update_capabilities();
 }
 
@@ -244,8 +250,10 @@ void Seat::apply_keyboard_config() {
 }
 
 void Seat::update_capabilities() {
-    uint32_t caps = WL_SEAT_CAPABILITY_POINTER; // the cursor exists even without a mouse
-    if (!keyboards_.empty()) caps |= WL_SEAT_CAPABILITY_KEYBOARD;
+    // Pointer and keyboard are always offered, even with no device plugged in: a client
+    // that lost its wl_keyboard when the last keyboard went would miss the first keys of the
+    // next one (a virtual keyboard types at once), and the cursor exists without a mouse.
+    uint32_t caps = WL_SEAT_CAPABILITY_POINTER | WL_SEAT_CAPABILITY_KEYBOARD;
     if (has_touch_) caps |= WL_SEAT_CAPABILITY_TOUCH;
     wlr_seat_set_capabilities(wlr, caps);
 }
@@ -257,7 +265,7 @@ InputTarget Seat::target_at(const warp::Vec2& table) const {
     ContentHit hit;
     if (Bubble* b = server_.bubble_at(table, &hit)) {
         t.bubble = b;
-        t.surface = b->content().surface_at(hit.content.x(), hit.content.y(), t.sx, t.sy);
+        t.surface = b->content().surface_at(hit.surface.x(), hit.surface.y(), t.sx, t.sy);
         if (t.surface) return t;
         // On the bubble but not on a surface (an input region): nothing takes the point,
         // and nothing beneath it either.

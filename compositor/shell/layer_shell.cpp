@@ -30,10 +30,12 @@ LayerShell::LayerShell(Server& server)
         l->map.connect(&surface->events.map, [this](void*) { server_.damage_whole(); });
         l->unmap.connect(&surface->events.unmap, [this](void*) { server_.damage_whole(); });
         l->destroy.connect(&surface->events.destroy, [this, l](void*) {
+            // This handler lives in l, which the removal destroys: nothing captured after it.
+            LayerShell* self = this;
             wlr_output* out = l->surface->output;
-            layers_.remove_if([l](const auto& x) { return x.get() == l; });
-            server_.damage_whole();
-            if (out) arrange(out);
+            self->layers_.remove_if([l](const auto& x) { return x.get() == l; });
+            self->server_.damage_whole();
+            if (out) self->arrange(out);
         });
     });
 }

@@ -41,7 +41,8 @@ private:
     };
     static void notify(wl_listener* listener, void* data) {
         // A handler may destroy its owner (a destroy signal usually does): nothing of this
-        // object is touched after the call.
+        // object is touched after the call, and a handler that destroys its own Listener
+        // must copy what it still needs (its captures die with it) before doing so.
         reinterpret_cast<Link*>(listener)->owner->handler_(data);
     }
     Link link_{};

@@ -1,0 +1,320 @@
+#include "harness.hpp"
+
+#include <cairo.h>
+
+#include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+namespace bubbles::test {
+
+namespace fs = std::filesystem;
+
+void sleep_for(double seconds) {
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+}
+
+std::string tool(const char* env_name, const char* fallback) {
+    const char* v = std::getenv(env_name);
+    return v && *v ? v : fallback;
+}
+
+std::string artefact_dir() {
+    const std::string dir = tool("BUBBLES_ARTEFACTS", "artefacts");
+    fs::create_directories(dir);
+    return dir;
+}
+
+namespace {
+
+std::string read_file(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+int log_counter = 0;
+
+} // namespace
+
+Process::Process(const std::string& command, const std::vector<std::string>& env,
+                 const std::string& log_prefix) {
+    const std::string base =
+        log_prefix + "-" + std::to_string(getpid()) + "-" + std::to_string(++log_counter);
+    out_path_ = base + ".out";
+    err_path_ = base + ".err";
+    pid_ = fork();
+    if (pid_ == 0) {
+        setpgid(0, 0);
+        for (const auto& kv : env) putenv(strdup(kv.c_str()));
+        const int out = open(out_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        const int err = open(err_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        const int in = open("/dev/null", O_RDONLY);
+        dup2(in, 0);
+        dup2(out, 1);
+        dup2(err, 2);
+        execl("/bin/sh", "/bin/sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    setpgid(pid_, pid_);
+}
+
+Process::~Process() {
+    if (alive()) {
+        signal(SIGTERM);
+        if (!wait(3)) {
+            signal(SIGKILL);
+            wait(3);
+        }
+    }
+    // Whatever the shell left behind in the group goes too.
+    kill(-pid_, SIGKILL);
+    if (!keep_logs) {
+        std::error_code ec;
+        fs::remove(out_path_, ec);
+        fs::remove(err_path_, ec);
+    }
+}
+
+bool Process::alive() {
+    if (status_) return false;
+    int st = 0;
+    const pid_t r = waitpid(pid_, &st, WNOHANG);
+    if (r == pid_) {
+        status_ = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+        return false;
+    }
+    return r == 0;
+}
+
+void Process::signal(int sig) const {
+    kill(-pid_, sig);
+}
+
+std::optional<int> Process::wait(double seconds) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (alive()) {
+        if (std::chrono::steady_clock::now() > end) return std::nullopt;
+        sleep_for(0.02);
+    }
+    return status_;
+}
+
+std::string Process::out() const {
+    return read_file(out_path_);
+}
+std::string Process::err() const {
+    return read_file(err_path_);
+}
+
+std::optional<Image> Image::load_png(const std::string& path) {
+    cairo_surface_t* s = cairo_image_surface_create_from_png(path.c_str());
+    if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
+        cairo_surface_destroy(s);
+        return std::nullopt;
+    }
+    cairo_surface_flush(s);
+    Image img;
+    img.width = cairo_image_surface_get_width(s);
+    img.height = cairo_image_surface_get_height(s);
+    const int stride = cairo_image_surface_get_stride(s);
+    const unsigned char* data = cairo_image_surface_get_data(s);
+    img.pixels.resize(static_cast<size_t>(img.width) * img.height);
+    for (int y = 0; y < img.height; ++y)
+        std::memcpy(&img.pixels[static_cast<size_t>(y) * img.width],
+                    data + static_cast<ptrdiff_t>(y) * stride, static_cast<size_t>(img.width) * 4);
+    cairo_surface_destroy(s);
+    return img;
+}
+
+Session::Session(const std::string& config_text, const std::vector<std::string>& args) {
+    char tmpl[] = "/tmp/bubbles-test-XXXXXX";
+    runtime_dir = mkdtemp(tmpl);
+    chmod(runtime_dir.c_str(), 0700);
+    std::string command = tool("BUBBLES", "bubbles");
+    if (!config_text.empty()) {
+        config_path = runtime_dir + "/config";
+        std::ofstream(config_path) << config_text;
+        command += " -c " + config_path;
+    }
+    for (const auto& a : args) command += " " + a;
+    compositor_ = std::make_unique<Process>(command, env(), artefact_dir() + "/bubbles");
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(15);
+    while (std::chrono::steady_clock::now() < end && compositor_->alive()) {
+        const std::string out = compositor_->out();
+        const size_t at = out.find("WAYLAND_DISPLAY=");
+        if (at != std::string::npos && out.find('\n', at) != std::string::npos) {
+            wayland_display = out.substr(at + 16, out.find('\n', at) - at - 16);
+            const size_t x = out.find("DISPLAY=:");
+            if (x != std::string::npos) x_display = out.substr(x + 8, out.find('\n', x) - x - 8);
+            break;
+        }
+        sleep_for(0.02);
+    }
+}
+
+Session::~Session() {
+    clients_.clear();
+    compositor_.reset();
+    std::error_code ec;
+    fs::remove_all(runtime_dir, ec);
+}
+
+std::vector<std::string> Session::env() const {
+    std::vector<std::string> e = {
+        "XDG_RUNTIME_DIR=" + runtime_dir,
+        "WLR_BACKENDS=headless",
+        "WLR_RENDERER=pixman",
+        "WLR_LIBINPUT_NO_DEVICES=1",
+        "XDG_CONFIG_HOME=" + runtime_dir + "/config-home",
+        "LIBGL_ALWAYS_SOFTWARE=1",
+        "GDK_BACKEND=wayland",
+        "NO_AT_BRIDGE=1",
+    };
+    if (!wayland_display.empty()) e.push_back("WAYLAND_DISPLAY=" + wayland_display);
+    if (!x_display.empty()) e.push_back("DISPLAY=" + x_display);
+    return e;
+}
+
+Process& Session::spawn(const std::string& command) {
+    clients_.push_back(std::make_unique<Process>(command, env(), artefact_dir() + "/client"));
+    return *clients_.back();
+}
+
+CommandResult Session::run(const std::string& command, double timeout_seconds) {
+    Process p(command, env(), artefact_dir() + "/run");
+    p.keep_logs = false;
+    CommandResult r;
+    if (auto st = p.wait(timeout_seconds)) r.status = *st;
+    r.out = p.out();
+    r.err = p.err();
+    return r;
+}
+
+json Session::list() {
+    const CommandResult r = run(tool("BUBBLECTL", "bubblectl") + " list --json", 10);
+    if (r.status != 0) return json::array();
+    const json doc = json::parse(r.out, nullptr, false);
+    return doc.is_discarded() ? json::array() : doc;
+}
+
+std::optional<json> Session::wait_list(const std::function<bool(const json&)>& pred,
+                                       double seconds) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    do {
+        json l = list();
+        if (pred(l)) return l;
+        sleep_for(0.1);
+    } while (std::chrono::steady_clock::now() < end);
+    return std::nullopt;
+}
+
+std::optional<json> Session::wait_bubble(const std::string& app_id, double seconds) {
+    std::optional<json> found;
+    wait_list(
+        [&](const json& l) {
+            for (const auto& b : l)
+                if (b["app_id"].get<std::string>().find(app_id) != std::string::npos &&
+                    b["outline"].is_array()) {
+                    found = b;
+                    return true;
+                }
+            return false;
+        },
+        seconds);
+    return found;
+}
+
+std::optional<json> Session::map(uint32_t id, double x, double y) {
+    std::ostringstream cmd;
+    cmd << tool("BUBBLECTL", "bubblectl") << " map " << id << " " << x << " " << y << " --json";
+    const CommandResult r = run(cmd.str(), 10);
+    if (r.status != 0) return std::nullopt;
+    const json doc = json::parse(r.out, nullptr, false);
+    if (doc.is_discarded()) return std::nullopt;
+    return doc;
+}
+
+std::optional<Image> Session::screenshot(const std::string& name) {
+    const std::string path = artefact_dir() + "/" + name + ".png";
+    const CommandResult r = run("grim '" + path + "'", 20);
+    if (r.status != 0) return std::nullopt;
+    return Image::load_png(path);
+}
+
+std::optional<Image> Session::settled_screenshot(const std::string& name, double seconds) {
+    std::optional<Image> last = screenshot(name);
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < end) {
+        sleep_for(0.4);
+        std::optional<Image> next = screenshot(name);
+        if (last && next && last->pixels == next->pixels) return next;
+        last = std::move(next);
+    }
+    return last;
+}
+
+CommandResult Session::pointer(const std::string& steps) {
+    std::ostringstream cmd;
+    cmd << tool("POINTER_SCRIPT", "pointer-script") << " " << table_width << " " << table_height
+        << " " << steps;
+    return run(cmd.str(), 10);
+}
+
+void Session::move_pointer(double x, double y) {
+    std::ostringstream steps;
+    steps << "move " << std::lround(x) << " " << std::lround(y);
+    pointer(steps.str());
+}
+
+void Session::click(int button) {
+    pointer("click " + std::to_string(button));
+}
+
+std::vector<Point> polygon_of(const json& points) {
+    std::vector<Point> out;
+    for (const auto& p : points) out.emplace_back(p[0].get<double>(), p[1].get<double>());
+    return out;
+}
+
+bool polygon_contains(const std::vector<Point>& poly, double x, double y) {
+    bool inside = false;
+    for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+        const auto [xi, yi] = poly[i];
+        const auto [xj, yj] = poly[j];
+        if ((yi > y) != (yj > y) && x < (xj - xi) * (y - yi) / (yj - yi) + xi) inside = !inside;
+    }
+    return inside;
+}
+
+double distance_to_polygon(const std::vector<Point>& poly, double x, double y) {
+    double best = INFINITY;
+    for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+        const auto [ax, ay] = poly[j];
+        const auto [bx, by] = poly[i];
+        const double dx = bx - ax, dy = by - ay;
+        const double len2 = dx * dx + dy * dy;
+        double t = len2 > 0 ? ((x - ax) * dx + (y - ay) * dy) / len2 : 0;
+        t = std::clamp(t, 0.0, 1.0);
+        best = std::min(best, std::hypot(ax + t * dx - x, ay + t * dy - y));
+    }
+    return best;
+}
+
+Point pose_apply(const json& pose, double x, double y) {
+    const double s = pose["scale"].get<double>(), a = pose["rotation"].get<double>();
+    const double c = std::cos(a) * s, sn = std::sin(a) * s;
+    return {c * x - sn * y + pose["x"].get<double>(), sn * x + c * y + pose["y"].get<double>()};
+}
+
+} // namespace bubbles::test

@@ -1,0 +1,114 @@
+// Runs the real compositor headless (pixman) with real clients, for the integration tests:
+// processes in their own process groups, a private XDG_RUNTIME_DIR per session, bubblectl
+// for the compositor's state, grim for screenshots.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <sys/types.h>
+#include <vector>
+
+namespace bubbles::test {
+
+using nlohmann::json;
+
+struct CommandResult {
+    int status = -1; // exit status, or -1 when it did not finish in time
+    std::string out, err;
+};
+
+class Process {
+public:
+    Process(const std::string& command, const std::vector<std::string>& env,
+            const std::string& log_prefix);
+    ~Process();
+    Process(const Process&) = delete;
+    Process& operator=(const Process&) = delete;
+
+    pid_t pid() const { return pid_; }
+    bool alive();
+    void signal(int sig) const;
+    // Waits for the process to end; its exit status, or nullopt after the timeout.
+    std::optional<int> wait(double seconds);
+    std::string out() const;
+    std::string err() const;
+    // The logs are deleted with the process (short commands), or kept as artefacts.
+    bool keep_logs = true;
+
+private:
+    pid_t pid_ = -1;
+    std::optional<int> status_;
+    std::string out_path_, err_path_;
+};
+
+// A picture: 32-bit ARGB pixels read from a PNG.
+struct Image {
+    int width = 0, height = 0;
+    std::vector<uint32_t> pixels;
+    uint32_t at(int x, int y) const {
+        return pixels[static_cast<size_t>(y) * width + x] & 0xffffffu;
+    }
+    bool contains(int x, int y) const { return x >= 0 && y >= 0 && x < width && y < height; }
+    static std::optional<Image> load_png(const std::string& path);
+};
+
+class Session {
+public:
+    // Starts bubbles with the given configuration text (none when empty) and extra args.
+    explicit Session(const std::string& config_text = "",
+                     const std::vector<std::string>& args = {});
+    ~Session();
+
+    bool started() const { return !wayland_display.empty(); }
+    Process& compositor() { return *compositor_; }
+    // A client (or any command) in the session's environment.
+    Process& spawn(const std::string& command);
+    CommandResult run(const std::string& command, double timeout_seconds = 20);
+
+    json list();
+    // Polls until pred holds for the bubble list, or the timeout passes.
+    std::optional<json> wait_list(const std::function<bool(const json&)>& pred,
+                                  double seconds = 15);
+    // The first bubble whose app_id contains app_id, once it has a warp (waits for it).
+    std::optional<json> wait_bubble(const std::string& app_id, double seconds = 15);
+    std::optional<json> map(uint32_t id, double x, double y);
+    // A screenshot through grim, kept as a test artefact.
+    std::optional<Image> screenshot(const std::string& name);
+    // Waits until a screenshot stops changing (the clients have drawn).
+    std::optional<Image> settled_screenshot(const std::string& name, double seconds = 10);
+    // Runs steps of pointer-script (a virtual pointer): "move X Y click 272".
+    CommandResult pointer(const std::string& steps);
+    // Moves the pointer with the virtual-pointer protocol to a table point.
+    void move_pointer(double x, double y);
+    void click(int button = 0x110);
+
+    std::vector<std::string> env() const;
+    std::string runtime_dir, wayland_display, x_display, config_path;
+    int table_width = 1920, table_height = 1080;
+
+private:
+    std::unique_ptr<Process> compositor_;
+    std::vector<std::unique_ptr<Process>> clients_;
+};
+
+// The directory where screenshots and logs are kept.
+std::string artefact_dir();
+std::string tool(const char* env_name, const char* fallback);
+
+// Geometry on the table, for checking screenshots against outlines.
+using Point = std::pair<double, double>;
+std::vector<Point> polygon_of(const json& points);
+bool polygon_contains(const std::vector<Point>& poly, double x, double y);
+double distance_to_polygon(const std::vector<Point>& poly, double x, double y);
+// A pose applied to a content point, as the compositor does (scale, rotation, translation).
+Point pose_apply(const json& pose, double x, double y);
+
+void sleep_for(double seconds);
+
+} // namespace bubbles::test

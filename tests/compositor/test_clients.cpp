@@ -1,0 +1,80 @@
+// Real applications as bubbles: each opens, is drawn warped into a non-rectangular outline
+// (background outside, content inside, text in the focus shape), and its screenshot is kept.
+#include "harness.hpp"
+#include "picture_checks.hpp"
+
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+namespace bubbles::test {
+namespace {
+
+constexpr uint32_t background = 0x202830; // the compositor's default
+
+void expect_warped_picture(Session& s, const std::string& app_id, const std::string& shot,
+                           double min_detail, double settle_seconds = 6) {
+    const auto b = s.wait_bubble(app_id, 30);
+    ASSERT_TRUE(b) << app_id << " never became a bubble; compositor log:\n" << s.compositor().err();
+    const auto img = s.settled_screenshot(shot, settle_seconds);
+    ASSERT_TRUE(img) << "grim failed";
+    const BubblePicture p = check_bubble_picture(*img, *b, s.list(), background);
+    // Non-rectangular: the warp pulls R's corners in, and the screenshot shows background
+    // there.
+    EXPECT_EQ(p.corners_outside, 4);
+    ASSERT_GT(p.outside_samples, 200);
+    EXPECT_GE(p.outside_background, p.outside_samples * 99 / 100)
+        << "pixels of R outside the outline must be background: " << p.outside_background << "/"
+        << p.outside_samples;
+    ASSERT_GT(p.inside_samples, 1000);
+    EXPECT_GE(p.inside_content, p.inside_samples * 99 / 100)
+        << "pixels inside the outline must be content: " << p.inside_content << "/"
+        << p.inside_samples;
+    EXPECT_GE(p.focus_detail, p.focus_samples * min_detail)
+        << "the focus shape shows too little detail: " << p.focus_detail << "/" << p.focus_samples;
+}
+
+const char* text_lines =
+    "i=0; while [ $i -lt 80 ]; do i=$((i+1)); "
+    "echo \"line $i: The quick brown fox jumps over the lazy dog 0123456789\"; done; "
+    "exec sleep 600";
+
+TEST(Clients, FootIsAWarpedBubble) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    s.spawn(std::string("foot --app-id=foot-test sh -c '") + text_lines + "'");
+    expect_warped_picture(s, "foot-test", "foot", 0.03);
+}
+
+TEST(Clients, WestonTerminalIsAWarpedBubble) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    // weston-terminal runs a program without arguments: a script that prints the lines.
+    const std::string script = s.runtime_dir + "/lines.sh";
+    std::ofstream(script) << "#!/bin/sh\n" << text_lines << "\n";
+    chmod(script.c_str(), 0755);
+    s.spawn("weston-terminal --shell=" + script);
+    expect_warped_picture(s, "wayland-terminal", "weston-terminal", 0.0005);
+}
+
+TEST(Clients, GtkWidgetFactoryIsAWarpedBubble) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    s.spawn("gtk3-widget-factory");
+    // Its spinner never stops turning, so the picture never settles: a short wait.
+    expect_warped_picture(s, "gtk3-widget-factory", "gtk3-widget-factory", 0.05, 2);
+}
+
+TEST(Clients, XtermOverXwaylandIsAWarpedBubble) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    ASSERT_FALSE(s.x_display.empty()) << "no Xwayland display";
+    s.spawn(std::string("xterm -geometry 90x30 -e sh -c '") + text_lines + "'");
+    const auto b = s.wait_bubble("XTerm", 40);
+    ASSERT_TRUE(b) << s.compositor().err();
+    EXPECT_EQ((*b)["kind"], "xwayland");
+    expect_warped_picture(s, "XTerm", "xterm", 0.02);
+}
+
+} // namespace
+} // namespace bubbles::test

@@ -1,0 +1,236 @@
+// Input through the inverse warp: the virtual-pointer protocol moves the pointer to table
+// points, and real clients report where they were hit.
+#include "harness.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+
+namespace bubbles::test {
+namespace {
+
+struct Motion {
+    double x, y;
+};
+
+// The last "motion ... x: X, y: Y" line weston-eventdemo printed.
+std::optional<Motion> last_motion(const std::string& log) {
+    static const std::regex re(R"(motion time: \d+, x: ([-0-9.]+), y: ([-0-9.]+))");
+    std::optional<Motion> last;
+    for (std::sregex_iterator it(log.begin(), log.end(), re), end; it != end; ++it)
+        last = Motion{std::stod((*it)[1]), std::stod((*it)[2])};
+    return last;
+}
+
+// Table points on a bubble, sorted by the region bubblectl says they fall in.
+std::map<std::string, std::vector<Point>> sample_regions(Session& s, const json& b, int nx,
+                                                         int ny) {
+    std::map<std::string, std::vector<Point>> out;
+    const auto& bounds = b["bounds"];
+    const double x0 = bounds["x"].get<double>(), y0 = bounds["y"].get<double>();
+    const double w = bounds["width"].get<double>(), h = bounds["height"].get<double>();
+    for (int j = 1; j < ny; ++j)
+        for (int i = 1; i < nx; ++i) {
+            const double x = std::round(x0 + w * i / nx), y = std::round(y0 + h * j / ny);
+            const auto m = s.map(b["id"].get<uint32_t>(), x, y);
+            if (m && !m->is_null()) out[(*m)["region"].get<std::string>()].push_back({x, y});
+        }
+    return out;
+}
+
+TEST(Input, PointerReachesTheSurfacePointThatBubblectlPredicts) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    // Without its frame, so that every point of the surface is the demo's own widget.
+    Process& demo = s.spawn("stdbuf -oL weston-eventdemo --no-border --log-motion --log-button");
+    // Without its frame the demo sets no app_id; it is the session's only bubble.
+    const auto b = s.wait_bubble("", 30);
+    ASSERT_TRUE(b) << s.compositor().err();
+    const uint32_t id = (*b)["id"].get<uint32_t>();
+    auto regions = sample_regions(s, *b, 12, 10);
+    ASSERT_GE(regions["S"].size(), 4u);
+    ASSERT_GE(regions["C"].size(), 4u);
+
+    int checked = 0;
+    for (const std::string region : {"S", "C"}) {
+        const auto& points = regions[region];
+        for (size_t k = 0; k < points.size(); k += std::max<size_t>(1, points.size() / 6)) {
+            const auto [x, y] = points[k];
+            const auto predicted = s.map(id, x, y);
+            ASSERT_TRUE(predicted && !predicted->is_null());
+            // A pointer that enters a surface gets no motion event for the point it entered
+            // at: come from a neighbouring point.
+            std::ostringstream steps;
+            steps << "move " << x + 1 << " " << y << " move " << x << " " << y;
+            ASSERT_EQ(s.pointer(steps.str()).status, 0);
+            std::optional<Motion> got;
+            for (int tries = 0; tries < 50; ++tries) {
+                got = last_motion(demo.out());
+                if (got && std::abs(got->x - (*predicted)["x"].get<double>()) < 1e-6 + 0.05 &&
+                    std::abs(got->y - (*predicted)["y"].get<double>()) < 0.05)
+                    break;
+                sleep_for(0.05);
+            }
+            ASSERT_TRUE(got) << "no motion reached weston-eventdemo";
+            // The compositor hands the client the point of the same mesh that bubblectl
+            // maps with; wl_fixed_t has 1/256 px resolution.
+            EXPECT_NEAR(got->x, (*predicted)["x"].get<double>(), 0.01)
+                << region << " at " << x << "," << y;
+            EXPECT_NEAR(got->y, (*predicted)["y"].get<double>(), 0.01)
+                << region << " at " << x << "," << y;
+            // And the point maps forward onto where the pointer is: within 1 px in S (the
+            // identity there) and within a fraction of a pixel in C.
+            std::ostringstream cmd;
+            cmd << tool("BUBBLECTL", "bubblectl") << " map-surface " << id << " " << got->x << " "
+                << got->y << " --json";
+            const auto back = json::parse(s.run(cmd.str()).out, nullptr, false);
+            ASSERT_TRUE(back.is_object());
+            EXPECT_EQ(back["region"], region);
+            EXPECT_NEAR(back["x"].get<double>(), x, region == "S" ? 0.02 : 0.5);
+            EXPECT_NEAR(back["y"].get<double>(), y, region == "S" ? 0.02 : 0.5);
+            if (region == "S") {
+                // Inside S the warp is the identity: table minus pose, plus the geometry offset.
+                const double sx = x - (*b)["pose"]["x"].get<double>(),
+                             sy = y - (*b)["pose"]["y"].get<double>();
+                EXPECT_NEAR((*predicted)["content_x"].get<double>(), sx, 1.0);
+                EXPECT_NEAR((*predicted)["content_y"].get<double>(), sy, 1.0);
+            }
+            ++checked;
+        }
+    }
+    EXPECT_GE(checked, 8);
+}
+
+struct GtkButton {
+    double x, y, w, h;
+};
+
+std::map<std::string, GtkButton> gtk_layout(const std::string& out) {
+    std::map<std::string, GtkButton> buttons;
+    std::istringstream in(out);
+    std::string word;
+    while (in >> word) {
+        if (word != "button") continue;
+        std::string name;
+        GtkButton b{};
+        in >> name >> b.x >> b.y >> b.w >> b.h;
+        buttons[name] = b;
+    }
+    return buttons;
+}
+
+TEST(Input, AClickPressesTheGtkButtonUnderTheWarpedPointer) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    Process& app = s.spawn(tool("GTK_BUTTONS", "gtk-buttons"));
+    const auto b = s.wait_bubble("gtk-buttons", 30);
+    ASSERT_TRUE(b) << s.compositor().err() << app.err();
+    for (int i = 0; i < 100 && app.out().find("ready") == std::string::npos; ++i) sleep_for(0.05);
+    const auto buttons = gtk_layout(app.out());
+    ASSERT_EQ(buttons.size(), 12u) << app.out();
+    const uint32_t id = (*b)["id"].get<uint32_t>();
+
+    std::map<std::string, int> regions_clicked;
+    for (const std::string name : {"b5", "b6", "b0", "b11"}) {
+        const GtkButton& g = buttons.at(name);
+        std::ostringstream cmd;
+        cmd << tool("BUBBLECTL", "bubblectl") << " map-surface " << id << " " << g.x << " " << g.y
+            << " --json";
+        const auto where = json::parse(s.run(cmd.str()).out, nullptr, false);
+        ASSERT_TRUE(where.is_object()) << name << " is not on the bubble";
+        const double x = where["x"].get<double>(), y = where["y"].get<double>();
+        std::ostringstream steps;
+        steps << "move " << std::lround(x) + 1 << " " << std::lround(y) << " move "
+              << std::lround(x) << " " << std::lround(y) << " click 272";
+        ASSERT_EQ(s.pointer(steps.str()).status, 0);
+        const std::string expected = "clicked " + name + "\n";
+        for (int i = 0; i < 60 && app.out().find(expected) == std::string::npos; ++i)
+            sleep_for(0.05);
+        EXPECT_NE(app.out().find(expected), std::string::npos)
+            << name << " (" << where["region"] << ") was not pressed; the app says:\n"
+            << app.out();
+        ++regions_clicked[where["region"].get<std::string>()];
+    }
+    // The corner buttons sit in the compressed context ring, the middle ones in S.
+    EXPECT_GE(regions_clicked["S"], 1);
+    EXPECT_GE(regions_clicked["C"], 1);
+}
+
+std::string read_text(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+bool wait_for_text(const std::string& path, const std::string& text, double seconds = 10) {
+    for (int i = 0; i < seconds * 20; ++i) {
+        if (read_text(path).find(text) != std::string::npos) return true;
+        sleep_for(0.05);
+    }
+    return false;
+}
+
+TEST(Input, WtypeTypesIntoTheFocusedBubbleAndFocusFollowsClick) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    const std::string a = s.runtime_dir + "/typed-a", b = s.runtime_dir + "/typed-b";
+    s.spawn("foot --app-id=typing-a sh -c 'cat > " + a + "'");
+    const auto bubble_a = s.wait_bubble("typing-a", 30);
+    ASSERT_TRUE(bubble_a);
+    s.spawn("foot --app-id=typing-b sh -c 'cat > " + b + "'");
+    ASSERT_TRUE(s.wait_bubble("typing-b", 30));
+    sleep_for(0.5); // the shell inside foot starts cat
+
+    // The newest bubble has the keyboard.
+    const CommandResult typed = s.run("wtype 'hello bubbles' && wtype -k Return");
+    ASSERT_EQ(typed.status, 0) << typed.err;
+    EXPECT_TRUE(wait_for_text(b, "hello bubbles\n")) << "typed: '" << read_text(b) << "'";
+    EXPECT_EQ(read_text(a), "");
+
+    // A click on the other bubble (in its focus shape) gives it the keyboard.
+    const auto& shape = (*bubble_a)["shape"];
+    double cx = 0, cy = 0;
+    for (const auto& p : shape) cx += p[0].get<double>(), cy += p[1].get<double>();
+    const Point centre = pose_apply((*bubble_a)["pose"], cx / shape.size(), cy / shape.size());
+    s.move_pointer(centre.first, centre.second);
+    s.click();
+    ASSERT_TRUE(s.wait_list([](const json& l) {
+        for (const auto& x : l)
+            if (x["app_id"] == "typing-a") return x["focused"].get<bool>();
+        return false;
+    })) << "the click did not focus typing-a";
+    const CommandResult typed_again = s.run("wtype 'second line' && wtype -k Return");
+    ASSERT_EQ(typed_again.status, 0) << typed_again.err;
+    EXPECT_TRUE(wait_for_text(a, "second line\n")) << "typed: '" << read_text(a) << "'";
+    EXPECT_EQ(read_text(b), "hello bubbles\n");
+}
+
+TEST(Input, CopyAndPasteBetweenClients) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    // wl-copy serves the selection from the background until another client replaces it.
+    s.spawn("wl-copy --foreground 'a line from one client'");
+    CommandResult pasted;
+    for (int i = 0; i < 40; ++i) {
+        pasted = s.run("wl-paste --no-newline", 5);
+        if (pasted.out == "a line from one client") break;
+        sleep_for(0.1);
+    }
+    EXPECT_EQ(pasted.status, 0) << pasted.err;
+    EXPECT_EQ(pasted.out, "a line from one client");
+    s.spawn("wl-copy --foreground --primary 'the primary selection'");
+    for (int i = 0; i < 40; ++i) {
+        pasted = s.run("wl-paste --primary --no-newline", 5);
+        if (pasted.out == "the primary selection") break;
+        sleep_for(0.1);
+    }
+    EXPECT_EQ(pasted.out, "the primary selection");
+}
+
+} // namespace
+} // namespace bubbles::test
