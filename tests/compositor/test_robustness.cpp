@@ -1,0 +1,129 @@
+// Bad input loses nothing: a killed client takes only its own bubble, many clients come and
+// go without leftovers, a bad config line is reported with file and line and skipped, and a
+// failed control request is an answer, not a disconnect.
+#include "harness.hpp"
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <fstream>
+
+namespace bubbles::test {
+namespace {
+
+size_t count_app(const json& list, const std::string& app_id) {
+    size_t n = 0;
+    for (const auto& b : list)
+        if (b["app_id"] == app_id) ++n;
+    return n;
+}
+
+TEST(Robustness, AKilledClientTakesOnlyItsOwnBubble) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    Process& victim = s.spawn("foot --app-id=victim sh -c 'exec sleep 600'");
+    s.spawn("foot --app-id=survivor sh -c 'exec sleep 600'");
+    const auto both = s.wait_list(
+        [](const json& l) { return count_app(l, "victim") == 1 && count_app(l, "survivor") == 1; });
+    ASSERT_TRUE(both) << s.compositor().err();
+    json survivor_before;
+    for (const auto& b : *both)
+        if (b["app_id"] == "survivor") survivor_before = b;
+
+    victim.signal(SIGKILL);
+    const auto after = s.wait_list([](const json& l) { return count_app(l, "victim") == 0; });
+    ASSERT_TRUE(after) << "the killed client's bubble stayed";
+    ASSERT_EQ(after->size(), 1u);
+    const json& survivor = (*after)[0];
+    EXPECT_EQ(survivor["id"], survivor_before["id"]);
+    EXPECT_EQ(survivor["pose"], survivor_before["pose"]);
+    EXPECT_EQ(survivor["outline"], survivor_before["outline"]);
+    EXPECT_TRUE(s.compositor().alive());
+    EXPECT_TRUE(s.screenshot("after-sigkill")) << "the compositor no longer draws";
+}
+
+TEST(Robustness, FiftyClientsOpenAndCloseWithoutLeftovers) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    int opened = 0;
+    // Ten at a time, half ended politely and half killed.
+    for (int round = 0; round < 5; ++round) {
+        std::vector<Process*> clients;
+        for (int i = 0; i < 10; ++i) clients.push_back(&s.spawn("weston-simple-shm"));
+        const auto up = s.wait_list(
+            [](const json& l) { return count_app(l, "org.freedesktop.weston.simple-shm") == 10; },
+            30);
+        ASSERT_TRUE(up) << "round " << round << ": only "
+                        << count_app(s.list(), "org.freedesktop.weston.simple-shm")
+                        << " of 10 clients became bubbles";
+        opened += 10;
+        for (size_t i = 0; i < clients.size(); ++i) clients[i]->signal(i % 2 ? SIGKILL : SIGTERM);
+        const auto gone = s.wait_list([](const json& l) { return l.empty(); }, 30);
+        ASSERT_TRUE(gone) << "round " << round << ": " << s.list().size() << " bubbles left over";
+        ASSERT_TRUE(s.compositor().alive());
+    }
+    EXPECT_EQ(opened, 50);
+    EXPECT_TRUE(s.list().empty());
+}
+
+TEST(Robustness, ABadConfigLineIsReportedWithFileAndLineAndSkipped) {
+    const std::string config = "# a test configuration\n"
+                               "background #ff0000\n"
+                               "no-such-directive 3\n"
+                               "repeat-rate fast\n"
+                               "focus-shape kidney\n";
+    Session s(config);
+    ASSERT_TRUE(s.started()) << "the compositor must start despite bad lines:\n"
+                             << s.compositor().err();
+    const std::string err = s.compositor().err();
+    EXPECT_NE(err.find(s.config_path + ":3: unknown directive 'no-such-directive'"),
+              std::string::npos)
+        << err;
+    EXPECT_NE(err.find(s.config_path + ":4: 'repeat-rate' wants a whole number"), std::string::npos)
+        << err;
+    // The good lines apply: the background is red.
+    const auto img = s.screenshot("config-background");
+    ASSERT_TRUE(img);
+    EXPECT_EQ(img->at(5, 5), 0xff0000u);
+    // The checker says the same and fails.
+    const CommandResult check =
+        s.run(tool("BUBBLES", "bubbles") + " --check-config -c " + s.config_path);
+    EXPECT_EQ(check.status, 1);
+    EXPECT_NE(check.err.find(s.config_path + ":3:"), std::string::npos) << check.err;
+}
+
+TEST(Robustness, SighupReloadsTheConfigAndKeepsEveryBubble) {
+    Session s("background #ff0000\n");
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    s.spawn("foot --app-id=kept sh -c 'exec sleep 600'");
+    const auto before = s.wait_bubble("kept");
+    ASSERT_TRUE(before);
+    std::ofstream(s.config_path) << "background #00ff00\n";
+    s.compositor().signal(SIGHUP);
+    bool green = false;
+    for (int i = 0; i < 50 && !green; ++i) {
+        const auto img = s.screenshot("config-reloaded");
+        green = img && img->at(5, 5) == 0x00ff00u;
+        if (!green) sleep_for(0.1);
+    }
+    EXPECT_TRUE(green) << "SIGHUP did not apply the new background";
+    const auto after = s.wait_bubble("kept");
+    ASSERT_TRUE(after);
+    EXPECT_EQ((*after)["id"], (*before)["id"]);
+    EXPECT_EQ((*after)["pose"], (*before)["pose"]);
+}
+
+TEST(Robustness, AFailedControlRequestIsAnAnswerNotADisconnect) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    const CommandResult r = s.run(tool("BUBBLECTL", "bubblectl") + " map 999 10 10 --json");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("no bubble 999"), std::string::npos) << r.err;
+    const CommandResult bad = s.run(tool("BUBBLECTL", "bubblectl") + " map one two three");
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_TRUE(s.compositor().alive());
+    EXPECT_TRUE(s.list().is_array());
+}
+
+} // namespace
+} // namespace bubbles::test
