@@ -17,6 +17,20 @@ test('warp-cli', warp_cli_test_exe, suite : 'warp', timeout : 300,
   ],
   depends : [warp_tool, warp_bench, warp_viz])
 
+# The compositor's parts that need no wlroots: the CPU rasteriser and the config parser.
+compositor_unit_exe = executable('compositor-unit-tests',
+  'render/test_mesh_raster.cpp', 'config/test_config.cpp',
+  dependencies : [render_core_dep, config_dep, warp_dep, gtest_dep])
+test('compositor-units', compositor_unit_exe, suite : 'compositor')
+
+# The GLES2 painter's shaders, checked by the reference GLSL compiler: there is no GPU here.
+glslang = find_program('glslangValidator')
+foreach shader : ['mesh.vert', 'mesh.frag', 'mesh_external.frag']
+  test('gles2-shader-' + shader, glslang,
+    args : [meson.project_source_root() / 'compositor/render/shaders' / shader],
+    suite : 'compositor')
+endforeach
+
 # The real compositor, headless on pixman, with real clients.
 gtk_dep = dependency('gtk+-3.0', include_type : 'system')
 gtk_buttons = executable('gtk-buttons', 'clients/gtk_buttons.c', dependencies : [gtk_dep],

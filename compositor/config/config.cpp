@@ -43,14 +43,25 @@ template <typename T> std::optional<T> parse_number(const std::string& s) {
 }
 
 // A line that starts with '#' is a comment, and so is the rest of a line from a '#' that
-// follows a blank and is followed by one: `background #202830` keeps its colour.
+// follows a blank and is followed by one, outside quotes: `background #202830` keeps its
+// colour and `exec sh -c 'echo # x'` its command.
 std::string strip_comment(const std::string& line) {
     const size_t first = line.find_first_not_of(" \t");
     if (first == std::string::npos || line[first] == '#') return {};
+    char quote = 0;
     for (size_t i = first + 1; i < line.size(); ++i) {
+        const char ch = line[i];
+        if (quote) {
+            if (ch == quote) quote = 0;
+            continue;
+        }
+        if (ch == '\'' || ch == '"') {
+            quote = ch;
+            continue;
+        }
         const bool after_blank = line[i - 1] == ' ' || line[i - 1] == '\t';
         const bool before_blank = i + 1 == line.size() || line[i + 1] == ' ' || line[i + 1] == '\t';
-        if (line[i] == '#' && after_blank && before_blank) return line.substr(0, i);
+        if (ch == '#' && after_blank && before_blank) return line.substr(0, i);
     }
     return line;
 }

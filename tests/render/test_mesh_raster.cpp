@@ -1,0 +1,168 @@
+// The CPU painter's rasteriser: exact copies inside S, no seams or double-drawn pixels
+// between triangles, filtering where the map is not a whole-pixel translation, clipping, and
+// premultiplied blending.
+#include "compositor/render/mesh_raster.hpp"
+#include "warp/shape.hpp"
+#include "warp/warp.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace bubbles::render {
+namespace {
+
+struct Buffer {
+    std::vector<uint32_t> pixels;
+    Image32 image;
+    Buffer(int w, int h, uint32_t fill = 0xff000000u, bool opaque = false)
+        : pixels(static_cast<size_t>(w) * h, fill) {
+        image = {pixels.data(), w, h, w, opaque};
+    }
+    uint32_t at(int x, int y) const { return pixels[static_cast<size_t>(y) * image.width + x]; }
+};
+
+// A W×H grid over R whose warped points are the content points moved by f.
+template <typename F> warp::WarpMesh grid_mesh(const warp::Rect& R, int W, int H, F f) {
+    std::vector<warp::Vec2> warped;
+    for (int j = 0; j < H; ++j)
+        for (int i = 0; i < W; ++i) {
+            const warp::Vec2 c(R.x0 + R.width() * i / (W - 1), R.y0 + R.height() * j / (H - 1));
+            warped.push_back(f(c, i, j));
+        }
+    return warp::WarpMesh(W, H, R, warped);
+}
+
+Buffer pattern(int w, int h) {
+    Buffer b(w, h, 0, true);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            b.pixels[static_cast<size_t>(y) * w + x] = 0xff000000u | static_cast<uint32_t>(x * 7 % 256) << 16 |
+                                                      static_cast<uint32_t>(y * 5 % 256) << 8 |
+                                                      static_cast<uint32_t>((x + y) % 256);
+    return b;
+}
+
+TEST(MeshRaster, AnUndistortedMeshCopiesEveryPixelExactly) {
+    const Buffer src = pattern(200, 120);
+    const auto mesh = grid_mesh(warp::Rect::from_size(200, 120), 11, 7, [](const warp::Vec2& c, int, int) { return c; });
+    DrawMesh draw;
+    warp::Similarity place;
+    place.translation = {37, 21};
+    draw.build(mesh, place);
+    Buffer dst(320, 200);
+    const RasterStats st = draw_mesh(draw, {&src.image, 0, 0, 1, 1}, dst.image, {0, 0, 320, 200});
+    EXPECT_EQ(st.pixels, 200 * 120);
+    EXPECT_EQ(st.copied_pixels, 200 * 120) << "the inside of S is copied, not filtered";
+    for (int y = 0; y < 120; ++y)
+        for (int x = 0; x < 200; ++x) ASSERT_EQ(dst.at(x + 37, y + 21), src.at(x, y)) << x << "," << y;
+    EXPECT_EQ(dst.at(36, 21), 0xff000000u);
+    EXPECT_EQ(dst.at(237, 21), 0xff000000u);
+}
+
+// Pixel centres inside a polygon (even-odd), for counting coverage.
+long centres_inside(const warp::Polygon& poly, int w, int h) {
+    long n = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            if (warp::polygon_contains(poly, {x + 0.5, y + 0.5})) ++n;
+    return n;
+}
+
+TEST(MeshRaster, NeighbouringTrianglesLeaveNoSeamAndOverlapNowhere) {
+    const Buffer src = pattern(300, 200);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> jitter(-6.3, 6.3);
+    const auto mesh = grid_mesh(warp::Rect::from_size(300, 200), 16, 11, [&](const warp::Vec2& c, int i, int j) {
+        if (i == 0 || j == 0 || i == 15 || j == 10) return warp::Vec2(c + warp::Vec2(10.25, 10.75));
+        return warp::Vec2(c + warp::Vec2(10.25 + jitter(rng), 10.75 + jitter(rng)));
+    });
+    ASSERT_EQ(mesh.flipped_triangles(), 0);
+    DrawMesh draw;
+    draw.build(mesh, {});
+    Buffer dst(330, 230);
+    const RasterStats st = draw_mesh(draw, {&src.image, 0, 0, 1, 1}, dst.image, {0, 0, 330, 230});
+    // Every pixel centre inside the outline is written once: a seam would lose some, an
+    // overlap would count some twice.
+    EXPECT_EQ(st.pixels, centres_inside(mesh.outline(), 330, 230));
+}
+
+TEST(MeshRaster, HalfPixelOffsetsAreFilteredBilinearly) {
+    Buffer src(4, 1, 0, true);
+    src.pixels = {0xff000000u, 0xffc8c8c8u, 0xff000000u, 0xffc8c8c8u};
+    src.image.data = src.pixels.data();
+    const auto mesh = grid_mesh(warp::Rect::from_size(4, 1), 2, 2, [](const warp::Vec2& c, int, int) { return c; });
+    DrawMesh draw;
+    warp::Similarity place;
+    place.translation = {0.5, 0};
+    draw.build(mesh, place);
+    Buffer dst(6, 1);
+    draw_mesh(draw, {&src.image, 0, 0, 1, 1}, dst.image, {0, 0, 6, 1});
+    // Pixel 1's centre samples halfway between source pixels 0 and 1.
+    EXPECT_NEAR(static_cast<int>(dst.at(1, 0) & 0xff), 100, 1);
+    EXPECT_NEAR(static_cast<int>(dst.at(2, 0) & 0xff), 100, 1);
+}
+
+TEST(MeshRaster, DrawingStaysInsideTheClip) {
+    const Buffer src = pattern(100, 100);
+    const auto mesh = grid_mesh(warp::Rect::from_size(100, 100), 5, 5, [](const warp::Vec2& c, int, int) { return c; });
+    DrawMesh draw;
+    draw.build(mesh, {});
+    Buffer dst(100, 100, 0xff123456u);
+    const RasterStats st = draw_mesh(draw, {&src.image, 0, 0, 1, 1}, dst.image, {20, 30, 50, 45});
+    EXPECT_EQ(st.pixels, 30 * 15);
+    EXPECT_EQ(dst.at(19, 35), 0xff123456u);
+    EXPECT_EQ(dst.at(50, 35), 0xff123456u);
+    EXPECT_EQ(dst.at(25, 29), 0xff123456u);
+    EXPECT_EQ(dst.at(25, 30), src.at(25, 30));
+}
+
+TEST(MeshRaster, TranslucentContentBlendsOverWhatIsBelow) {
+    Buffer src(2, 2, 0x80400000u); // half-transparent, premultiplied dark red
+    const auto mesh = grid_mesh(warp::Rect::from_size(2, 2), 2, 2, [](const warp::Vec2& c, int, int) { return c; });
+    DrawMesh draw;
+    draw.build(mesh, {});
+    Buffer dst(2, 2, 0xff0000c8u);
+    draw_mesh(draw, {&src.image, 0, 0, 1, 1}, dst.image, {0, 0, 2, 2});
+    const uint32_t p = dst.at(0, 0);
+    EXPECT_EQ(p >> 24, 0xffu);
+    EXPECT_EQ((p >> 16) & 0xff, 0x40u);
+    EXPECT_NEAR(static_cast<int>(p & 0xff), 0xc8 * 127 / 255, 1);
+}
+
+TEST(MeshRaster, ASubsurfaceSamplesOnlyItsOwnRectangle) {
+    Buffer sub(20, 10, 0xff00ff00u, true);
+    const auto mesh = grid_mesh(warp::Rect::from_size(100, 100), 6, 6, [](const warp::Vec2& c, int, int) { return c; });
+    DrawMesh draw;
+    draw.build(mesh, {});
+    Buffer dst(100, 100);
+    const RasterStats st = draw_mesh(draw, {&sub.image, 30, 40, 1, 1}, dst.image, {0, 0, 100, 100});
+    EXPECT_EQ(st.pixels, 20 * 10);
+    EXPECT_EQ(dst.at(30, 40), 0xff00ff00u);
+    EXPECT_EQ(dst.at(49, 49), 0xff00ff00u);
+    EXPECT_EQ(dst.at(50, 49), 0xff000000u);
+    EXPECT_EQ(dst.at(29, 40), 0xff000000u);
+}
+
+TEST(MeshRaster, ContentDamageMapsToTheOutputPixelsItCanReach) {
+    const warp::Rect R = warp::Rect::from_size(400, 300);
+    warp::Warper warper;
+    auto w = warper.compute(warp::demo_shape("kidney", R), R, {});
+    ASSERT_TRUE(w);
+    warp::Similarity place;
+    place.translation = {100, 50};
+    const warp::Rect damage{40, 30, 90, 70};
+    const PixelBox box = damage_through_warp(w->mesh, place, damage);
+    for (double y = damage.y0; y <= damage.y1; y += 2.5)
+        for (double x = damage.x0; x <= damage.x1; x += 2.5) {
+            const auto uv = w->mesh.forward({x, y});
+            ASSERT_TRUE(uv);
+            const warp::Vec2 out = place.apply(*uv);
+            EXPECT_TRUE(out.x() >= box.x0 && out.x() <= box.x1 && out.y() >= box.y0 && out.y() <= box.y1)
+                << x << "," << y << " lands outside the damage box";
+        }
+    EXPECT_LT((box.x1 - box.x0) * (box.y1 - box.y0), 400 * 300 / 4) << "the damage box is far too large";
+}
+
+} // namespace
+} // namespace bubbles::render
