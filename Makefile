@@ -2,7 +2,7 @@
 BUILD ?= build
 MESON_OPTIONS ?= -Dwerror=true
 
-.PHONY: run test build deps bench viz clean format
+.PHONY: run test build deps bench bench-compositor viz clean format
 
 deps:
 	@scripts/install-deps
@@ -13,8 +13,12 @@ $(BUILD)/build.ninja:
 build: deps $(BUILD)/build.ninja
 	meson compile -C $(BUILD)
 
-# Until the compositor exists the main job draws the warp of a demo bubble.
+# The main job: bubbles as a nested window, the DRM session, or headless with a demo scene
+# (see scripts/run-bubbles). DURATION=N stops it after N seconds.
 run: build
+	BUILD=$(BUILD) scripts/run-bubbles
+
+viz: build
 	$(BUILD)/warp/tools/warp-viz --demo kidney --out out/warp-viz
 
 test: build
@@ -22,6 +26,11 @@ test: build
 
 bench: build
 	$(BUILD)/warp/tools/warp-bench --json
+
+# The compositor's costs: the CPU painter alone, then the real compositor against sway.
+bench-compositor: build
+	$(BUILD)/bench/render-bench --json
+	BUILD=$(BUILD) scripts/bench-compositor --json
 
 clean:
 	rm -rf $(BUILD) out

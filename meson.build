@@ -28,6 +28,7 @@ subdir('warp')
 subdir('protocols')
 subdir('compositor')
 subdir('clients')
+subdir('bench')
 subdir('tests')
 
 scdoc = find_program('scdoc', required : false)

@@ -1,24 +1,27 @@
 // bubblectl: the control client of bubbles. A thin layer over the control protocol: it
 // sends one request, collects the JSON answer, and prints it (as it is with --json, or as
-// a short table for people).
+// a short text for people).
 #include "bubbles-control-unstable-v1-client-protocol.h"
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <string>
 #include <vector>
 #include <wayland-client.h>
 
 namespace {
 
+using nlohmann::json;
+
 struct Answer {
     std::string text;
     bool finished = false;
     bool failed = false;
-    uint32_t code = 0;
 };
 
 void on_data(void* data, zbubbles_control_result_v1*, const char* chunk) {
@@ -27,100 +30,172 @@ void on_data(void* data, zbubbles_control_result_v1*, const char* chunk) {
 void on_done(void* data, zbubbles_control_result_v1*) {
     static_cast<Answer*>(data)->finished = true;
 }
-void on_failed(void* data, zbubbles_control_result_v1*, uint32_t code, const char* message) {
+void on_failed(void* data, zbubbles_control_result_v1*, uint32_t, const char* message) {
     auto* a = static_cast<Answer*>(data);
     a->finished = a->failed = true;
-    a->code = code;
     a->text = message;
 }
 const zbubbles_control_result_v1_listener result_listener = {on_data, on_done, on_failed};
 
-struct Globals {
-    zbubbles_control_v1* control = nullptr;
-};
-
 void on_global(void* data, wl_registry* registry, uint32_t name, const char* interface, uint32_t) {
     if (std::strcmp(interface, zbubbles_control_v1_interface.name) == 0)
-        static_cast<Globals*>(data)->control = static_cast<zbubbles_control_v1*>(
+        *static_cast<zbubbles_control_v1**>(data) = static_cast<zbubbles_control_v1*>(
             wl_registry_bind(registry, name, &zbubbles_control_v1_interface, 1));
 }
 void on_global_remove(void*, wl_registry*, uint32_t) {}
 const wl_registry_listener registry_listener = {on_global, on_global_remove};
 
+// The arguments of a command, already checked.
+struct Args {
+    uint32_t id = 0;
+    double x = 0, y = 0;
+    uint32_t count = 1;
+};
+
+using Request = std::function<zbubbles_control_result_v1*(zbubbles_control_v1*, const Args&)>;
+using Printer = std::function<void(const json&)>;
+
+struct Command {
+    const char* name;
+    const char* synopsis;
+    const char* summary;
+    enum class Shape { none, point, optional_count } shape;
+    Request request;
+    Printer print;
+};
+
+void print_list(const json& doc) {
+    for (const auto& b : doc)
+        std::printf("%3u  %-9s %-24s %-30s at (%.0f, %.0f)\n", b["id"].get<unsigned>(),
+                    b["kind"].get<std::string>().c_str(), b["app_id"].get<std::string>().c_str(),
+                    b["title"].get<std::string>().substr(0, 30).c_str(),
+                    b["pose"]["x"].get<double>(), b["pose"]["y"].get<double>());
+}
+
+void print_point(const json& doc, const char* frame, const char* off) {
+    if (doc.is_null())
+        std::printf("%s\n", off);
+    else
+        std::printf("%s: %s (%.2f, %.2f)\n", doc["region"].get<std::string>().c_str(), frame,
+                    doc["x"].get<double>(), doc["y"].get<double>());
+}
+
+void print_stats(const json& doc) {
+    std::printf("painter %s, %zu bubbles\n", doc["painter"].get<std::string>().c_str(),
+                doc["bubbles"].get<size_t>());
+    for (const auto& o : doc["outputs"])
+        std::printf("%s %dx%d: %ld frames, %.2f ms (%.2f ms CPU) a frame\n",
+                    o["name"].get<std::string>().c_str(), o["width"].get<int>(),
+                    o["height"].get<int>(), o["frames"].get<long>(), o["mean_ms"].get<double>(),
+                    o["mean_cpu_ms"].get<double>());
+}
+
+const std::vector<Command>& commands() {
+    static const std::vector<Command> table = {
+        {"list", "list", "every bubble, back to front", Command::Shape::none,
+         [](zbubbles_control_v1* c, const Args&) { return zbubbles_control_v1_list(c); },
+         print_list},
+        {"map", "map ID X Y", "the surface point under table point (X, Y) of bubble ID",
+         Command::Shape::point,
+         [](zbubbles_control_v1* c, const Args& a) {
+             return zbubbles_control_v1_map_point(c, a.id, wl_fixed_from_double(a.x),
+                                                  wl_fixed_from_double(a.y));
+         },
+         [](const json& d) { print_point(d, "surface", "off the bubble"); }},
+        {"map-surface", "map-surface ID X Y",
+         "the table point where surface point (X, Y) of bubble ID shows", Command::Shape::point,
+         [](zbubbles_control_v1* c, const Args& a) {
+             return zbubbles_control_v1_map_surface_point(c, a.id, wl_fixed_from_double(a.x),
+                                                          wl_fixed_from_double(a.y));
+         },
+         [](const json& d) { print_point(d, "table", "outside the content"); }},
+        {"stats", "stats", "frame statistics of every output", Command::Shape::none,
+         [](zbubbles_control_v1* c, const Args&) { return zbubbles_control_v1_stats(c); },
+         print_stats},
+        {"repaint", "repaint [N]", "repaint every output in full for N frames (1)",
+         Command::Shape::optional_count,
+         [](zbubbles_control_v1* c, const Args& a) {
+             return zbubbles_control_v1_repaint(c, a.count);
+         },
+         [](const json&) {}},
+    };
+    return table;
+}
+
 void usage(FILE* out) {
-    std::fprintf(out,
-                 "Usage: bubblectl [--json] COMMAND\n"
-                 "  list                every bubble, back to front\n"
-                 "  map ID X Y          the surface point under table point (X, Y) of bubble ID\n");
+    std::fprintf(out, "Usage: bubblectl [--json] COMMAND\n");
+    for (const auto& c : commands()) std::fprintf(out, "  %-20s%s\n", c.synopsis, c.summary);
 }
 
-bool parse_double(const char* s, double& out) {
+bool parse_double(const std::string& s, double& out) {
     char* end = nullptr;
-    out = std::strtod(s, &end);
-    return end && *end == '\0' && end != s;
+    out = std::strtod(s.c_str(), &end);
+    return end && *end == '\0' && end != s.c_str() && std::isfinite(out);
 }
 
-void print_human(const std::string& command, const nlohmann::json& doc) {
-    if (command == "list") {
-        for (const auto& b : doc) {
-            std::printf("%3u  %-10s %-20s %-30s at (%.0f, %.0f)\n", b["id"].get<unsigned>(),
-                        b["kind"].get<std::string>().c_str(),
-                        b["app_id"].get<std::string>().c_str(),
-                        b["title"].get<std::string>().substr(0, 30).c_str(),
-                        b["pose"]["x"].get<double>(), b["pose"]["y"].get<double>());
-        }
-    } else if (command == "map-surface") {
-        if (doc.is_null())
-            std::printf("outside the content\n");
-        else
-            std::printf("%s: table (%.2f, %.2f)\n", doc["region"].get<std::string>().c_str(),
-                        doc["x"].get<double>(), doc["y"].get<double>());
-    } else if (command == "map") {
-        if (doc.is_null())
-            std::printf("off the bubble\n");
-        else
-            std::printf("%s: surface (%.2f, %.2f)\n", doc["region"].get<std::string>().c_str(),
-                        doc["x"].get<double>(), doc["y"].get<double>());
+bool parse_uint(const std::string& s, unsigned long max, uint32_t& out) {
+    char* end = nullptr;
+    const unsigned long v = std::strtoul(s.c_str(), &end, 10);
+    if (!end || *end || end == s.c_str() || v > max || s[0] == '-') return false;
+    out = static_cast<uint32_t>(v);
+    return true;
+}
+
+// The command's arguments, or a message saying what is wrong with them.
+bool parse_args(const Command& c, const std::vector<std::string>& words, Args& a,
+                std::string& error) {
+    const size_t n = words.size() - 1;
+    switch (c.shape) {
+    case Command::Shape::none:
+        if (n != 0) return error = std::string(c.name) + " takes no arguments", false;
+        return true;
+    case Command::Shape::point:
+        if (n != 3 || !parse_uint(words[1], 0xffffffffUL, a.id) || !parse_double(words[2], a.x) ||
+            !parse_double(words[3], a.y))
+            return error = std::string(c.name) + " wants a bubble id and two numbers", false;
+        return true;
+    case Command::Shape::optional_count:
+        if (n > 1 || (n == 1 && (!parse_uint(words[1], 100000, a.count) || a.count == 0)))
+            return error = std::string(c.name) + " wants a number of frames from 1 to 100000",
+                   false;
+        return true;
     }
+    return false;
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
     bool json_out = false;
-    std::vector<std::string> args;
+    std::vector<std::string> words;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--json" || a == "-j")
+        if (a == "--json" || a == "-j") {
             json_out = true;
-        else if (a == "--help" || a == "-h") {
+        } else if (a == "--help" || a == "-h") {
             usage(stdout);
             return 0;
-        } else
-            args.push_back(a);
-    }
-    if (args.empty()) {
-        usage(stderr);
-        return 2;
-    }
-    const std::string& command = args[0];
-    const bool mapping = command == "map" || command == "map-surface";
-    if (!(command == "list" && args.size() == 1) && !(mapping && args.size() == 4)) {
-        std::fprintf(stderr, "bubblectl: unknown command or wrong arguments: %s\n",
-                     command.c_str());
-        usage(stderr);
-        return 2;
-    }
-    unsigned long id = 0;
-    double x = 0, y = 0;
-    if (mapping) {
-        char* end = nullptr;
-        id = std::strtoul(args[1].c_str(), &end, 10);
-        if (!end || *end || !parse_double(args[2].c_str(), x) ||
-            !parse_double(args[3].c_str(), y)) {
-            std::fprintf(stderr, "bubblectl: map wants a bubble id and two numbers\n");
-            return 2;
+        } else {
+            words.push_back(a);
         }
+    }
+    if (words.empty()) {
+        usage(stderr);
+        return 2;
+    }
+    const Command* command = nullptr;
+    for (const auto& c : commands())
+        if (words[0] == c.name) command = &c;
+    if (!command) {
+        std::fprintf(stderr, "bubblectl: unknown command '%s'\n", words[0].c_str());
+        usage(stderr);
+        return 2;
+    }
+    Args args;
+    std::string error;
+    if (!parse_args(*command, words, args, error)) {
+        std::fprintf(stderr, "bubblectl: %s\n", error.c_str());
+        return 2;
     }
 
     wl_display* display = wl_display_connect(nullptr);
@@ -129,27 +204,18 @@ int main(int argc, char** argv) {
             stderr, "bubblectl: cannot connect to the Wayland display (is WAYLAND_DISPLAY set?)\n");
         return 1;
     }
-    Globals globals;
+    zbubbles_control_v1* control = nullptr;
     wl_registry* registry = wl_display_get_registry(display);
-    wl_registry_add_listener(registry, &registry_listener, &globals);
+    wl_registry_add_listener(registry, &registry_listener, &control);
     wl_display_roundtrip(display);
-    if (!globals.control) {
+    if (!control) {
         std::fprintf(stderr,
                      "bubblectl: this compositor does not offer the bubbles control protocol\n");
         return 1;
     }
 
     Answer answer;
-    zbubbles_control_result_v1* result = nullptr;
-    if (command == "list")
-        result = zbubbles_control_v1_list(globals.control);
-    else if (command == "map")
-        result = zbubbles_control_v1_map_point(globals.control, static_cast<uint32_t>(id),
-                                               wl_fixed_from_double(x), wl_fixed_from_double(y));
-    else
-        result =
-            zbubbles_control_v1_map_surface_point(globals.control, static_cast<uint32_t>(id),
-                                                  wl_fixed_from_double(x), wl_fixed_from_double(y));
+    zbubbles_control_result_v1* result = command->request(control, args);
     zbubbles_control_result_v1_add_listener(result, &result_listener, &answer);
     while (!answer.finished)
         if (wl_display_dispatch(display) < 0) {
@@ -157,7 +223,7 @@ int main(int argc, char** argv) {
             return 1;
         }
     zbubbles_control_result_v1_destroy(result);
-    zbubbles_control_v1_destroy(globals.control);
+    zbubbles_control_v1_destroy(control);
     wl_registry_destroy(registry);
     wl_display_disconnect(display);
 
@@ -169,11 +235,11 @@ int main(int argc, char** argv) {
         std::printf("%s\n", answer.text.c_str());
         return 0;
     }
-    const auto doc = nlohmann::json::parse(answer.text, nullptr, false);
+    const json doc = json::parse(answer.text, nullptr, false);
     if (doc.is_discarded()) {
         std::fprintf(stderr, "bubblectl: the answer is not JSON\n");
         return 1;
     }
-    print_human(command, doc);
+    command->print(doc);
     return 0;
 }

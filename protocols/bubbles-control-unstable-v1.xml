@@ -31,6 +31,21 @@
       <arg name="x" type="fixed"/>
       <arg name="y" type="fixed"/>
     </request>
+    <request name="stats">
+      <description summary="frame statistics">
+        The answer is a JSON object with, per output, the frames drawn and the wall and CPU
+        milliseconds a frame took (last and mean).
+      </description>
+      <arg name="result" type="new_id" interface="zbubbles_control_result_v1"/>
+    </request>
+    <request name="repaint">
+      <description summary="repaint every output in full">
+        The next frames of every output (count of them) repaint everything, as if all were
+        damaged, and the statistics start again: for measuring the painter.
+      </description>
+      <arg name="result" type="new_id" interface="zbubbles_control_result_v1"/>
+      <arg name="frames" type="uint"/>
+    </request>
     <request name="map_surface_point">
       <description summary="a point of the client's main surface to the table">
         The forward mapping: surface-local coordinates through the warp and the pose. The

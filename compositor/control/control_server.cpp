@@ -2,6 +2,7 @@
 
 #include "bubbles-control-unstable-v1-protocol.h"
 #include "compositor/input/seat.hpp"
+#include "compositor/output/output.hpp"
 #include "compositor/server.hpp"
 
 #include <nlohmann/json.hpp>
@@ -64,6 +65,19 @@ const struct zbubbles_control_v1_interface control_impl = {
                    "");
         },
     .map_point = map_request<&ControlServer::map_json>,
+    .stats =
+        [](wl_client* client, wl_resource* resource, uint32_t id) {
+            const std::string text = control_of(resource)->stats_json();
+            answer(client, static_cast<uint32_t>(wl_resource_get_version(resource)), id, &text, 0,
+                   "");
+        },
+    .repaint =
+        [](wl_client* client, wl_resource* resource, uint32_t id, uint32_t frames) {
+            control_of(resource)->repaint(frames);
+            const std::string text = "null";
+            answer(client, static_cast<uint32_t>(wl_resource_get_version(resource)), id, &text, 0,
+                   "");
+        },
     .map_surface_point = map_request<&ControlServer::map_surface_json>,
 };
 
@@ -168,6 +182,30 @@ bool ControlServer::map_surface_json(uint32_t id, double x, double y, std::strin
                {"y", table->y()}}
               .dump();
     return true;
+}
+
+std::string ControlServer::stats_json() const {
+    json outputs = json::array();
+    for (const auto& o : server_.outputs) {
+        const FrameStats& st = o->stats();
+        const double n = st.frames > 0 ? double(st.frames) : 1.0;
+        outputs.push_back({{"name", o->wlr->name},
+                           {"width", o->wlr->width},
+                           {"height", o->wlr->height},
+                           {"frames", st.frames},
+                           {"last_ms", st.last_ms},
+                           {"mean_ms", st.total_ms / n},
+                           {"last_cpu_ms", st.last_cpu_ms},
+                           {"mean_cpu_ms", st.total_cpu_ms / n}});
+    }
+    return json{{"painter", server_.painter->name()},
+                {"bubbles", server_.bubbles().size()},
+                {"outputs", outputs}}
+        .dump();
+}
+
+void ControlServer::repaint(unsigned frames) {
+    for (const auto& o : server_.outputs) o->repaint_full(frames);
 }
 
 } // namespace bubbles

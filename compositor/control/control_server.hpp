@@ -22,6 +22,8 @@ public:
     bool map_json(uint32_t id, double x, double y, std::string& out) const;
     // The other direction: a surface-local point to the table.
     bool map_surface_json(uint32_t id, double x, double y, std::string& out) const;
+    std::string stats_json() const;
+    void repaint(unsigned frames);
 
 private:
     static void bind(wl_client* client, void* data, uint32_t version, uint32_t id);

@@ -52,6 +52,22 @@ void Output::damage_content(const Bubble& bubble, const warp::Rect& content_rect
     wlr_output_damage_add_box(damage_, &box);
 }
 
+void Output::repaint_full(unsigned frames) {
+    full_frames_ = frames;
+    stats_ = {};
+    damage_whole();
+}
+
+namespace {
+
+double thread_cpu_ms() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
+}
+
+} // namespace
+
 void Output::render() {
     bool needs_frame = false;
     pixman_region32_t damage;
@@ -59,6 +75,13 @@ void Output::render() {
     if (!wlr_output_damage_attach_render(damage_, &needs_frame, &damage)) {
         pixman_region32_fini(&damage);
         return;
+    }
+    const bool full = full_frames_ > 0;
+    if (full) {
+        --full_frames_;
+        needs_frame = true;
+        pixman_region32_union_rect(&damage, &damage, 0, 0, static_cast<unsigned>(wlr->width),
+                                   static_cast<unsigned>(wlr->height));
     }
     timespec now{};
     clock_gettime(CLOCK_MONOTONIC, &now);
@@ -69,6 +92,7 @@ void Output::render() {
         return;
     }
     const auto t0 = std::chrono::steady_clock::now();
+    const double cpu0 = thread_cpu_ms();
     wlr_renderer* r = server_.renderer;
     wlr_renderer_begin(r, static_cast<uint32_t>(wlr->width), static_cast<uint32_t>(wlr->height));
     server_.painter->begin_frame(wlr);
@@ -95,9 +119,13 @@ void Output::render() {
         if (mesh_.bounds.intersect(damaged).empty()) continue;
         textures_.clear();
         bubble->content().for_each_surface([&](wlr_surface* s, double x, double y) {
-            if (wlr_texture* tex = wlr_surface_get_texture(s))
-                textures_.push_back(
-                    {tex, x, y, double(s->current.width), double(s->current.height)});
+            wlr_texture* tex = wlr_surface_get_texture(s);
+            if (!tex) return;
+            pixman_box32_t whole{0, 0, s->current.width, s->current.height};
+            const bool opaque =
+                pixman_region32_contains_rectangle(&s->opaque_region, &whole) == PIXMAN_REGION_IN;
+            textures_.push_back(
+                {tex, x, y, double(s->current.width), double(s->current.height), opaque});
         });
         server_.painter->draw_bubble(mesh_, textures_, damage);
     }
@@ -111,8 +139,13 @@ void Output::render() {
     wlr_output_transformed_resolution(wlr, &width, &height);
     pixman_region32_t frame_damage;
     pixman_region32_init(&frame_damage);
-    wlr_region_transform(&frame_damage, &damage_->current,
-                         wlr_output_transform_invert(wlr->transform), width, height);
+    if (full)
+        pixman_region32_union_rect(&frame_damage, &frame_damage, 0, 0,
+                                   static_cast<unsigned>(wlr->width),
+                                   static_cast<unsigned>(wlr->height));
+    else
+        wlr_region_transform(&frame_damage, &damage_->current,
+                             wlr_output_transform_invert(wlr->transform), width, height);
     wlr_output_set_damage(wlr, &frame_damage);
     pixman_region32_fini(&frame_damage);
     pixman_region32_fini(&damage);
@@ -121,9 +154,13 @@ void Output::render() {
     if (!wlr_output_commit(wlr)) wlr_log(WLR_DEBUG, "output %s: commit failed", wlr->name);
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu = thread_cpu_ms() - cpu0;
     ++stats_.frames;
-    stats_.last_render_ms = ms;
-    stats_.total_render_ms += ms;
+    stats_.last_ms = ms;
+    stats_.total_ms += ms;
+    stats_.last_cpu_ms = cpu;
+    stats_.total_cpu_ms += cpu;
+    if (full_frames_ > 0) damage_whole();
     server_.frame_done(*this, now);
 }
 

@@ -14,10 +14,11 @@ namespace bubbles {
 
 class Server;
 
+// What painting costs: wall time and the main thread's CPU time per frame drawn.
 struct FrameStats {
     long frames = 0;
-    double last_render_ms = 0;
-    double total_render_ms = 0;
+    double last_ms = 0, total_ms = 0;
+    double last_cpu_ms = 0, total_cpu_ms = 0;
 };
 
 class Output {
@@ -34,6 +35,8 @@ public:
 
     wlr_output* const wlr;
     const FrameStats& stats() const { return stats_; }
+    // The next frames repaint the whole output; the statistics start again.
+    void repaint_full(unsigned frames);
 
 private:
     void render();
@@ -44,6 +47,7 @@ private:
     render::DrawMesh mesh_; // reused for every bubble
     std::vector<render::SurfaceTexture> textures_;
     FrameStats stats_;
+    unsigned full_frames_ = 0;
 };
 
 } // namespace bubbles

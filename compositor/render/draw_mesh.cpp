@@ -48,7 +48,10 @@ void DrawMesh::build(const warp::WarpMesh& mesh, const warp::Similarity& local_t
                 static_cast<float>(content.x()), static_cast<float>(content.y())};
         }
     }
-    if (triangles.size() != mesh.triangles().size()) triangles = mesh.triangles();
+    if (triangles.size() != mesh.triangles().size() || grid_w != W || grid_h != H)
+        triangles = mesh.triangles();
+    grid_w = W;
+    grid_h = H;
     bounds = acc.pixels();
 }
 

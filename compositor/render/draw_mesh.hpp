@@ -25,8 +25,9 @@ struct PixelBox {
 
 struct DrawMesh {
     std::vector<MeshVertex> vertices;
-    std::vector<warp::Triangle> triangles;
-    PixelBox bounds; // output pixels covered by any triangle
+    std::vector<warp::Triangle> triangles; // as grid_triangles: two per grid cell, row by row
+    int grid_w = 0, grid_h = 0;            // vertices per row and column
+    PixelBox bounds;                       // output pixels covered by any triangle
 
     // Refills the mesh from a warp mesh and the map from the bubble's local frame to the
     // output. Keeps its storage between calls.

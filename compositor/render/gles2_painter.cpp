@@ -113,7 +113,7 @@ public:
             glUniform2f(p.surface_inv_size, static_cast<float>(1 / surface.width),
                         static_cast<float>(1 / surface.height));
             glUniform1i(p.tex, 0);
-            glUniform1f(p.opaque, attribs.has_alpha ? 0.0f : 1.0f);
+            glUniform1f(p.opaque, attribs.has_alpha && !surface.opaque ? 0.0f : 1.0f);
             const auto* base = reinterpret_cast<const GLfloat*>(mesh.vertices.data());
             glVertexAttribPointer(static_cast<GLuint>(p.position), 2, GL_FLOAT, GL_FALSE,
                                   sizeof(MeshVertex), base);

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace bubbles::render {
 
@@ -65,14 +68,34 @@ bool triangle_affine(const Vertex& p0, const Vertex& p1, const Vertex& p2, const
     return true;
 }
 
-// Where the edge from a to b crosses the row centre yc. Both triangles that share an edge
-// order its ends the same way, so they compute the same crossing to the last bit.
-inline bool edge_crossing(const Vertex& p, const Vertex& q, double yc, double& x) {
-    const Vertex* a = &p;
-    const Vertex* b = &q;
-    if (a->y > b->y || (a->y == b->y && a->x > b->x)) std::swap(a, b);
-    if (!(yc >= a->y && yc < b->y)) return false;
-    x = a->x + (yc - a->y) * (b->x - a->x) / (b->y - a->y);
+constexpr double offset_eps = 2e-3; // px; float vertices round at about 1e-4 px
+
+// Whether a vertex shows the source moved by a whole number of pixels, and by how many.
+bool whole_pixel_offset(const Vertex& v, const MeshSource& source, int& dx, int& dy) {
+    if (source.scale_x != 1 || source.scale_y != 1) return false;
+    const double ox = v.s - source.x - v.x, oy = v.t - source.y - v.y;
+    if (std::abs(ox - std::round(ox)) > offset_eps || std::abs(oy - std::round(oy)) > offset_eps)
+        return false;
+    dx = static_cast<int>(std::round(ox));
+    dy = static_cast<int>(std::round(oy));
+    return true;
+}
+
+bool same_offset(const Vertex& v, const MeshSource& source, int dx, int dy) {
+    return std::abs(v.s - source.x - v.x - dx) <= offset_eps &&
+           std::abs(v.t - source.y - v.y - dy) <= offset_eps;
+}
+
+bool is_whole_pixel_translation(const Vertex& p0, const Vertex& p1, const Vertex& p2,
+                                const MeshSource& source) {
+    if (source.scale_x != 1 || source.scale_y != 1) return false;
+    const double dx = p0.s - source.x - p0.x, dy = p0.t - source.y - p0.y;
+    constexpr double eps = 2e-3;
+    if (std::abs(dx - std::round(dx)) > eps || std::abs(dy - std::round(dy)) > eps) return false;
+    for (const Vertex* p : {&p1, &p2})
+        if (std::abs(p->s - source.x - p->x - dx) > eps ||
+            std::abs(p->t - source.y - p->y - dy) > eps)
+            return false;
     return true;
 }
 
@@ -85,6 +108,36 @@ struct Sampler {
         return data[static_cast<ptrdiff_t>(y) * stride + x] | alpha_or;
     }
     // s, t: 16.16 texel-centre coordinates
+    // Where all four taps lie inside the image: no clamping. This is most of the context
+    // ring, so it is written for SSE2 where there is SSE2: the four channels of two
+    // neighbouring pixels are filtered at once in 16-bit lanes.
+    inline uint32_t bilinear_inside(int32_t s, int32_t t) const {
+        const uint32_t fx = static_cast<uint32_t>(s >> 8) & 0xffu,
+                       fy = static_cast<uint32_t>(t >> 8) & 0xffu;
+        const uint32_t* p =
+            data + static_cast<ptrdiff_t>(t >> frac_bits) * stride + (s >> frac_bits);
+#if defined(__SSE2__)
+        const __m128i zero = _mm_setzero_si128();
+        const __m128i top =
+            _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)), zero);
+        const __m128i bottom =
+            _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p + stride)), zero);
+        const __m128i wy = _mm_set1_epi16(static_cast<short>(fy));
+        const __m128i wy1 = _mm_set1_epi16(static_cast<short>(256 - fy));
+        // Products stay below 2^16 because the two weights of a lane add up to 256.
+        const __m128i column = _mm_srli_epi16(
+            _mm_add_epi16(_mm_mullo_epi16(top, wy1), _mm_mullo_epi16(bottom, wy)), 8);
+        const short gx = static_cast<short>(fx), gx1 = static_cast<short>(256 - fx);
+        const __m128i wx = _mm_set_epi16(gx, gx, gx, gx, gx1, gx1, gx1, gx1);
+        const __m128i weighted = _mm_mullo_epi16(column, wx);
+        const __m128i sum = _mm_srli_epi16(_mm_add_epi16(weighted, _mm_srli_si128(weighted, 8)), 8);
+        return static_cast<uint32_t>(_mm_cvtsi128_si32(_mm_packus_epi16(sum, sum))) | alpha_or;
+#else
+        const uint32_t top = lerp_pixel(p[0], p[1], fx);
+        const uint32_t bottom = lerp_pixel(p[stride], p[stride + 1], fx);
+        return lerp_pixel(top, bottom, fy) | alpha_or;
+#endif
+    }
     inline uint32_t bilinear(int32_t s, int32_t t) const {
         int x = s >> frac_bits, y = t >> frac_bits;
         uint32_t fx = static_cast<uint32_t>(s >> 8) & 0xffu,
@@ -118,7 +171,65 @@ RasterStats draw_mesh(const DrawMesh& mesh, const MeshSource& source, Image32& d
                           src.opaque ? 0xff000000u : 0u};
     const double sw = src.width, sh = src.height;
 
-    for (const auto& tri : mesh.triangles) {
+    // Grid cells that are a whole-pixel translation of the content (the inside of S) are
+    // copied as rectangles, a run of neighbouring cells at a time; only the other cells go
+    // through the triangle rasteriser. Most of S is copied with no per-triangle work.
+    const int gw = mesh.grid_w, gh = mesh.grid_h;
+    const bool grid = gw >= 2 && gh >= 2 &&
+                      mesh.triangles.size() == static_cast<size_t>(2 * (gw - 1) * (gh - 1)) &&
+                      mesh.vertices.size() == static_cast<size_t>(gw * gh);
+    std::vector<uint8_t> copied_cell(grid ? static_cast<size_t>((gw - 1) * (gh - 1)) : 0, 0);
+    if (grid) {
+        for (int j = 0; j + 1 < gh; ++j) {
+            for (int i = 0; i + 1 < gw;) {
+                const auto vertex = [&](int vi, int vj) {
+                    return widen(mesh.vertices[static_cast<size_t>(vj * gw + vi)]);
+                };
+                const Vertex a = vertex(i, j);
+                int dx = 0, dy = 0;
+                if (!whole_pixel_offset(a, source, dx, dy)) {
+                    ++i;
+                    continue;
+                }
+                // The run of cells i..k-1 whose four corners all share a's offset.
+                int k = i;
+                while (k + 1 < gw && same_offset(vertex(k + 1, j), source, dx, dy) &&
+                       same_offset(vertex(k + 1, j + 1), source, dx, dy) &&
+                       same_offset(vertex(k, j + 1), source, dx, dy))
+                    ++k;
+                if (k == i) {
+                    ++i;
+                    continue;
+                }
+                for (int c = i; c < k; ++c) copied_cell[static_cast<size_t>(j * (gw - 1) + c)] = 1;
+                const Vertex b = vertex(k, j), d = vertex(i, j + 1);
+                const int x0 = std::max({static_cast<int>(std::ceil(a.x - 0.5)), clip.x0, -dx});
+                const int x1 =
+                    std::min({static_cast<int>(std::ceil(b.x - 0.5)), clip.x1, src.width - dx});
+                const int y0 = std::max({static_cast<int>(std::ceil(a.y - 0.5)), clip.y0, -dy});
+                const int y1 =
+                    std::min({static_cast<int>(std::ceil(d.y - 0.5)), clip.y1, src.height - dy});
+                for (int y = y0; y < y1 && x0 < x1; ++y) {
+                    uint32_t* row = dst.data + static_cast<ptrdiff_t>(y) * dst.stride;
+                    const uint32_t* in =
+                        src.data + static_cast<ptrdiff_t>(y + dy) * src.stride + dx;
+                    if (src.opaque) {
+                        for (int x = x0; x < x1; ++x) row[x] = in[x] | 0xff000000u;
+                    } else {
+                        for (int x = x0; x < x1; ++x) row[x] = over(in[x], row[x]);
+                    }
+                    stats.copied_pixels += x1 - x0;
+                    stats.pixels += x1 - x0;
+                }
+                stats.triangles += 2 * (k - i);
+                i = k;
+            }
+        }
+    }
+
+    for (size_t index = 0; index < mesh.triangles.size(); ++index) {
+        if (grid && copied_cell[index / 2]) continue;
+        const auto& tri = mesh.triangles[index];
         const Vertex p0 = widen(mesh.vertices[static_cast<size_t>(tri[0])]);
         const Vertex p1 = widen(mesh.vertices[static_cast<size_t>(tri[1])]);
         const Vertex p2 = widen(mesh.vertices[static_cast<size_t>(tri[2])]);
@@ -136,22 +247,44 @@ RasterStats draw_mesh(const DrawMesh& mesh, const MeshSource& source, Image32& d
         if (xmax < clip.x0 || xmin > clip.x1) continue;
         Affine m;
         if (!triangle_affine(p0, p1, p2, source, m)) continue;
-        // The undistorted inside of S: a whole-pixel translation needs no filtering.
+        // The undistorted inside of S: a whole-pixel translation needs no filtering. It is
+        // recognised on the vertices (each moved by the same whole number of pixels, up to
+        // the rounding of float vertices), not on the affine map, whose coefficients carry
+        // that rounding divided by the triangle's size.
         const double cs = m.c, ct = m.f;
-        const bool translation = std::abs(m.a - 1) < 1e-6 && std::abs(m.e - 1) < 1e-6 &&
-                                 std::abs(m.b) < 1e-6 && std::abs(m.d) < 1e-6 &&
-                                 std::abs(cs - std::round(cs)) < 1e-4 &&
-                                 std::abs(ct - std::round(ct)) < 1e-4;
+        const bool translation = is_whole_pixel_translation(p0, p1, p2, source);
+        // Vertices from top to bottom (ties by x). An edge's crossing with a row is computed
+        // from its upper end with its own slope, so the two triangles that share an edge
+        // compute the same crossing to the last bit: no seam, no pixel drawn twice.
+        const Vertex* v[3] = {&p0, &p1, &p2};
+        const auto above = [](const Vertex* a, const Vertex* b) {
+            return a->y < b->y || (a->y == b->y && a->x < b->x);
+        };
+        if (above(v[1], v[0])) std::swap(v[0], v[1]);
+        if (above(v[2], v[1])) std::swap(v[1], v[2]);
+        if (above(v[1], v[0])) std::swap(v[0], v[1]);
+        const auto slope = [](const Vertex* a, const Vertex* b) {
+            return b->y > a->y ? (b->x - a->x) / (b->y - a->y) : 0.0;
+        };
+        const double slope02 = slope(v[0], v[2]), slope01 = slope(v[0], v[1]),
+                     slope12 = slope(v[1], v[2]);
+        const int32_t ds = static_cast<int32_t>(std::lrint(m.a * fixed_one));
+        const int32_t dt = static_cast<int32_t>(std::lrint(m.d * fixed_one));
+        // Content outside the image (half a pixel of slack at its border) is skipped; the
+        // four taps of the fast sampler must lie inside it.
+        constexpr int32_t lo = -static_cast<int32_t>(fixed_one);
+        const int32_t shi = static_cast<int32_t>(sw * fixed_one);
+        const int32_t thi = static_cast<int32_t>(sh * fixed_one);
+        const uint32_t s_safe = static_cast<uint32_t>((src.width - 1) * (1 << frac_bits) - 1);
+        const uint32_t t_safe = static_cast<uint32_t>((src.height - 1) * (1 << frac_bits) - 1);
         bool any = false;
         for (int y = row0; y < row1; ++y) {
             const double yc = y + 0.5;
-            double xs[3];
-            int n = 0;
-            if (edge_crossing(p0, p1, yc, xs[n])) ++n;
-            if (edge_crossing(p1, p2, yc, xs[n])) ++n;
-            if (n < 2 && edge_crossing(p2, p0, yc, xs[n])) ++n;
-            if (n < 2) continue;
-            double xl = std::min(xs[0], xs[1]), xr = std::max(xs[0], xs[1]);
+            if (yc < v[0]->y || yc >= v[2]->y) continue;
+            const double x_long = v[0]->x + (yc - v[0]->y) * slope02;
+            const double x_short = yc < v[1]->y ? v[0]->x + (yc - v[0]->y) * slope01
+                                                : v[1]->x + (yc - v[1]->y) * slope12;
+            const double xl = std::min(x_long, x_short), xr = std::max(x_long, x_short);
             int x0 = std::max(static_cast<int>(std::ceil(xl - 0.5)), clip.x0);
             int x1 = std::min(static_cast<int>(std::ceil(xr - 0.5)), clip.x1);
             if (x0 >= x1) continue;
@@ -174,20 +307,19 @@ RasterStats draw_mesh(const DrawMesh& mesh, const MeshSource& source, Image32& d
                 any = true;
                 continue;
             }
-            // Texel-centre source coordinates of the first pixel, and their step along x.
-            const double s0 = m.a * (x0 + 0.5) + m.b * yc + m.c;
-            const double t0 = m.d * (x0 + 0.5) + m.e * yc + m.f;
-            int32_t s = static_cast<int32_t>(std::lround((s0 - 0.5) * fixed_one));
-            int32_t t = static_cast<int32_t>(std::lround((t0 - 0.5) * fixed_one));
-            const int32_t ds = static_cast<int32_t>(std::lround(m.a * fixed_one));
-            const int32_t dt = static_cast<int32_t>(std::lround(m.d * fixed_one));
-            // Content outside the image (half a pixel of slack at its border) is skipped.
-            constexpr int32_t lo = -static_cast<int32_t>(fixed_one);
-            const int32_t shi = static_cast<int32_t>(sw * fixed_one);
-            const int32_t thi = static_cast<int32_t>(sh * fixed_one);
-            for (int x = x0; x < x1; ++x, s += ds, t += dt) {
-                if (s < lo || t < lo || s >= shi || t >= thi) continue;
-                const uint32_t p = sampler.bilinear(s, t);
+            // Texel-centre source coordinates of the first pixel; they step by (ds, dt).
+            int32_t si = static_cast<int32_t>(
+                std::lrint((m.a * (x0 + 0.5) + m.b * yc + m.c - 0.5) * fixed_one));
+            int32_t ti = static_cast<int32_t>(
+                std::lrint((m.d * (x0 + 0.5) + m.e * yc + m.f - 0.5) * fixed_one));
+            for (int x = x0; x < x1; ++x, si += ds, ti += dt) {
+                uint32_t p;
+                if (static_cast<uint32_t>(si) <= s_safe && static_cast<uint32_t>(ti) <= t_safe) {
+                    p = sampler.bilinear_inside(si, ti);
+                } else {
+                    if (si < lo || ti < lo || si >= shi || ti >= thi) continue;
+                    p = sampler.bilinear(si, ti);
+                }
                 row[x] = src.opaque ? p : over(p, row[x]);
                 ++stats.pixels;
             }

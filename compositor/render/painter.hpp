@@ -16,6 +16,9 @@ struct SurfaceTexture {
     wlr_texture* texture = nullptr;
     double x = 0, y = 0;          // content coordinates of the surface's top-left corner
     double width = 0, height = 0; // surface size in content pixels
+    // The client declared the whole surface opaque (wl_surface.set_opaque_region): its
+    // alpha channel can be ignored, and the content is copied rather than blended.
+    bool opaque = false;
 };
 
 class Painter {

@@ -51,7 +51,8 @@ public:
             if (!surface.texture || !wlr_texture_is_pixman(surface.texture)) continue;
             pixman_image_t* image = wlr_pixman_texture_get_image(surface.texture);
             if (!image) continue;
-            const Image32 src = source_image(image);
+            Image32 src = source_image(image);
+            src.opaque = src.opaque || surface.opaque;
             MeshSource source{&src, surface.x, surface.y, 1, 1};
             if (surface.width > 0 && surface.height > 0) {
                 source.scale_x = src.width / surface.width;

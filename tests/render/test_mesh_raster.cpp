@@ -37,15 +37,16 @@ Buffer pattern(int w, int h) {
     Buffer b(w, h, 0, true);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
-            b.pixels[static_cast<size_t>(y) * w + x] = 0xff000000u | static_cast<uint32_t>(x * 7 % 256) << 16 |
-                                                      static_cast<uint32_t>(y * 5 % 256) << 8 |
-                                                      static_cast<uint32_t>((x + y) % 256);
+            b.pixels[static_cast<size_t>(y) * w + x] =
+                0xff000000u | static_cast<uint32_t>(x * 7 % 256) << 16 |
+                static_cast<uint32_t>(y * 5 % 256) << 8 | static_cast<uint32_t>((x + y) % 256);
     return b;
 }
 
 TEST(MeshRaster, AnUndistortedMeshCopiesEveryPixelExactly) {
     const Buffer src = pattern(200, 120);
-    const auto mesh = grid_mesh(warp::Rect::from_size(200, 120), 11, 7, [](const warp::Vec2& c, int, int) { return c; });
+    const auto mesh = grid_mesh(warp::Rect::from_size(200, 120), 11, 7,
+                                [](const warp::Vec2& c, int, int) { return c; });
     DrawMesh draw;
     warp::Similarity place;
     place.translation = {37, 21};
@@ -55,7 +56,8 @@ TEST(MeshRaster, AnUndistortedMeshCopiesEveryPixelExactly) {
     EXPECT_EQ(st.pixels, 200 * 120);
     EXPECT_EQ(st.copied_pixels, 200 * 120) << "the inside of S is copied, not filtered";
     for (int y = 0; y < 120; ++y)
-        for (int x = 0; x < 200; ++x) ASSERT_EQ(dst.at(x + 37, y + 21), src.at(x, y)) << x << "," << y;
+        for (int x = 0; x < 200; ++x)
+            ASSERT_EQ(dst.at(x + 37, y + 21), src.at(x, y)) << x << "," << y;
     EXPECT_EQ(dst.at(36, 21), 0xff000000u);
     EXPECT_EQ(dst.at(237, 21), 0xff000000u);
 }
@@ -73,10 +75,12 @@ TEST(MeshRaster, NeighbouringTrianglesLeaveNoSeamAndOverlapNowhere) {
     const Buffer src = pattern(300, 200);
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> jitter(-6.3, 6.3);
-    const auto mesh = grid_mesh(warp::Rect::from_size(300, 200), 16, 11, [&](const warp::Vec2& c, int i, int j) {
-        if (i == 0 || j == 0 || i == 15 || j == 10) return warp::Vec2(c + warp::Vec2(10.25, 10.75));
-        return warp::Vec2(c + warp::Vec2(10.25 + jitter(rng), 10.75 + jitter(rng)));
-    });
+    const auto mesh =
+        grid_mesh(warp::Rect::from_size(300, 200), 16, 11, [&](const warp::Vec2& c, int i, int j) {
+            if (i == 0 || j == 0 || i == 15 || j == 10)
+                return warp::Vec2(c + warp::Vec2(10.25, 10.75));
+            return warp::Vec2(c + warp::Vec2(10.25 + jitter(rng), 10.75 + jitter(rng)));
+        });
     ASSERT_EQ(mesh.flipped_triangles(), 0);
     DrawMesh draw;
     draw.build(mesh, {});
@@ -87,11 +91,37 @@ TEST(MeshRaster, NeighbouringTrianglesLeaveNoSeamAndOverlapNowhere) {
     EXPECT_EQ(st.pixels, centres_inside(mesh.outline(), 330, 230));
 }
 
+TEST(MeshRaster, CopiedCellsAndFilteredTrianglesMeetWithoutSeams) {
+    // An undistorted middle (copied a run of cells at a time) inside a distorted ring (drawn
+    // triangle by triangle), as in every bubble.
+    const Buffer src = pattern(300, 200);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> jitter(-4.1, 4.1);
+    const auto mesh =
+        grid_mesh(warp::Rect::from_size(300, 200), 16, 11, [&](const warp::Vec2& c, int i, int j) {
+            const bool middle = i >= 4 && i <= 11 && j >= 3 && j <= 7;
+            const bool border = i == 0 || j == 0 || i == 15 || j == 10;
+            if (middle || border) return warp::Vec2(c + warp::Vec2(13, 9));
+            return warp::Vec2(c + warp::Vec2(13 + jitter(rng), 9 + jitter(rng)));
+        });
+    DrawMesh draw;
+    draw.build(mesh, {});
+    Buffer dst(330, 230);
+    const RasterStats st = draw_mesh(draw, {&src.image, 0, 0, 1, 1}, dst.image, {0, 0, 330, 230});
+    EXPECT_EQ(st.pixels, centres_inside(mesh.outline(), 330, 230));
+    EXPECT_GE(st.copied_pixels, 7 * 20 * 4 * 20) << "the undistorted middle is copied";
+    // The copied middle shows the source pixel for pixel.
+    for (int y = 3 * 20 + 9; y < 7 * 20 + 9; ++y)
+        for (int x = 4 * 20 + 13; x < 11 * 20 + 13; ++x)
+            ASSERT_EQ(dst.at(x, y), src.at(x - 13, y - 9)) << x << "," << y;
+}
+
 TEST(MeshRaster, HalfPixelOffsetsAreFilteredBilinearly) {
     Buffer src(4, 1, 0, true);
     src.pixels = {0xff000000u, 0xffc8c8c8u, 0xff000000u, 0xffc8c8c8u};
     src.image.data = src.pixels.data();
-    const auto mesh = grid_mesh(warp::Rect::from_size(4, 1), 2, 2, [](const warp::Vec2& c, int, int) { return c; });
+    const auto mesh = grid_mesh(warp::Rect::from_size(4, 1), 2, 2,
+                                [](const warp::Vec2& c, int, int) { return c; });
     DrawMesh draw;
     warp::Similarity place;
     place.translation = {0.5, 0};
@@ -105,7 +135,8 @@ TEST(MeshRaster, HalfPixelOffsetsAreFilteredBilinearly) {
 
 TEST(MeshRaster, DrawingStaysInsideTheClip) {
     const Buffer src = pattern(100, 100);
-    const auto mesh = grid_mesh(warp::Rect::from_size(100, 100), 5, 5, [](const warp::Vec2& c, int, int) { return c; });
+    const auto mesh = grid_mesh(warp::Rect::from_size(100, 100), 5, 5,
+                                [](const warp::Vec2& c, int, int) { return c; });
     DrawMesh draw;
     draw.build(mesh, {});
     Buffer dst(100, 100, 0xff123456u);
@@ -119,7 +150,8 @@ TEST(MeshRaster, DrawingStaysInsideTheClip) {
 
 TEST(MeshRaster, TranslucentContentBlendsOverWhatIsBelow) {
     Buffer src(2, 2, 0x80400000u); // half-transparent, premultiplied dark red
-    const auto mesh = grid_mesh(warp::Rect::from_size(2, 2), 2, 2, [](const warp::Vec2& c, int, int) { return c; });
+    const auto mesh = grid_mesh(warp::Rect::from_size(2, 2), 2, 2,
+                                [](const warp::Vec2& c, int, int) { return c; });
     DrawMesh draw;
     draw.build(mesh, {});
     Buffer dst(2, 2, 0xff0000c8u);
@@ -132,7 +164,8 @@ TEST(MeshRaster, TranslucentContentBlendsOverWhatIsBelow) {
 
 TEST(MeshRaster, ASubsurfaceSamplesOnlyItsOwnRectangle) {
     Buffer sub(20, 10, 0xff00ff00u, true);
-    const auto mesh = grid_mesh(warp::Rect::from_size(100, 100), 6, 6, [](const warp::Vec2& c, int, int) { return c; });
+    const auto mesh = grid_mesh(warp::Rect::from_size(100, 100), 6, 6,
+                                [](const warp::Vec2& c, int, int) { return c; });
     DrawMesh draw;
     draw.build(mesh, {});
     Buffer dst(100, 100);
@@ -158,10 +191,12 @@ TEST(MeshRaster, ContentDamageMapsToTheOutputPixelsItCanReach) {
             const auto uv = w->mesh.forward({x, y});
             ASSERT_TRUE(uv);
             const warp::Vec2 out = place.apply(*uv);
-            EXPECT_TRUE(out.x() >= box.x0 && out.x() <= box.x1 && out.y() >= box.y0 && out.y() <= box.y1)
+            EXPECT_TRUE(out.x() >= box.x0 && out.x() <= box.x1 && out.y() >= box.y0 &&
+                        out.y() <= box.y1)
                 << x << "," << y << " lands outside the damage box";
         }
-    EXPECT_LT((box.x1 - box.x0) * (box.y1 - box.y0), 400 * 300 / 4) << "the damage box is far too large";
+    EXPECT_LT((box.x1 - box.x0) * (box.y1 - box.y0), 400 * 300 / 4)
+        << "the damage box is far too large";
 }
 
 } // namespace

@@ -1,0 +1,2 @@
+# Benchmarks print figures; they are not tests.
+render_bench = executable('render-bench', 'render_bench.cpp', dependencies : [render_core_dep, warp_dep])

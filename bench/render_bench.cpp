@@ -1,0 +1,81 @@
+// render-bench [--json]: the CPU painter alone, on the scene of the compositor benchmark: 8
+// bubbles of 800x600 (the default blob focus shape) drawn into a 1920x1080 frame, without
+// wlroots. Prints milliseconds per full frame and per bubble, and how many pixels took the
+// copying and the filtering path.
+#include "compositor/render/mesh_raster.hpp"
+#include "warp/shape.hpp"
+#include "warp/warp.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+using namespace bubbles;
+
+int main(int argc, char** argv) {
+    const bool json = argc > 1 && std::strcmp(argv[1], "--json") == 0;
+    const int W = 1920, H = 1080, cw = 800, ch = 600, bubbles = 8, frames = 60;
+    std::vector<uint32_t> frame(static_cast<size_t>(W) * H);
+    render::Image32 dst{frame.data(), W, H, W, false};
+    std::vector<uint32_t> content(static_cast<size_t>(cw) * ch);
+    for (int y = 0; y < ch; ++y)
+        for (int x = 0; x < cw; ++x)
+            content[static_cast<size_t>(y) * cw + x] = 0xff000000u |
+                                                       static_cast<uint32_t>((x * 3) & 0xff) << 16 |
+                                                       static_cast<uint32_t>((y * 5) & 0xff) << 8 |
+                                                       static_cast<uint32_t>(((x ^ y) * 7) & 0xff);
+    const render::Image32 src{content.data(), cw, ch, cw, std::getenv("BENCH_ALPHA") == nullptr};
+
+    const warp::Rect R = warp::Rect::from_size(cw, ch);
+    warp::Warper warper;
+    auto w = warper.compute(warp::demo_shape("blob", R), R, {});
+    if (!w) {
+        std::fprintf(stderr, "render-bench: %s\n", w.error().message.c_str());
+        return 1;
+    }
+    std::vector<render::DrawMesh> meshes(bubbles);
+    for (int b = 0; b < bubbles; ++b) {
+        warp::Similarity pose;
+        pose.translation = {(b % 4) * 370.0, (b / 4) * 460.0};
+        meshes[static_cast<size_t>(b)].build(w->mesh, pose);
+    }
+
+    render::RasterStats last;
+    std::vector<double> ms;
+    for (int f = 0; f < frames; ++f) {
+        const auto t0 = std::chrono::steady_clock::now();
+        render::fill_box(dst, {0, 0, W, H}, 0xff202830u);
+        render::RasterStats sum;
+        for (const auto& m : meshes) {
+            const auto s = render::draw_mesh(m, {&src, 0, 0, 1, 1}, dst, {0, 0, W, H});
+            sum.pixels += s.pixels;
+            sum.copied_pixels += s.copied_pixels;
+            sum.triangles += s.triangles;
+        }
+        ms.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count());
+        last = sum;
+    }
+    std::sort(ms.begin(), ms.end());
+    const double median = ms[ms.size() / 2], best = ms.front();
+    if (json) {
+        std::printf("{\"frame\":[%d,%d],\"bubbles\":%d,\"bubble_size\":[%d,%d],\"frames\":%d,"
+                    "\"median_ms\":%.3f,\"best_ms\":%.3f,\"pixels\":%ld,\"copied_pixels\":%ld,"
+                    "\"triangles\":%d}\n",
+                    W, H, bubbles, cw, ch, frames, median, best, last.pixels, last.copied_pixels,
+                    last.triangles);
+    } else {
+        std::printf(
+            "full frame %dx%d with %d bubbles of %dx%d: median %.2f ms, best %.2f ms (%d frames)\n",
+            W, H, bubbles, cw, ch, median, best, frames);
+        std::printf("pixels drawn %ld, of which copied %ld (%.0f%%), filtered %ld; %d triangles\n",
+                    last.pixels, last.copied_pixels,
+                    100.0 * last.copied_pixels / std::max(1L, last.pixels),
+                    last.pixels - last.copied_pixels, last.triangles);
+    }
+    return 0;
+}
