@@ -1,0 +1,75 @@
+bubbles(1)
+
+# NAME
+
+bubbles - a Wayland compositor whose windows are freeform display bubbles
+
+# SYNOPSIS
+
+*bubbles* [_options_]
+
+# DESCRIPTION
+
+*bubbles* is a Wayland compositor for projector-and-camera tabletops and ordinary PCs. Every
+window of an ordinary application (xdg-shell or Xwayland) is shown as a display bubble: its
+content is warped by a potential-field mapping so that a focus shape shows it undistorted and
+the rest of the window is compressed into a context ring around it. Pointer and touch input
+are mapped back through the inverse warp, so applications work normally inside their bubbles.
+
+Started from a text console it runs on DRM through libseat; inside a Wayland or X11 session
+it opens a window; with *WLR_BACKENDS=headless* it runs without any display.
+
+When it is up, *bubbles* prints *WAYLAND_DISPLAY=*_name_ (and *DISPLAY=*_name_ when Xwayland
+is on) on standard output, and exports *WAYLAND_DISPLAY* and *XDG_CURRENT_DESKTOP* to the
+systemd user manager and the D-Bus activation environment where they exist.
+
+# OPTIONS
+
+*-s, --startup* _command_
+	Runs _command_ with _/bin/sh_ once the compositor is up.
+
+*-c, --config* _file_
+	Reads _file_ instead of the default configuration (see *bubbles*(5)).
+
+*-C, --check-config*
+	Reports every problem of the configuration as _file_:_line_: _message_ and exits, with
+	status 1 when there was one.
+
+*-d, --debug*
+	Logs everything, wlroots' messages included.
+
+*-q, --quiet*
+	Logs errors only.
+
+*-v, --version*
+	Prints the version and exits.
+
+*-h, --help*
+	Prints a short help and exits.
+
+# SIGNALS
+
+*SIGHUP* re-reads the configuration; every bubble stays. *SIGINT* and *SIGTERM* end the
+compositor. Ctrl+Alt+BackSpace ends it too; Ctrl+Alt+F1...F12 switch virtual terminals on a
+DRM session.
+
+# ENVIRONMENT
+
+*WLR_BACKENDS*, *WLR_RENDERER*, *WLR_HEADLESS_OUTPUTS*, *WLR_LIBINPUT_NO_DEVICES*
+	As for every wlroots compositor: *WLR_BACKENDS=headless WLR_RENDERER=pixman* runs
+	without a display or GPU.
+
+*XDG_CONFIG_HOME*
+	Where the configuration is looked for (see *bubbles*(5)).
+
+# FILES
+
+_$XDG_CONFIG_HOME/bubbles/config_, _/etc/xdg/bubbles/config_
+	The configuration.
+
+_share/wayland-sessions/bubbles.desktop_
+	The session entry display managers offer.
+
+# SEE ALSO
+
+*bubbles*(5), *bubblectl*(1), *warp-tool*(1)

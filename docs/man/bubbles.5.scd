@@ -1,0 +1,67 @@
+bubbles(5)
+
+# NAME
+
+bubbles - configuration of the bubbles compositor
+
+# DESCRIPTION
+
+*bubbles* reads _$XDG_CONFIG_HOME/bubbles/config_ (_~/.config/bubbles/config_ when
+*XDG_CONFIG_HOME* is unset), or else _/etc/xdg/bubbles/config_, or the file given with
+*-c*. Without a file every setting has its default.
+
+The file holds one directive a line: a name, then its arguments, separated by blanks. A line
+that starts with *#* is a comment, and so is the rest of a line from a *#* that stands alone
+between blanks outside quotes (so *background #202830* keeps its colour).
+
+A line that cannot be understood is reported as _file_:_line_: _message_ and skipped; every
+other line still applies and the compositor starts. *bubbles -C* checks a file without
+starting. *SIGHUP* reloads the file and keeps every bubble.
+
+# DIRECTIVES
+
+*keyboard-layout* _layout_, *keyboard-variant* _variant_, *keyboard-options* _options_, *keyboard-model* _model_
+	The XKB keymap of real keyboards (virtual keyboards bring their own). Defaults: the
+	system's XKB defaults.
+
+*repeat-rate* _keys-per-second_
+	Key repeat rate, 0 to 1000. Default: 25.
+
+*repeat-delay* _milliseconds_
+	Delay before a held key repeats, 1 to 10000. Default: 600.
+
+*focus-shape* *blob*|*kidney*|*star*|*rect*
+	The focus shape S a new bubble starts with, fitted to its window. Default: *blob*.
+
+*vdelta* _value_
+	V_Δ of the hyperbolic projection (paper equation 3), 0.0001 to 1000000: small values
+	clip the window to its focus shape, large ones give back the rectangle. Default: 0.12.
+
+*background* *#*_rrggbb_
+	The colour of the table where no bubble is. Default: #202830.
+
+*headless-size* _width_*x*_height_
+	The size of headless outputs. Default: 1920x1080.
+
+*xwayland* *on*|*off*
+	Whether X11 applications can run (through Xwayland, started when the first one
+	connects). Default: on.
+
+*exec* _command_
+	Runs _command_ with _/bin/sh_ when the compositor starts (not on reload). May be given
+	any number of times.
+
+# EXAMPLE
+
+```
+# A German keyboard, star-shaped bubbles, a terminal at start.
+keyboard-layout de
+keyboard-options ctrl:nocaps
+focus-shape star
+vdelta 0.2
+exec foot
+```
+
+# SEE ALSO
+
+*bubbles*(1), *bubblectl*(1)
