@@ -20,14 +20,21 @@ int main(int argc, char** argv) {
     const int W = 1920, H = 1080, cw = 800, ch = 600, bubbles = 8, frames = 60;
     std::vector<uint32_t> frame(static_cast<size_t>(W) * H);
     render::Image32 dst{frame.data(), W, H, W, false};
-    std::vector<uint32_t> content(static_cast<size_t>(cw) * ch);
-    for (int y = 0; y < ch; ++y)
-        for (int x = 0; x < cw; ++x)
-            content[static_cast<size_t>(y) * cw + x] = 0xff000000u |
-                                                       static_cast<uint32_t>((x * 3) & 0xff) << 16 |
-                                                       static_cast<uint32_t>((y * 5) & 0xff) << 8 |
-                                                       static_cast<uint32_t>(((x ^ y) * 7) & 0xff);
-    const render::Image32 src{content.data(), cw, ch, cw, std::getenv("BENCH_ALPHA") == nullptr};
+    // One content image per bubble, as the compositor has one texture per client: a single
+    // shared image would stay in the cache and flatter the figures.
+    std::vector<std::vector<uint32_t>> contents(
+        bubbles, std::vector<uint32_t>(static_cast<size_t>(cw) * ch));
+    std::vector<render::Image32> sources;
+    for (int b = 0; b < bubbles; ++b) {
+        auto& content = contents[static_cast<size_t>(b)];
+        for (int y = 0; y < ch; ++y)
+            for (int x = 0; x < cw; ++x)
+                content[static_cast<size_t>(y) * cw + x] =
+                    0xff000000u | static_cast<uint32_t>((x * 3 + b) & 0xff) << 16 |
+                    static_cast<uint32_t>((y * 5) & 0xff) << 8 |
+                    static_cast<uint32_t>(((x ^ y) * 7) & 0xff);
+        sources.push_back({content.data(), cw, ch, cw, std::getenv("BENCH_ALPHA") == nullptr});
+    }
 
     const warp::Rect R = warp::Rect::from_size(cw, ch);
     warp::Warper warper;
@@ -49,8 +56,9 @@ int main(int argc, char** argv) {
         const auto t0 = std::chrono::steady_clock::now();
         render::fill_box(dst, {0, 0, W, H}, 0xff202830u);
         render::RasterStats sum;
-        for (const auto& m : meshes) {
-            const auto s = render::draw_mesh(m, {&src, 0, 0, 1, 1}, dst, {0, 0, W, H});
+        for (size_t b = 0; b < meshes.size(); ++b) {
+            const auto s =
+                render::draw_mesh(meshes[b], {&sources[b], 0, 0, 1, 1}, dst, {0, 0, W, H});
             sum.pixels += s.pixels;
             sum.copied_pixels += s.copied_pixels;
             sum.triangles += s.triangles;

@@ -19,7 +19,7 @@ endforeach
 
 # The CPU half of painting, free of wlroots, so that it can be tested and measured alone.
 render_core = static_library('bubbles-render-core',
-  'render/draw_mesh.cpp', 'render/mesh_raster.cpp',
+  'render/draw_mesh.cpp', 'render/mesh_raster.cpp', 'render/occlusion.cpp',
   include_directories : project_include,
   dependencies : [eigen_dep])
 render_core_dep = declare_dependency(link_with : [render_core, warp_lib],

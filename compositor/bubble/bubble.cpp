@@ -45,6 +45,14 @@ bool Bubble::update_size(int width, int height) {
         return false;
     }
     geometry_.emplace(std::move(*g));
+    // The warping grid follows the window's size, about one vertex every 20 content pixels
+    // up to the default 40×30: a small window with the full grid would spend its frame on
+    // the set-up of triangles a few pixels large.
+    const auto vertices = [](double extent, int lo, int hi) {
+        return std::clamp(static_cast<int>(std::lround(extent / 20.0)) + 1, lo, hi);
+    };
+    params_.grid_W = vertices(width, 10, 40);
+    params_.grid_H = vertices(height, 8, 30);
     recompute();
     return warp_.has_value();
 }
@@ -58,6 +66,7 @@ void Bubble::recompute() {
     }
     warp_ = std::move(*w);
     inverse_ = std::make_unique<warp::InverseLookup>(warp_->mesh);
+    ++generation_;
 }
 
 ContentHit Bubble::hit(const warp::Vec2& table) const {

@@ -39,7 +39,13 @@ public:
 
     // Local frame → table.
     const warp::Similarity& pose() const { return pose_; }
-    void set_pose(const warp::Similarity& pose) { pose_ = pose; }
+    void set_pose(const warp::Similarity& pose) {
+        pose_ = pose;
+        ++generation_;
+    }
+    // Changes whenever the warp or the pose does: what was computed from both can be kept
+    // while it stays the same.
+    uint64_t generation() const { return generation_; }
     // Content coordinates → table: the bubble's local placement, then its pose.
     warp::Similarity content_to_table() const {
         return geometry_ ? pose_.compose(geometry_->content_to_local) : pose_;
@@ -68,6 +74,7 @@ private:
     warp::Warper warper_;
     std::optional<warp::Warp> warp_;
     std::unique_ptr<warp::InverseLookup> inverse_;
+    uint64_t generation_ = 0;
 };
 
 // The focus shape a new bubble of the given content size starts with.

@@ -1,5 +1,6 @@
 #include "output.hpp"
 
+#include "compositor/render/occlusion.hpp"
 #include "compositor/server.hpp"
 #include "compositor/shell/layer_shell.hpp"
 
@@ -68,6 +69,86 @@ double thread_cpu_ms() {
 
 } // namespace
 
+bool Output::covers_its_content(const Bubble& bubble, wlr_surface* surface) const {
+    wlr_texture* tex = surface ? wlr_surface_get_texture(surface) : nullptr;
+    if (!tex) return false;
+    const wlr_box geo = bubble.content().geometry();
+    if (geo.x < 0 || geo.y < 0 || geo.x + geo.width > surface->current.width ||
+        geo.y + geo.height > surface->current.height)
+        return false;
+    pixman_box32_t whole{0, 0, surface->current.width, surface->current.height};
+    return server_.painter->opaque_format(tex) ||
+           pixman_region32_contains_rectangle(&surface->opaque_region, &whole) == PIXMAN_REGION_IN;
+}
+
+const Output::PlacedBubble& Output::placed(size_t k, const Bubble& bubble,
+                                           const warp::Similarity& table_to_out) {
+    // Slots follow the stacking order, so a raise moves bubbles between them; a slot is
+    // rebuilt when it holds another bubble or an older state of this one.
+    PlacedBubble& p = placed_[k];
+    const bool same_place = p.table_to_output.scale == table_to_out.scale &&
+                            p.table_to_output.angle == table_to_out.angle &&
+                            p.table_to_output.translation == table_to_out.translation;
+    if (p.id != bubble.id() || p.generation != bubble.generation() || !same_place) {
+        p.id = bubble.id();
+        p.generation = bubble.generation();
+        p.table_to_output = table_to_out;
+        p.mesh.build(bubble.warp().mesh, table_to_out.compose(bubble.content_to_table()));
+        p.solid = render::solid_box(p.mesh);
+    }
+    return p;
+}
+
+// Bubbles back to front, each limited to the damage that no opaque bubble above it hides:
+// the undistorted inside of an opaque bubble's S is copied over whatever lies beneath, so
+// what lies beneath need not be drawn (in a heap of overlapping bubbles, most of the work).
+void Output::draw_bubbles(const pixman_region32_t& damage) {
+    const auto& bubbles = server_.bubbles();
+    const size_t n = bubbles.size();
+    if (placed_.size() < n) placed_.resize(n);
+    std::vector<pixman_region32_t> clips(n);
+    pixman_region32_t hidden;
+    pixman_region32_init(&hidden);
+    const warp::Similarity table_to_out = table_to_output();
+    for (size_t k = n; k-- > 0;) {
+        pixman_region32_init(&clips[k]);
+        const Bubble& bubble = *bubbles[k];
+        if (!bubble.has_warp()) continue;
+        const PlacedBubble& p = placed(k, bubble, table_to_out);
+        const render::DrawMesh& mesh = p.mesh;
+        pixman_region32_intersect_rect(
+            &clips[k], &damage, mesh.bounds.x0, mesh.bounds.y0,
+            static_cast<unsigned>(std::max(0, mesh.bounds.x1 - mesh.bounds.x0)),
+            static_cast<unsigned>(std::max(0, mesh.bounds.y1 - mesh.bounds.y0)));
+        pixman_region32_subtract(&clips[k], &clips[k], &hidden);
+        if (covers_its_content(bubble, bubble.content().surface())) {
+            const render::PixelBox& solid = p.solid;
+            if (!solid.empty())
+                pixman_region32_union_rect(&hidden, &hidden, solid.x0, solid.y0,
+                                           static_cast<unsigned>(solid.x1 - solid.x0),
+                                           static_cast<unsigned>(solid.y1 - solid.y0));
+        }
+    }
+    pixman_region32_fini(&hidden);
+    for (size_t k = 0; k < n; ++k) {
+        if (pixman_region32_not_empty(&clips[k])) {
+            textures_.clear();
+            bubbles[k]->content().for_each_surface([&](wlr_surface* s, double x, double y) {
+                wlr_texture* tex = wlr_surface_get_texture(s);
+                if (!tex) return;
+                pixman_box32_t whole{0, 0, s->current.width, s->current.height};
+                const bool opaque = server_.painter->opaque_format(tex) ||
+                                    pixman_region32_contains_rectangle(&s->opaque_region, &whole) ==
+                                        PIXMAN_REGION_IN;
+                textures_.push_back(
+                    {tex, x, y, double(s->current.width), double(s->current.height), opaque});
+            });
+            server_.painter->draw_bubble(placed_[k].mesh, textures_, clips[k]);
+        }
+        pixman_region32_fini(&clips[k]);
+    }
+}
+
 void Output::render() {
     bool needs_frame = false;
     pixman_region32_t damage;
@@ -110,25 +191,7 @@ void Output::render() {
     wlr_renderer_scissor(r, nullptr);
     server_.layer_shell->render(*this, LayerShell::Band::below, damage);
 
-    const pixman_box32_t* extents = pixman_region32_extents(&damage);
-    const render::PixelBox damaged{extents->x1, extents->y1, extents->x2, extents->y2};
-    const warp::Similarity table_to_out = table_to_output();
-    for (const auto& bubble : server_.bubbles()) {
-        if (!bubble->has_warp()) continue;
-        mesh_.build(bubble->warp().mesh, table_to_out.compose(bubble->content_to_table()));
-        if (mesh_.bounds.intersect(damaged).empty()) continue;
-        textures_.clear();
-        bubble->content().for_each_surface([&](wlr_surface* s, double x, double y) {
-            wlr_texture* tex = wlr_surface_get_texture(s);
-            if (!tex) return;
-            pixman_box32_t whole{0, 0, s->current.width, s->current.height};
-            const bool opaque =
-                pixman_region32_contains_rectangle(&s->opaque_region, &whole) == PIXMAN_REGION_IN;
-            textures_.push_back(
-                {tex, x, y, double(s->current.width), double(s->current.height), opaque});
-        });
-        server_.painter->draw_bubble(mesh_, textures_, damage);
-    }
+    draw_bubbles(damage);
 
     server_.layer_shell->render(*this, LayerShell::Band::above, damage);
     wlr_output_render_software_cursors(wlr, &damage);

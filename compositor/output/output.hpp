@@ -44,7 +44,22 @@ private:
     Server& server_;
     wlr_output_damage* damage_;
     Listener frame_, destroy_, mode_;
-    render::DrawMesh mesh_; // reused for every bubble
+    void draw_bubbles(const pixman_region32_t& damage);
+    // The bubble's main surface is opaque and covers its content rectangle.
+    bool covers_its_content(const Bubble& bubble, wlr_surface* surface) const;
+
+    // A bubble's mesh on this output and what it surely covers, kept while neither its warp,
+    // its pose nor the output's place in the table changes.
+    struct PlacedBubble {
+        uint32_t id = 0;
+        uint64_t generation = ~uint64_t(0);
+        warp::Similarity table_to_output;
+        render::DrawMesh mesh;
+        render::PixelBox solid;
+    };
+    const PlacedBubble& placed(size_t k, const Bubble& bubble,
+                               const warp::Similarity& table_to_out);
+    std::vector<PlacedBubble> placed_; // in stacking order, storage kept between frames
     std::vector<render::SurfaceTexture> textures_;
     FrameStats stats_;
     unsigned full_frames_ = 0;

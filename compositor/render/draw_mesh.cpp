@@ -38,9 +38,14 @@ void DrawMesh::build(const warp::WarpMesh& mesh, const warp::Similarity& local_t
     const int W = mesh.width(), H = mesh.height();
     vertices.resize(static_cast<size_t>(W) * H);
     BoundsAccumulator acc;
+    // The similarity's sine and cosine once, not per vertex.
+    const double c = std::cos(local_to_output.angle) * local_to_output.scale;
+    const double s = std::sin(local_to_output.angle) * local_to_output.scale;
+    const warp::Vec2 t = local_to_output.translation;
     for (int j = 0; j < H; ++j) {
         for (int i = 0; i < W; ++i) {
-            const warp::Vec2 out = local_to_output.apply(mesh.warped(i, j));
+            const warp::Vec2& w = mesh.warped(i, j);
+            const warp::Vec2 out(c * w.x() - s * w.y() + t.x(), s * w.x() + c * w.y() + t.y());
             const warp::Vec2 content = mesh.content(i, j);
             acc.add(out);
             vertices[static_cast<size_t>(j) * W + i] = {
@@ -53,6 +58,38 @@ void DrawMesh::build(const warp::WarpMesh& mesh, const warp::Similarity& local_t
     grid_w = W;
     grid_h = H;
     bounds = acc.pixels();
+    classify_cells();
+}
+
+namespace {
+
+constexpr double offset_eps = 2e-3; // px: float vertices round at about 1e-4 px
+
+} // namespace
+
+void DrawMesh::classify_cells() {
+    const int cells = std::max(0, grid_w - 1) * std::max(0, grid_h - 1);
+    undistorted.assign(static_cast<size_t>(cells), 0);
+    cell_offset.assign(static_cast<size_t>(cells), {0, 0});
+    const auto offset = [&](int i, int j) {
+        const MeshVertex& v = vertices[static_cast<size_t>(j * grid_w + i)];
+        return warp::Vec2(static_cast<double>(v.s) - static_cast<double>(v.x),
+                          static_cast<double>(v.t) - static_cast<double>(v.y));
+    };
+    for (int j = 0; j + 1 < grid_h; ++j) {
+        for (int i = 0; i + 1 < grid_w; ++i) {
+            const warp::Vec2 o = offset(i, j);
+            const warp::Vec2 r(std::round(o.x()), std::round(o.y()));
+            if ((o - r).cwiseAbs().maxCoeff() > offset_eps) continue;
+            if ((offset(i + 1, j) - r).cwiseAbs().maxCoeff() > offset_eps ||
+                (offset(i, j + 1) - r).cwiseAbs().maxCoeff() > offset_eps ||
+                (offset(i + 1, j + 1) - r).cwiseAbs().maxCoeff() > offset_eps)
+                continue;
+            const size_t cell = static_cast<size_t>(j * (grid_w - 1) + i);
+            undistorted[cell] = 1;
+            cell_offset[cell] = {static_cast<int>(r.x()), static_cast<int>(r.y())};
+        }
+    }
 }
 
 PixelBox damage_through_warp(const warp::WarpMesh& mesh, const warp::Similarity& local_to_output,

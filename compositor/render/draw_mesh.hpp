@@ -6,6 +6,7 @@
 #include "warp/geometry.hpp"
 #include "warp/warp_mesh.hpp"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -28,10 +29,18 @@ struct DrawMesh {
     std::vector<warp::Triangle> triangles; // as grid_triangles: two per grid cell, row by row
     int grid_w = 0, grid_h = 0;            // vertices per row and column
     PixelBox bounds;                       // output pixels covered by any triangle
+    // Per grid cell (row by row): whether its four corners show the content moved by the same
+    // whole number of pixels (the undistorted inside of S), and by how much (content minus
+    // output). The rasteriser copies such cells; an opaque bubble hides what lies under them.
+    std::vector<uint8_t> undistorted;
+    std::vector<std::array<int, 2>> cell_offset;
 
     // Refills the mesh from a warp mesh and the map from the bubble's local frame to the
     // output. Keeps its storage between calls.
     void build(const warp::WarpMesh& mesh, const warp::Similarity& local_to_output);
+
+private:
+    void classify_cells();
 };
 
 // The output pixels that a content rectangle can reach: the posed bounding box of the warped

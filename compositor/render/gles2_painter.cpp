@@ -136,6 +136,12 @@ public:
     }
 
     void end_frame() override {}
+    bool opaque_format(wlr_texture* texture) const override {
+        if (!texture || !wlr_texture_is_gles2(texture)) return false;
+        wlr_gles2_texture_attribs attribs{};
+        wlr_gles2_texture_get_attribs(texture, &attribs);
+        return !attribs.has_alpha;
+    }
 
 private:
     wlr_renderer* renderer_;

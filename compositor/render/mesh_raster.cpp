@@ -70,22 +70,6 @@ bool triangle_affine(const Vertex& p0, const Vertex& p1, const Vertex& p2, const
 
 constexpr double offset_eps = 2e-3; // px; float vertices round at about 1e-4 px
 
-// Whether a vertex shows the source moved by a whole number of pixels, and by how many.
-bool whole_pixel_offset(const Vertex& v, const MeshSource& source, int& dx, int& dy) {
-    if (source.scale_x != 1 || source.scale_y != 1) return false;
-    const double ox = v.s - source.x - v.x, oy = v.t - source.y - v.y;
-    if (std::abs(ox - std::round(ox)) > offset_eps || std::abs(oy - std::round(oy)) > offset_eps)
-        return false;
-    dx = static_cast<int>(std::round(ox));
-    dy = static_cast<int>(std::round(oy));
-    return true;
-}
-
-bool same_offset(const Vertex& v, const MeshSource& source, int dx, int dy) {
-    return std::abs(v.s - source.x - v.x - dx) <= offset_eps &&
-           std::abs(v.t - source.y - v.y - dy) <= offset_eps;
-}
-
 bool is_whole_pixel_translation(const Vertex& p0, const Vertex& p1, const Vertex& p2,
                                 const MeshSource& source) {
     if (source.scale_x != 1 || source.scale_y != 1) return false;
@@ -122,13 +106,14 @@ struct Sampler {
             _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)), zero);
         const __m128i bottom =
             _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p + stride)), zero);
+        const __m128i all256 = _mm_set1_epi16(256);
         const __m128i wy = _mm_set1_epi16(static_cast<short>(fy));
-        const __m128i wy1 = _mm_set1_epi16(static_cast<short>(256 - fy));
+        const __m128i wy1 = _mm_sub_epi16(all256, wy);
         // Products stay below 2^16 because the two weights of a lane add up to 256.
         const __m128i column = _mm_srli_epi16(
             _mm_add_epi16(_mm_mullo_epi16(top, wy1), _mm_mullo_epi16(bottom, wy)), 8);
-        const short gx = static_cast<short>(fx), gx1 = static_cast<short>(256 - fx);
-        const __m128i wx = _mm_set_epi16(gx, gx, gx, gx, gx1, gx1, gx1, gx1);
+        const __m128i gx = _mm_set1_epi16(static_cast<short>(fx));
+        const __m128i wx = _mm_unpacklo_epi64(_mm_sub_epi16(all256, gx), gx);
         const __m128i weighted = _mm_mullo_epi16(column, wx);
         const __m128i sum = _mm_srli_epi16(_mm_add_epi16(weighted, _mm_srli_si128(weighted, 8)), 8);
         return static_cast<uint32_t>(_mm_cvtsi128_si32(_mm_packus_epi16(sum, sum))) | alpha_or;
@@ -158,6 +143,31 @@ struct Sampler {
     }
 };
 
+struct SpanLimits {
+    int32_t lo, shi, thi;    // the image with half a pixel of slack, 16.16
+    uint32_t s_safe, t_safe; // where all four bilinear taps are inside it
+};
+
+// One row of a filtered triangle; returns the pixels written. Opaque content is stored,
+// translucent content blended, decided once per row rather than per pixel.
+template <bool Opaque>
+long filter_span(const Sampler& sampler, const SpanLimits& l, uint32_t* row, int x0, int x1,
+                 int32_t si, int32_t ti, int32_t ds, int32_t dt) {
+    long written = 0;
+    for (int x = x0; x < x1; ++x, si += ds, ti += dt) {
+        uint32_t p;
+        if (static_cast<uint32_t>(si) <= l.s_safe && static_cast<uint32_t>(ti) <= l.t_safe) {
+            p = sampler.bilinear_inside(si, ti);
+        } else {
+            if (si < l.lo || ti < l.lo || si >= l.shi || ti >= l.thi) continue;
+            p = sampler.bilinear(si, ti);
+        }
+        row[x] = Opaque ? p : over(p, row[x]);
+        ++written;
+    }
+    return written;
+}
+
 } // namespace
 
 RasterStats draw_mesh(const DrawMesh& mesh, const MeshSource& source, Image32& dst,
@@ -175,40 +185,40 @@ RasterStats draw_mesh(const DrawMesh& mesh, const MeshSource& source, Image32& d
     // copied as rectangles, a run of neighbouring cells at a time; only the other cells go
     // through the triangle rasteriser. Most of S is copied with no per-triangle work.
     const int gw = mesh.grid_w, gh = mesh.grid_h;
-    const bool grid = gw >= 2 && gh >= 2 &&
-                      mesh.triangles.size() == static_cast<size_t>(2 * (gw - 1) * (gh - 1)) &&
-                      mesh.vertices.size() == static_cast<size_t>(gw * gh);
-    std::vector<uint8_t> copied_cell(grid ? static_cast<size_t>((gw - 1) * (gh - 1)) : 0, 0);
+    const int cells_w = gw - 1;
+    // Cells can be copied when the source sits at a whole-pixel place of the content frame
+    // and is not scaled; the mesh knows which cells are undistorted.
+    const int sx0 = static_cast<int>(std::lround(source.x)),
+              sy0 = static_cast<int>(std::lround(source.y));
+    const bool grid =
+        gw >= 2 && gh >= 2 && mesh.undistorted.size() == static_cast<size_t>(cells_w * (gh - 1)) &&
+        mesh.triangles.size() == 2 * mesh.undistorted.size() && source.scale_x == 1 &&
+        source.scale_y == 1 && std::abs(source.x - sx0) < 1e-9 && std::abs(source.y - sy0) < 1e-9;
     if (grid) {
         for (int j = 0; j + 1 < gh; ++j) {
-            for (int i = 0; i + 1 < gw;) {
-                const auto vertex = [&](int vi, int vj) {
-                    return widen(mesh.vertices[static_cast<size_t>(vj * gw + vi)]);
-                };
-                const Vertex a = vertex(i, j);
-                int dx = 0, dy = 0;
-                if (!whole_pixel_offset(a, source, dx, dy)) {
+            const size_t row_cells = static_cast<size_t>(j * cells_w);
+            for (int i = 0; i < cells_w;) {
+                if (!mesh.undistorted[row_cells + static_cast<size_t>(i)]) {
                     ++i;
                     continue;
                 }
-                // The run of cells i..k-1 whose four corners all share a's offset.
-                int k = i;
-                while (k + 1 < gw && same_offset(vertex(k + 1, j), source, dx, dy) &&
-                       same_offset(vertex(k + 1, j + 1), source, dx, dy) &&
-                       same_offset(vertex(k, j + 1), source, dx, dy))
+                const auto offset = mesh.cell_offset[row_cells + static_cast<size_t>(i)];
+                // The run of cells i..k-1 with the same offset.
+                int k = i + 1;
+                while (k < cells_w && mesh.undistorted[row_cells + static_cast<size_t>(k)] &&
+                       mesh.cell_offset[row_cells + static_cast<size_t>(k)] == offset)
                     ++k;
-                if (k == i) {
-                    ++i;
-                    continue;
-                }
-                for (int c = i; c < k; ++c) copied_cell[static_cast<size_t>(j * (gw - 1) + c)] = 1;
-                const Vertex b = vertex(k, j), d = vertex(i, j + 1);
-                const int x0 = std::max({static_cast<int>(std::ceil(a.x - 0.5)), clip.x0, -dx});
-                const int x1 =
-                    std::min({static_cast<int>(std::ceil(b.x - 0.5)), clip.x1, src.width - dx});
-                const int y0 = std::max({static_cast<int>(std::ceil(a.y - 0.5)), clip.y0, -dy});
-                const int y1 =
-                    std::min({static_cast<int>(std::ceil(d.y - 0.5)), clip.y1, src.height - dy});
+                const int dx = offset[0] - sx0, dy = offset[1] - sy0;
+                const MeshVertex& a = mesh.vertices[static_cast<size_t>(j * gw + i)];
+                const MeshVertex& b = mesh.vertices[static_cast<size_t>(j * gw + k)];
+                const MeshVertex& d = mesh.vertices[static_cast<size_t>((j + 1) * gw + i)];
+                const auto first_centre = [](float v) {
+                    return static_cast<int>(std::ceil(static_cast<double>(v) - 0.5));
+                };
+                const int x0 = std::max({first_centre(a.x), clip.x0, -dx});
+                const int x1 = std::min({first_centre(b.x), clip.x1, src.width - dx});
+                const int y0 = std::max({first_centre(a.y), clip.y0, -dy});
+                const int y1 = std::min({first_centre(d.y), clip.y1, src.height - dy});
                 for (int y = y0; y < y1 && x0 < x1; ++y) {
                     uint32_t* row = dst.data + static_cast<ptrdiff_t>(y) * dst.stride;
                     const uint32_t* in =
@@ -228,7 +238,7 @@ RasterStats draw_mesh(const DrawMesh& mesh, const MeshSource& source, Image32& d
     }
 
     for (size_t index = 0; index < mesh.triangles.size(); ++index) {
-        if (grid && copied_cell[index / 2]) continue;
+        if (grid && mesh.undistorted[index / 2]) continue;
         const auto& tri = mesh.triangles[index];
         const Vertex p0 = widen(mesh.vertices[static_cast<size_t>(tri[0])]);
         const Vertex p1 = widen(mesh.vertices[static_cast<size_t>(tri[1])]);
@@ -312,17 +322,10 @@ RasterStats draw_mesh(const DrawMesh& mesh, const MeshSource& source, Image32& d
                 std::lrint((m.a * (x0 + 0.5) + m.b * yc + m.c - 0.5) * fixed_one));
             int32_t ti = static_cast<int32_t>(
                 std::lrint((m.d * (x0 + 0.5) + m.e * yc + m.f - 0.5) * fixed_one));
-            for (int x = x0; x < x1; ++x, si += ds, ti += dt) {
-                uint32_t p;
-                if (static_cast<uint32_t>(si) <= s_safe && static_cast<uint32_t>(ti) <= t_safe) {
-                    p = sampler.bilinear_inside(si, ti);
-                } else {
-                    if (si < lo || ti < lo || si >= shi || ti >= thi) continue;
-                    p = sampler.bilinear(si, ti);
-                }
-                row[x] = src.opaque ? p : over(p, row[x]);
-                ++stats.pixels;
-            }
+            const SpanLimits limits{lo, shi, thi, s_safe, t_safe};
+            stats.pixels += src.opaque
+                                ? filter_span<true>(sampler, limits, row, x0, x1, si, ti, ds, dt)
+                                : filter_span<false>(sampler, limits, row, x0, x1, si, ti, ds, dt);
             any = true;
         }
         if (any) ++stats.triangles;

@@ -32,6 +32,8 @@ public:
     virtual void draw_bubble(const DrawMesh& mesh, std::span<const SurfaceTexture> surfaces,
                              const pixman_region32_t& damage) = 0;
     virtual void end_frame() = 0;
+    // Whether the texture's format has no alpha (every pixel is opaque).
+    virtual bool opaque_format(wlr_texture* texture) const = 0;
 
     // The painter for the renderer wlroots picked; null when it is neither pixman nor GLES2.
     static std::unique_ptr<Painter> create(wlr_renderer* renderer);

@@ -64,6 +64,11 @@ public:
     }
 
     void end_frame() override { target_ = nullptr; }
+    bool opaque_format(wlr_texture* texture) const override {
+        if (!texture || !wlr_texture_is_pixman(texture)) return false;
+        pixman_image_t* image = wlr_pixman_texture_get_image(texture);
+        return image && pixman_image_get_format(image) == PIXMAN_x8r8g8b8;
+    }
 
 private:
     // Clients may hand in any shm format pixman knows; the rasteriser reads 32-bit ARGB, so

@@ -2,6 +2,7 @@
 // between triangles, filtering where the map is not a whole-pixel translation, clipping, and
 // premultiplied blending.
 #include "compositor/render/mesh_raster.hpp"
+#include "compositor/render/occlusion.hpp"
 #include "warp/shape.hpp"
 #include "warp/warp.hpp"
 
@@ -197,6 +198,43 @@ TEST(MeshRaster, ContentDamageMapsToTheOutputPixelsItCanReach) {
         }
     EXPECT_LT((box.x1 - box.x0) * (box.y1 - box.y0), 400 * 300 / 4)
         << "the damage box is far too large";
+}
+
+TEST(Occlusion, TheSolidBoxIsInsideTheCopiedPixels) {
+    const warp::Rect R = warp::Rect::from_size(800, 600);
+    warp::Warper warper;
+    for (const char* name : {"blob", "kidney", "star"}) {
+        auto w = warper.compute(warp::demo_shape(name, R), R, {});
+        ASSERT_TRUE(w);
+        warp::Similarity place;
+        place.translation = {211, 97};
+        DrawMesh draw;
+        draw.build(w->mesh, place);
+        const PixelBox solid = solid_box(draw);
+        ASSERT_FALSE(solid.empty()) << name;
+        // Every pixel of the box is written by the copy of the content, and shows exactly
+        // the content pixel: nothing drawn beneath it can show through.
+        Buffer src = pattern(800, 600);
+        Buffer dst(1100, 800, 0xff0000ffu);
+        draw_mesh(draw, {&src.image, 0, 0, 1, 1}, dst.image, {0, 0, 1100, 800});
+        for (int y = solid.y0; y < solid.y1; ++y)
+            for (int x = solid.x0; x < solid.x1; ++x)
+                ASSERT_EQ(dst.at(x, y), src.at(x - 211, y - 97)) << name << " " << x << "," << y;
+        const long area = long(solid.x1 - solid.x0) * (solid.y1 - solid.y0);
+        EXPECT_GT(area, 800L * 600 / 10) << name << ": the box is much smaller than S";
+    }
+}
+
+TEST(Occlusion, ADistortedMeshHasNoSolidBox) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> jitter(-2.3, 2.3);
+    const auto mesh =
+        grid_mesh(warp::Rect::from_size(100, 100), 6, 6, [&](const warp::Vec2& c, int, int) {
+            return warp::Vec2(c + warp::Vec2(jitter(rng), jitter(rng)));
+        });
+    DrawMesh draw;
+    draw.build(mesh, {});
+    EXPECT_TRUE(solid_box(draw).empty());
 }
 
 } // namespace
