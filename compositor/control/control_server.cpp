@@ -118,6 +118,15 @@ std::string ControlServer::list_json() const {
               {"rotation", b->pose().angle},
               {"scale", b->pose().scale}}},
         };
+        const wlr_box geo = c.geometry();
+        entry["geometry"] = {
+            {"x", geo.x}, {"y", geo.y}, {"width", geo.width}, {"height", geo.height}};
+        json surfaces = json::array();
+        c.for_each_surface([&](wlr_surface* s, double x, double y) {
+            surfaces.push_back(
+                {{"x", x}, {"y", y}, {"width", s->current.width}, {"height", s->current.height}});
+        });
+        entry["surfaces"] = std::move(surfaces);
         if (b->has_warp()) {
             const warp::BubbleGeometry& g = b->geometry();
             entry["content"] = {{"width", g.content_w}, {"height", g.content_h}};

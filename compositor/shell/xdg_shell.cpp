@@ -12,7 +12,7 @@ struct XdgToplevel::Popup {
         : tracker(xdg->surface,
                   [&owner](wlr_surface* s) { owner.server_.content_committed(owner, s); }) {
         new_popup.connect(&xdg->events.new_popup, [&owner](void* data) {
-            owner.add_popup(static_cast<wlr_xdg_surface*>(data));
+            owner.add_popup(static_cast<wlr_xdg_popup*>(data));
         });
         destroy.connect(&xdg->events.destroy, [&owner, this](void*) {
             if (Bubble* b = owner.server_.bubble_of(owner)) owner.server_.damage_bubble(*b);
@@ -36,7 +36,7 @@ XdgToplevel::XdgToplevel(Server& server, wlr_xdg_surface* xdg)
     map_.connect(&xdg->events.map, [this](void*) { handle_map(); });
     unmap_.connect(&xdg->events.unmap, [this](void*) { handle_unmap(); });
     new_popup_.connect(&xdg->events.new_popup,
-                       [this](void* data) { add_popup(static_cast<wlr_xdg_surface*>(data)); });
+                       [this](void* data) { add_popup(static_cast<wlr_xdg_popup*>(data)); });
     set_title_.connect(&xdg->toplevel->events.set_title, [this](void*) {
         if (handle_) wlr_foreign_toplevel_handle_v1_set_title(handle_, title().c_str());
     });
@@ -106,12 +106,13 @@ void XdgToplevel::configure(int width, int height) {
     wlr_xdg_toplevel_set_size(xdg_, width, height);
 }
 
-void XdgToplevel::add_popup(wlr_xdg_surface* popup) {
+// new_popup hands over the wlr_xdg_popup; its base is the popup's xdg surface.
+void XdgToplevel::add_popup(wlr_xdg_popup* popup) {
     // Keep the popup inside the content rectangle, which is all the bubble shows.
     const wlr_box geo = geometry();
     wlr_box box{geo.x, geo.y, geo.width, geo.height};
-    if (popup->popup) wlr_xdg_popup_unconstrain_from_box(popup->popup, &box);
-    popups_.push_back(std::make_unique<Popup>(*this, popup));
+    wlr_xdg_popup_unconstrain_from_box(popup, &box);
+    popups_.push_back(std::make_unique<Popup>(*this, popup->base));
 }
 
 void XdgToplevel::handle_map() {

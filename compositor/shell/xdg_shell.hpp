@@ -32,7 +32,7 @@ public:
 
 private:
     struct Popup;
-    void add_popup(wlr_xdg_surface* popup);
+    void add_popup(wlr_xdg_popup* popup);
     void handle_map();
     void handle_unmap();
 

@@ -1,10 +1,12 @@
-/* A GTK 3 window with a grid of buttons, for the input tests: on start it prints where each
- * button is (window coordinates of its centre), and each click prints the button's name. */
+/* A GTK 3 window with a grid of buttons and a menu button, for the input tests: on start it
+ * prints where each button is (window coordinates of its centre), each click prints the
+ * button's name, and the menu's item prints when it is activated. */
 #include <gtk/gtk.h>
 #include <stdio.h>
 
 enum { columns = 4, rows = 3 };
 static GtkWidget* buttons[columns * rows];
+static GtkWidget* menu_button;
 
 static void on_clicked(GtkButton* button, gpointer data) {
     (void)button;
@@ -12,16 +14,24 @@ static void on_clicked(GtkButton* button, gpointer data) {
     fflush(stdout);
 }
 
+static void on_activate(GtkMenuItem* item, gpointer data) {
+    (void)item;
+    printf("activated %s\n", (const char*)data);
+    fflush(stdout);
+}
+
+static void report(GtkWidget* widget, const char* name, GtkWidget* window) {
+    GtkAllocation a;
+    gtk_widget_get_allocation(widget, &a);
+    int x = 0, y = 0;
+    gtk_widget_translate_coordinates(widget, window, a.width / 2, a.height / 2, &x, &y);
+    printf("button %s %d %d %d %d\n", name, x, y, a.width, a.height);
+}
+
 static gboolean report_layout(gpointer window) {
-    for (int i = 0; i < columns * rows; ++i) {
-        GtkAllocation a;
-        gtk_widget_get_allocation(buttons[i], &a);
-        int x = 0, y = 0;
-        gtk_widget_translate_coordinates(buttons[i], GTK_WIDGET(window), a.width / 2, a.height / 2,
-                                         &x, &y);
-        printf("button %s %d %d %d %d\n", gtk_button_get_label(GTK_BUTTON(buttons[i])), x, y,
-               a.width, a.height);
-    }
+    for (int i = 0; i < columns * rows; ++i)
+        report(buttons[i], gtk_button_get_label(GTK_BUTTON(buttons[i])), GTK_WIDGET(window));
+    report(menu_button, "menu", GTK_WIDGET(window));
     printf("ready\n");
     fflush(stdout);
     return G_SOURCE_REMOVE;
@@ -44,6 +54,16 @@ int main(int argc, char** argv) {
         g_signal_connect(buttons[i], "clicked", G_CALLBACK(on_clicked), name);
         gtk_grid_attach(GTK_GRID(grid), buttons[i], i % columns, i / columns, 1, 1);
     }
+    /* Below the grid, a menu button: its menu is an xdg popup of the window. */
+    GtkWidget* menu = gtk_menu_new();
+    GtkWidget* item = gtk_menu_item_new_with_label("the only item of the menu");
+    g_signal_connect(item, "activate", G_CALLBACK(on_activate), "menu-item");
+    gtk_menu_shell_append(GTK_MENU_SHELL(menu), item);
+    gtk_widget_show_all(menu);
+    menu_button = gtk_menu_button_new();
+    gtk_button_set_label(GTK_BUTTON(menu_button), "menu");
+    gtk_menu_button_set_popup(GTK_MENU_BUTTON(menu_button), menu);
+    gtk_grid_attach(GTK_GRID(grid), menu_button, 0, rows, columns, 1);
     gtk_container_add(GTK_CONTAINER(window), grid);
     gtk_widget_show_all(window);
     /* The allocation is final once the first frame is drawn. */

@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <wayland-client.h>
 
 static struct zwlr_virtual_pointer_manager_v1* manager;
@@ -33,6 +34,14 @@ static void on_global_remove(void* data, struct wl_registry* registry, uint32_t 
 }
 
 static const struct wl_registry_listener registry_listener = {on_global, on_global_remove};
+
+/* Events carry real timestamps, as a mouse's do: toolkits compare them (a menu ignores the
+ * release of the click that opened it). */
+static uint32_t now_ms(void) {
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (uint32_t)(t.tv_sec * 1000 + t.tv_nsec / 1000000);
+}
 
 int main(int argc, char** argv) {
     if (argc < 3) {
@@ -58,21 +67,23 @@ int main(int argc, char** argv) {
         const char* step = argv[i];
         if (strcmp(step, "move") == 0 && i + 2 < argc) {
             const unsigned x = (unsigned)atoi(argv[i + 1]), y = (unsigned)atoi(argv[i + 2]);
-            zwlr_virtual_pointer_v1_motion_absolute(pointer, 0, x, y, width, height);
+            zwlr_virtual_pointer_v1_motion_absolute(pointer, now_ms(), x, y, width, height);
             i += 2;
         } else if ((strcmp(step, "press") == 0 || strcmp(step, "release") == 0) && i + 1 < argc) {
-            zwlr_virtual_pointer_v1_button(pointer, 0, (uint32_t)atoi(argv[i + 1]),
+            zwlr_virtual_pointer_v1_button(pointer, now_ms(), (uint32_t)atoi(argv[i + 1]),
                                            step[0] == 'p' ? WL_POINTER_BUTTON_STATE_PRESSED
                                                           : WL_POINTER_BUTTON_STATE_RELEASED);
             i += 1;
         } else if (strcmp(step, "click") == 0 && i + 1 < argc) {
             const uint32_t button = (uint32_t)atoi(argv[i + 1]);
-            zwlr_virtual_pointer_v1_button(pointer, 0, button, WL_POINTER_BUTTON_STATE_PRESSED);
+            zwlr_virtual_pointer_v1_button(pointer, now_ms(), button,
+                                           WL_POINTER_BUTTON_STATE_PRESSED);
             zwlr_virtual_pointer_v1_frame(pointer);
-            zwlr_virtual_pointer_v1_button(pointer, 0, button, WL_POINTER_BUTTON_STATE_RELEASED);
+            zwlr_virtual_pointer_v1_button(pointer, now_ms(), button,
+                                           WL_POINTER_BUTTON_STATE_RELEASED);
             i += 1;
         } else if (strcmp(step, "scroll") == 0 && i + 1 < argc) {
-            zwlr_virtual_pointer_v1_axis(pointer, 0, WL_POINTER_AXIS_VERTICAL_SCROLL,
+            zwlr_virtual_pointer_v1_axis(pointer, now_ms(), WL_POINTER_AXIS_VERTICAL_SCROLL,
                                          wl_fixed_from_double(atof(argv[i + 1])));
             i += 1;
         } else {

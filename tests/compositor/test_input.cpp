@@ -131,7 +131,7 @@ TEST(Input, AClickPressesTheGtkButtonUnderTheWarpedPointer) {
     ASSERT_TRUE(b) << s.compositor().err() << app.err();
     for (int i = 0; i < 100 && app.out().find("ready") == std::string::npos; ++i) sleep_for(0.05);
     const auto buttons = gtk_layout(app.out());
-    ASSERT_EQ(buttons.size(), 12u) << app.out();
+    ASSERT_EQ(buttons.size(), 13u) << app.out();
     const uint32_t id = (*b)["id"].get<uint32_t>();
 
     std::map<std::string, int> regions_clicked;
@@ -158,6 +158,46 @@ TEST(Input, AClickPressesTheGtkButtonUnderTheWarpedPointer) {
     // The corner buttons sit in the compressed context ring, the middle ones in S.
     EXPECT_GE(regions_clicked["S"], 1);
     EXPECT_GE(regions_clicked["C"], 1);
+}
+
+TEST(Input, APopupMenuOpensInsideTheBubbleAndTakesInputThere) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    Process& app = s.spawn(tool("GTK_BUTTONS", "gtk-buttons"));
+    const auto b = s.wait_bubble("gtk-buttons", 30);
+    ASSERT_TRUE(b) << s.compositor().err() << app.err();
+    for (int i = 0; i < 100 && app.out().find("ready") == std::string::npos; ++i) sleep_for(0.05);
+    const auto buttons = gtk_layout(app.out());
+    ASSERT_TRUE(buttons.count("menu")) << app.out();
+    const uint32_t id = (*b)["id"].get<uint32_t>();
+    const auto click_surface_point = [&](double sx, double sy) {
+        std::ostringstream cmd;
+        cmd << tool("BUBBLECTL", "bubblectl") << " map-surface " << id << " " << sx << " " << sy
+            << " --json";
+        const auto where = json::parse(s.run(cmd.str()).out, nullptr, false);
+        ASSERT_TRUE(where.is_object()) << sx << "," << sy << " is not on the bubble";
+        const long x = std::lround(where["x"].get<double>()),
+                   y = std::lround(where["y"].get<double>());
+        std::ostringstream steps;
+        steps << "move " << x + 1 << " " << y << " move " << x << " " << y << " click 272";
+        ASSERT_EQ(s.pointer(steps.str()).status, 0);
+    };
+    click_surface_point(buttons.at("menu").x, buttons.at("menu").y);
+    // The menu is a second surface of the same bubble, not a bubble of its own.
+    const std::optional<json> with_popup = s.wait_list([&](const json& l) {
+        return l.size() == 1 && l[0]["id"] == id && l[0]["surfaces"].size() >= 2;
+    });
+    ASSERT_TRUE(with_popup) << "no popup surface appeared in the bubble: " << s.list().dump();
+    const json& popup = (*with_popup)[0]["surfaces"].back();
+    const json& geo = (*with_popup)[0]["geometry"];
+    s.settled_screenshot("gtk-popup", 2);
+    // Its one item fills it: a click at its centre (content → main-surface coordinates).
+    click_surface_point(
+        popup["x"].get<double>() + popup["width"].get<double>() / 2 + geo["x"].get<double>(),
+        popup["y"].get<double>() + popup["height"].get<double>() / 2 + geo["y"].get<double>());
+    for (int i = 0; i < 60 && app.out().find("activated menu-item") == std::string::npos; ++i)
+        sleep_for(0.05);
+    EXPECT_NE(app.out().find("activated menu-item"), std::string::npos) << app.out();
 }
 
 std::string read_text(const std::string& path) {
