@@ -21,10 +21,12 @@ server_protocol_sources += custom_target('bubbles-control-server-code',
   input : 'bubbles-control-unstable-v1.xml', output : 'bubbles-control-unstable-v1-protocol.c',
   command : [wayland_scanner, 'private-code', '@INPUT@', '@OUTPUT@'])
 
-# Client code: bubblectl's control protocol, and the virtual pointer of the test clients.
+# Client code: bubblectl's control protocol, and the protocols of the test clients.
 client_protocols = {
   'bubbles-control-unstable-v1' : 'bubbles-control-unstable-v1.xml',
   'wlr-virtual-pointer-unstable-v1' : 'wlr-virtual-pointer-unstable-v1.xml',
+  'wlr-layer-shell-unstable-v1' : 'wlr-layer-shell-unstable-v1.xml',
+  'xdg-shell' : wl_protocol_dir / 'stable/xdg-shell/xdg-shell.xml',
 }
 client_protocol_code = {}
 foreach name, xml : client_protocols
@@ -37,3 +39,5 @@ foreach name, xml : client_protocols
 endforeach
 client_protocol_sources = client_protocol_code['bubbles-control-unstable-v1']
 virtual_pointer_client_sources = client_protocol_code['wlr-virtual-pointer-unstable-v1']
+# The layer-shell protocol names xdg_popup, so its clients link the xdg-shell code too.
+layer_shell_client_sources = client_protocol_code['wlr-layer-shell-unstable-v1'] + client_protocol_code['xdg-shell']

@@ -37,6 +37,8 @@ gtk_buttons = executable('gtk-buttons', 'clients/gtk_buttons.c', dependencies : 
   c_args : ['-Wno-pedantic'])
 pointer_script = executable('pointer-script', 'clients/pointer_script.c', virtual_pointer_client_sources,
   dependencies : [wayland_client_dep])
+layer_panel = executable('layer-panel', 'clients/layer_panel.c', layer_shell_client_sources,
+  dependencies : [wayland_client_dep])
 
 compositor_test_exe = executable('compositor-tests',
   'compositor/harness.cpp', 'compositor/picture_checks.cpp',
@@ -49,6 +51,7 @@ test('compositor', compositor_test_exe, suite : 'compositor', timeout : 600, is_
     'BUBBLECTL=' + bubblectl.full_path(),
     'GTK_BUTTONS=' + gtk_buttons.full_path(),
     'POINTER_SCRIPT=' + pointer_script.full_path(),
+    'LAYER_PANEL=' + layer_panel.full_path(),
     'BUBBLES_ARTEFACTS=' + meson.current_build_dir() / 'artefacts',
   ],
-  depends : [bubbles_exe, bubblectl, gtk_buttons, pointer_script])
+  depends : [bubbles_exe, bubblectl, gtk_buttons, pointer_script, layer_panel])

@@ -57,6 +57,36 @@ TEST(Protocols, WlrRandrListsTheOutput) {
     EXPECT_NE(r.out.find("1920x1080"), std::string::npos) << r.out;
 }
 
+TEST(Protocols, ALayerShellPanelIsDrawnUnwarpedAboveTheBubbles) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    // Two bubbles: the second is placed against the top edge, under the panel's band.
+    s.spawn("foot --app-id=under-the-panel sh -c 'exec sleep 600'");
+    ASSERT_TRUE(s.wait_bubble("under-the-panel"));
+    s.spawn("foot --app-id=under-the-panel sh -c 'exec sleep 600'");
+    const auto both =
+        s.wait_list([](const json& l) { return l.size() == 2 && l[1]["outline"].is_array(); });
+    ASSERT_TRUE(both);
+    bool reaches_top = false;
+    for (const auto& b : *both) reaches_top = reaches_top || b["bounds"]["y"].get<double>() < 40;
+    ASSERT_TRUE(reaches_top) << "no bubble reaches under the panel: " << both->dump();
+    Process& panel = s.spawn(tool("LAYER_PANEL", "layer-panel") + " 3366aa");
+    for (int i = 0; i < 100 && panel.out().find("configured") == std::string::npos; ++i)
+        sleep_for(0.05);
+    ASSERT_NE(panel.out().find("configured 1920 48"), std::string::npos)
+        << panel.out() << panel.err();
+    const auto img = s.settled_screenshot("layer-panel", 4);
+    ASSERT_TRUE(img);
+    // The whole band, edge to edge, is the panel's colour: a rectangle, not a bubble, and
+    // over the bubbles wherever they reach the top edge.
+    int wrong = 0;
+    for (int y = 0; y < 48; y += 3)
+        for (int x = 0; x < 1920; x += 3)
+            if (img->at(x, y) != 0x3366aau) ++wrong;
+    EXPECT_EQ(wrong, 0);
+    EXPECT_NE(img->at(0, 48), 0x3366aau) << "the panel is taller than it asked to be";
+}
+
 // Just enough of RFB 3.8 (no authentication, raw encoding) to read one frame.
 class RfbClient {
 public:
