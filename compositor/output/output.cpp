@@ -95,6 +95,7 @@ const Output::PlacedBubble& Output::placed(size_t k, const Bubble& bubble,
         p.table_to_output = table_to_out;
         p.mesh.build(bubble.warp().mesh, table_to_out.compose(bubble.content_to_table()));
         p.solid = render::solid_box(p.mesh);
+        p.inscribed = render::inscribed_box(p.mesh);
     }
     return p;
 }
@@ -122,11 +123,11 @@ void Output::draw_bubbles(const pixman_region32_t& damage) {
             static_cast<unsigned>(std::max(0, mesh.bounds.y1 - mesh.bounds.y0)));
         pixman_region32_subtract(&clips[k], &clips[k], &hidden);
         if (covers_its_content(bubble, bubble.content().surface())) {
-            const render::PixelBox& solid = p.solid;
-            if (!solid.empty())
-                pixman_region32_union_rect(&hidden, &hidden, solid.x0, solid.y0,
-                                           static_cast<unsigned>(solid.x1 - solid.x0),
-                                           static_cast<unsigned>(solid.y1 - solid.y0));
+            for (const render::PixelBox& solid : {p.solid, p.inscribed})
+                if (!solid.empty())
+                    pixman_region32_union_rect(&hidden, &hidden, solid.x0, solid.y0,
+                                               static_cast<unsigned>(solid.x1 - solid.x0),
+                                               static_cast<unsigned>(solid.y1 - solid.y0));
         }
     }
     pixman_region32_fini(&hidden);

@@ -55,7 +55,7 @@ private:
         uint64_t generation = ~uint64_t(0);
         warp::Similarity table_to_output;
         render::DrawMesh mesh;
-        render::PixelBox solid;
+        render::PixelBox solid, inscribed; // see occlusion.hpp
     };
     const PlacedBubble& placed(size_t k, const Bubble& bubble,
                                const warp::Similarity& table_to_out);

@@ -1,5 +1,7 @@
 #include "occlusion.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -54,6 +56,63 @@ PixelBox solid_box(const DrawMesh& mesh) {
         return static_cast<int>(std::ceil(static_cast<double>(v) - 0.5));
     };
     return {first_centre(a.x), first_centre(a.y), first_centre(c.x), first_centre(c.y)};
+}
+
+PixelBox inscribed_box(const DrawMesh& mesh) {
+    const int gw = mesh.grid_w, gh = mesh.grid_h;
+    if (gw < 2 || gh < 2 || mesh.vertices.size() != static_cast<size_t>(gw * gh) ||
+        mesh.bounds.empty())
+        return {};
+    // ∂C₂ in output pixels: the grid's border, around.
+    std::vector<std::array<double, 2>> outline;
+    const auto add = [&](int i, int j) {
+        const MeshVertex& v = mesh.vertices[static_cast<size_t>(j * gw + i)];
+        outline.push_back({static_cast<double>(v.x), static_cast<double>(v.y)});
+    };
+    for (int i = 0; i < gw; ++i) add(i, 0);
+    for (int j = 1; j < gh; ++j) add(gw - 1, j);
+    for (int i = gw - 2; i >= 0; --i) add(i, gh - 1);
+    for (int j = gh - 2; j > 0; --j) add(0, j);
+    // Per pixel row, the longest run of the outline's inside at the row's centre.
+    const int y0 = mesh.bounds.y0, y1 = mesh.bounds.y1, rows = y1 - y0;
+    std::vector<double> left(static_cast<size_t>(rows), 0), right(static_cast<size_t>(rows), -1);
+    std::vector<double> xs;
+    for (int r = 0; r < rows; ++r) {
+        const double yc = y0 + r + 0.5;
+        xs.clear();
+        for (size_t k = 0, prev = outline.size() - 1; k < outline.size(); prev = k++) {
+            const auto& a = outline[prev];
+            const auto& b = outline[k];
+            if ((a[1] > yc) != (b[1] > yc))
+                xs.push_back(a[0] + (yc - a[1]) * (b[0] - a[0]) / (b[1] - a[1]));
+        }
+        std::sort(xs.begin(), xs.end());
+        for (size_t k = 0; k + 1 < xs.size(); k += 2)
+            if (xs[k + 1] - xs[k] > right[static_cast<size_t>(r)] - left[static_cast<size_t>(r)]) {
+                left[static_cast<size_t>(r)] = xs[k];
+                right[static_cast<size_t>(r)] = xs[k + 1];
+            }
+    }
+    // The largest rectangle under those runs, rows [a, b], a pixel inside the outline on
+    // each side.
+    long best = 0;
+    PixelBox box;
+    for (int a = 0; a < rows; ++a) {
+        double l = -INFINITY, rgt = INFINITY;
+        for (int b = a; b < rows; ++b) {
+            l = std::max(l, left[static_cast<size_t>(b)]);
+            rgt = std::min(rgt, right[static_cast<size_t>(b)]);
+            const int x0 = static_cast<int>(std::ceil(l + 1.0)),
+                      x1 = static_cast<int>(std::floor(rgt - 1.0));
+            if (x1 <= x0) break;
+            const long area = static_cast<long>(x1 - x0) * (b - a - 1);
+            if (b - a >= 2 && area > best) {
+                best = area;
+                box = {x0, y0 + a + 1, x1, y0 + b};
+            }
+        }
+    }
+    return box;
 }
 
 } // namespace bubbles::render

@@ -1,7 +1,6 @@
-// What an opaque bubble is sure to cover: the largest axis-aligned rectangle of its
-// undistorted grid cells (the inside of S, which the rasteriser copies pixel for pixel).
-// Whatever lies under that rectangle in the bubbles below need not be drawn. Only the
-// undistorted cells qualify: their pixels are written exactly, whatever the content.
+// What an opaque bubble is sure to cover, so that the bubbles below need not draw it: a
+// rectangle of its undistorted cells (copied pixel for pixel whatever the content), or,
+// when its content is opaque, the largest rectangle inside its whole outline.
 #pragma once
 
 #include "draw_mesh.hpp"
@@ -11,5 +10,11 @@ namespace bubbles::render {
 // Output pixels whose centres lie in the largest rectangle of grid cells that show the
 // content moved by one whole-pixel offset; empty when there is none.
 PixelBox solid_box(const DrawMesh& mesh);
+
+// Output pixels a bubble of opaque content surely writes: the largest axis-aligned
+// rectangle inside its warped outline, a pixel clear of it on every side. The triangles of
+// the mesh cover every pixel centre inside the outline, and opaque content gives every such
+// pixel an opaque colour, filtered or not.
+PixelBox inscribed_box(const DrawMesh& mesh);
 
 } // namespace bubbles::render

@@ -225,6 +225,33 @@ TEST(Occlusion, TheSolidBoxIsInsideTheCopiedPixels) {
     }
 }
 
+TEST(Occlusion, TheInscribedBoxIsWrittenEverywhereByOpaqueContent) {
+    const warp::Rect R = warp::Rect::from_size(800, 600);
+    warp::Warper warper;
+    for (const char* name : {"blob", "kidney", "star"}) {
+        auto w = warper.compute(warp::demo_shape(name, R), R, {});
+        ASSERT_TRUE(w);
+        warp::Similarity place;
+        place.translation = {150.25, 80.5};
+        DrawMesh draw;
+        draw.build(w->mesh, place);
+        const PixelBox box = inscribed_box(draw);
+        ASSERT_FALSE(box.empty()) << name;
+        // Opaque content into a frame of a colour the content never has: no pixel of the box
+        // keeps that colour.
+        Buffer src = pattern(800, 600);
+        for (auto& p : src.pixels) p |= 0x01000000u;
+        Buffer dst(1100, 800, 0x00ff00ffu);
+        draw_mesh(draw, {&src.image, 0, 0, 1, 1}, dst.image, {0, 0, 1100, 800});
+        for (int y = box.y0; y < box.y1; ++y)
+            for (int x = box.x0; x < box.x1; ++x)
+                ASSERT_NE(dst.at(x, y), 0x00ff00ffu) << name << " " << x << "," << y;
+        // And it is much of the bubble: more than the undistorted box.
+        const auto area = [](const PixelBox& b) { return long(b.x1 - b.x0) * (b.y1 - b.y0); };
+        EXPECT_GE(area(box), area(solid_box(draw))) << name;
+    }
+}
+
 TEST(Occlusion, ADistortedMeshHasNoSolidBox) {
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> jitter(-2.3, 2.3);
