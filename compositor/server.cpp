@@ -256,7 +256,7 @@ Bubble* Server::add_bubble(Content& content) {
 // New bubbles go where they overlap the others least, nearest the table's centre when
 // several spots are equally free. (The layout engine will refine this with obstacles.)
 void Server::place(Bubble& bubble) {
-    const warp::Rect table = table_box();
+    const warp::Rect table = layer_shell ? layer_shell->usable_area(table_box()) : table_box();
     const double w = bubble.has_warp() ? bubble.geometry().content_w : 400;
     const double h = bubble.has_warp() ? bubble.geometry().content_h : 300;
     const double span_x = std::max(0.0, table.width() - w),

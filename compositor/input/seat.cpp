@@ -3,6 +3,7 @@
 #include "compositor/server.hpp"
 #include "compositor/shell/layer_shell.hpp"
 
+#include <cmath>
 #include <linux/input-event-codes.h>
 
 namespace bubbles {
@@ -75,6 +76,16 @@ Seat::Seat(Server& server)
         // A locked pointer stays where it is; the client still gets relative motion.
         if (active_constraint_ && active_constraint_->type == WLR_POINTER_CONSTRAINT_V1_LOCKED)
             return;
+        // A confined pointer moves only where the point it maps to (through the inverse warp)
+        // stays in the surface's confinement region: it stops at the region's warped edge.
+        if (active_constraint_ && active_constraint_->type == WLR_POINTER_CONSTRAINT_V1_CONFINED) {
+            const InputTarget t = target_at({cursor->x + ev->delta_x, cursor->y + ev->delta_y});
+            if (t.surface != active_constraint_->surface ||
+                !pixman_region32_contains_point(&active_constraint_->region,
+                                                static_cast<int>(std::floor(t.sx)),
+                                                static_cast<int>(std::floor(t.sy)), nullptr))
+                return;
+        }
         wlr_cursor_move(cursor, ev->device, ev->delta_x, ev->delta_y);
         pointer_moved(ev->time_msec);
     });

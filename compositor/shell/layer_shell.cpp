@@ -3,6 +3,8 @@
 #include "compositor/output/output.hpp"
 #include "compositor/server.hpp"
 
+#include <algorithm>
+
 namespace bubbles {
 
 LayerShell::LayerShell(Server& server)
@@ -164,6 +166,30 @@ wlr_surface* LayerShell::surface_at(const warp::Vec2& table, Band band, double& 
             return s;
     }
     return nullptr;
+}
+
+warp::Rect LayerShell::usable_area(warp::Rect table) const {
+    for (const auto& l : layers_) {
+        const auto& st = l->surface->current;
+        if (!l->surface->mapped || st.exclusive_zone <= 0) continue;
+        const double zone = st.exclusive_zone;
+        const uint32_t a = st.anchor;
+        const bool top = a & ZWLR_LAYER_SURFACE_V1_ANCHOR_TOP,
+                   bottom = a & ZWLR_LAYER_SURFACE_V1_ANCHOR_BOTTOM;
+        const bool left = a & ZWLR_LAYER_SURFACE_V1_ANCHOR_LEFT,
+                   right = a & ZWLR_LAYER_SURFACE_V1_ANCHOR_RIGHT;
+        // A zone belongs to the one edge the surface is anchored to (alone or with both
+        // neighbouring edges), as in the protocol.
+        if (top && !bottom && (left == right))
+            table.y0 = std::max(table.y0, double(l->box.y) + zone);
+        else if (bottom && !top && (left == right))
+            table.y1 = std::min(table.y1, double(l->box.y + l->box.height) - zone);
+        else if (left && !right && (top == bottom))
+            table.x0 = std::max(table.x0, double(l->box.x) + zone);
+        else if (right && !left && (top == bottom))
+            table.x1 = std::min(table.x1, double(l->box.x + l->box.width) - zone);
+    }
+    return table;
 }
 
 wlr_surface* LayerShell::exclusive_keyboard() const {

@@ -26,6 +26,9 @@ public:
     void frame_done(Output& output, const timespec& when);
     // The layer surface under a table point in a band, topmost first.
     wlr_surface* surface_at(const warp::Vec2& table, Band band, double& sx, double& sy) const;
+    // The table box less the exclusive zones of panels anchored to its edges: where new
+    // bubbles are placed.
+    warp::Rect usable_area(warp::Rect table) const;
     // A layer surface that wants the keyboard (exclusive interactivity), if any.
     wlr_surface* exclusive_keyboard() const;
 

@@ -85,6 +85,11 @@ TEST(Protocols, ALayerShellPanelIsDrawnUnwarpedAboveTheBubbles) {
             if (img->at(x, y) != 0x3366aau) ++wrong;
     EXPECT_EQ(wrong, 0);
     EXPECT_NE(img->at(0, 48), 0x3366aau) << "the panel is taller than it asked to be";
+    // A bubble that opens now is placed clear of the panel's exclusive zone.
+    s.spawn("foot --app-id=after-the-panel sh -c 'exec sleep 600'");
+    const auto later = s.wait_bubble("after-the-panel");
+    ASSERT_TRUE(later);
+    EXPECT_GE((*later)["pose"]["y"].get<double>(), 48.0) << later->dump();
 }
 
 // Just enough of RFB 3.8 (no authentication, raw encoding) to read one frame.
