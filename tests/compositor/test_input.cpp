@@ -46,7 +46,8 @@ TEST(Input, PointerReachesTheSurfacePointThatBubblectlPredicts) {
     Session s;
     ASSERT_TRUE(s.started()) << s.compositor().err();
     // Without its frame, so that every point of the surface is the demo's own widget.
-    Process& demo = s.spawn("stdbuf -oL weston-eventdemo --no-border --log-motion --log-button");
+    Process& demo =
+        s.spawn("stdbuf -oL weston-eventdemo --no-border --log-motion --log-button --log-axis");
     // Without its frame the demo sets no app_id; it is the session's only bubble.
     const auto b = s.wait_bubble("", 30);
     ASSERT_TRUE(b) << s.compositor().err();
@@ -103,6 +104,16 @@ TEST(Input, PointerReachesTheSurfacePointThatBubblectlPredicts) {
         }
     }
     EXPECT_GE(checked, 8);
+    // Scrolling reaches the surface under the pointer too.
+    const auto [sx, sy] = regions["S"].front();
+    std::ostringstream scroll;
+    scroll << "move " << sx << " " << sy << " scroll 10";
+    ASSERT_EQ(s.pointer(scroll.str()).status, 0);
+    for (int i = 0; i < 60 && demo.out().find("axis: vertical, value: 10.0") == std::string::npos;
+         ++i)
+        sleep_for(0.05);
+    EXPECT_NE(demo.out().find("axis: vertical, value: 10.0"), std::string::npos)
+        << "no scroll arrived";
 }
 
 struct GtkButton {
