@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <functional>
 #include <string>
 #include <vector>
@@ -50,6 +51,8 @@ struct Args {
     uint32_t id = 0;
     double x = 0, y = 0;
     uint32_t count = 1;
+    std::string operation; // an operation's JSON document
+    int status = 2;        // the exit status when the arguments are refused
 };
 
 using Request = std::function<zbubbles_control_result_v1*(zbubbles_control_v1*, const Args&)>;
@@ -59,9 +62,13 @@ struct Command {
     const char* name;
     const char* synopsis;
     const char* summary;
-    enum class Shape { none, point, optional_count } shape;
+    enum class Shape { none, point, optional_count, operation } shape;
     Request request;
     Printer print;
+    // For operations: the positional arguments (name and kind: i an id, n a number, w a
+    // word, f a points file) and the --named ones (numbers).
+    std::vector<std::pair<const char*, char>> positional = {};
+    std::vector<const char*> named = {};
 };
 
 void print_list(const json& doc) {
@@ -88,6 +95,34 @@ void print_stats(const json& doc) {
                     o["name"].get<std::string>().c_str(), o["width"].get<int>(),
                     o["height"].get<int>(), o["frames"].get<long>(), o["mean_ms"].get<double>(),
                     o["mean_cpu_ms"].get<double>());
+}
+
+void print_bubble(const json& b) {
+    if (b.is_object())
+        std::printf("bubble %u: done\n", b["id"].get<unsigned>());
+    else
+        std::printf("done\n");
+}
+
+// An operation: arguments become a JSON document sent in chunks, then run.
+Command operation(const char* name, const char* synopsis, const char* summary,
+                  std::vector<std::pair<const char*, char>> positional,
+                  std::vector<const char*> named = {}) {
+    return {name,
+            synopsis,
+            summary,
+            Command::Shape::operation,
+            [](zbubbles_control_v1* c, const Args& a) {
+                // Well under a Wayland message; the document is ASCII JSON, so a cut never
+                // falls inside a character.
+                constexpr size_t chunk = 2000;
+                for (size_t at = 0; at < a.operation.size(); at += chunk)
+                    zbubbles_control_v1_add_chunk(c, a.operation.substr(at, chunk).c_str());
+                return zbubbles_control_v1_run(c);
+            },
+            print_bubble,
+            std::move(positional),
+            std::move(named)};
 }
 
 const std::vector<Command>& commands() {
@@ -118,13 +153,43 @@ const std::vector<Command>& commands() {
              return zbubbles_control_v1_repaint(c, a.count);
          },
          [](const json&) {}},
+        operation("edit", "edit ID X0 Y0 X1 Y1",
+                  "one freeform drag of S from (X0, Y0) to (X1, Y1), table coordinates",
+                  {{"id", 'i'}, {"x0", 'n'}, {"y0", 'n'}, {"x1", 'n'}, {"y1", 'n'}}),
+        operation("shape", "shape ID FILE.json",
+                  "a new focus shape: [[x, y], ...] in content coordinates",
+                  {{"id", 'i'}, {"points", 'f'}}),
+        operation("align", "align ID [--dx N] [--dy N] [--zoom N] [--angle DEG]",
+                  "rectangle alignment: R moved, zoomed and turned around S", {{"id", 'i'}},
+                  {"dx", "dy", "zoom", "angle"}),
+        operation("focus", "focus ID DX DY", "focus change: the content slides under S by (DX, DY)",
+                  {{"id", 'i'}, {"dx", 'n'}, {"dy", 'n'}}),
+        operation("vdelta", "vdelta ID V", "V_delta of the potential mode (equation 3)",
+                  {{"id", 'i'}, {"value", 'n'}}),
+        operation("ddelta", "ddelta ID D", "D_delta of the distance mode (equation 4)",
+                  {{"id", 'i'}, {"value", 'n'}}),
+        operation("mode", "mode ID potential|distance|convex", "how the context is compressed",
+                  {{"id", 'i'}, {"mode", 'w'}}),
+        operation("move", "move ID X Y", "the centre of S to table point (X, Y)",
+                  {{"id", 'i'}, {"x", 'n'}, {"y", 'n'}}),
+        operation("rotate", "rotate ID DEG", "turn the bubble around the centre of S",
+                  {{"id", 'i'}, {"degrees", 'n'}}),
+        operation("scale", "scale ID F", "scale the bubble around the centre of S",
+                  {{"id", 'i'}, {"factor", 'n'}}),
+        operation("raise", "raise ID", "to the front", {{"id", 'i'}}),
+        operation("lower", "lower ID", "to the back", {{"id", 'i'}}),
     };
     return table;
 }
 
 void usage(FILE* out) {
     std::fprintf(out, "Usage: bubblectl [--json] COMMAND\n");
-    for (const auto& c : commands()) std::fprintf(out, "  %-20s%s\n", c.synopsis, c.summary);
+    for (const auto& c : commands()) {
+        if (std::strlen(c.synopsis) < 20)
+            std::fprintf(out, "  %-20s%s\n", c.synopsis, c.summary);
+        else
+            std::fprintf(out, "  %s\n  %-20s%s\n", c.synopsis, "", c.summary);
+    }
 }
 
 bool parse_double(const std::string& s, double& out) {
@@ -154,6 +219,55 @@ bool parse_args(const Command& c, const std::vector<std::string>& words, Args& a
             !parse_double(words[3], a.y))
             return error = std::string(c.name) + " wants a bubble id and two numbers", false;
         return true;
+    case Command::Shape::operation: {
+        json doc = {{"op", c.name}};
+        size_t next = 1;
+        for (const auto& [key, kind] : c.positional) {
+            if (next >= words.size())
+                return error = std::string("usage: bubblectl ") + c.synopsis, false;
+            const std::string& w = words[next++];
+            if (kind == 'i') {
+                uint32_t id = 0;
+                if (!parse_uint(w, 0xffffffffUL, id))
+                    return error = "'" + w + "' is not a bubble id", false;
+                doc[key] = id;
+            } else if (kind == 'n') {
+                double v = 0;
+                if (!parse_double(w, v)) return error = "'" + w + "' is not a number", false;
+                doc[key] = v;
+            } else if (kind == 'w') {
+                doc[key] = w;
+            } else {
+                std::ifstream in(w);
+                if (!in) return error = "cannot read " + w, false;
+                const json file = json::parse(in, nullptr, false);
+                if (file.is_discarded()) return error = w + " is not JSON", false;
+                const json& points =
+                    file.is_object() && file.contains("points") ? file["points"] : file;
+                // The compositor refuses it too; refusing it here spares sending megabytes.
+                if (points.is_array() && points.size() > 10000) {
+                    a.status = 1;
+                    return error = "a shape has at most 10000 points, not " +
+                                   std::to_string(points.size()),
+                           false;
+                }
+                doc[key] = points;
+            }
+        }
+        while (next < words.size()) {
+            const std::string& w = words[next];
+            bool known = false;
+            for (const char* option : c.named)
+                if (w == std::string("--") + option) known = true;
+            double v = 0;
+            if (!known || next + 1 >= words.size() || !parse_double(words[next + 1], v))
+                return error = std::string("usage: bubblectl ") + c.synopsis, false;
+            doc[w.substr(2)] = v;
+            next += 2;
+        }
+        a.operation = doc.dump();
+        return true;
+    }
     case Command::Shape::optional_count:
         if (n > 1 || (n == 1 && (!parse_uint(words[1], 100000, a.count) || a.count == 0)))
             return error = std::string(c.name) + " wants a number of frames from 1 to 100000",
@@ -195,7 +309,7 @@ int main(int argc, char** argv) {
     std::string error;
     if (!parse_args(*command, words, args, error)) {
         std::fprintf(stderr, "bubblectl: %s\n", error.c_str());
-        return 2;
+        return args.status;
     }
 
     wl_display* display = wl_display_connect(nullptr);

@@ -31,6 +31,7 @@ config_dep = declare_dependency(link_with : config_lib, include_directories : pr
 compositor_sources = files(
   'bubble/bubble.cpp',
   'control/control_server.cpp',
+  'ops/operations.cpp',
   'input/seat.cpp',
   'main.cpp',
   'output/output.cpp',

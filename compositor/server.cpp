@@ -333,6 +333,14 @@ void Server::raise(Bubble& bubble) {
     damage_bubble(bubble);
 }
 
+void Server::lower(Bubble& bubble) {
+    auto it = std::find_if(bubbles_.begin(), bubbles_.end(),
+                           [&](const auto& b) { return b.get() == &bubble; });
+    if (it == bubbles_.end() || it == bubbles_.begin()) return;
+    std::rotate(bubbles_.begin(), it, it + 1);
+    damage_bubble(bubble);
+}
+
 void Server::content_committed(const Content& content, wlr_surface* surface) {
     for (const auto& b : bubbles_) {
         if (&b->content() != &content) continue;
@@ -356,7 +364,10 @@ void Server::content_committed(const Content& content, wlr_surface* surface) {
         wlr_surface_get_effective_damage(surface, &damage);
         const pixman_box32_t* e = pixman_region32_extents(&damage);
         const bool empty = !pixman_region32_not_empty(&damage);
-        const warp::Rect content_damage{sx + e->x1, sy + e->y1, sx + e->x2, sy + e->y2};
+        // Texture coordinates to the mesh's content frame: plus the focus offset.
+        const warp::Vec2 f = b->geometry().focus_offset;
+        const warp::Rect content_damage{sx + e->x1 + f.x(), sy + e->y1 + f.y(), sx + e->x2 + f.x(),
+                                        sy + e->y2 + f.y()};
         pixman_region32_fini(&damage);
         if (empty) continue;
         for (const auto& out : outputs) out->damage_content(*b, content_damage);

@@ -5,6 +5,7 @@
 
 #include "bubble/bubble.hpp"
 #include "config/config.hpp"
+#include "ops/operations.hpp"
 #include "render/draw_mesh.hpp"
 #include "render/painter.hpp"
 #include "util/listener.hpp"
@@ -50,6 +51,7 @@ public:
     Bubble* bubble_of(const Content& content) const;
     Bubble* bubble_at(const warp::Vec2& table, ContentHit* hit = nullptr) const;
     void raise(Bubble& bubble);
+    void lower(Bubble& bubble);
     // The client's size changed, or its surfaces committed.
     void content_committed(const Content& content, wlr_surface* surface);
     const std::vector<std::unique_ptr<Bubble>>& bubbles() const { return bubbles_; }
@@ -87,6 +89,8 @@ public:
     std::unique_ptr<XwaylandShell> xwayland;
     std::unique_ptr<LayerShell> layer_shell;
     std::unique_ptr<ControlServer> control;
+    // Every bubble operation; the control protocol and the user interfaces call these.
+    Operations operations{*this};
 
 private:
     void handle_new_output(wlr_output* output);

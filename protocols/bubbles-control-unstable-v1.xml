@@ -46,6 +46,26 @@
       <arg name="result" type="new_id" interface="zbubbles_control_result_v1"/>
       <arg name="frames" type="uint"/>
     </request>
+    <request name="add_chunk">
+      <description summary="append to the pending operation">
+        Operations are JSON documents, which may be longer than one Wayland message: the
+        client sends one in chunks, then run.
+      </description>
+      <arg name="chunk" type="string"/>
+    </request>
+    <request name="run">
+      <description summary="run the pending operation">
+        The pending document (made of the chunks sent since the last run) is an object with
+        "op" naming the operation and its arguments: edit (id, x0, y0, x1, y1: a freeform drag
+        in table coordinates), shape (id, points: content coordinates), align (id, dx, dy,
+        zoom, angle in degrees), focus (id, dx, dy), vdelta (id, value), ddelta (id, value),
+        mode (id, mode: potential, distance or convex), move (id, x, y), rotate (id,
+        degrees), scale (id, factor), raise (id), lower (id). The answer is the bubble as list
+        describes it; failures (an unknown bubble, a bad argument) are failed events, and the
+        bubble is unchanged.
+      </description>
+      <arg name="result" type="new_id" interface="zbubbles_control_result_v1"/>
+    </request>
     <request name="map_surface_point">
       <description summary="a point of the client's main surface to the table">
         The forward mapping: surface-local coordinates through the warp and the pose. The

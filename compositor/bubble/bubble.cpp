@@ -37,8 +37,17 @@ Bubble::Bubble(uint32_t id, Content& content, std::string focus_shape, warp::War
 bool Bubble::update_size(int width, int height) {
     if (width < 8 || height < 8) return false;
     if (warp_ && geometry_->content_w == width && geometry_->content_h == height) return false;
-    auto g =
-        warp::BubbleGeometry::make(width, height, default_focus_shape(focus_shape_, width, height));
+    // A shape the user made is kept, scaled to the new size; otherwise the default shape is
+    // fitted again.
+    warp::Shape S = default_focus_shape(focus_shape_, width, height);
+    if (shaped_by_user_ && geometry_) {
+        warp::Polygon pts;
+        for (const auto& p : geometry_->S.points())
+            pts.push_back(
+                {p.x() * width / geometry_->content_w, p.y() * height / geometry_->content_h});
+        if (auto scaled = warp::Shape::make(std::move(pts))) S = std::move(*scaled);
+    }
+    auto g = warp::BubbleGeometry::make(width, height, std::move(S));
     if (!g) {
         wlr_log(WLR_ERROR, "bubble %u: no geometry for %dx%d: %s", id_, width, height,
                 g.error().message.c_str());
@@ -55,6 +64,19 @@ bool Bubble::update_size(int width, int height) {
     params_.grid_H = vertices(height, 8, 30);
     recompute();
     return warp_.has_value();
+}
+
+std::optional<warp::Error> Bubble::reshape(warp::BubbleGeometry geometry, warp::WarpParams params) {
+    if (auto err = params.check()) return err;
+    auto w = warper_.compute(geometry.S, geometry.R, params);
+    if (!w) return w.error();
+    if (geometry_ && !(geometry.S.points() == geometry_->S.points())) shaped_by_user_ = true;
+    geometry_.emplace(std::move(geometry));
+    params_ = params;
+    warp_ = std::move(*w);
+    inverse_ = std::make_unique<warp::InverseLookup>(warp_->mesh);
+    ++generation_;
+    return std::nullopt;
 }
 
 void Bubble::recompute() {

@@ -32,6 +32,9 @@ public:
     // Returns true when the warp changed.
     bool update_size(int width, int height);
     bool has_warp() const { return warp_.has_value(); }
+    // Gives the bubble new geometry (S, R, placement, focus offset) and warp parameters. The
+    // warp is computed first; when that fails nothing changes and the error says why.
+    std::optional<warp::Error> reshape(warp::BubbleGeometry geometry, warp::WarpParams params);
     const warp::Warp& warp() const { return *warp_; }
     // Valid once the bubble has a warp.
     const warp::BubbleGeometry& geometry() const { return *geometry_; }
@@ -68,6 +71,7 @@ private:
     uint32_t id_;
     Content* content_;
     std::string focus_shape_;
+    bool shaped_by_user_ = false; // S was edited: a resize scales it rather than replacing it
     warp::WarpParams params_;
     std::optional<warp::BubbleGeometry> geometry_;
     warp::Similarity pose_;

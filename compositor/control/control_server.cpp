@@ -40,9 +40,22 @@ void answer(wl_client* client, uint32_t version, uint32_t id, const std::string*
     wl_resource_destroy(result);
 }
 
-ControlServer* control_of(wl_resource* resource) {
-    return static_cast<ControlServer*>(wl_resource_get_user_data(resource));
+// What one bound control object holds: the server, and the operation being sent in chunks.
+struct ControlClient {
+    ControlServer* server;
+    std::string pending;
+};
+
+ControlClient* client_of(wl_resource* resource) {
+    return static_cast<ControlClient*>(wl_resource_get_user_data(resource));
 }
+
+ControlServer* control_of(wl_resource* resource) {
+    return client_of(resource)->server;
+}
+
+// An operation document is at most this long (a shape of max_shape_points points fits).
+constexpr size_t max_operation_size = 4 << 20;
 
 // Both directions of point mapping answer the same way: JSON, or an unknown bubble.
 template <bool (ControlServer::*query)(uint32_t, double, double, std::string&) const>
@@ -78,6 +91,31 @@ const struct zbubbles_control_v1_interface control_impl = {
             answer(client, static_cast<uint32_t>(wl_resource_get_version(resource)), id, &text, 0,
                    "");
         },
+    .add_chunk =
+        [](wl_client*, wl_resource* resource, const char* chunk) {
+            ControlClient* c = client_of(resource);
+            // An oversized operation is refused when it runs; what comes beyond the limit is
+            // dropped here so that a runaway client cannot grow it without end.
+            if (c->pending.size() <= max_operation_size) c->pending += chunk;
+        },
+    .run =
+        [](wl_client* client, wl_resource* resource, uint32_t id) {
+            ControlClient* c = client_of(resource);
+            std::string request = std::move(c->pending);
+            c->pending.clear();
+            std::string text;
+            uint32_t code = 0;
+            const uint32_t version = static_cast<uint32_t>(wl_resource_get_version(resource));
+            if (request.size() > max_operation_size)
+                answer(client, version, id, nullptr,
+                       ZBUBBLES_CONTROL_RESULT_V1_ERROR_INVALID_ARGUMENT,
+                       "the operation is longer than " + std::to_string(max_operation_size) +
+                           " bytes");
+            else if (c->server->run_json(request, text, code))
+                answer(client, version, id, &text, 0, "");
+            else
+                answer(client, version, id, nullptr, code, text);
+        },
     .map_surface_point = map_request<&ControlServer::map_surface_json>,
 };
 
@@ -99,54 +137,62 @@ void ControlServer::bind(wl_client* client, void* data, uint32_t version, uint32
         wl_client_post_no_memory(client);
         return;
     }
-    wl_resource_set_implementation(resource, &control_impl, data, nullptr);
+    auto* state = new ControlClient{static_cast<ControlServer*>(data), {}};
+    wl_resource_set_implementation(resource, &control_impl, state,
+                                   [](wl_resource* r) { delete client_of(r); });
+}
+
+json ControlServer::bubble_json(const Bubble& b) const {
+    const Content& c = b.content();
+    json entry = {
+        {"id", b.id()},
+        {"kind", c.kind()},
+        {"app_id", c.app_id()},
+        {"title", c.title()},
+        {"focused", server_.seat->focused() == &b},
+        {"pose",
+         {{"x", b.pose().translation.x()},
+          {"y", b.pose().translation.y()},
+          {"rotation", b.pose().angle},
+          {"scale", b.pose().scale}}},
+    };
+    const wlr_box geo = c.geometry();
+    entry["geometry"] = {{"x", geo.x}, {"y", geo.y}, {"width", geo.width}, {"height", geo.height}};
+    json surfaces = json::array();
+    c.for_each_surface([&](wlr_surface* s, double x, double y) {
+        surfaces.push_back(
+            {{"x", x}, {"y", y}, {"width", s->current.width}, {"height", s->current.height}});
+    });
+    entry["surfaces"] = std::move(surfaces);
+    if (b.has_warp()) {
+        const warp::BubbleGeometry& g = b.geometry();
+        entry["content"] = {{"width", g.content_w}, {"height", g.content_h}};
+        entry["rect"] = {
+            {"x", g.R.x0}, {"y", g.R.y0}, {"width", g.R.width()}, {"height", g.R.height()}};
+        entry["shape"] = points_json(g.S.points());
+        {
+            warp::Polygon on_table;
+            const warp::Similarity m = b.content_to_table();
+            for (const auto& p : g.S.points()) on_table.push_back(m.apply(p));
+            entry["shape_table"] = points_json(on_table);
+        }
+        entry["vdelta"] = b.params().V_delta;
+        entry["ddelta"] = b.params().D_delta;
+        entry["mode"] = warp::context_mode_name(b.params().mode);
+        entry["outline"] = points_json(b.outline_table());
+        const warp::Rect t = b.table_bounds();
+        entry["bounds"] = {{"x", t.x0}, {"y", t.y0}, {"width", t.width()}, {"height", t.height()}};
+    } else {
+        entry["rect"] = nullptr;
+        entry["shape"] = nullptr;
+        entry["outline"] = nullptr;
+    }
+    return entry;
 }
 
 std::string ControlServer::list_json() const {
     json out = json::array();
-    for (const auto& b : server_.bubbles()) {
-        const Content& c = b->content();
-        json entry = {
-            {"id", b->id()},
-            {"kind", c.kind()},
-            {"app_id", c.app_id()},
-            {"title", c.title()},
-            {"focused", server_.seat->focused() == b.get()},
-            {"pose",
-             {{"x", b->pose().translation.x()},
-              {"y", b->pose().translation.y()},
-              {"rotation", b->pose().angle},
-              {"scale", b->pose().scale}}},
-        };
-        const wlr_box geo = c.geometry();
-        entry["geometry"] = {
-            {"x", geo.x}, {"y", geo.y}, {"width", geo.width}, {"height", geo.height}};
-        json surfaces = json::array();
-        c.for_each_surface([&](wlr_surface* s, double x, double y) {
-            surfaces.push_back(
-                {{"x", x}, {"y", y}, {"width", s->current.width}, {"height", s->current.height}});
-        });
-        entry["surfaces"] = std::move(surfaces);
-        if (b->has_warp()) {
-            const warp::BubbleGeometry& g = b->geometry();
-            entry["content"] = {{"width", g.content_w}, {"height", g.content_h}};
-            entry["rect"] = {
-                {"x", g.R.x0}, {"y", g.R.y0}, {"width", g.R.width()}, {"height", g.R.height()}};
-            entry["shape"] = points_json(g.S.points());
-            entry["vdelta"] = b->params().V_delta;
-            entry["ddelta"] = b->params().D_delta;
-            entry["mode"] = warp::context_mode_name(b->params().mode);
-            entry["outline"] = points_json(b->outline_table());
-            const warp::Rect t = b->table_bounds();
-            entry["bounds"] = {
-                {"x", t.x0}, {"y", t.y0}, {"width", t.width()}, {"height", t.height()}};
-        } else {
-            entry["rect"] = nullptr;
-            entry["shape"] = nullptr;
-            entry["outline"] = nullptr;
-        }
-        out.push_back(std::move(entry));
-    }
+    for (const auto& b : server_.bubbles()) out.push_back(bubble_json(*b));
     return out.dump();
 }
 
@@ -215,6 +261,158 @@ std::string ControlServer::stats_json() const {
 
 void ControlServer::repaint(unsigned frames) {
     for (const auto& o : server_.outputs) o->repaint_full(frames);
+}
+
+namespace {
+
+// Arguments of an operation document, checked as they are read.
+class OpArgs {
+public:
+    explicit OpArgs(const json& doc)
+        : doc_(doc) {}
+    uint32_t id() {
+        const auto it = doc_.find("id");
+        if (it == doc_.end() || !it->is_number_unsigned() || it->get<uint64_t>() > 0xffffffffu) {
+            fail("'id' must be a bubble id");
+            return 0;
+        }
+        return it->get<uint32_t>();
+    }
+    double number(const char* key, std::optional<double> fallback = std::nullopt) {
+        const auto it = doc_.find(key);
+        if (it == doc_.end()) {
+            if (!fallback) fail(std::string("'") + key + "' is missing");
+            return fallback.value_or(0);
+        }
+        if (!it->is_number()) {
+            fail(std::string("'") + key + "' must be a number");
+            return 0;
+        }
+        return it->get<double>();
+    }
+    std::string word(const char* key) {
+        const auto it = doc_.find(key);
+        if (it == doc_.end() || !it->is_string()) {
+            fail(std::string("'") + key + "' must be a string");
+            return {};
+        }
+        return it->get<std::string>();
+    }
+    warp::Polygon points(const char* key) {
+        warp::Polygon out;
+        const auto it = doc_.find(key);
+        if (it == doc_.end() || !it->is_array()) {
+            fail(std::string("'") + key + "' must be an array of [x, y] points");
+            return out;
+        }
+        if (it->size() > max_shape_points) {
+            fail("a shape has at most " + std::to_string(max_shape_points) + " points, not " +
+                 std::to_string(it->size()));
+            return out;
+        }
+        for (const auto& p : *it) {
+            if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) {
+                fail(std::string("'") + key + "' must be an array of [x, y] points");
+                return {};
+            }
+            out.push_back({p[0].get<double>(), p[1].get<double>()});
+        }
+        return out;
+    }
+    const std::string& error() const { return error_; }
+
+private:
+    void fail(std::string message) {
+        if (error_.empty()) error_ = std::move(message);
+    }
+    const json& doc_;
+    std::string error_;
+};
+
+constexpr double degrees = 3.14159265358979323846 / 180;
+
+} // namespace
+
+bool ControlServer::run_json(const std::string& request, std::string& out, uint32_t& code) {
+    code = ZBUBBLES_CONTROL_RESULT_V1_ERROR_INVALID_ARGUMENT;
+    const json doc = json::parse(request, nullptr, false);
+    if (doc.is_discarded() || !doc.is_object() || !doc.contains("op") || !doc["op"].is_string()) {
+        out = "an operation is a JSON object with an \"op\"";
+        return false;
+    }
+    const std::string op = doc["op"].get<std::string>();
+    OpArgs a(doc);
+    Operations& ops = server_.operations;
+    OpError error;
+    uint32_t id = 0;
+    // Arguments are all read before the operation runs, so that a bad one changes nothing.
+    const auto run = [&](auto&& operation) {
+        if (!a.error().empty()) {
+            error = a.error();
+            return;
+        }
+        error = operation();
+    };
+    if (op == "edit") {
+        id = a.id();
+        const warp::Vec2 L0(a.number("x0"), a.number("y0")), Lt(a.number("x1"), a.number("y1"));
+        run([&] { return ops.edit(id, L0, Lt); });
+    } else if (op == "shape") {
+        id = a.id();
+        const warp::Polygon pts = a.points("points");
+        run([&] { return ops.set_shape(id, pts); });
+    } else if (op == "align") {
+        id = a.id();
+        const warp::Alignment al{a.number("dx", 0), a.number("dy", 0), a.number("zoom", 1),
+                                 a.number("angle", 0) * degrees};
+        run([&] { return ops.align(id, al); });
+    } else if (op == "focus") {
+        id = a.id();
+        const warp::Vec2 d(a.number("dx"), a.number("dy"));
+        run([&] { return ops.focus(id, d); });
+    } else if (op == "vdelta") {
+        id = a.id();
+        const double v = a.number("value");
+        run([&] { return ops.set_vdelta(id, v); });
+    } else if (op == "ddelta") {
+        id = a.id();
+        const double v = a.number("value");
+        run([&] { return ops.set_ddelta(id, v); });
+    } else if (op == "mode") {
+        id = a.id();
+        const std::string m = a.word("mode");
+        run([&] { return ops.set_mode(id, m); });
+    } else if (op == "move") {
+        id = a.id();
+        const warp::Vec2 to(a.number("x"), a.number("y"));
+        run([&] { return ops.move(id, to); });
+    } else if (op == "rotate") {
+        id = a.id();
+        const double deg = a.number("degrees");
+        run([&] { return ops.rotate(id, deg); });
+    } else if (op == "scale") {
+        id = a.id();
+        const double f = a.number("factor");
+        run([&] { return ops.scale(id, f); });
+    } else if (op == "raise") {
+        id = a.id();
+        run([&] { return ops.raise(id); });
+    } else if (op == "lower") {
+        id = a.id();
+        run([&] { return ops.lower(id); });
+    } else {
+        out = "unknown operation '" + op + "'";
+        return false;
+    }
+    if (error) {
+        out = *error;
+        if (error->rfind("no bubble", 0) == 0)
+            code = ZBUBBLES_CONTROL_RESULT_V1_ERROR_UNKNOWN_BUBBLE;
+        return false;
+    }
+    const Bubble* b = server_.find_bubble(id);
+    out = b ? bubble_json(*b).dump() : "null";
+    return true;
 }
 
 } // namespace bubbles

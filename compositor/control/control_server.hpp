@@ -4,11 +4,13 @@
 
 #include "compositor/wlr.hpp"
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace bubbles {
 
 class Server;
+class Bubble;
 
 class ControlServer {
 public:
@@ -23,6 +25,10 @@ public:
     // The other direction: a surface-local point to the table.
     bool map_surface_json(uint32_t id, double x, double y, std::string& out) const;
     std::string stats_json() const;
+    // Runs an operation document ({"op": ..., arguments}); true with the bubble's JSON in
+    // out, or false with a one-line error in out and the protocol's error code.
+    bool run_json(const std::string& request, std::string& out, uint32_t& code);
+    nlohmann::json bubble_json(const Bubble& bubble) const;
     void repaint(unsigned frames);
 
 private:

@@ -93,7 +93,8 @@ const Output::PlacedBubble& Output::placed(size_t k, const Bubble& bubble,
         p.id = bubble.id();
         p.generation = bubble.generation();
         p.table_to_output = table_to_out;
-        p.mesh.build(bubble.warp().mesh, table_to_out.compose(bubble.content_to_table()));
+        p.mesh.build(bubble.warp().mesh, table_to_out.compose(bubble.content_to_table()),
+                     bubble.geometry().focus_offset);
         p.solid = render::solid_box(p.mesh);
         p.inscribed = render::inscribed_box(p.mesh);
     }

@@ -34,7 +34,8 @@ struct BoundsAccumulator {
 
 } // namespace
 
-void DrawMesh::build(const warp::WarpMesh& mesh, const warp::Similarity& local_to_output) {
+void DrawMesh::build(const warp::WarpMesh& mesh, const warp::Similarity& local_to_output,
+                     const warp::Vec2& texture_offset) {
     const int W = mesh.width(), H = mesh.height();
     vertices.resize(static_cast<size_t>(W) * H);
     BoundsAccumulator acc;
@@ -46,7 +47,7 @@ void DrawMesh::build(const warp::WarpMesh& mesh, const warp::Similarity& local_t
         for (int i = 0; i < W; ++i) {
             const warp::Vec2& w = mesh.warped(i, j);
             const warp::Vec2 out(c * w.x() - s * w.y() + t.x(), s * w.x() + c * w.y() + t.y());
-            const warp::Vec2 content = mesh.content(i, j);
+            const warp::Vec2 content = mesh.content(i, j) - texture_offset;
             acc.add(out);
             vertices[static_cast<size_t>(j) * W + i] = {
                 static_cast<float>(out.x()), static_cast<float>(out.y()),

@@ -37,7 +37,9 @@ struct DrawMesh {
 
     // Refills the mesh from a warp mesh and the map from the bubble's local frame to the
     // output. Keeps its storage between calls.
-    void build(const warp::WarpMesh& mesh, const warp::Similarity& local_to_output);
+    // texture_offset: subtracted from content points (the focus offset of equation 6).
+    void build(const warp::WarpMesh& mesh, const warp::Similarity& local_to_output,
+               const warp::Vec2& texture_offset = warp::Vec2::Zero());
 
 private:
     void classify_cells();

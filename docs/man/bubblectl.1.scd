@@ -42,16 +42,57 @@ short text, or with *--json* the JSON document the compositor sent.
 	Repaints every output in full for the next _frames_ frames (default 1) and starts the
 	statistics again: for measuring the painter.
 
+# OPERATIONS
+
+Each operation prints the bubble's new state (as *list* describes a bubble) with *--json*,
+or *bubble* _id_*: done*. An operation that is refused (an unknown bubble, a bad value, a
+shape that would intersect itself or leave R) changes nothing.
+
+*edit* _id_ _x0_ _y0_ _x1_ _y1_
+	One freeform drag of the focus shape from (_x0_, _y0_) to (_x1_, _y1_), in table
+	coordinates: each point of S moves by a Gaussian-weighted share of the drag (paper
+	equation 5), and the result is resampled and validated.
+
+*shape* _id_ _file_
+	A new focus shape from a JSON file: an array of [_x_, _y_] points in content
+	coordinates (or an object with *points*), at most 10000 of them, inside R.
+
+*align* _id_ [*--dx* _n_] [*--dy* _n_] [*--zoom* _n_] [*--angle* _degrees_]
+	Rectangle alignment: R and the content are moved, zoomed and turned around S, which
+	keeps its place on the table; R grows to keep S inside.
+
+*focus* _id_ _dx_ _dy_
+	Focus change: the content slides under S by (_dx_, _dy_) content pixels (equation 6).
+
+*vdelta* _id_ _value_, *ddelta* _id_ _value_
+	V_Δ of the potential mode (0.0001 to 1000000) or D_Δ of the distance mode (content
+	pixels, above 0).
+
+*mode* _id_ *potential*|*distance*|*convex*
+	How the context ring is compressed (convex needs a convex focus shape).
+
+*move* _id_ _x_ _y_
+	The centre of S goes to table point (_x_, _y_).
+
+*rotate* _id_ _degrees_, *scale* _id_ _factor_
+	Turn or scale the bubble around the centre of S (the scale stays within 0.1 to 10).
+
+*raise* _id_, *lower* _id_
+	To the front or the back of the stack.
+
 # EXIT STATUS
 
-0 on success; 1 when the compositor answered with an error (an unknown bubble) or cannot be
-reached; 2 for a wrong command line.
+0 on success; 1 when the compositor refused the request (an unknown bubble, a bad value) or
+cannot be reached; 2 for a wrong command line (an unknown command, a missing argument, a word
+where a number belongs).
 
 # EXAMPLES
 
 ```
 bubblectl list
 bubblectl --json map 3 960 540
+bubblectl edit 3 900 300 900 240
+bubblectl rotate 3 15
 ```
 
 # SEE ALSO

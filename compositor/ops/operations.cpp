@@ -1,0 +1,172 @@
+#include "operations.hpp"
+
+#include "compositor/bubble/bubble.hpp"
+#include "compositor/server.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace bubbles {
+
+namespace {
+
+bool finite(const warp::Vec2& p) {
+    return std::isfinite(p.x()) && std::isfinite(p.y());
+}
+
+} // namespace
+
+Bubble* Operations::find(uint32_t id, OpError& error) const {
+    Bubble* b = server_.find_bubble(id);
+    if (!b)
+        error = "no bubble " + std::to_string(id);
+    else if (!b->has_warp())
+        error = "bubble " + std::to_string(id) + " has no content yet";
+    return b && b->has_warp() ? b : nullptr;
+}
+
+template <typename F> OpError Operations::on(uint32_t id, F&& operation) {
+    OpError error;
+    Bubble* b = find(id, error);
+    return b ? operation(*b) : error;
+}
+
+OpError Operations::reshape(Bubble& b, const warp::BubbleGeometry& g, const warp::WarpParams& p) {
+    const warp::Rect before = b.table_bounds();
+    if (auto err = b.reshape(g, p)) return err->message;
+    server_.damage_table(before);
+    server_.damage_bubble(b);
+    return std::nullopt;
+}
+
+OpError Operations::repose(Bubble& b, const warp::Similarity& pose) {
+    const warp::Rect before = b.table_bounds();
+    b.set_pose(pose);
+    server_.damage_table(before);
+    server_.damage_bubble(b);
+    return std::nullopt;
+}
+
+OpError Operations::edit(uint32_t id, const warp::Vec2& L0, const warp::Vec2& Lt) {
+    return on(id, [&](Bubble& b) -> OpError {
+        if (!finite(L0) || !finite(Lt)) return "the drag's points must be finite numbers";
+        const warp::Similarity to_content = b.content_to_table().inverse();
+        const warp::BubbleGeometry& g = b.geometry();
+        auto S = warp::freeform_commit(g.S, to_content.apply(L0), to_content.apply(Lt), g.R);
+        if (!S) return "the edited shape is refused: " + S.error().message;
+        warp::BubbleGeometry next = g;
+        next.S = std::move(*S);
+        return reshape(b, next, b.params());
+    });
+}
+
+OpError Operations::set_shape(uint32_t id, const warp::Polygon& points) {
+    return on(id, [&](Bubble& b) -> OpError {
+        if (points.size() > max_shape_points)
+            return "a shape has at most " + std::to_string(max_shape_points) + " points, not " +
+                   std::to_string(points.size());
+        auto S = warp::Shape::make_inside(points, b.geometry().R);
+        if (!S) return "the shape is refused: " + S.error().message;
+        warp::BubbleGeometry next = b.geometry();
+        next.S = std::move(*S);
+        return reshape(b, next, b.params());
+    });
+}
+
+OpError Operations::align(uint32_t id, const warp::Alignment& a) {
+    return on(id, [&](Bubble& b) -> OpError {
+        auto g = warp::align_rectangle(b.geometry(), a);
+        if (!g) return "the alignment is refused: " + g.error().message;
+        return reshape(b, *g, b.params());
+    });
+}
+
+OpError Operations::focus(uint32_t id, const warp::Vec2& d) {
+    return on(id, [&](Bubble& b) -> OpError {
+        if (!finite(d)) return "the focus change must be finite numbers";
+        const warp::BubbleGeometry next = warp::change_focus(b.geometry(), warp::Vec2::Zero(), d);
+        return reshape(b, next, b.params());
+    });
+}
+
+OpError Operations::set_vdelta(uint32_t id, double V_delta) {
+    return on(id, [&](Bubble& b) -> OpError {
+        if (!(std::isfinite(V_delta) && V_delta >= warp::min_V_delta &&
+              V_delta <= warp::max_V_delta))
+            return "V_delta must be a number from 0.0001 to 1000000";
+        warp::WarpParams p = b.params();
+        p.V_delta = V_delta;
+        return reshape(b, b.geometry(), p);
+    });
+}
+
+OpError Operations::set_ddelta(uint32_t id, double D_delta) {
+    return on(id, [&](Bubble& b) -> OpError {
+        if (!(std::isfinite(D_delta) && D_delta > 0 && D_delta <= 1e6))
+            return "D_delta must be a number above 0 and at most 1000000 (content pixels)";
+        warp::WarpParams p = b.params();
+        p.D_delta = D_delta;
+        return reshape(b, b.geometry(), p);
+    });
+}
+
+OpError Operations::set_mode(uint32_t id, const std::string& mode) {
+    return on(id, [&](Bubble& b) -> OpError {
+        const auto m = warp::parse_context_mode(mode);
+        if (!m) return "unknown mode '" + mode + "' (potential, distance or convex)";
+        if (*m == warp::ContextMode::convex && !b.geometry().S.is_convex())
+            return "convex mode needs a convex focus shape";
+        warp::WarpParams p = b.params();
+        p.mode = *m;
+        return reshape(b, b.geometry(), p);
+    });
+}
+
+OpError Operations::move(uint32_t id, const warp::Vec2& to) {
+    return on(id, [&](Bubble& b) -> OpError {
+        if (!finite(to)) return "the place must be finite numbers";
+        const warp::Vec2 centre = b.content_to_table().apply(b.geometry().S.centroid());
+        warp::Similarity pose = b.pose();
+        pose.translation += to - centre;
+        return repose(b, pose);
+    });
+}
+
+OpError Operations::rotate(uint32_t id, double degrees) {
+    return on(id, [&](Bubble& b) -> OpError {
+        if (!std::isfinite(degrees)) return "the angle must be a finite number";
+        const warp::Vec2 centre = b.content_to_table().apply(b.geometry().S.centroid());
+        const warp::Similarity turn{1, degrees * std::numbers::pi / 180, warp::Vec2::Zero()};
+        warp::Similarity about = turn;
+        about.translation = centre - turn.apply(centre);
+        return repose(b, about.compose(b.pose()));
+    });
+}
+
+OpError Operations::scale(uint32_t id, double factor) {
+    return on(id, [&](Bubble& b) -> OpError {
+        if (!(std::isfinite(factor) && factor > 0)) return "the factor must be a number above 0";
+        const double result = b.pose().scale * factor;
+        if (result < 0.1 || result > 10) return "a bubble's scale stays between 0.1 and 10";
+        const warp::Vec2 centre = b.content_to_table().apply(b.geometry().S.centroid());
+        warp::Similarity grow{factor, 0, warp::Vec2::Zero()};
+        grow.translation = centre - grow.apply(centre);
+        return repose(b, grow.compose(b.pose()));
+    });
+}
+
+OpError Operations::raise(uint32_t id) {
+    return on(id, [&](Bubble& b) -> OpError {
+        server_.raise(b);
+        return std::nullopt;
+    });
+}
+
+OpError Operations::lower(uint32_t id) {
+    return on(id, [&](Bubble& b) -> OpError {
+        server_.lower(b);
+        return std::nullopt;
+    });
+}
+
+} // namespace bubbles

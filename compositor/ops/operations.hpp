@@ -1,0 +1,63 @@
+// The bubble operations of paper section 6, each implemented once: the control protocol
+// calls them today; the laser interface and the pie menu will call the same functions.
+// Every operation validates its input and either applies completely or changes nothing,
+// returning a one-line error.
+#pragma once
+
+#include "warp/curve_ops.hpp"
+#include "warp/geometry.hpp"
+#include "warp/warp.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace bubbles {
+
+class Server;
+class Bubble;
+
+using OpError = std::optional<std::string>; // none: done
+
+class Operations {
+public:
+    explicit Operations(Server& server)
+        : server_(server) {}
+
+    // 6.1 warping
+    // One freeform drag of S from L0 to Lt (table coordinates), committed (equation 5).
+    OpError edit(uint32_t id, const warp::Vec2& L0, const warp::Vec2& Lt);
+    // A new focus shape, in content coordinates.
+    OpError set_shape(uint32_t id, const warp::Polygon& points);
+    // Rectangle alignment: R moved, zoomed and turned around S (local frame, radians).
+    OpError align(uint32_t id, const warp::Alignment& a);
+    // Focus change: the content slides under S by (dx, dy) content pixels (equation 6).
+    OpError focus(uint32_t id, const warp::Vec2& d);
+    OpError set_vdelta(uint32_t id, double V_delta);
+    OpError set_ddelta(uint32_t id, double D_delta);
+    OpError set_mode(uint32_t id, const std::string& mode);
+
+    // 6.2 arrangement
+    // The centre of S goes to the table point (x, y).
+    OpError move(uint32_t id, const warp::Vec2& to);
+    // Turns the bubble by the angle (degrees) around the centre of S.
+    OpError rotate(uint32_t id, double degrees);
+    // Scales the bubble by the factor around the centre of S (the result stays in 0.1–10).
+    OpError scale(uint32_t id, double factor);
+    OpError raise(uint32_t id);
+    OpError lower(uint32_t id);
+
+private:
+    // The bubble, or the error for an unknown id.
+    Bubble* find(uint32_t id, OpError& error) const;
+    // Runs an operation on the bubble with that id, or returns the error for an unknown one.
+    template <typename F> OpError on(uint32_t id, F&& operation);
+    OpError reshape(Bubble& b, const warp::BubbleGeometry& g, const warp::WarpParams& p);
+    OpError repose(Bubble& b, const warp::Similarity& pose);
+
+    Server& server_;
+};
+
+inline constexpr size_t max_shape_points = 10000;
+
+} // namespace bubbles

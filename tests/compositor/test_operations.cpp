@@ -1,0 +1,263 @@
+// The operations of paper 6.1 and 6.2 through bubblectl, checked through the list, the
+// mapping and screenshots; bad input gives an error and changes nothing.
+#include "harness.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace bubbles::test {
+namespace {
+
+CommandResult ctl(Session& s, const std::string& args) {
+    return s.run(tool("BUBBLECTL", "bubblectl") + " " + args);
+}
+
+json bubble(Session& s, uint32_t id) {
+    for (const auto& b : s.list())
+        if (b["id"] == id) return b;
+    return nullptr;
+}
+
+Point centroid_table(const json& b) {
+    double cx = 0, cy = 0;
+    for (const auto& p : b["shape"]) cx += p[0].get<double>(), cy += p[1].get<double>();
+    const double n = static_cast<double>(b["shape"].size());
+    return pose_apply(b["pose"], cx / n, cy / n);
+}
+
+// A foot bubble with text, its id, and its list entry.
+struct Fixture {
+    Session s;
+    uint32_t id = 0;
+    json before;
+    explicit Fixture(const char* app = "ops") {
+        s.spawn(std::string("foot --app-id=") + app +
+                " sh -c 'i=0; while [ $i -lt 60 ]; do i=$((i+1)); echo line $i of an operated "
+                "bubble; done; exec sleep 600'");
+        if (auto b = s.wait_bubble(app, 30)) {
+            before = *b;
+            id = (*b)["id"].get<uint32_t>();
+        }
+    }
+    std::string sid() const { return std::to_string(id); }
+};
+
+TEST(Operations, AFreeformEditMovesTheOutlineAsEquation5Says) {
+    Fixture f;
+    ASSERT_NE(f.id, 0u) << f.s.compositor().err();
+    // Drag the top of S upwards by 60 px: the shape point under L0 follows the drag, points
+    // far from it stay (equation 5, σ = |Lt − L0|).
+    const auto& shape = f.before["shape"];
+    size_t top = 0;
+    for (size_t k = 0; k < shape.size(); ++k)
+        if (shape[k][1].get<double>() < shape[top][1].get<double>()) top = k;
+    const Point L0 =
+        pose_apply(f.before["pose"], shape[top][0].get<double>(), shape[top][1].get<double>());
+    std::ostringstream args;
+    args << "edit " << f.id << " " << L0.first << " " << L0.second << " " << L0.first << " "
+         << L0.second - 60;
+    const CommandResult r = ctl(f.s, args.str());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const json after = bubble(f.s, f.id);
+    double top_after = 1e9, bottom_before = -1e9, bottom_after = -1e9;
+    for (const auto& p : after["shape"]) top_after = std::min(top_after, p[1].get<double>());
+    for (const auto& p : shape) bottom_before = std::max(bottom_before, p[1].get<double>());
+    for (const auto& p : after["shape"]) bottom_after = std::max(bottom_after, p[1].get<double>());
+    EXPECT_NEAR(top_after, shape[top][1].get<double>() - 60, 3.0)
+        << "the dragged point follows the drag";
+    EXPECT_NEAR(bottom_after, bottom_before, 1.0) << "the far side stays";
+    EXPECT_NE(after["outline"], f.before["outline"]);
+    EXPECT_TRUE(f.s.settled_screenshot("op-edit", 3));
+    // A drag that would fold S onto itself, or out of R, is refused and changes nothing.
+    std::ostringstream fold;
+    fold << "edit " << f.id << " " << L0.first << " " << L0.second << " " << L0.first << " "
+         << L0.second + 2000;
+    const CommandResult refused = ctl(f.s, fold.str());
+    EXPECT_EQ(refused.status, 1);
+    EXPECT_NE(refused.err.find("refused"), std::string::npos) << refused.err;
+    EXPECT_EQ(bubble(f.s, f.id)["shape"], after["shape"]);
+}
+
+TEST(Operations, AShapeFileReplacesSAndBadShapesChangeNothing) {
+    Fixture f;
+    ASSERT_NE(f.id, 0u) << f.s.compositor().err();
+    const double w = f.before["content"]["width"].get<double>(),
+                 h = f.before["content"]["height"].get<double>();
+    const std::string file = f.s.runtime_dir + "/shape.json";
+    std::ofstream(file) << "[[" << w * 0.3 << "," << h * 0.3 << "],[" << w * 0.7 << "," << h * 0.3
+                        << "],[" << w * 0.7 << "," << h * 0.7 << "],[" << w * 0.3 << "," << h * 0.7
+                        << "]]";
+    ASSERT_EQ(ctl(f.s, "shape " + f.sid() + " " + file).status, 0);
+    const json after = bubble(f.s, f.id);
+    ASSERT_EQ(after["shape"].size(), 4u);
+    const auto bad = [&](const std::string& name, const std::string& text) {
+        const std::string path = f.s.runtime_dir + "/" + name + ".json";
+        std::ofstream(path) << text;
+        const CommandResult r = ctl(f.s, "shape " + f.sid() + " " + path);
+        EXPECT_NE(r.status, 0) << name;
+        EXPECT_FALSE(r.err.empty()) << name;
+        EXPECT_EQ(bubble(f.s, f.id)["shape"], after["shape"]) << name << " changed the shape";
+    };
+    bad("bow-tie", "[[100,100],[300,300],[300,100],[100,300]]");
+    bad("two-points", "[[100,100],[300,300]]");
+    bad("outside", "[[-100,-100],[300,-100],[300,300]]");
+    bad("not-points", "{\"points\": [1, 2, 3]}");
+    // A curve of a million points is refused before anything is computed.
+    {
+        std::ofstream big(f.s.runtime_dir + "/million.json");
+        big << "[";
+        for (int k = 0; k < 1000000; ++k)
+            big << (k ? "," : "") << "[" << 100 + (k % 100) << "," << 100 + k / 10000 << "]";
+        big << "]";
+    }
+    const CommandResult r = ctl(f.s, "shape " + f.sid() + " " + f.s.runtime_dir + "/million.json");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("at most"), std::string::npos) << r.err;
+    EXPECT_EQ(bubble(f.s, f.id)["shape"], after["shape"]);
+    EXPECT_TRUE(f.s.compositor().alive());
+}
+
+TEST(Operations, PotentialVariationAndModeChangeTheWarp) {
+    Fixture f;
+    ASSERT_NE(f.id, 0u) << f.s.compositor().err();
+    const double area_before =
+        f.before["bounds"]["width"].get<double>() * f.before["bounds"]["height"].get<double>();
+    ASSERT_EQ(ctl(f.s, "vdelta " + f.sid() + " 5").status, 0);
+    const json wide = bubble(f.s, f.id);
+    EXPECT_DOUBLE_EQ(wide["vdelta"].get<double>(), 5.0);
+    EXPECT_GT(wide["bounds"]["width"].get<double>() * wide["bounds"]["height"].get<double>(),
+              area_before * 1.05)
+        << "a larger V_delta gives back more of the rectangle";
+    for (const char* v : {"0", "-1", "1e9", "nan", "inf"}) {
+        EXPECT_NE(ctl(f.s, "vdelta " + f.sid() + " " + v).status, 0) << v;
+        EXPECT_EQ(bubble(f.s, f.id)["vdelta"], wide["vdelta"]) << v;
+    }
+    ASSERT_EQ(ctl(f.s, "mode " + f.sid() + " distance").status, 0);
+    ASSERT_EQ(ctl(f.s, "ddelta " + f.sid() + " 120").status, 0);
+    const json distance = bubble(f.s, f.id);
+    EXPECT_EQ(distance["mode"], "distance");
+    EXPECT_DOUBLE_EQ(distance["ddelta"].get<double>(), 120.0);
+    EXPECT_NE(distance["outline"], wide["outline"]);
+    EXPECT_EQ(ctl(f.s, "mode " + f.sid() + " sideways").status, 1);
+    EXPECT_EQ(ctl(f.s, "ddelta " + f.sid() + " 0").status, 1);
+    EXPECT_EQ(bubble(f.s, f.id)["mode"], "distance");
+}
+
+TEST(Operations, MoveRotateAndScaleThePoseAndInputFollows) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    Process& demo = s.spawn("stdbuf -oL weston-eventdemo --no-border --log-motion");
+    const auto b = s.wait_bubble("", 30);
+    ASSERT_TRUE(b);
+    const uint32_t id = (*b)["id"].get<uint32_t>();
+    const std::string sid = std::to_string(id);
+    ASSERT_EQ(ctl(s, "move " + sid + " 900 500").status, 0);
+    Point c = centroid_table(bubble(s, id));
+    EXPECT_NEAR(c.first, 900, 0.5);
+    EXPECT_NEAR(c.second, 500, 0.5);
+    ASSERT_EQ(ctl(s, "rotate " + sid + " 30").status, 0);
+    ASSERT_EQ(ctl(s, "scale " + sid + " 1.5").status, 0);
+    const json turned = bubble(s, id);
+    EXPECT_NEAR(turned["pose"]["rotation"].get<double>(), 30 * 3.14159265358979 / 180, 1e-9);
+    EXPECT_NEAR(turned["pose"]["scale"].get<double>(), 1.5, 1e-9);
+    c = centroid_table(turned);
+    EXPECT_NEAR(c.first, 900, 0.5) << "rotation and scale turn around the centre of S";
+    EXPECT_NEAR(c.second, 500, 0.5);
+    EXPECT_EQ(ctl(s, "scale " + sid + " 100").status, 1);
+    EXPECT_EQ(ctl(s, "rotate " + sid + " inf").status, 2);
+    // The pointer follows the pose: a point near the centre reaches the point map predicts.
+    const auto predicted = s.map(id, 920, 515);
+    ASSERT_TRUE(predicted && predicted->is_object());
+    ASSERT_EQ(s.pointer("move 921 515 move 920 515").status, 0);
+    static const std::regex re(R"(motion time: \d+, x: ([-0-9.]+), y: ([-0-9.]+))");
+    double gx = -1, gy = -1;
+    for (int i = 0; i < 60; ++i) {
+        const std::string log = demo.out();
+        for (std::sregex_iterator it(log.begin(), log.end(), re), end; it != end; ++it)
+            gx = std::stod((*it)[1]), gy = std::stod((*it)[2]);
+        if (std::abs(gx - (*predicted)["x"].get<double>()) < 0.02) break;
+        sleep_for(0.05);
+    }
+    EXPECT_NEAR(gx, (*predicted)["x"].get<double>(), 0.02);
+    EXPECT_NEAR(gy, (*predicted)["y"].get<double>(), 0.02);
+    EXPECT_TRUE(s.settled_screenshot("op-rotate-scale", 3));
+}
+
+TEST(Operations, FocusChangeSlidesTheContentUnderS) {
+    Fixture f;
+    ASSERT_NE(f.id, 0u) << f.s.compositor().err();
+    const Point c = centroid_table(f.before);
+    const auto before = f.s.map(f.id, c.first, c.second);
+    ASSERT_EQ(ctl(f.s, "focus " + f.sid() + " 30 40").status, 0);
+    const auto after = f.s.map(f.id, c.first, c.second);
+    ASSERT_TRUE(before && after && before->is_object() && after->is_object());
+    const double moved = std::hypot((*after)["x"].get<double>() - (*before)["x"].get<double>(),
+                                    (*after)["y"].get<double>() - (*before)["y"].get<double>());
+    EXPECT_NEAR(moved, 50, 1.0) << "the content under the same table point moved by the offset";
+}
+
+TEST(Operations, RectangleAlignmentMovesTheContentUnderAFixedS) {
+    Fixture f;
+    ASSERT_NE(f.id, 0u) << f.s.compositor().err();
+    ASSERT_EQ(ctl(f.s, "align " + f.sid() + " --dx 60 --zoom 1.2 --angle 10").status, 0);
+    const json after = bubble(f.s, f.id);
+    // S keeps its place on the table while the content moves, zooms and turns under it: its
+    // points in content coordinates change, on the table they stay.
+    EXPECT_NE(after["shape"], f.before["shape"]);
+    ASSERT_EQ(after["shape_table"].size(), f.before["shape_table"].size());
+    double worst = 0;
+    for (size_t k = 0; k < after["shape_table"].size(); ++k)
+        worst = std::max(worst, std::hypot(after["shape_table"][k][0].get<double>() -
+                                               f.before["shape_table"][k][0].get<double>(),
+                                           after["shape_table"][k][1].get<double>() -
+                                               f.before["shape_table"][k][1].get<double>()));
+    EXPECT_LT(worst, 0.5) << "S moved on the table";
+    EXPECT_NE(after["outline"], f.before["outline"]);
+    EXPECT_TRUE(f.s.settled_screenshot("op-align", 3));
+    EXPECT_EQ(ctl(f.s, "align " + f.sid() + " --zoom 0").status, 1);
+    EXPECT_EQ(ctl(f.s, "align " + f.sid() + " --spin 3").status, 2);
+    EXPECT_EQ(bubble(f.s, f.id)["shape"], after["shape"]);
+}
+
+TEST(Operations, RaiseAndLowerChangeTheStackingOrder) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    s.spawn("foot --app-id=first sh -c 'exec sleep 600'");
+    ASSERT_TRUE(s.wait_bubble("first"));
+    s.spawn("foot --app-id=second sh -c 'exec sleep 600'");
+    ASSERT_TRUE(s.wait_bubble("second"));
+    const auto order = [&] {
+        std::string o;
+        for (const auto& b : s.list()) o += b["app_id"].get<std::string>() + " ";
+        return o;
+    };
+    EXPECT_EQ(order(), "first second ");
+    const uint32_t second = s.list()[1]["id"].get<uint32_t>();
+    ASSERT_EQ(ctl(s, "lower " + std::to_string(second)).status, 0);
+    EXPECT_EQ(order(), "second first ");
+    ASSERT_EQ(ctl(s, "raise " + std::to_string(second)).status, 0);
+    EXPECT_EQ(order(), "first second ");
+}
+
+TEST(Operations, EveryOperationRefusesAnUnknownBubble) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    const std::string file = s.runtime_dir + "/s.json";
+    std::ofstream(file) << "[[1,1],[5,1],[5,5]]";
+    for (const std::string& args : std::vector<std::string>{
+             "edit 999 1 2 3 4", "shape 999 " + file, "align 999 --dx 1", "focus 999 1 1",
+             "vdelta 999 1", "ddelta 999 10", "mode 999 distance", "move 999 5 5", "rotate 999 5",
+             "scale 999 2", "raise 999", "lower 999"}) {
+        const CommandResult r = ctl(s, args);
+        EXPECT_EQ(r.status, 1) << args;
+        EXPECT_NE(r.err.find("no bubble 999"), std::string::npos) << args << ": " << r.err;
+    }
+    EXPECT_TRUE(s.compositor().alive());
+}
+
+} // namespace
+} // namespace bubbles::test
