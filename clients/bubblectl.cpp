@@ -98,10 +98,15 @@ void print_stats(const json& doc) {
 }
 
 void print_bubble(const json& b) {
-    if (b.is_object())
+    if (b.is_object() && b.contains("id")) {
         std::printf("bubble %u: done\n", b["id"].get<unsigned>());
-    else
+    } else if (b.is_object() && b.contains("deleted")) {
+        std::printf("deleted");
+        for (const auto& id : b["deleted"]) std::printf(" %u", id.get<unsigned>());
+        std::printf("\n");
+    } else {
         std::printf("done\n");
+    }
 }
 
 // An operation: arguments become a JSON document sent in chunks, then run.
@@ -178,6 +183,11 @@ const std::vector<Command>& commands() {
                   {{"id", 'i'}, {"factor", 'n'}}),
         operation("raise", "raise ID", "to the front", {{"id", 'i'}}),
         operation("lower", "lower ID", "to the back", {{"id", 'i'}}),
+        operation("clone", "clone ID [X Y]",
+                  "a second bubble of the same content, its S centred at (X, Y)",
+                  {{"id", 'i'}, {"x", 'N'}, {"y", 'N'}}),
+        operation("delete", "delete ID...",
+                  "delete bubbles (a client's last bubble asks it to close)", {{"ids", 'I'}}),
     };
     return table;
 }
@@ -223,15 +233,27 @@ bool parse_args(const Command& c, const std::vector<std::string>& words, Args& a
         json doc = {{"op", c.name}};
         size_t next = 1;
         for (const auto& [key, kind] : c.positional) {
+            if (kind == 'N' && next >= words.size()) break; // optional from here on
             if (next >= words.size())
                 return error = std::string("usage: bubblectl ") + c.synopsis, false;
+            if (kind == 'I') { // one or more ids, to the end
+                json ids = json::array();
+                for (; next < words.size(); ++next) {
+                    uint32_t id = 0;
+                    if (!parse_uint(words[next], 0xffffffffUL, id))
+                        return error = "'" + words[next] + "' is not a bubble id", false;
+                    ids.push_back(id);
+                }
+                doc[key] = ids;
+                break;
+            }
             const std::string& w = words[next++];
             if (kind == 'i') {
                 uint32_t id = 0;
                 if (!parse_uint(w, 0xffffffffUL, id))
                     return error = "'" + w + "' is not a bubble id", false;
                 doc[key] = id;
-            } else if (kind == 'n') {
+            } else if (kind == 'n' || kind == 'N') {
                 double v = 0;
                 if (!parse_double(w, v)) return error = "'" + w + "' is not a number", false;
                 doc[key] = v;

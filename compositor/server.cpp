@@ -301,6 +301,33 @@ void Server::remove_bubbles_of(const Content& content) {
     }
 }
 
+Bubble* Server::clone_bubble(const Bubble& original) {
+    auto bubble = std::make_unique<Bubble>(next_bubble_id_++, original.content(),
+                                           config.focus_shape, original.params());
+    bubble->adopt(original);
+    Bubble* b = bubble.get();
+    bubbles_.push_back(std::move(bubble));
+    damage_bubble(*b);
+    wlr_log(WLR_INFO, "bubble %u: a clone of bubble %u", b->id(), original.id());
+    return b;
+}
+
+void Server::remove_bubble(Bubble& bubble) {
+    auto it = std::find_if(bubbles_.begin(), bubbles_.end(),
+                           [&](const auto& b) { return b.get() == &bubble; });
+    if (it == bubbles_.end()) return;
+    damage_bubble(bubble);
+    seat->bubble_going(bubble);
+    wlr_log(WLR_INFO, "bubble %u: deleted", bubble.id());
+    bubbles_.erase(it);
+}
+
+size_t Server::bubbles_showing(const Content& content) const {
+    return static_cast<size_t>(std::count_if(bubbles_.begin(), bubbles_.end(), [&](const auto& b) {
+        return &b->content() == &content;
+    }));
+}
+
 Bubble* Server::find_bubble(uint32_t id) const {
     for (const auto& b : bubbles_)
         if (b->id() == id) return b.get();

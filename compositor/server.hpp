@@ -47,6 +47,11 @@ public:
     // Bubbles
     Bubble* add_bubble(Content& content);
     void remove_bubbles_of(const Content& content);
+    // A second bubble showing the same content, above the original.
+    Bubble* clone_bubble(const Bubble& original);
+    // Removes one bubble; its content stays (see Operations::remove for the last one).
+    void remove_bubble(Bubble& bubble);
+    size_t bubbles_showing(const Content& content) const;
     Bubble* find_bubble(uint32_t id) const;
     Bubble* bubble_of(const Content& content) const;
     Bubble* bubble_at(const warp::Vec2& table, ContentHit* hit = nullptr) const;

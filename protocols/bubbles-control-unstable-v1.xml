@@ -60,8 +60,9 @@
         in table coordinates), shape (id, points: content coordinates), align (id, dx, dy,
         zoom, angle in degrees), focus (id, dx, dy), vdelta (id, value), ddelta (id, value),
         mode (id, mode: potential, distance or convex), move (id, x, y), rotate (id,
-        degrees), scale (id, factor), raise (id), lower (id). The answer is the bubble as list
-        describes it; failures (an unknown bubble, a bad argument) are failed events, and the
+        degrees), scale (id, factor), raise (id), lower (id), clone (id, optional x, y: the
+        answer is the new bubble), delete (ids: an array; the answer lists them). The answer
+        is the bubble as list describes it; failures (an unknown bubble, a bad argument) are failed events, and the
         bubble is unchanged.
       </description>
       <arg name="result" type="new_id" interface="zbubbles_control_result_v1"/>

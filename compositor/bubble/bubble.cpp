@@ -79,6 +79,18 @@ std::optional<warp::Error> Bubble::reshape(warp::BubbleGeometry geometry, warp::
     return std::nullopt;
 }
 
+void Bubble::adopt(const Bubble& other) {
+    focus_shape_ = other.focus_shape_;
+    shaped_by_user_ = other.shaped_by_user_;
+    pose_ = other.pose_;
+    if (other.geometry_) {
+        geometry_ = other.geometry_;
+        params_ = other.params_;
+        recompute();
+    }
+    ++generation_;
+}
+
 void Bubble::recompute() {
     auto w = warper_.compute(geometry_->S, geometry_->R, params_);
     if (!w) {

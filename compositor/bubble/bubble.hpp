@@ -35,6 +35,8 @@ public:
     // Gives the bubble new geometry (S, R, placement, focus offset) and warp parameters. The
     // warp is computed first; when that fails nothing changes and the error says why.
     std::optional<warp::Error> reshape(warp::BubbleGeometry geometry, warp::WarpParams params);
+    // Takes over another bubble's geometry, parameters and pose (a clone starts so).
+    void adopt(const Bubble& other);
     const warp::Warp& warp() const { return *warp_; }
     // Valid once the bubble has a warp.
     const warp::BubbleGeometry& geometry() const { return *geometry_; }

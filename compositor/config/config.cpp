@@ -164,6 +164,14 @@ const std::map<std::string, Directive>& directives() {
              c.xwayland = w[1] == "on";
              return std::string();
          }},
+        {"last-bubble",
+         [](Config& c, const Words& w, const std::string&) {
+             if (auto e = want_args(w, 1); !e.empty()) return e;
+             if (w[1] != "close" && w[1] != "hide")
+                 return "'last-bubble' wants close or hide, not '" + w[1] + "'";
+             c.close_with_last_bubble = w[1] == "close";
+             return std::string();
+         }},
         {"exec",
          [](Config& c, const Words&, const std::string& rest) {
              if (rest.empty()) return std::string("'exec' wants a command");

@@ -23,6 +23,9 @@ struct Config {
     uint32_t background = 0xff202830; // ARGB
     int headless_width = 1920, headless_height = 1080;
     bool xwayland = true;
+    // When the last bubble of a client is deleted: ask the client to close, or keep it
+    // running, hidden.
+    bool close_with_last_bubble = true;
     std::vector<std::string> autostart;
 
     struct Problem {

@@ -400,6 +400,32 @@ bool ControlServer::run_json(const std::string& request, std::string& out, uint3
     } else if (op == "lower") {
         id = a.id();
         run([&] { return ops.lower(id); });
+    } else if (op == "clone") {
+        id = a.id();
+        std::optional<warp::Vec2> at;
+        if (doc.contains("x") || doc.contains("y")) at = warp::Vec2(a.number("x"), a.number("y"));
+        uint32_t copy = 0;
+        run([&] { return ops.clone(id, at, copy); });
+        if (!error) id = copy;
+    } else if (op == "delete") {
+        std::vector<uint32_t> ids;
+        const auto it = doc.find("ids");
+        if (it == doc.end() || !it->is_array()) {
+            out = "'ids' must be an array of bubble ids";
+            return false;
+        }
+        for (const auto& v : *it) {
+            if (!v.is_number_unsigned() || v.get<uint64_t>() > 0xffffffffu) {
+                out = "'ids' must be an array of bubble ids";
+                return false;
+            }
+            ids.push_back(v.get<uint32_t>());
+        }
+        run([&] { return ops.remove(ids); });
+        if (!error) {
+            out = json{{"deleted", ids}}.dump();
+            return true;
+        }
     } else {
         out = "unknown operation '" + op + "'";
         return false;

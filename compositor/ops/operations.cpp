@@ -3,6 +3,7 @@
 #include "compositor/bubble/bubble.hpp"
 #include "compositor/server.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -167,6 +168,35 @@ OpError Operations::lower(uint32_t id) {
         server_.lower(b);
         return std::nullopt;
     });
+}
+
+OpError Operations::clone(uint32_t id, const std::optional<warp::Vec2>& at, uint32_t& new_id) {
+    return on(id, [&](Bubble& b) -> OpError {
+        if (at && !finite(*at)) return "the place must be finite numbers";
+        Bubble* copy = server_.clone_bubble(b);
+        new_id = copy->id();
+        const warp::Vec2 centre = b.content_to_table().apply(b.geometry().S.centroid());
+        const warp::Vec2 target = at ? *at : centre + warp::Vec2(60, 60);
+        move(new_id, target);
+        return std::nullopt;
+    });
+}
+
+OpError Operations::remove(const std::vector<uint32_t>& ids) {
+    if (ids.empty()) return "delete wants at least one bubble id";
+    std::vector<Bubble*> doomed;
+    for (uint32_t id : ids) {
+        Bubble* b = server_.find_bubble(id);
+        if (!b) return "no bubble " + std::to_string(id);
+        if (std::find(doomed.begin(), doomed.end(), b) == doomed.end()) doomed.push_back(b);
+    }
+    for (Bubble* b : doomed) {
+        Content& content = b->content();
+        const bool last = server_.bubbles_showing(content) == 1;
+        server_.remove_bubble(*b);
+        if (last && server_.config.close_with_last_bubble) content.close();
+    }
+    return std::nullopt;
 }
 
 } // namespace bubbles

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace bubbles {
 
@@ -46,6 +47,14 @@ public:
     OpError scale(uint32_t id, double factor);
     OpError raise(uint32_t id);
     OpError lower(uint32_t id);
+
+    // 6.3 cardinality
+    // A second bubble showing the same content, its S centred at `at` (default: beside the
+    // original); new_id is set to the clone's id.
+    OpError clone(uint32_t id, const std::optional<warp::Vec2>& at, uint32_t& new_id);
+    // Deletes the bubbles (all ids must exist, or none is deleted). A client whose last
+    // bubble goes is asked to close, or kept hidden (the config's last-bubble).
+    OpError remove(const std::vector<uint32_t>& ids);
 
 private:
     // The bubble, or the error for an unknown id.

@@ -80,6 +80,16 @@ shape that would intersect itself or leave R) changes nothing.
 *raise* _id_, *lower* _id_
 	To the front or the back of the stack.
 
+*clone* _id_ [_x_ _y_]
+	A second bubble showing the same client, with the same shape and warp, its S centred
+	at (_x_, _y_) (default: beside the original). Input in either reaches the client. The
+	new bubble's id is printed (*--json*: its whole state).
+
+*delete* _id_...
+	Deletes the bubbles; when one id is unknown none is deleted. A client whose last
+	bubble goes is asked to close, or keeps running hidden (*last-bubble* in
+	*bubbles*(5)).
+
 # EXIT STATUS
 
 0 on success; 1 when the compositor refused the request (an unknown bubble, a bad value) or

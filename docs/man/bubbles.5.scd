@@ -47,6 +47,10 @@ starting. *SIGHUP* reloads the file and keeps every bubble.
 	Whether X11 applications can run (through Xwayland, started when the first one
 	connects). Default: on.
 
+*last-bubble* *close*|*hide*
+	What happens to a client when its last bubble is deleted: it is asked to close, or it
+	keeps running without a bubble. Default: close.
+
 *exec* _command_
 	Runs _command_ with _/bin/sh_ when the compositor starts (not on reload). May be given
 	any number of times.

@@ -243,6 +243,126 @@ TEST(Operations, RaiseAndLowerChangeTheStackingOrder) {
     EXPECT_EQ(order(), "first second ");
 }
 
+TEST(Operations, ACloneShowsTheSamePixelsAndTakesInputForTheSameClient) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    Process& demo = s.spawn("stdbuf -oL weston-eventdemo --no-border --log-motion");
+    const auto original = s.wait_bubble("", 30);
+    ASSERT_TRUE(original);
+    const uint32_t id = (*original)["id"].get<uint32_t>();
+    ASSERT_EQ(ctl(s, "move " + std::to_string(id) + " 500 400").status, 0);
+    const CommandResult made = ctl(s, "--json clone " + std::to_string(id) + " 1300 650");
+    ASSERT_EQ(made.status, 0) << made.err;
+    const json clone = json::parse(made.out);
+    const uint32_t copy = clone["id"].get<uint32_t>();
+    EXPECT_NE(copy, id);
+    ASSERT_EQ(s.list().size(), 2u);
+    // Same content, same warp, moved by a whole number of pixels: every pixel of the
+    // original's S shows again at the same place of the clone's S.
+    const json o = bubble(s, id), c = bubble(s, copy);
+    const Point oc = centroid_table(o), cc = centroid_table(c);
+    EXPECT_NEAR(cc.first, 1300, 0.5);
+    EXPECT_NEAR(cc.second, 650, 0.5);
+    const auto img = s.settled_screenshot("op-clone", 3);
+    ASSERT_TRUE(img);
+    int same = 0, total = 0;
+    for (int dy = -60; dy <= 60; dy += 4)
+        for (int dx = -80; dx <= 80; dx += 4, ++total) {
+            const int ox = static_cast<int>(oc.first) + dx, oy = static_cast<int>(oc.second) + dy;
+            const int cx = static_cast<int>(cc.first) + dx, cy = static_cast<int>(cc.second) + dy;
+            if (img->at(ox, oy) == img->at(cx, cy)) ++same;
+        }
+    EXPECT_EQ(same, total) << "the clone's S differs from the original's";
+    // The pointer on the clone reaches the one client, at the point map predicts.
+    const long px = std::lround(cc.first + 10), py = std::lround(cc.second + 5);
+    const auto predicted = s.map(copy, static_cast<double>(px), static_cast<double>(py));
+    ASSERT_TRUE(predicted && predicted->is_object());
+    std::ostringstream steps;
+    steps << "move " << px + 1 << " " << py << " move " << px << " " << py;
+    ASSERT_EQ(s.pointer(steps.str()).status, 0);
+    static const std::regex re(R"(motion time: \d+, x: ([-0-9.]+), y: ([-0-9.]+))");
+    double gx = -1, gy = -1;
+    for (int i = 0; i < 60; ++i) {
+        const std::string log = demo.out();
+        for (std::sregex_iterator it(log.begin(), log.end(), re), end; it != end; ++it)
+            gx = std::stod((*it)[1]), gy = std::stod((*it)[2]);
+        if (std::abs(gx - (*predicted)["x"].get<double>()) < 0.02) break;
+        sleep_for(0.05);
+    }
+    EXPECT_NEAR(gx, (*predicted)["x"].get<double>(), 0.02);
+    EXPECT_NEAR(gy, (*predicted)["y"].get<double>(), 0.02);
+}
+
+TEST(Operations, ACloneOfATerminalShowsTheSameTextAfterItRedraws) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    const std::string fifo = s.runtime_dir + "/more";
+    s.run("mkfifo " + fifo);
+    // The terminal prints a page, then another one when told to: the clone must follow.
+    s.spawn("foot --app-id=cloned --window-size-pixels=600x400 sh -c 'i=0; while [ $i -lt 40 ]; do "
+            "i=$((i+1)); "
+            "echo first page line $i; done; read x < " +
+            fifo +
+            "; i=0; while [ $i -lt 40 ]; do i=$((i+1)); echo second page, line $i; done; exec "
+            "sleep 600'");
+    const auto b = s.wait_bubble("cloned");
+    ASSERT_TRUE(b);
+    const std::string id = std::to_string((*b)["id"].get<uint32_t>());
+    ASSERT_EQ(ctl(s, "move " + id + " 480 540").status, 0);
+    const CommandResult made = ctl(s, "--json clone " + id + " 1440 540");
+    ASSERT_EQ(made.status, 0) << made.err;
+    const auto compare = [&](const std::string& shot) {
+        const auto img = s.settled_screenshot(shot, 3);
+        if (!img) return -1.0;
+        int same = 0, total = 0, text = 0;
+        for (int dy = -140; dy <= 140; dy += 2)
+            for (int dx = -210; dx <= 210; dx += 2, ++total) {
+                const uint32_t a = img->at(480 + dx, 540 + dy), c = img->at(1440 + dx, 540 + dy);
+                if (a == c) ++same;
+                if (a != img->at(480, 540 - 150)) ++text;
+            }
+        EXPECT_GT(text, total / 50) << shot << ": no text in S to compare";
+        return static_cast<double>(same) / total;
+    };
+    // Identical but for the rounding of float vertices a thousand pixels apart.
+    EXPECT_GE(compare("op-clone-text-1"), 0.999) << "the clone's S differs from the original's";
+    s.run("echo go > " + fifo);
+    sleep_for(0.5);
+    EXPECT_GE(compare("op-clone-text-2"), 0.999) << "after the client redrew, the clone differs";
+}
+
+TEST(Operations, DeletingTheLastBubbleOfAClientAsksItToClose) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    Process& term = s.spawn("foot --app-id=doomed sh -c 'exec sleep 600'");
+    const auto b = s.wait_bubble("doomed");
+    ASSERT_TRUE(b);
+    const std::string id = std::to_string((*b)["id"].get<uint32_t>());
+    const CommandResult made = ctl(s, "--json clone " + id);
+    ASSERT_EQ(made.status, 0) << made.err;
+    const std::string copy = std::to_string(json::parse(made.out)["id"].get<uint32_t>());
+    EXPECT_EQ(ctl(s, "delete 999 " + copy).status, 1) << "one unknown id: nothing is deleted";
+    EXPECT_EQ(s.list().size(), 2u);
+    ASSERT_EQ(ctl(s, "delete " + copy).status, 0);
+    EXPECT_EQ(s.list().size(), 1u);
+    EXPECT_TRUE(term.alive()) << "a clone's deletion must not close the client";
+    ASSERT_EQ(ctl(s, "delete " + id).status, 0);
+    EXPECT_TRUE(s.list().empty());
+    EXPECT_TRUE(term.wait(10)) << "the client was not asked to close";
+}
+
+TEST(Operations, WithLastBubbleHideTheClientStaysRunning) {
+    Session s("last-bubble hide\n");
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    Process& term = s.spawn("foot --app-id=hidden sh -c 'exec sleep 600'");
+    const auto b = s.wait_bubble("hidden");
+    ASSERT_TRUE(b);
+    ASSERT_EQ(ctl(s, "delete " + std::to_string((*b)["id"].get<uint32_t>())).status, 0);
+    EXPECT_TRUE(s.list().empty());
+    sleep_for(0.5);
+    EXPECT_TRUE(term.alive());
+}
+
 TEST(Operations, EveryOperationRefusesAnUnknownBubble) {
     Session s;
     ASSERT_TRUE(s.started()) << s.compositor().err();
@@ -251,7 +371,7 @@ TEST(Operations, EveryOperationRefusesAnUnknownBubble) {
     for (const std::string& args : std::vector<std::string>{
              "edit 999 1 2 3 4", "shape 999 " + file, "align 999 --dx 1", "focus 999 1 1",
              "vdelta 999 1", "ddelta 999 10", "mode 999 distance", "move 999 5 5", "rotate 999 5",
-             "scale 999 2", "raise 999", "lower 999"}) {
+             "scale 999 2", "raise 999", "lower 999", "clone 999", "delete 999"}) {
         const CommandResult r = ctl(s, args);
         EXPECT_EQ(r.status, 1) << args;
         EXPECT_NE(r.err.find("no bubble 999"), std::string::npos) << args << ": " << r.err;

@@ -28,6 +28,7 @@ TEST(Config, EveryDirectiveApplies) {
                                    "background #102030   # trailing comment\n"
                                    "headless-size 1280x720\n"
                                    "xwayland off\n"
+                                   "last-bubble hide\n"
                                    "exec foot --app-id x sh -c 'echo # not a comment'\n",
                                    "cfg");
     EXPECT_TRUE(c.problems.empty()) << c.problems[0].text();
@@ -43,6 +44,7 @@ TEST(Config, EveryDirectiveApplies) {
     EXPECT_EQ(c.headless_width, 1280);
     EXPECT_EQ(c.headless_height, 720);
     EXPECT_FALSE(c.xwayland);
+    EXPECT_FALSE(c.close_with_last_bubble);
     ASSERT_EQ(c.autostart.size(), 1u);
     EXPECT_EQ(c.autostart[0], "foot --app-id x sh -c 'echo # not a comment'");
 }
