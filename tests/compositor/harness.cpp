@@ -9,6 +9,7 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -315,6 +316,23 @@ Point pose_apply(const json& pose, double x, double y) {
     const double s = pose["scale"].get<double>(), a = pose["rotation"].get<double>();
     const double c = std::cos(a) * s, sn = std::sin(a) * s;
     return {c * x - sn * y + pose["x"].get<double>(), sn * x + c * y + pose["y"].get<double>()};
+}
+
+std::optional<Point> eventdemo_motion(Process& demo, double x, double y, double tolerance,
+                                      double seconds) {
+    static const std::regex re(R"(motion time: \d+, x: ([-0-9.]+), y: ([-0-9.]+))");
+    std::optional<Point> last;
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    do {
+        const std::string log = demo.out();
+        for (std::sregex_iterator it(log.begin(), log.end(), re), stop; it != stop; ++it)
+            last = Point{std::stod((*it)[1]), std::stod((*it)[2])};
+        if (last && std::abs(last->first - x) <= tolerance &&
+            std::abs(last->second - y) <= tolerance)
+            break;
+        sleep_for(0.05);
+    } while (std::chrono::steady_clock::now() < end);
+    return last;
 }
 
 } // namespace bubbles::test

@@ -111,4 +111,9 @@ Point pose_apply(const json& pose, double x, double y);
 
 void sleep_for(double seconds);
 
+// The last pointer motion weston-eventdemo (--log-motion) printed, waiting until it is near
+// (x, y) or the time is up.
+std::optional<Point> eventdemo_motion(Process& demo, double x, double y, double tolerance = 0.02,
+                                      double seconds = 3);
+
 } // namespace bubbles::test

@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 namespace bubbles::test {
@@ -173,17 +172,11 @@ TEST(Operations, MoveRotateAndScaleThePoseAndInputFollows) {
     const auto predicted = s.map(id, 920, 515);
     ASSERT_TRUE(predicted && predicted->is_object());
     ASSERT_EQ(s.pointer("move 921 515 move 920 515").status, 0);
-    static const std::regex re(R"(motion time: \d+, x: ([-0-9.]+), y: ([-0-9.]+))");
-    double gx = -1, gy = -1;
-    for (int i = 0; i < 60; ++i) {
-        const std::string log = demo.out();
-        for (std::sregex_iterator it(log.begin(), log.end(), re), end; it != end; ++it)
-            gx = std::stod((*it)[1]), gy = std::stod((*it)[2]);
-        if (std::abs(gx - (*predicted)["x"].get<double>()) < 0.02) break;
-        sleep_for(0.05);
-    }
-    EXPECT_NEAR(gx, (*predicted)["x"].get<double>(), 0.02);
-    EXPECT_NEAR(gy, (*predicted)["y"].get<double>(), 0.02);
+    const auto got =
+        eventdemo_motion(demo, (*predicted)["x"].get<double>(), (*predicted)["y"].get<double>());
+    ASSERT_TRUE(got) << "no motion reached the client";
+    EXPECT_NEAR(got->first, (*predicted)["x"].get<double>(), 0.02);
+    EXPECT_NEAR(got->second, (*predicted)["y"].get<double>(), 0.02);
     EXPECT_TRUE(s.settled_screenshot("op-rotate-scale", 3));
 }
 
@@ -280,17 +273,11 @@ TEST(Operations, ACloneShowsTheSamePixelsAndTakesInputForTheSameClient) {
     std::ostringstream steps;
     steps << "move " << px + 1 << " " << py << " move " << px << " " << py;
     ASSERT_EQ(s.pointer(steps.str()).status, 0);
-    static const std::regex re(R"(motion time: \d+, x: ([-0-9.]+), y: ([-0-9.]+))");
-    double gx = -1, gy = -1;
-    for (int i = 0; i < 60; ++i) {
-        const std::string log = demo.out();
-        for (std::sregex_iterator it(log.begin(), log.end(), re), end; it != end; ++it)
-            gx = std::stod((*it)[1]), gy = std::stod((*it)[2]);
-        if (std::abs(gx - (*predicted)["x"].get<double>()) < 0.02) break;
-        sleep_for(0.05);
-    }
-    EXPECT_NEAR(gx, (*predicted)["x"].get<double>(), 0.02);
-    EXPECT_NEAR(gy, (*predicted)["y"].get<double>(), 0.02);
+    const auto got =
+        eventdemo_motion(demo, (*predicted)["x"].get<double>(), (*predicted)["y"].get<double>());
+    ASSERT_TRUE(got) << "no motion reached the client";
+    EXPECT_NEAR(got->first, (*predicted)["x"].get<double>(), 0.02);
+    EXPECT_NEAR(got->second, (*predicted)["y"].get<double>(), 0.02);
 }
 
 TEST(Operations, ACloneOfATerminalShowsTheSameTextAfterItRedraws) {
