@@ -100,9 +100,14 @@ void print_stats(const json& doc) {
 void print_bubble(const json& b) {
     if (b.is_object() && b.contains("id")) {
         std::printf("bubble %u: done\n", b["id"].get<unsigned>());
-    } else if (b.is_object() && b.contains("deleted")) {
-        std::printf("deleted");
-        for (const auto& id : b["deleted"]) std::printf(" %u", id.get<unsigned>());
+    } else if (b.is_object() && (b.contains("deleted") || b.contains("cut"))) {
+        const char* what = b.contains("deleted") ? "deleted" : "cut";
+        std::printf("%s", what);
+        for (const auto& id : b[what]) std::printf(" %u", id.get<unsigned>());
+        std::printf("\n");
+    } else if (b.is_object() && b.contains("pasted")) {
+        std::printf("pasted");
+        for (const auto& p : b["pasted"]) std::printf(" %u", p["id"].get<unsigned>());
         std::printf("\n");
     } else {
         std::printf("done\n");
@@ -188,6 +193,12 @@ const std::vector<Command>& commands() {
                   {{"id", 'i'}, {"x", 'N'}, {"y", 'N'}}),
         operation("delete", "delete ID...",
                   "delete bubbles (a client's last bubble asks it to close)", {{"ids", 'I'}}),
+        operation("cut", "cut ID...",
+                  "take bubbles off the table into the cut buffer, their clients hidden",
+                  {{"ids", 'I'}}),
+        operation("paste", "paste [X Y]",
+                  "the cut bubbles back on the table, the first one's S centred at (X, Y)",
+                  {{"x", 'N'}, {"y", 'N'}}),
     };
     return table;
 }

@@ -30,6 +30,7 @@ Server::~Server() {
     layer_shell.reset();
     xdg_shell.reset();
     bubbles_.clear();
+    cut_.clear();
     seat.reset();
     outputs.clear();
     new_output_.disconnect();
@@ -289,6 +290,7 @@ void Server::place(Bubble& bubble) {
 }
 
 void Server::remove_bubbles_of(const Content& content) {
+    std::erase_if(cut_, [&](const auto& b) { return &b->content() == &content; });
     for (auto it = bubbles_.begin(); it != bubbles_.end();) {
         if (&(*it)->content() == &content) {
             damage_bubble(**it);
@@ -319,6 +321,17 @@ void Server::remove_bubble(Bubble& bubble) {
     damage_bubble(bubble);
     seat->bubble_going(bubble);
     wlr_log(WLR_INFO, "bubble %u: deleted", bubble.id());
+    bubbles_.erase(it);
+}
+
+void Server::cut_bubble(Bubble& bubble, bool first) {
+    auto it = std::find_if(bubbles_.begin(), bubbles_.end(), [&](const auto& b) { return b.get() == &bubble; });
+    if (it == bubbles_.end()) return;
+    if (first) cut_.clear();
+    damage_bubble(bubble);
+    seat->bubble_going(bubble);
+    wlr_log(WLR_INFO, "bubble %u: cut", bubble.id());
+    cut_.push_back(std::move(*it));
     bubbles_.erase(it);
 }
 

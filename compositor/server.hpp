@@ -52,6 +52,9 @@ public:
     // Removes one bubble; its content stays (see Operations::remove for the last one).
     void remove_bubble(Bubble& bubble);
     size_t bubbles_showing(const Content& content) const;
+    // The cut buffer: bubbles taken off the table, their content kept alive and hidden.
+    void cut_bubble(Bubble& bubble, bool first);
+    const std::vector<std::unique_ptr<Bubble>>& cut_buffer() const { return cut_; }
     Bubble* find_bubble(uint32_t id) const;
     Bubble* bubble_of(const Content& content) const;
     Bubble* bubble_at(const warp::Vec2& table, ContentHit* hit = nullptr) const;
@@ -105,6 +108,7 @@ private:
     std::string socket_;
     uint32_t next_bubble_id_ = 1;
     std::vector<std::unique_ptr<Bubble>> bubbles_; // back to front
+    std::vector<std::unique_ptr<Bubble>> cut_;     // not drawn; pasted as clones
     Listener new_output_, layout_change_, output_apply_, output_test_;
     Listener xdg_activation_request_;
     wlr_xdg_activation_v1* xdg_activation_ = nullptr;

@@ -61,7 +61,8 @@
         zoom, angle in degrees), focus (id, dx, dy), vdelta (id, value), ddelta (id, value),
         mode (id, mode: potential, distance or convex), move (id, x, y), rotate (id,
         degrees), scale (id, factor), raise (id), lower (id), clone (id, optional x, y: the
-        answer is the new bubble), delete (ids: an array; the answer lists them). The answer
+        answer is the new bubble), delete (ids: an array; the answer lists them), cut (ids), paste (optional x, y: the
+        answer lists the new bubbles). The answer
         is the bubble as list describes it; failures (an unknown bubble, a bad argument) are failed events, and the
         bubble is unchanged.
       </description>

@@ -319,6 +319,22 @@ public:
         }
         return out;
     }
+    std::vector<uint32_t> ids(const char* key) {
+        std::vector<uint32_t> out;
+        const auto it = doc_.find(key);
+        if (it == doc_.end() || !it->is_array()) {
+            fail(std::string("'") + key + "' must be an array of bubble ids");
+            return out;
+        }
+        for (const auto& v : *it) {
+            if (!v.is_number_unsigned() || v.get<uint64_t>() > 0xffffffffu) {
+                fail(std::string("'") + key + "' must be an array of bubble ids");
+                return {};
+            }
+            out.push_back(v.get<uint32_t>());
+        }
+        return out;
+    }
     const std::string& error() const { return error_; }
 
 private:
@@ -407,23 +423,23 @@ bool ControlServer::run_json(const std::string& request, std::string& out, uint3
         uint32_t copy = 0;
         run([&] { return ops.clone(id, at, copy); });
         if (!error) id = copy;
-    } else if (op == "delete") {
-        std::vector<uint32_t> ids;
-        const auto it = doc.find("ids");
-        if (it == doc.end() || !it->is_array()) {
-            out = "'ids' must be an array of bubble ids";
-            return false;
-        }
-        for (const auto& v : *it) {
-            if (!v.is_number_unsigned() || v.get<uint64_t>() > 0xffffffffu) {
-                out = "'ids' must be an array of bubble ids";
-                return false;
-            }
-            ids.push_back(v.get<uint32_t>());
-        }
-        run([&] { return ops.remove(ids); });
+    } else if (op == "delete" || op == "cut") {
+        const std::vector<uint32_t> ids = a.ids("ids");
+        run([&] { return op == "cut" ? ops.cut(ids) : ops.remove(ids); });
         if (!error) {
-            out = json{{"deleted", ids}}.dump();
+            out = json{{op == "cut" ? "cut" : "deleted", ids}}.dump();
+            return true;
+        }
+    } else if (op == "paste") {
+        std::optional<warp::Vec2> at;
+        if (doc.contains("x") || doc.contains("y")) at = warp::Vec2(a.number("x"), a.number("y"));
+        std::vector<uint32_t> made;
+        run([&] { return ops.paste(at, made); });
+        if (!error) {
+            json bubbles = json::array();
+            for (uint32_t m : made)
+                if (const Bubble* b = server_.find_bubble(m)) bubbles.push_back(bubble_json(*b));
+            out = json{{"pasted", bubbles}}.dump();
             return true;
         }
     } else {

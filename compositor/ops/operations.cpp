@@ -15,6 +15,17 @@ bool finite(const warp::Vec2& p) {
     return std::isfinite(p.x()) && std::isfinite(p.y());
 }
 
+// The distinct bubbles of a list of ids, or the error for the first unknown one.
+OpError resolve(Server& server, const std::vector<uint32_t>& ids, std::vector<Bubble*>& out) {
+    if (ids.empty()) return "at least one bubble id is needed";
+    for (uint32_t id : ids) {
+        Bubble* b = server.find_bubble(id);
+        if (!b) return "no bubble " + std::to_string(id);
+        if (std::find(out.begin(), out.end(), b) == out.end()) out.push_back(b);
+    }
+    return std::nullopt;
+}
+
 } // namespace
 
 Bubble* Operations::find(uint32_t id, OpError& error) const {
@@ -183,18 +194,38 @@ OpError Operations::clone(uint32_t id, const std::optional<warp::Vec2>& at, uint
 }
 
 OpError Operations::remove(const std::vector<uint32_t>& ids) {
-    if (ids.empty()) return "delete wants at least one bubble id";
     std::vector<Bubble*> doomed;
-    for (uint32_t id : ids) {
-        Bubble* b = server_.find_bubble(id);
-        if (!b) return "no bubble " + std::to_string(id);
-        if (std::find(doomed.begin(), doomed.end(), b) == doomed.end()) doomed.push_back(b);
-    }
+    if (OpError error = resolve(server_, ids, doomed)) return error;
     for (Bubble* b : doomed) {
         Content& content = b->content();
         const bool last = server_.bubbles_showing(content) == 1;
         server_.remove_bubble(*b);
         if (last && server_.config.close_with_last_bubble) content.close();
+    }
+    return std::nullopt;
+}
+
+OpError Operations::cut(const std::vector<uint32_t>& ids) {
+    std::vector<Bubble*> bubbles;
+    if (OpError error = resolve(server_, ids, bubbles)) return error;
+    for (size_t k = 0; k < bubbles.size(); ++k) server_.cut_bubble(*bubbles[k], k == 0);
+    return std::nullopt;
+}
+
+OpError Operations::paste(const std::optional<warp::Vec2>& at, std::vector<uint32_t>& new_ids) {
+    if (at && !finite(*at)) return "the place must be finite numbers";
+    const auto& buffer = server_.cut_buffer();
+    if (buffer.empty()) return "the cut buffer is empty";
+    // The first bubble goes to `at`, the others keep their places relative to it.
+    const auto centre = [](const Bubble& b) {
+        return b.content_to_table().apply(b.geometry().S.centroid());
+    };
+    warp::Vec2 shift = warp::Vec2::Zero();
+    if (at && buffer.front()->has_warp()) shift = *at - centre(*buffer.front());
+    for (const auto& template_bubble : buffer) {
+        Bubble* copy = server_.clone_bubble(*template_bubble);
+        new_ids.push_back(copy->id());
+        if (copy->has_warp()) move(copy->id(), centre(*copy) + shift);
     }
     return std::nullopt;
 }

@@ -55,6 +55,12 @@ public:
     // Deletes the bubbles (all ids must exist, or none is deleted). A client whose last
     // bubble goes is asked to close, or kept hidden (the config's last-bubble).
     OpError remove(const std::vector<uint32_t>& ids);
+    // Takes the bubbles off the table into the cut buffer (replacing what it held); their
+    // clients keep running, hidden.
+    OpError cut(const std::vector<uint32_t>& ids);
+    // Puts a copy of every bubble in the cut buffer on the table, the first one's S centred
+    // at `at` (default: where it was cut); may be done any number of times.
+    OpError paste(const std::optional<warp::Vec2>& at, std::vector<uint32_t>& new_ids);
 
 private:
     // The bubble, or the error for an unknown id.

@@ -90,6 +90,15 @@ shape that would intersect itself or leave R) changes nothing.
 	bubble goes is asked to close, or keeps running hidden (*last-bubble* in
 	*bubbles*(5)).
 
+*cut* _id_...
+	Takes the bubbles off the table into the cut buffer (replacing what it held); their
+	clients keep running, hidden.
+
+*paste* [_x_ _y_]
+	Puts a copy of every bubble of the cut buffer back on the table, the first one's S
+	centred at (_x_, _y_) (default: where it was cut). Any number of times: each paste
+	gives new bubbles of the same clients.
+
 # EXIT STATUS
 
 0 on success; 1 when the compositor refused the request (an unknown bubble, a bad value) or

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <csignal>
 #include <fstream>
 #include <sstream>
 
@@ -318,6 +319,45 @@ TEST(Operations, ACloneOfATerminalShowsTheSameTextAfterItRedraws) {
     EXPECT_GE(compare("op-clone-text-2"), 0.999) << "after the client redrew, the clone differs";
 }
 
+TEST(Operations, ThreePastesOfACutBubbleGiveThreeBubblesOfItsContent) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    EXPECT_EQ(ctl(s, "paste").status, 1) << "an empty cut buffer";
+    Process& term = s.spawn(
+        "foot --app-id=pasted --window-size-pixels=500x340 sh -c 'i=0; while [ $i -lt 40 ]; do "
+        "i=$((i+1)); echo cut and pasted line $i; done; exec sleep 600'");
+    const auto b = s.wait_bubble("pasted");
+    ASSERT_TRUE(b);
+    const std::string id = std::to_string((*b)["id"].get<uint32_t>());
+    EXPECT_EQ(ctl(s, "cut 999").status, 1);
+    ASSERT_EQ(ctl(s, "cut " + id).status, 0);
+    EXPECT_TRUE(s.list().empty());
+    EXPECT_TRUE(term.alive()) << "a cut client keeps running";
+    const Point places[3] = {{400, 300}, {1200, 300}, {800, 780}};
+    for (const auto& [x, y] : places) {
+        std::ostringstream args;
+        args << "paste " << x << " " << y;
+        ASSERT_EQ(ctl(s, args.str()).status, 0);
+    }
+    const json l = s.list();
+    ASSERT_EQ(l.size(), 3u);
+    for (const auto& p : l) EXPECT_EQ(p["app_id"], "pasted");
+    // All three show the terminal's text in their S, pixel for pixel.
+    const auto img = s.settled_screenshot("op-paste", 3);
+    ASSERT_TRUE(img);
+    int same = 0, total = 0;
+    for (int dy = -100; dy <= 100; dy += 3)
+        for (int dx = -150; dx <= 150; dx += 3, ++total) {
+            const uint32_t a0 = img->at(400 + dx, 300 + dy);
+            if (a0 == img->at(1200 + dx, 300 + dy) && a0 == img->at(800 + dx, 780 + dy)) ++same;
+        }
+    EXPECT_GE(same, total * 999 / 1000);
+    // The client dies: its bubbles go, and so does its place in the cut buffer.
+    term.signal(SIGKILL);
+    EXPECT_TRUE(s.wait_list([](const json& x) { return x.empty(); }));
+    EXPECT_EQ(ctl(s, "paste").status, 1);
+}
+
 TEST(Operations, DeletingTheLastBubbleOfAClientAsksItToClose) {
     Session s;
     ASSERT_TRUE(s.started()) << s.compositor().err();
@@ -358,7 +398,7 @@ TEST(Operations, EveryOperationRefusesAnUnknownBubble) {
     for (const std::string& args : std::vector<std::string>{
              "edit 999 1 2 3 4", "shape 999 " + file, "align 999 --dx 1", "focus 999 1 1",
              "vdelta 999 1", "ddelta 999 10", "mode 999 distance", "move 999 5 5", "rotate 999 5",
-             "scale 999 2", "raise 999", "lower 999", "clone 999", "delete 999"}) {
+             "scale 999 2", "raise 999", "lower 999", "clone 999", "delete 999", "cut 999"}) {
         const CommandResult r = ctl(s, args);
         EXPECT_EQ(r.status, 1) << args;
         EXPECT_NE(r.err.find("no bubble 999"), std::string::npos) << args << ": " << r.err;
