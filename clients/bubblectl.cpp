@@ -199,6 +199,10 @@ const std::vector<Command>& commands() {
         operation("paste", "paste [X Y]",
                   "the cut bubbles back on the table, the first one's S centred at (X, Y)",
                   {{"x", 'N'}, {"y", 'N'}}),
+        operation("cycle", "cycle ID", "the bubble shows the next content on the table",
+                  {{"id", 'i'}}),
+        operation("swap", "swap ID ID", "two bubbles exchange their contents", {{"ids", 'I'}}),
+        operation("undo", "undo ID", "undo the bubble's last operation", {{"id", 'i'}}),
     };
     return table;
 }

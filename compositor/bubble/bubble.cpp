@@ -91,6 +91,31 @@ void Bubble::adopt(const Bubble& other) {
     ++generation_;
 }
 
+void Bubble::set_content(Content& content) {
+    content_ = &content;
+    const wlr_box geo = content.geometry();
+    // A size different from the old content's makes update_size refit the geometry.
+    if (geometry_ && (geometry_->content_w != geo.width || geometry_->content_h != geo.height)) {
+        warp_.reset();
+        update_size(geo.width, geo.height);
+        if (!warp_) recompute();
+    }
+    ++generation_;
+}
+
+bool Bubble::undo() {
+    if (!undo_ || !undo_->geometry) return false;
+    State before = std::move(*undo_);
+    undo_.reset();
+    geometry_ = std::move(before.geometry);
+    params_ = before.params;
+    pose_ = before.pose;
+    shaped_by_user_ = before.shaped_by_user;
+    recompute();
+    ++generation_;
+    return true;
+}
+
 void Bubble::recompute() {
     auto w = warper_.compute(geometry_->S, geometry_->R, params_);
     if (!w) {

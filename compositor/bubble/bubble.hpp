@@ -37,6 +37,20 @@ public:
     std::optional<warp::Error> reshape(warp::BubbleGeometry geometry, warp::WarpParams params);
     // Takes over another bubble's geometry, parameters and pose (a clone starts so).
     void adopt(const Bubble& other);
+    // Shows another content; the geometry is fitted to its size (a user's shape scaled).
+    void set_content(Content& content);
+
+    // What an operation changes, kept so that the last one can be undone.
+    struct State {
+        std::optional<warp::BubbleGeometry> geometry;
+        warp::WarpParams params;
+        warp::Similarity pose;
+        bool shaped_by_user;
+    };
+    State state() const { return {geometry_, params_, pose_, shaped_by_user_}; }
+    void remember(State before) { undo_ = std::move(before); }
+    // Restores the state before the last operation; false when there is none.
+    bool undo();
     const warp::Warp& warp() const { return *warp_; }
     // Valid once the bubble has a warp.
     const warp::BubbleGeometry& geometry() const { return *geometry_; }
@@ -81,6 +95,7 @@ private:
     std::optional<warp::Warp> warp_;
     std::unique_ptr<warp::InverseLookup> inverse_;
     uint64_t generation_ = 0;
+    std::optional<State> undo_;
 };
 
 // The focus shape a new bubble of the given content size starts with.

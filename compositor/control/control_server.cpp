@@ -423,6 +423,20 @@ bool ControlServer::run_json(const std::string& request, std::string& out, uint3
         uint32_t copy = 0;
         run([&] { return ops.clone(id, at, copy); });
         if (!error) id = copy;
+    } else if (op == "cycle") {
+        id = a.id();
+        run([&] { return ops.cycle(id); });
+    } else if (op == "undo") {
+        id = a.id();
+        run([&] { return ops.undo(id); });
+    } else if (op == "swap") {
+        const std::vector<uint32_t> pair = a.ids("ids");
+        if (a.error().empty() && pair.size() != 2) {
+            out = "swap wants two bubble ids";
+            return false;
+        }
+        run([&] { return ops.swap(pair[0], pair[1]); });
+        if (!error) id = pair[0];
     } else if (op == "delete" || op == "cut") {
         const std::vector<uint32_t> ids = a.ids("ids");
         run([&] { return op == "cut" ? ops.cut(ids) : ops.remove(ids); });

@@ -45,7 +45,9 @@ template <typename F> OpError Operations::on(uint32_t id, F&& operation) {
 
 OpError Operations::reshape(Bubble& b, const warp::BubbleGeometry& g, const warp::WarpParams& p) {
     const warp::Rect before = b.table_bounds();
+    Bubble::State state = b.state();
     if (auto err = b.reshape(g, p)) return err->message;
+    b.remember(std::move(state));
     server_.damage_table(before);
     server_.damage_bubble(b);
     return std::nullopt;
@@ -53,6 +55,7 @@ OpError Operations::reshape(Bubble& b, const warp::BubbleGeometry& g, const warp
 
 OpError Operations::repose(Bubble& b, const warp::Similarity& pose) {
     const warp::Rect before = b.table_bounds();
+    b.remember(b.state());
     b.set_pose(pose);
     server_.damage_table(before);
     server_.damage_bubble(b);
@@ -228,6 +231,50 @@ OpError Operations::paste(const std::optional<warp::Vec2>& at, std::vector<uint3
         if (copy->has_warp()) move(copy->id(), centre(*copy) + shift);
     }
     return std::nullopt;
+}
+
+OpError Operations::cycle(uint32_t id) {
+    return on(id, [&](Bubble& b) -> OpError {
+        const auto& bubbles = server_.bubbles();
+        std::vector<Content*> contents;
+        for (const auto& other : bubbles)
+            if (std::find(contents.begin(), contents.end(), &other->content()) == contents.end())
+                contents.push_back(&other->content());
+        if (contents.size() < 2) return "there is no other content to show";
+        const auto it = std::find(contents.begin(), contents.end(), &b.content());
+        Content* next = it + 1 == contents.end() ? contents.front() : *(it + 1);
+        const warp::Rect before = b.table_bounds();
+        b.set_content(*next);
+        server_.damage_table(before);
+        server_.damage_bubble(b);
+        return std::nullopt;
+    });
+}
+
+OpError Operations::swap(uint32_t a, uint32_t b) {
+    OpError error;
+    Bubble* first = find(a, error);
+    if (!first) return error;
+    Bubble* second = find(b, error);
+    if (!second) return error;
+    if (first == second) return "a bubble cannot swap with itself";
+    Content& ca = first->content();
+    Content& cb = second->content();
+    for (Bubble* x : {first, second}) server_.damage_bubble(*x);
+    first->set_content(cb);
+    second->set_content(ca);
+    for (Bubble* x : {first, second}) server_.damage_bubble(*x);
+    return std::nullopt;
+}
+
+OpError Operations::undo(uint32_t id) {
+    return on(id, [&](Bubble& b) -> OpError {
+        const warp::Rect before = b.table_bounds();
+        if (!b.undo()) return "bubble " + std::to_string(id) + " has nothing to undo";
+        server_.damage_table(before);
+        server_.damage_bubble(b);
+        return std::nullopt;
+    });
 }
 
 } // namespace bubbles

@@ -62,6 +62,15 @@ public:
     // at `at` (default: where it was cut); may be done any number of times.
     OpError paste(const std::optional<warp::Vec2>& at, std::vector<uint32_t>& new_ids);
 
+    // 6.4 application interface
+    // The bubble shows the next content on the table (in stacking order) instead of its own.
+    OpError cycle(uint32_t id);
+    // Two bubbles exchange their contents; each keeps its place.
+    OpError swap(uint32_t a, uint32_t b);
+
+    // The bubble's shape, warp and pose as they were before its last operation.
+    OpError undo(uint32_t id);
+
 private:
     // The bubble, or the error for an unknown id.
     Bubble* find(uint32_t id, OpError& error) const;

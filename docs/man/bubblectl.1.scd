@@ -99,6 +99,16 @@ shape that would intersect itself or leave R) changes nothing.
 	centred at (_x_, _y_) (default: where it was cut). Any number of times: each paste
 	gives new bubbles of the same clients.
 
+*cycle* _id_
+	The bubble shows the next content on the table (in stacking order) instead of its
+	own; its geometry is fitted to the new content.
+
+*swap* _id_ _id_
+	Two bubbles exchange their contents; each keeps its place.
+
+*undo* _id_
+	The bubble's shape, warp and pose as they were before its last operation (one level).
+
 # EXIT STATUS
 
 0 on success; 1 when the compositor refused the request (an unknown bubble, a bad value) or

@@ -358,6 +358,47 @@ TEST(Operations, ThreePastesOfACutBubbleGiveThreeBubblesOfItsContent) {
     EXPECT_EQ(ctl(s, "paste").status, 1);
 }
 
+TEST(Operations, SwapAndCycleGiveBubblesOtherContents) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    s.spawn("foot --app-id=left --window-size-pixels=500x340 sh -c 'exec sleep 600'");
+    const auto a = s.wait_bubble("left");
+    ASSERT_TRUE(a);
+    s.spawn("foot --app-id=right --window-size-pixels=640x420 sh -c 'exec sleep 600'");
+    const auto b = s.wait_bubble("right");
+    ASSERT_TRUE(b);
+    const std::string ia = std::to_string((*a)["id"].get<uint32_t>()),
+                      ib = std::to_string((*b)["id"].get<uint32_t>());
+    ASSERT_EQ(ctl(s, "swap " + ia + " " + ib).status, 0);
+    json first = bubble(s, (*a)["id"].get<uint32_t>()),
+         second = bubble(s, (*b)["id"].get<uint32_t>());
+    EXPECT_EQ(first["app_id"], (*b)["app_id"]);
+    EXPECT_EQ(second["app_id"], "left");
+    EXPECT_EQ(first["pose"], (*a)["pose"]) << "each bubble keeps its place";
+    EXPECT_EQ(first["content"]["width"], (*b)["content"]["width"])
+        << "the geometry follows the new content";
+    EXPECT_TRUE(s.settled_screenshot("op-swap", 3));
+    EXPECT_EQ(ctl(s, "swap " + ia + " " + ia).status, 1);
+    EXPECT_EQ(ctl(s, "swap " + ia).status, 1);
+    // Cycling the first bubble shows the next content on the table: foot again.
+    ASSERT_EQ(ctl(s, "cycle " + ia).status, 0);
+    EXPECT_EQ(bubble(s, (*a)["id"].get<uint32_t>())["app_id"], "left");
+}
+
+TEST(Operations, UndoRestoresTheStateBeforeTheLastOperation) {
+    Fixture f;
+    ASSERT_NE(f.id, 0u) << f.s.compositor().err();
+    EXPECT_EQ(ctl(f.s, "undo " + f.sid()).status, 1) << "nothing to undo yet";
+    ASSERT_EQ(ctl(f.s, "vdelta " + f.sid() + " 3").status, 0);
+    ASSERT_EQ(ctl(f.s, "undo " + f.sid()).status, 0);
+    EXPECT_EQ(bubble(f.s, f.id)["vdelta"], f.before["vdelta"]);
+    EXPECT_EQ(bubble(f.s, f.id)["outline"], f.before["outline"]);
+    ASSERT_EQ(ctl(f.s, "move " + f.sid() + " 300 300").status, 0);
+    ASSERT_EQ(ctl(f.s, "undo " + f.sid()).status, 0);
+    EXPECT_EQ(bubble(f.s, f.id)["pose"], f.before["pose"]);
+    EXPECT_EQ(ctl(f.s, "undo " + f.sid()).status, 1) << "one level only";
+}
+
 TEST(Operations, DeletingTheLastBubbleOfAClientAsksItToClose) {
     Session s;
     ASSERT_TRUE(s.started()) << s.compositor().err();
@@ -398,7 +439,8 @@ TEST(Operations, EveryOperationRefusesAnUnknownBubble) {
     for (const std::string& args : std::vector<std::string>{
              "edit 999 1 2 3 4", "shape 999 " + file, "align 999 --dx 1", "focus 999 1 1",
              "vdelta 999 1", "ddelta 999 10", "mode 999 distance", "move 999 5 5", "rotate 999 5",
-             "scale 999 2", "raise 999", "lower 999", "clone 999", "delete 999", "cut 999"}) {
+             "scale 999 2", "raise 999", "lower 999", "clone 999", "delete 999", "cut 999",
+             "cycle 999", "undo 999", "swap 999 998"}) {
         const CommandResult r = ctl(s, args);
         EXPECT_EQ(r.status, 1) << args;
         EXPECT_NE(r.err.find("no bubble 999"), std::string::npos) << args << ": " << r.err;
