@@ -203,6 +203,11 @@ const std::vector<Command>& commands() {
                   {{"id", 'i'}}),
         operation("swap", "swap ID ID", "two bubbles exchange their contents", {{"ids", 'I'}}),
         operation("undo", "undo ID", "undo the bubble's last operation", {{"id", 'i'}}),
+        operation("annotate", "annotate ID FILE.json [--width W] [--colour RRGGBB-as-number]",
+                  "a stroke drawn on the bubble: [[x, y], ...] in table coordinates",
+                  {{"id", 'i'}, {"points", 'f'}}, {"width", "colour"}),
+        operation("clear-annotations", "clear-annotations ID",
+                  "remove the strokes of the bubble's content", {{"id", 'i'}}),
     };
     return table;
 }

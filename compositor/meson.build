@@ -31,6 +31,7 @@ config_dep = declare_dependency(link_with : config_lib, include_directories : pr
 compositor_sources = files(
   'bubble/bubble.cpp',
   'control/control_server.cpp',
+  'ops/annotations.cpp',
   'ops/operations.cpp',
   'input/seat.cpp',
   'main.cpp',
@@ -49,7 +50,7 @@ bubbles_exe = executable('bubbles',
   include_directories : project_include,
   cpp_args : ['-DBUBBLES_VERSION="' + meson.project_version() + '"', '-DWLR_USE_UNSTABLE'],
   dependencies : [wlroots_dep, wayland_server_dep, xkbcommon_dep, pixman_dep, gles2_dep, egl_dep,
-                  libinput_dep, xcb_dep, json_dep, render_core_dep, config_dep, warp_dep],
+                  libinput_dep, xcb_dep, json_dep, render_core_dep, config_dep, warp_dep, cairo_dep],
   install : true)
 
 install_data(meson.project_source_root() / 'data/bubbles.desktop',

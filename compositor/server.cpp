@@ -31,6 +31,7 @@ Server::~Server() {
     xdg_shell.reset();
     bubbles_.clear();
     cut_.clear();
+    annotations_.clear();
     seat.reset();
     outputs.clear();
     new_output_.disconnect();
@@ -289,7 +290,19 @@ void Server::place(Bubble& bubble) {
     bubble.set_pose(pose);
 }
 
+Annotations& Server::annotations_of(const Content& content) {
+    auto& slot = annotations_[&content];
+    if (!slot) slot = std::make_unique<Annotations>();
+    return *slot;
+}
+
+Annotations* Server::find_annotations(const Content& content) const {
+    const auto it = annotations_.find(&content);
+    return it == annotations_.end() ? nullptr : it->second.get();
+}
+
 void Server::remove_bubbles_of(const Content& content) {
+    annotations_.erase(&content);
     std::erase_if(cut_, [&](const auto& b) { return &b->content() == &content; });
     for (auto it = bubbles_.begin(); it != bubbles_.end();) {
         if (&(*it)->content() == &content) {

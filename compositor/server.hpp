@@ -5,6 +5,7 @@
 
 #include "bubble/bubble.hpp"
 #include "config/config.hpp"
+#include "ops/annotations.hpp"
 #include "ops/operations.hpp"
 #include "render/draw_mesh.hpp"
 #include "render/painter.hpp"
@@ -12,6 +13,7 @@
 #include "wlr.hpp"
 
 #include <list>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -55,6 +57,9 @@ public:
     // The cut buffer: bubbles taken off the table, their content kept alive and hidden.
     void cut_bubble(Bubble& bubble, bool first);
     const std::vector<std::unique_ptr<Bubble>>& cut_buffer() const { return cut_; }
+    // The annotations of a content (made on first use), or null when it has none.
+    Annotations& annotations_of(const Content& content);
+    Annotations* find_annotations(const Content& content) const;
     Bubble* find_bubble(uint32_t id) const;
     Bubble* bubble_of(const Content& content) const;
     Bubble* bubble_at(const warp::Vec2& table, ContentHit* hit = nullptr) const;
@@ -109,6 +114,7 @@ private:
     uint32_t next_bubble_id_ = 1;
     std::vector<std::unique_ptr<Bubble>> bubbles_; // back to front
     std::vector<std::unique_ptr<Bubble>> cut_;     // not drawn; pasted as clones
+    std::map<const Content*, std::unique_ptr<Annotations>> annotations_;
     Listener new_output_, layout_change_, output_apply_, output_test_;
     Listener xdg_activation_request_;
     wlr_xdg_activation_v1* xdg_activation_ = nullptr;

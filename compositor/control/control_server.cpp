@@ -180,6 +180,8 @@ json ControlServer::bubble_json(const Bubble& b) const {
         entry["ddelta"] = b.params().D_delta;
         entry["mode"] = warp::context_mode_name(b.params().mode);
         entry["outline"] = points_json(b.outline_table());
+        const Annotations* notes = server_.find_annotations(b.content());
+        entry["annotations"] = notes ? notes->size() : 0;
         const warp::Rect t = b.table_bounds();
         entry["bounds"] = {{"x", t.x0}, {"y", t.y0}, {"width", t.width()}, {"height", t.height()}};
     } else {
@@ -423,6 +425,15 @@ bool ControlServer::run_json(const std::string& request, std::string& out, uint3
         uint32_t copy = 0;
         run([&] { return ops.clone(id, at, copy); });
         if (!error) id = copy;
+    } else if (op == "annotate") {
+        id = a.id();
+        const warp::Polygon stroke = a.points("points");
+        const double width = a.number("width", 4.0);
+        const double colour = a.number("colour", double(0xff2020));
+        run([&] { return ops.annotate(id, stroke, static_cast<uint32_t>(colour), width); });
+    } else if (op == "clear-annotations") {
+        id = a.id();
+        run([&] { return ops.clear_annotations(id); });
     } else if (op == "cycle") {
         id = a.id();
         run([&] { return ops.cycle(id); });

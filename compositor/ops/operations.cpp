@@ -277,4 +277,33 @@ OpError Operations::undo(uint32_t id) {
     });
 }
 
+OpError Operations::annotate(uint32_t id, const warp::Polygon& stroke, uint32_t rgb, double width) {
+    return on(id, [&](Bubble& b) -> OpError {
+        if (stroke.size() > max_shape_points)
+            return "a stroke has at most " + std::to_string(max_shape_points) + " points";
+        if (!(std::isfinite(width) && width > 0 && width <= 100))
+            return "the stroke width must be above 0 and at most 100";
+        warp::Polygon content;
+        for (const auto& p : stroke) {
+            if (!finite(p)) return "the stroke's points must be finite numbers";
+            const ContentHit h = b.hit(p);
+            if (h.region != BubbleRegion::none) content.push_back(h.surface);
+        }
+        if (content.size() < 2) return "the stroke does not cross the bubble";
+        server_.annotations_of(b.content()).add(std::move(content), rgb & 0xffffffu, width);
+        for (const auto& other : server_.bubbles())
+            if (&other->content() == &b.content()) server_.damage_bubble(*other);
+        return std::nullopt;
+    });
+}
+
+OpError Operations::clear_annotations(uint32_t id) {
+    return on(id, [&](Bubble& b) -> OpError {
+        if (Annotations* notes = server_.find_annotations(b.content())) notes->clear();
+        for (const auto& other : server_.bubbles())
+            if (&other->content() == &b.content()) server_.damage_bubble(*other);
+        return std::nullopt;
+    });
+}
+
 } // namespace bubbles

@@ -68,6 +68,11 @@ public:
     // Two bubbles exchange their contents; each keeps its place.
     OpError swap(uint32_t a, uint32_t b);
 
+    // A stroke drawn on the bubble (table coordinates), kept in the content's coordinates
+    // and shown on every bubble of that content. Points off the bubble are left out.
+    OpError annotate(uint32_t id, const warp::Polygon& stroke, uint32_t rgb, double width);
+    OpError clear_annotations(uint32_t id);
+
     // The bubble's shape, warp and pose as they were before its last operation.
     OpError undo(uint32_t id);
 

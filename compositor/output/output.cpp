@@ -145,6 +145,12 @@ void Output::draw_bubbles(const pixman_region32_t& damage) {
                 textures_.push_back(
                     {tex, x, y, double(s->current.width), double(s->current.height), opaque});
             });
+            // Annotations lie over the client's surfaces, in the content's own frame.
+            if (Annotations* notes = server_.find_annotations(bubbles[k]->content())) {
+                const auto& g = bubbles[k]->geometry();
+                if (wlr_texture* tex = notes->texture())
+                    textures_.push_back({tex, 0, 0, g.content_w, g.content_h, false});
+            }
             server_.painter->draw_bubble(placed_[k].mesh, textures_, clips[k]);
         }
         pixman_region32_fini(&clips[k]);
@@ -174,6 +180,11 @@ void Output::render() {
         server_.frame_done(*this, now);
         return;
     }
+    // Annotation layers are (re)made before rendering starts.
+    for (const auto& bubble : server_.bubbles())
+        if (Annotations* notes = server_.find_annotations(bubble->content()); notes && bubble->has_warp())
+            notes->prepare(server_.renderer, static_cast<int>(bubble->geometry().content_w),
+                           static_cast<int>(bubble->geometry().content_h));
     const auto t0 = std::chrono::steady_clock::now();
     const double cpu0 = thread_cpu_ms();
     wlr_renderer* r = server_.renderer;

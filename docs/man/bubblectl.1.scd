@@ -106,6 +106,15 @@ shape that would intersect itself or leave R) changes nothing.
 *swap* _id_ _id_
 	Two bubbles exchange their contents; each keeps its place.
 
+*annotate* _id_ _file_ [*--width* _w_] [*--colour* _0xRRGGBB_]
+	A stroke drawn on the bubble: a JSON array of [_x_, _y_] points in table coordinates
+	(points off the bubble are left out). It is kept in the content's own coordinates, so
+	every bubble showing that content draws it, warped with the content. Default: 4 pixels
+	wide, red.
+
+*clear-annotations* _id_
+	Removes the strokes of the bubble's content.
+
 *undo* _id_
 	The bubble's shape, warp and pose as they were before its last operation (one level).
 

@@ -399,6 +399,46 @@ TEST(Operations, UndoRestoresTheStateBeforeTheLastOperation) {
     EXPECT_EQ(ctl(f.s, "undo " + f.sid()).status, 1) << "one level only";
 }
 
+TEST(Operations, AnAnnotationDrawnOnOneBubbleAppearsWarpedOnItsClone) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    s.spawn("foot --app-id=noted --window-size-pixels=600x400 sh -c 'exec sleep 600'");
+    const auto b = s.wait_bubble("noted");
+    ASSERT_TRUE(b);
+    const std::string id = std::to_string((*b)["id"].get<uint32_t>());
+    ASSERT_EQ(ctl(s, "move " + id + " 480 540").status, 0);
+    ASSERT_EQ(ctl(s, "--json clone " + id + " 1440 540").status, 0);
+    // A green stroke across the original's S, from well inside it into its context ring.
+    const std::string stroke = s.runtime_dir + "/stroke.json";
+    std::ofstream(stroke) << "[[380, 540], [480, 540], [560, 540], [690, 540]]";
+    const CommandResult drawn = ctl(s, "annotate " + id + " " + stroke + " --width 8 --colour 0x00ff00");
+    ASSERT_EQ(drawn.status, 0) << drawn.err;
+    EXPECT_EQ(bubble(s, (*b)["id"].get<uint32_t>())["annotations"], 1);
+    auto img = s.settled_screenshot("op-annotate", 3);
+    ASSERT_TRUE(img);
+    // In S the warp is the identity: the stroke is where it was drawn, on both bubbles.
+    EXPECT_EQ(img->at(480, 540), 0x00ff00u);
+    EXPECT_EQ(img->at(1440, 540), 0x00ff00u) << "the clone does not show the annotation";
+    EXPECT_EQ(img->at(1400, 540), 0x00ff00u);
+    EXPECT_NE(img->at(1440, 560), 0x00ff00u) << "the stroke is 8 pixels wide, not more";
+    // Beyond S, in the context ring, the stroke is compressed with the content: it still
+    // reaches towards the outline on the clone as on the original.
+    int original = 0, clone = 0;
+    for (int x = 600; x < 720; ++x) original += img->at(x, 540) == 0x00ff00u;
+    for (int x = 1560; x < 1680; ++x) clone += img->at(x, 540) == 0x00ff00u;
+    EXPECT_GT(original, 10);
+    EXPECT_EQ(original, clone);
+    EXPECT_EQ(ctl(s, "annotate " + id + " " + stroke + " --width 0").status, 1);
+    std::ofstream(s.runtime_dir + "/off.json") << "[[5, 5], [20, 5]]";
+    EXPECT_EQ(ctl(s, "annotate " + id + " " + s.runtime_dir + "/off.json").status, 1)
+        << "a stroke off the bubble";
+    ASSERT_EQ(ctl(s, "clear-annotations " + id).status, 0);
+    img = s.settled_screenshot("op-annotate-cleared", 3);
+    ASSERT_TRUE(img);
+    EXPECT_NE(img->at(480, 540), 0x00ff00u);
+    EXPECT_NE(img->at(1440, 540), 0x00ff00u);
+}
+
 TEST(Operations, DeletingTheLastBubbleOfAClientAsksItToClose) {
     Session s;
     ASSERT_TRUE(s.started()) << s.compositor().err();
