@@ -41,6 +41,7 @@ compositor_sources = files(
   'render/pixman_painter.cpp',
   'server.cpp',
   'shell/layer_shell.cpp',
+  'state/layout_store.cpp',
   'shell/xdg_shell.cpp',
   'shell/xwayland_shell.cpp',
 )

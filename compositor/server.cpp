@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -25,6 +26,8 @@ Server::~Server() {
     if (!display) return;
     // Clients go first, so that their resources are released while the globals exist.
     wl_display_destroy_clients(display);
+    if (save_timer_) wl_event_source_remove(save_timer_);
+    save_timer_ = nullptr;
     control.reset();
     xwayland.reset();
     layer_shell.reset();
@@ -159,7 +162,92 @@ bool Server::start(std::string& error) {
     }
     for (const auto& p : config.problems)
         wlr_log(WLR_ERROR, "config: %s (line skipped)", p.text().c_str());
+    std::string state_error;
+    saved_ = layout_store_.load(state_error);
+    if (!state_error.empty()) {
+        wlr_log(WLR_ERROR, "%s", state_error.c_str());
+        std::fprintf(stderr, "bubbles: %s\n", state_error.c_str());
+    }
+    save_timer_ = wl_event_loop_add_timer(
+        loop,
+        [](void* data) {
+            static_cast<Server*>(data)->save_layout();
+            return 0;
+        },
+        this);
     return true;
+}
+
+void Server::layout_changed() {
+    if (save_timer_) wl_event_source_timer_update(save_timer_, 100);
+}
+
+void Server::save_layout() {
+    std::vector<SavedBubble> out;
+    for (const auto& b : bubbles_) {
+        if (!b->has_warp()) continue;
+        const warp::BubbleGeometry& g = b->geometry();
+        SavedBubble s;
+        s.app_id = b->content().app_id();
+        s.title = b->content().title();
+        s.content_w = g.content_w;
+        s.content_h = g.content_h;
+        s.shape = g.S.points();
+        s.rect = g.R;
+        s.placement = g.content_to_local;
+        s.focus_offset = g.focus_offset;
+        s.V_delta = b->params().V_delta;
+        s.D_delta = b->params().D_delta;
+        s.mode = std::string(warp::context_mode_name(b->params().mode));
+        s.pose = b->pose();
+        out.push_back(std::move(s));
+    }
+    // Apps that are not on the table now keep their saved layouts for when they come back.
+    for (const auto& old : saved_) {
+        const bool present = std::any_of(out.begin(), out.end(), [&](const SavedBubble& s) {
+            return s.app_id == old.app_id && s.title == old.title;
+        });
+        if (!present) out.push_back(old);
+    }
+    saved_ = out;
+    std::string error;
+    if (!layout_store_.save(saved_, error)) wlr_log(WLR_ERROR, "layout: %s", error.c_str());
+}
+
+// A bubble of an app that comes back gets the layout it had, when its window has the size it
+// had then.
+bool Server::restore(Bubble& bubble) {
+    if (!bubble.has_warp()) return false;
+    const std::string app_id = bubble.content().app_id(), title = bubble.content().title();
+    for (const SavedBubble& s : saved_) {
+        if (s.app_id != app_id || s.title != title) continue;
+        if (std::abs(s.content_w - bubble.geometry().content_w) > 0.5 ||
+            std::abs(s.content_h - bubble.geometry().content_h) > 0.5)
+            continue;
+        // Another bubble of the same app already took this layout.
+        const bool taken = std::any_of(bubbles_.begin(), bubbles_.end(), [&](const auto& b) {
+            return b.get() != &bubble && b->has_warp() && b->content().app_id() == app_id &&
+                   b->content().title() == title && b->pose().translation == s.pose.translation;
+        });
+        if (taken) continue;
+        auto S = warp::Shape::make_inside(s.shape, s.rect);
+        const auto mode = warp::parse_context_mode(s.mode);
+        if (!S || !mode) continue;
+        warp::BubbleGeometry g = bubble.geometry();
+        g.S = std::move(*S);
+        g.R = s.rect;
+        g.content_to_local = s.placement;
+        g.focus_offset = s.focus_offset;
+        warp::WarpParams p = bubble.params();
+        p.V_delta = s.V_delta;
+        p.D_delta = s.D_delta;
+        p.mode = *mode;
+        if (bubble.reshape(std::move(g), p)) continue;
+        bubble.set_pose(s.pose);
+        wlr_log(WLR_INFO, "bubble %u: layout restored for '%s'", bubble.id(), app_id.c_str());
+        return true;
+    }
+    return false;
 }
 
 void Server::reload_config() {
@@ -246,7 +334,7 @@ Bubble* Server::add_bubble(Content& content) {
     if (!bubble->update_size(geo.width, geo.height))
         wlr_log(WLR_INFO, "bubble %u: waits for a usable size (now %dx%d)", bubble->id(), geo.width,
                 geo.height);
-    place(*bubble);
+    if (!restore(*bubble)) place(*bubble);
     Bubble* b = bubble.get();
     bubbles_.push_back(std::move(bubble));
     damage_bubble(*b);
@@ -338,7 +426,8 @@ void Server::remove_bubble(Bubble& bubble) {
 }
 
 void Server::cut_bubble(Bubble& bubble, bool first) {
-    auto it = std::find_if(bubbles_.begin(), bubbles_.end(), [&](const auto& b) { return b.get() == &bubble; });
+    auto it = std::find_if(bubbles_.begin(), bubbles_.end(),
+                           [&](const auto& b) { return b.get() == &bubble; });
     if (it == bubbles_.end()) return;
     if (first) cut_.clear();
     damage_bubble(bubble);

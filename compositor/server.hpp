@@ -9,6 +9,7 @@
 #include "ops/operations.hpp"
 #include "render/draw_mesh.hpp"
 #include "render/painter.hpp"
+#include "state/layout_store.hpp"
 #include "util/listener.hpp"
 #include "wlr.hpp"
 
@@ -45,6 +46,10 @@ public:
     void spawn(const std::string& command) const;
 
     void remove_output(Output& output);
+
+    // The layout changed: it is saved shortly (several changes in a row make one write).
+    void layout_changed();
+    void save_layout();
 
     // Bubbles
     Bubble* add_bubble(Content& content);
@@ -115,6 +120,11 @@ private:
     std::vector<std::unique_ptr<Bubble>> bubbles_; // back to front
     std::vector<std::unique_ptr<Bubble>> cut_;     // not drawn; pasted as clones
     std::map<const Content*, std::unique_ptr<Annotations>> annotations_;
+    // Saved layouts: of the bubbles on the table, and of apps that are gone for now.
+    LayoutStore layout_store_;
+    std::vector<SavedBubble> saved_;
+    wl_event_source* save_timer_ = nullptr;
+    bool restore(Bubble& bubble);
     Listener new_output_, layout_change_, output_apply_, output_test_;
     Listener xdg_activation_request_;
     wlr_xdg_activation_v1* xdg_activation_ = nullptr;

@@ -44,6 +44,7 @@ compositor_test_exe = executable('compositor-tests',
   'compositor/harness.cpp', 'compositor/picture_checks.cpp',
   'compositor/test_clients.cpp', 'compositor/test_input.cpp', 'compositor/test_robustness.cpp',
   'compositor/test_protocols.cpp', 'compositor/test_session.cpp', 'compositor/test_operations.cpp',
+  'compositor/test_persistence.cpp',
   dependencies : [gtest_dep, json_dep, cairo_dep])
 test('compositor', compositor_test_exe, suite : 'compositor', timeout : 600, is_parallel : false,
   env : [

@@ -48,6 +48,7 @@ OpError Operations::reshape(Bubble& b, const warp::BubbleGeometry& g, const warp
     Bubble::State state = b.state();
     if (auto err = b.reshape(g, p)) return err->message;
     b.remember(std::move(state));
+    server_.layout_changed();
     server_.damage_table(before);
     server_.damage_bubble(b);
     return std::nullopt;
@@ -57,6 +58,7 @@ OpError Operations::repose(Bubble& b, const warp::Similarity& pose) {
     const warp::Rect before = b.table_bounds();
     b.remember(b.state());
     b.set_pose(pose);
+    server_.layout_changed();
     server_.damage_table(before);
     server_.damage_bubble(b);
     return std::nullopt;

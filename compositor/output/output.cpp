@@ -182,7 +182,8 @@ void Output::render() {
     }
     // Annotation layers are (re)made before rendering starts.
     for (const auto& bubble : server_.bubbles())
-        if (Annotations* notes = server_.find_annotations(bubble->content()); notes && bubble->has_warp())
+        if (Annotations* notes = server_.find_annotations(bubble->content());
+            notes && bubble->has_warp())
             notes->prepare(server_.renderer, static_cast<int>(bubble->geometry().content_w),
                            static_cast<int>(bubble->geometry().content_h));
     const auto t0 = std::chrono::steady_clock::now();

@@ -138,10 +138,12 @@ std::optional<Image> Image::load_png(const std::string& path) {
     return img;
 }
 
-Session::Session(const std::string& config_text, const std::vector<std::string>& args) {
+Session::Session(const std::string& config_text, const std::vector<std::string>& args,
+                 const std::string& state_dir) {
     char tmpl[] = "/tmp/bubbles-test-XXXXXX";
     runtime_dir = mkdtemp(tmpl);
     chmod(runtime_dir.c_str(), 0700);
+    state_home = state_dir.empty() ? runtime_dir + "/state" : state_dir;
     std::string command = tool("BUBBLES", "bubbles");
     if (!config_text.empty()) {
         config_path = runtime_dir + "/config";
@@ -178,6 +180,7 @@ std::vector<std::string> Session::env() const {
         "WLR_RENDERER=pixman",
         "WLR_LIBINPUT_NO_DEVICES=1",
         "XDG_CONFIG_HOME=" + runtime_dir + "/config-home",
+        "XDG_STATE_HOME=" + state_home,
         "LIBGL_ALWAYS_SOFTWARE=1",
         "GDK_BACKEND=wayland",
         "NO_AT_BRIDGE=1",

@@ -61,8 +61,8 @@ struct Image {
 class Session {
 public:
     // Starts bubbles with the given configuration text (none when empty) and extra args.
-    explicit Session(const std::string& config_text = "",
-                     const std::vector<std::string>& args = {});
+    explicit Session(const std::string& config_text = "", const std::vector<std::string>& args = {},
+                     const std::string& state_dir = "");
     ~Session();
 
     bool started() const { return !wayland_display.empty(); }
@@ -90,6 +90,7 @@ public:
 
     std::vector<std::string> env() const;
     std::string runtime_dir, wayland_display, x_display, config_path;
+    std::string state_home; // XDG_STATE_HOME: in the runtime directory, or the one given
     int table_width = 1920, table_height = 1080;
 
 private:

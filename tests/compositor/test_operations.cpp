@@ -411,7 +411,8 @@ TEST(Operations, AnAnnotationDrawnOnOneBubbleAppearsWarpedOnItsClone) {
     // A green stroke across the original's S, from well inside it into its context ring.
     const std::string stroke = s.runtime_dir + "/stroke.json";
     std::ofstream(stroke) << "[[380, 540], [480, 540], [560, 540], [690, 540]]";
-    const CommandResult drawn = ctl(s, "annotate " + id + " " + stroke + " --width 8 --colour 0x00ff00");
+    const CommandResult drawn =
+        ctl(s, "annotate " + id + " " + stroke + " --width 8 --colour 0x00ff00");
     ASSERT_EQ(drawn.status, 0) << drawn.err;
     EXPECT_EQ(bubble(s, (*b)["id"].get<uint32_t>())["annotations"], 1);
     auto img = s.settled_screenshot("op-annotate", 3);

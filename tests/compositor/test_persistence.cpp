@@ -1,0 +1,122 @@
+// Layouts survive a restart and a crash: the state file is written atomically, read back
+// when the app returns, and a corrupt one is moved aside.
+#include "harness.hpp"
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace bubbles::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string temp_dir() {
+    char tmpl[] = "/tmp/bubbles-state-XXXXXX";
+    return mkdtemp(tmpl);
+}
+
+json read_json(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return json::parse(s.str(), nullptr, false);
+}
+
+const char* kept_app = "foot --app-id=kept --window-size-pixels=600x400 sh -c 'exec sleep 600'";
+
+CommandResult ctl(Session& s, const std::string& args) {
+    return s.run(tool("BUBBLECTL", "bubblectl") + " " + args);
+}
+
+TEST(Persistence, ALayoutComesBackAfterTheCompositorIsKilled) {
+    const std::string state = temp_dir();
+    const std::string file = state + "/bubbles/layout.json";
+    json before;
+    {
+        Session s("", {}, state);
+        ASSERT_TRUE(s.started()) << s.compositor().err();
+        s.spawn(kept_app);
+        const auto b = s.wait_bubble("kept");
+        ASSERT_TRUE(b);
+        const std::string id = std::to_string((*b)["id"].get<uint32_t>());
+        ASSERT_EQ(ctl(s, "vdelta " + id + " 0.4").status, 0);
+        ASSERT_EQ(ctl(s, "move " + id + " 700 420").status, 0);
+        ASSERT_EQ(ctl(s, "rotate " + id + " 12").status, 0);
+        for (int i = 0; i < 100; ++i) {
+            const json doc = read_json(file);
+            if (doc.is_object() && !doc["bubbles"].empty() && doc["bubbles"][0]["vdelta"] == 0.4 &&
+                doc["bubbles"][0]["pose"]["angle"].get<double>() != 0)
+                break;
+            sleep_for(0.05);
+        }
+        before = *s.wait_bubble("kept");
+        s.compositor().signal(SIGKILL);
+        s.compositor().wait(5);
+    }
+    Session s("", {}, state);
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    s.spawn(kept_app);
+    const auto after = s.wait_bubble("kept");
+    ASSERT_TRUE(after);
+    EXPECT_DOUBLE_EQ((*after)["vdelta"].get<double>(), 0.4);
+    EXPECT_EQ((*after)["pose"], before["pose"]);
+    EXPECT_EQ((*after)["shape"], before["shape"]);
+    EXPECT_EQ((*after)["outline"].size(), before["outline"].size());
+    fs::remove_all(state);
+}
+
+TEST(Persistence, AKillDuringAHundredEditsLeavesTheOldOrTheNewLayout) {
+    const std::string state = temp_dir();
+    const std::string file = state + "/bubbles/layout.json";
+    {
+        Session s("", {}, state);
+        ASSERT_TRUE(s.started()) << s.compositor().err();
+        s.spawn(kept_app);
+        const auto b = s.wait_bubble("kept");
+        ASSERT_TRUE(b);
+        const std::string id = std::to_string((*b)["id"].get<uint32_t>());
+        s.spawn("i=100; while [ $i -lt 200 ]; do i=$((i+1)); " + tool("BUBBLECTL", "bubblectl") +
+                " vdelta " + id + " 0.$i; done");
+        // Somewhere in the middle of the edits (they keep saving), the compositor dies.
+        for (int i = 0; i < 200 && !fs::exists(file); ++i) sleep_for(0.02);
+        sleep_for(0.3);
+        s.compositor().signal(SIGKILL);
+        s.compositor().wait(5);
+    }
+    const json doc = read_json(file);
+    ASSERT_TRUE(doc.is_object()) << "the state file is broken";
+    ASSERT_EQ(doc["bubbles"].size(), 1u);
+    const double saved = doc["bubbles"][0]["vdelta"].get<double>();
+    EXPECT_GE(saved, 0.101);
+    EXPECT_LE(saved, 0.2);
+    Session s("", {}, state);
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    s.spawn(kept_app);
+    const auto after = s.wait_bubble("kept");
+    ASSERT_TRUE(after);
+    EXPECT_DOUBLE_EQ((*after)["vdelta"].get<double>(), saved) << "the bubble came back as saved";
+    fs::remove_all(state);
+}
+
+TEST(Persistence, ACorruptStateFileIsReportedMovedAsideAndDefaultsApply) {
+    const std::string state = temp_dir();
+    fs::create_directories(state + "/bubbles");
+    std::ofstream(state + "/bubbles/layout.json") << "{\"bubbles\": [ {\"app_id\": 3";
+    Session s("", {}, state);
+    ASSERT_TRUE(s.started()) << "the compositor must start with a corrupt state file:\n"
+                             << s.compositor().err();
+    EXPECT_NE(s.compositor().err().find("corrupt"), std::string::npos) << s.compositor().err();
+    EXPECT_TRUE(fs::exists(state + "/bubbles/layout.json.corrupt"));
+    s.spawn(kept_app);
+    const auto b = s.wait_bubble("kept");
+    ASSERT_TRUE(b);
+    EXPECT_DOUBLE_EQ((*b)["vdelta"].get<double>(), 0.12);
+    fs::remove_all(state);
+}
+
+} // namespace
+} // namespace bubbles::test
