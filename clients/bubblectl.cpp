@@ -105,6 +105,10 @@ void print_bubble(const json& b) {
         std::printf("%s", what);
         for (const auto& id : b[what]) std::printf(" %u", id.get<unsigned>());
         std::printf("\n");
+    } else if (b.is_object() && b.contains("flipped_triangles")) {
+        std::printf("bubble %u: a %dx%d grid, %d flipped triangles\n", b["bubble"].get<unsigned>(),
+                    b["width"].get<int>(), b["height"].get<int>(),
+                    b["flipped_triangles"].get<int>());
     } else if (b.is_object() && b.contains("pasted")) {
         std::printf("pasted");
         for (const auto& p : b["pasted"]) std::printf(" %u", p["id"].get<unsigned>());
@@ -154,6 +158,12 @@ const std::vector<Command>& commands() {
                                                           wl_fixed_from_double(a.y));
          },
          [](const json& d) { print_point(d, "table", "outside the content"); }},
+        {"unmap", "unmap ID X Y", "the same as map-surface", Command::Shape::point,
+         [](zbubbles_control_v1* c, const Args& a) {
+             return zbubbles_control_v1_map_surface_point(c, a.id, wl_fixed_from_double(a.x),
+                                                          wl_fixed_from_double(a.y));
+         },
+         [](const json& d) { print_point(d, "table", "outside the content"); }},
         {"stats", "stats", "frame statistics of every output", Command::Shape::none,
          [](zbubbles_control_v1* c, const Args&) { return zbubbles_control_v1_stats(c); },
          print_stats},
@@ -188,6 +198,8 @@ const std::vector<Command>& commands() {
                   {{"id", 'i'}, {"factor", 'n'}}),
         operation("raise", "raise ID", "to the front", {{"id", 'i'}}),
         operation("lower", "lower ID", "to the back", {{"id", 'i'}}),
+        operation("mesh", "mesh ID",
+                  "the warping grid: each vertex's content point and table point", {{"id", 'i'}}),
         operation("clone", "clone ID [X Y]",
                   "a second bubble of the same content, its S centred at (X, Y)",
                   {{"id", 'i'}, {"x", 'N'}, {"y", 'N'}}),

@@ -434,6 +434,31 @@ bool ControlServer::run_json(const std::string& request, std::string& out, uint3
     } else if (op == "clear-annotations") {
         id = a.id();
         run([&] { return ops.clear_annotations(id); });
+    } else if (op == "mesh") {
+        id = a.id();
+        if (!a.error().empty()) {
+            out = a.error();
+            return false;
+        }
+        const Bubble* b = server_.find_bubble(id);
+        if (!b || !b->has_warp()) {
+            out = "no bubble " + std::to_string(id);
+            code = ZBUBBLES_CONTROL_RESULT_V1_ERROR_UNKNOWN_BUBBLE;
+            return false;
+        }
+        // The warping grid as drawn: each vertex's content point and its place on the table.
+        const warp::WarpMesh& mesh = b->warp().mesh;
+        const warp::Similarity m = b->content_to_table();
+        warp::Polygon content = mesh.content_points(), table;
+        for (const auto& w : mesh.warped()) table.push_back(m.apply(w));
+        out = json{{"bubble", id},
+                   {"width", mesh.width()},
+                   {"height", mesh.height()},
+                   {"content", points_json(content)},
+                   {"table", points_json(table)},
+                   {"flipped_triangles", mesh.flipped_triangles()}}
+                  .dump();
+        return true;
     } else if (op == "cycle") {
         id = a.id();
         run([&] { return ops.cycle(id); });

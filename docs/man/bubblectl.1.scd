@@ -34,6 +34,13 @@ short text, or with *--json* the JSON document the compositor sent.
 	The other direction: the table point where surface point (_x_, _y_) of bubble _id_ is
 	shown, or *null* outside its content.
 
+*unmap* _id_ _x_ _y_
+	The same as *map-surface*.
+
+*mesh* _id_
+	The warping grid as it is drawn: its size, each vertex's content point and table
+	point, and how many triangles are flipped (folds).
+
 *stats*
 	Per output: frames drawn, and the wall and CPU milliseconds a frame took (last and
 	mean), with the painter in use.

@@ -472,6 +472,26 @@ TEST(Operations, WithLastBubbleHideTheClientStaysRunning) {
     EXPECT_TRUE(term.alive());
 }
 
+TEST(Operations, MeshAndUnmapDescribeTheWarpAsDrawn) {
+    Fixture f;
+    ASSERT_NE(f.id, 0u) << f.s.compositor().err();
+    const CommandResult r = ctl(f.s, "--json mesh " + f.sid());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const json mesh = json::parse(r.out);
+    const size_t n = static_cast<size_t>(mesh["width"].get<int>() * mesh["height"].get<int>());
+    ASSERT_EQ(mesh["content"].size(), n);
+    ASSERT_EQ(mesh["table"].size(), n);
+    EXPECT_EQ(mesh["flipped_triangles"], 0);
+    // unmap (content → table) of a grid vertex gives the mesh's table point.
+    const size_t k = n / 2 + 3;
+    std::ostringstream args;
+    args << "--json unmap " << f.id << " " << mesh["content"][k][0].get<double>() << " "
+         << mesh["content"][k][1].get<double>();
+    const json back = json::parse(ctl(f.s, args.str()).out);
+    EXPECT_NEAR(back["x"].get<double>(), mesh["table"][k][0].get<double>(), 1e-3);
+    EXPECT_NEAR(back["y"].get<double>(), mesh["table"][k][1].get<double>(), 1e-3);
+}
+
 TEST(Operations, EveryOperationRefusesAnUnknownBubble) {
     Session s;
     ASSERT_TRUE(s.started()) << s.compositor().err();
@@ -481,7 +501,7 @@ TEST(Operations, EveryOperationRefusesAnUnknownBubble) {
              "edit 999 1 2 3 4", "shape 999 " + file, "align 999 --dx 1", "focus 999 1 1",
              "vdelta 999 1", "ddelta 999 10", "mode 999 distance", "move 999 5 5", "rotate 999 5",
              "scale 999 2", "raise 999", "lower 999", "clone 999", "delete 999", "cut 999",
-             "cycle 999", "undo 999", "swap 999 998"}) {
+             "cycle 999", "undo 999", "swap 999 998", "mesh 999"}) {
         const CommandResult r = ctl(s, args);
         EXPECT_EQ(r.status, 1) << args;
         EXPECT_NE(r.err.find("no bubble 999"), std::string::npos) << args << ": " << r.err;
