@@ -211,6 +211,10 @@ const std::vector<Command>& commands() {
         operation("paste", "paste [X Y]",
                   "the cut bubbles back on the table, the first one's S centred at (X, Y)",
                   {{"x", 'N'}, {"y", 'N'}}),
+        operation("instantiate", "instantiate FILE.json",
+                  "a bubble from a closed curve traced on the table: [[x, y], ...], showing an "
+                  "unassigned content",
+                  {{"points", 'f'}}),
         operation("cycle", "cycle ID", "the bubble shows the next content on the table",
                   {{"id", 'i'}}),
         operation("swap", "swap ID ID", "two bubbles exchange their contents", {{"ids", 'I'}}),
@@ -334,18 +338,27 @@ bool parse_args(const Command& c, const std::vector<std::string>& words, Args& a
 } // namespace
 
 int main(int argc, char** argv) {
-    bool json_out = false;
+    bool json_out = false, help = false;
     std::vector<std::string> words;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--json" || a == "-j") {
             json_out = true;
         } else if (a == "--help" || a == "-h") {
-            usage(stdout);
-            return 0;
+            help = true;
         } else {
             words.push_back(a);
         }
+    }
+    if (help) {
+        // bubblectl COMMAND --help: that command alone; otherwise every command.
+        for (const auto& c : commands())
+            if (!words.empty() && words[0] == c.name) {
+                std::printf("Usage: bubblectl [--json] %s\n  %s\n", c.synopsis, c.summary);
+                return 0;
+            }
+        usage(stdout);
+        return 0;
     }
     if (words.empty()) {
         usage(stderr);

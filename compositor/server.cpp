@@ -389,7 +389,20 @@ Annotations* Server::find_annotations(const Content& content) const {
     return it == annotations_.end() ? nullptr : it->second.get();
 }
 
+void Server::hide_content(Content& content) {
+    if (std::find(hidden_.begin(), hidden_.end(), &content) == hidden_.end())
+        hidden_.push_back(&content);
+}
+
+Content* Server::take_hidden_content() {
+    if (hidden_.empty()) return nullptr;
+    Content* c = hidden_.front();
+    hidden_.erase(hidden_.begin());
+    return c;
+}
+
 void Server::remove_bubbles_of(const Content& content) {
+    std::erase(hidden_, &content);
     annotations_.erase(&content);
     std::erase_if(cut_, [&](const auto& b) { return &b->content() == &content; });
     for (auto it = bubbles_.begin(); it != bubbles_.end();) {

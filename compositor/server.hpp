@@ -59,6 +59,10 @@ public:
     // Removes one bubble; its content stays (see Operations::remove for the last one).
     void remove_bubble(Bubble& bubble);
     size_t bubbles_showing(const Content& content) const;
+    // Contents kept running without a bubble (deleted with last-bubble hide): the
+    // unassigned contents a traced bubble takes.
+    void hide_content(Content& content);
+    Content* take_hidden_content();
     // The cut buffer: bubbles taken off the table, their content kept alive and hidden.
     void cut_bubble(Bubble& bubble, bool first);
     const std::vector<std::unique_ptr<Bubble>>& cut_buffer() const { return cut_; }
@@ -119,6 +123,7 @@ private:
     uint32_t next_bubble_id_ = 1;
     std::vector<std::unique_ptr<Bubble>> bubbles_; // back to front
     std::vector<std::unique_ptr<Bubble>> cut_;     // not drawn; pasted as clones
+    std::vector<Content*> hidden_;
     std::map<const Content*, std::unique_ptr<Annotations>> annotations_;
     // Saved layouts: of the bubbles on the table, and of apps that are gone for now.
     LayoutStore layout_store_;

@@ -62,7 +62,8 @@
         mode (id, mode: potential, distance or convex), move (id, x, y), rotate (id,
         degrees), scale (id, factor), raise (id), lower (id), clone (id, optional x, y: the
         answer is the new bubble), delete (ids: an array; the answer lists them), cut (ids), paste (optional x, y: the
-        answer lists the new bubbles), cycle (id), swap (ids: two), undo (id), annotate (id,
+        answer lists the new bubbles), instantiate (points: a closed curve
+        on the table), cycle (id), swap (ids: two), undo (id), annotate (id,
         points: table coordinates, optional width and colour), clear-annotations (id). The answer
         is the bubble as list describes it; failures (an unknown bubble, a bad argument) are failed events, and the
         bubble is unchanged.

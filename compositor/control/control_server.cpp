@@ -459,6 +459,11 @@ bool ControlServer::run_json(const std::string& request, std::string& out, uint3
                    {"flipped_triangles", mesh.flipped_triangles()}}
                   .dump();
         return true;
+    } else if (op == "instantiate") {
+        const warp::Polygon curve = a.points("points");
+        uint32_t made = 0;
+        run([&] { return ops.instantiate(curve, made); });
+        if (!error) id = made;
     } else if (op == "cycle") {
         id = a.id();
         run([&] { return ops.cycle(id); });

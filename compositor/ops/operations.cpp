@@ -205,7 +205,10 @@ OpError Operations::remove(const std::vector<uint32_t>& ids) {
         Content& content = b->content();
         const bool last = server_.bubbles_showing(content) == 1;
         server_.remove_bubble(*b);
-        if (last && server_.config.close_with_last_bubble) content.close();
+        if (last && server_.config.close_with_last_bubble)
+            content.close();
+        else if (last)
+            server_.hide_content(content);
     }
     return std::nullopt;
 }
@@ -306,6 +309,45 @@ OpError Operations::clear_annotations(uint32_t id) {
             if (&other->content() == &b.content()) server_.damage_bubble(*other);
         return std::nullopt;
     });
+}
+
+OpError Operations::instantiate(const warp::Polygon& curve, uint32_t& new_id) {
+    if (curve.size() > max_shape_points)
+        return "a curve has at most " + std::to_string(max_shape_points) + " points";
+    for (const auto& p : curve)
+        if (!finite(p)) return "the curve's points must be finite numbers";
+    auto traced = warp::Shape::make(curve);
+    if (!traced) return "the curve is refused: " + traced.error().message;
+    Content* content = server_.take_hidden_content();
+    if (!content)
+        return "no unassigned content to show (delete a bubble with last-bubble hide first)";
+    Bubble* b = server_.add_bubble(*content);
+    if (!b->has_warp()) {
+        server_.remove_bubble(*b);
+        server_.hide_content(*content);
+        return "the content has no size yet";
+    }
+    new_id = b->id();
+    // The content fills R: scaled so that it covers the enlarged box, centred on it.
+    const warp::Rect box = traced->bounds();
+    const double mx = box.width() / 10, my = box.height() / 10;
+    const warp::Rect R{box.x0 - mx, box.y0 - my, box.x1 + mx, box.y1 + my};
+    const warp::BubbleGeometry& g = b->geometry();
+    warp::Similarity pose;
+    pose.scale = std::max(R.width() / g.content_w, R.height() / g.content_h);
+    pose.translation = R.center() - pose.scale * warp::Vec2(g.content_w / 2, g.content_h / 2);
+    const warp::Similarity to_content = pose.inverse();
+    warp::Polygon S;
+    for (const auto& p : traced->points()) S.push_back(to_content.apply(p));
+    b->set_pose(pose);
+    if (OpError error = set_shape(new_id, S)) {
+        // Nothing changes: the bubble goes and the content is unassigned again.
+        server_.remove_bubble(*b);
+        server_.hide_content(*content);
+        new_id = 0;
+        return error;
+    }
+    return std::nullopt;
 }
 
 } // namespace bubbles

@@ -58,6 +58,9 @@ public:
     // Takes the bubbles off the table into the cut buffer (replacing what it held); their
     // clients keep running, hidden.
     OpError cut(const std::vector<uint32_t>& ids);
+    // A bubble from a closed curve traced on the table: S is the curve, R its bounding box
+    // enlarged by a tenth on every side, filled by the next unassigned content.
+    OpError instantiate(const warp::Polygon& curve, uint32_t& new_id);
     // Puts a copy of every bubble in the cut buffer on the table, the first one's S centred
     // at `at` (default: where it was cut); may be done any number of times.
     OpError paste(const std::optional<warp::Vec2>& at, std::vector<uint32_t>& new_ids);

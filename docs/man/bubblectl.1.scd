@@ -10,6 +10,8 @@ bubblectl - inspect and drive the bubbles compositor
 
 # DESCRIPTION
 
+*bubblectl* _command_ *--help* describes one command.
+
 *bubblectl* speaks the compositor's control protocol (bubbles-control-unstable-v1) on the
 display named by *WAYLAND_DISPLAY*. Each command sends one request and prints the answer: a
 short text, or with *--json* the JSON document the compositor sent.
@@ -105,6 +107,12 @@ shape that would intersect itself or leave R) changes nothing.
 	Puts a copy of every bubble of the cut buffer back on the table, the first one's S
 	centred at (_x_, _y_) (default: where it was cut). Any number of times: each paste
 	gives new bubbles of the same clients.
+
+*instantiate* _file_
+	A new bubble from a closed curve traced on the table (a JSON array of [_x_, _y_]
+	points in table coordinates): S is the curve, R its bounding box enlarged by a tenth
+	on every side, filled by the next unassigned content (a client kept running after
+	its last bubble was deleted, see *last-bubble* in *bubbles*(5)).
 
 *cycle* _id_
 	The bubble shows the next content on the table (in stacking order) instead of its

@@ -492,6 +492,47 @@ TEST(Operations, MeshAndUnmapDescribeTheWarpAsDrawn) {
     EXPECT_NEAR(back["y"].get<double>(), mesh["table"][k][1].get<double>(), 1e-3);
 }
 
+TEST(Operations, ATracedCurveBecomesABubbleOfAnUnassignedContent) {
+    Session s("last-bubble hide\n");
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    const std::string curve = s.runtime_dir + "/curve.json";
+    {
+        std::ofstream out(curve);
+        out << "[";
+        for (int k = 0; k < 64; ++k) {
+            const double a = 2 * 3.14159265358979 * k / 64;
+            out << (k ? "," : "") << "[" << 900 + 220 * std::cos(a) << ","
+                << 520 + 140 * std::sin(a) << "]";
+        }
+        out << "]";
+    }
+    EXPECT_EQ(ctl(s, "instantiate " + curve).status, 1) << "no unassigned content yet";
+    s.spawn("foot --app-id=traced sh -c 'i=0; while [ $i -lt 40 ]; do i=$((i+1)); echo traced line "
+            "$i; done; exec "
+            "sleep 600'");
+    const auto b = s.wait_bubble("traced");
+    ASSERT_TRUE(b);
+    ASSERT_EQ(ctl(s, "delete " + std::to_string((*b)["id"].get<uint32_t>())).status, 0);
+    ASSERT_TRUE(s.list().empty());
+    const std::string bowtie = s.runtime_dir + "/bowtie.json";
+    std::ofstream(bowtie) << "[[800,400],[1000,600],[1000,400],[800,600]]";
+    EXPECT_EQ(ctl(s, "instantiate " + bowtie).status, 1);
+    EXPECT_TRUE(s.list().empty()) << "a refused curve makes no bubble";
+    const CommandResult made = ctl(s, "--json instantiate " + curve);
+    ASSERT_EQ(made.status, 0) << made.err;
+    const json n = json::parse(made.out);
+    EXPECT_EQ(n["app_id"], "traced");
+    // S is the traced curve, on the table where it was traced (the points are resampled).
+    double worst = 0;
+    for (const auto& p : n["shape_table"]) {
+        const double dx = (p[0].get<double>() - 900) / 220, dy = (p[1].get<double>() - 520) / 140;
+        worst = std::max(worst, std::abs(std::hypot(dx, dy) - 1) * 140);
+    }
+    EXPECT_LT(worst, 2.0) << "S is not the traced curve";
+    EXPECT_TRUE(s.settled_screenshot("op-instantiate", 3));
+    EXPECT_EQ(ctl(s, "instantiate " + curve).status, 1) << "the only unassigned content is taken";
+}
+
 TEST(Operations, EveryOperationRefusesAnUnknownBubble) {
     Session s;
     ASSERT_TRUE(s.started()) << s.compositor().err();
