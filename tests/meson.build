@@ -35,9 +35,11 @@ endforeach
 gtk_dep = dependency('gtk+-3.0', include_type : 'system')
 gtk_buttons = executable('gtk-buttons', 'clients/gtk_buttons.c', dependencies : [gtk_dep],
   c_args : ['-Wno-pedantic'])
-pointer_script = executable('pointer-script', 'clients/pointer_script.c', virtual_pointer_client_sources,
+pointer_script = executable('pointer-script', 'clients/pointer_script.c', 'clients/client_util.c', virtual_pointer_client_sources,
   dependencies : [wayland_client_dep])
-layer_panel = executable('layer-panel', 'clients/layer_panel.c', layer_shell_client_sources,
+layer_panel = executable('layer-panel', 'clients/layer_panel.c', 'clients/client_util.c', layer_shell_client_sources,
+  dependencies : [wayland_client_dep])
+bad_client = executable('bad-client', 'clients/bad_client.c', 'clients/client_util.c', xdg_shell_client_sources,
   dependencies : [wayland_client_dep])
 
 compositor_test_exe = executable('compositor-tests',
@@ -53,6 +55,7 @@ test('compositor', compositor_test_exe, suite : 'compositor', timeout : 600, is_
     'GTK_BUTTONS=' + gtk_buttons.full_path(),
     'POINTER_SCRIPT=' + pointer_script.full_path(),
     'LAYER_PANEL=' + layer_panel.full_path(),
+    'BAD_CLIENT=' + bad_client.full_path(),
     'BUBBLES_ARTEFACTS=' + meson.current_build_dir() / 'artefacts',
   ],
-  depends : [bubbles_exe, bubblectl, gtk_buttons, pointer_script, layer_panel])
+  depends : [bubbles_exe, bubblectl, gtk_buttons, pointer_script, layer_panel, bad_client])

@@ -1,13 +1,12 @@
 /* layer-panel [RRGGBB]: a layer-shell panel for the tests, a solid band 48 pixels high
  * anchored to the top edge of the output in the top layer. Prints "configured W H" once it
  * has drawn. */
-#define _GNU_SOURCE
+#include "client_util.h"
 #include "wlr-layer-shell-unstable-v1-client-protocol.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/mman.h>
 #include <unistd.h>
 #include <wayland-client.h>
 
@@ -18,42 +17,9 @@ static struct wl_surface* surface;
 static uint32_t colour = 0xff3366aau;
 static int configured;
 
-static void on_global(void* data, struct wl_registry* registry, uint32_t name,
-                      const char* interface, uint32_t version) {
-    (void)data;
-    (void)version;
-    if (strcmp(interface, wl_compositor_interface.name) == 0)
-        compositor = wl_registry_bind(registry, name, &wl_compositor_interface, 4);
-    else if (strcmp(interface, wl_shm_interface.name) == 0)
-        shm = wl_registry_bind(registry, name, &wl_shm_interface, 1);
-    else if (strcmp(interface, zwlr_layer_shell_v1_interface.name) == 0)
-        layer_shell = wl_registry_bind(registry, name, &zwlr_layer_shell_v1_interface, 1);
-}
-
-static void on_global_remove(void* data, struct wl_registry* registry, uint32_t name) {
-    (void)data;
-    (void)registry;
-    (void)name;
-}
-
-static const struct wl_registry_listener registry_listener = {on_global, on_global_remove};
-
 static void draw(uint32_t width, uint32_t height) {
-    const size_t stride = width * 4, size = stride * height;
-    const int fd = memfd_create("layer-panel", MFD_CLOEXEC);
-    if (fd < 0 || ftruncate(fd, (off_t)size) < 0) {
-        perror("layer-panel: memfd");
-        exit(1);
-    }
-    uint32_t* pixels = mmap(NULL, size, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
-    for (size_t i = 0; i < size / 4; ++i) pixels[i] = colour;
-    munmap(pixels, size);
-    struct wl_shm_pool* pool = wl_shm_create_pool(shm, fd, (int32_t)size);
-    struct wl_buffer* buffer = wl_shm_pool_create_buffer(pool, 0, (int32_t)width, (int32_t)height,
-                                                         (int32_t)stride, WL_SHM_FORMAT_XRGB8888);
-    wl_shm_pool_destroy(pool);
-    close(fd);
-    wl_surface_attach(surface, buffer, 0, 0);
+    wl_surface_attach(surface, solid_buffer(shm, (int)width, (int)height, colour & 0xffffffu), 0,
+                      0);
     wl_surface_damage(surface, 0, 0, (int32_t)width, (int32_t)height);
     wl_surface_commit(surface);
 }
@@ -85,9 +51,9 @@ int main(int argc, char** argv) {
         fprintf(stderr, "layer-panel: no Wayland display\n");
         return 1;
     }
-    struct wl_registry* registry = wl_display_get_registry(display);
-    wl_registry_add_listener(registry, &registry_listener, NULL);
-    wl_display_roundtrip(display);
+    compositor = bind_global(display, &wl_compositor_interface, 4);
+    shm = bind_global(display, &wl_shm_interface, 1);
+    layer_shell = bind_global(display, &zwlr_layer_shell_v1_interface, 1);
     if (!compositor || !shm || !layer_shell) {
         fprintf(stderr, "layer-panel: the compositor lacks wl_compositor, wl_shm or layer-shell\n");
         return 1;

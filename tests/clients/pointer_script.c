@@ -6,6 +6,7 @@
  *   click N             press and release
  *   scroll DY           vertical axis motion
  */
+#include "client_util.h"
 #include "wlr-virtual-pointer-unstable-v1-client-protocol.h"
 
 #include <stdio.h>
@@ -16,24 +17,6 @@
 
 static struct zwlr_virtual_pointer_manager_v1* manager;
 static struct wl_seat* seat;
-
-static void on_global(void* data, struct wl_registry* registry, uint32_t name,
-                      const char* interface, uint32_t version) {
-    (void)data;
-    (void)version;
-    if (strcmp(interface, zwlr_virtual_pointer_manager_v1_interface.name) == 0)
-        manager = wl_registry_bind(registry, name, &zwlr_virtual_pointer_manager_v1_interface, 1);
-    else if (strcmp(interface, wl_seat_interface.name) == 0 && !seat)
-        seat = wl_registry_bind(registry, name, &wl_seat_interface, 1);
-}
-
-static void on_global_remove(void* data, struct wl_registry* registry, uint32_t name) {
-    (void)data;
-    (void)registry;
-    (void)name;
-}
-
-static const struct wl_registry_listener registry_listener = {on_global, on_global_remove};
 
 /* Events carry real timestamps, as a mouse's do: toolkits compare them (a menu ignores the
  * release of the click that opened it). */
@@ -54,9 +37,8 @@ int main(int argc, char** argv) {
         fprintf(stderr, "pointer-script: no Wayland display\n");
         return 1;
     }
-    struct wl_registry* registry = wl_display_get_registry(display);
-    wl_registry_add_listener(registry, &registry_listener, NULL);
-    wl_display_roundtrip(display);
+    manager = bind_global(display, &zwlr_virtual_pointer_manager_v1_interface, 1);
+    seat = bind_global(display, &wl_seat_interface, 1);
     if (!manager) {
         fprintf(stderr, "pointer-script: no virtual pointer manager\n");
         return 1;

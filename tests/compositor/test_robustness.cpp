@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <csignal>
 #include <fstream>
 
@@ -40,6 +41,26 @@ TEST(Robustness, AKilledClientTakesOnlyItsOwnBubble) {
     EXPECT_EQ(survivor["outline"], survivor_before["outline"]);
     EXPECT_TRUE(s.compositor().alive());
     EXPECT_TRUE(s.screenshot("after-sigkill")) << "the compositor no longer draws";
+}
+
+TEST(Robustness, AClientThatBreaksTheProtocolIsCutOffAndNothingElse) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    s.spawn("foot --app-id=innocent sh -c 'exec sleep 600'");
+    const auto innocent = s.wait_bubble("innocent");
+    ASSERT_TRUE(innocent);
+    Process& bad = s.spawn(tool("BAD_CLIENT", "bad-client"));
+    ASSERT_TRUE(s.wait_bubble("bad-client")) << bad.err();
+    // It breaks the protocol a second after mapping: it is disconnected, its bubble goes.
+    EXPECT_TRUE(bad.wait(10)) << "the misbehaving client was not disconnected";
+    EXPECT_NE(bad.out().find("disconnected: " + std::to_string(EPROTO)), std::string::npos)
+        << "it must be cut off for a protocol error: " << bad.out();
+    const auto after = s.wait_list([](const json& l) { return l.size() == 1; });
+    ASSERT_TRUE(after) << s.list().dump();
+    EXPECT_EQ((*after)[0]["app_id"], "innocent");
+    EXPECT_EQ((*after)[0]["outline"], (*innocent)["outline"]);
+    EXPECT_TRUE(s.compositor().alive());
+    EXPECT_TRUE(s.screenshot("after-protocol-error"));
 }
 
 TEST(Robustness, FiftyClientsOpenAndCloseWithoutLeftovers) {

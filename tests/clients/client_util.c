@@ -1,0 +1,58 @@
+#define _GNU_SOURCE
+#include "client_util.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
+struct wanted {
+    const struct wl_interface* interface;
+    uint32_t version;
+    void* bound;
+};
+
+static void on_global(void* data, struct wl_registry* registry, uint32_t name,
+                      const char* interface, uint32_t version) {
+    struct wanted* w = data;
+    if (!w->bound && strcmp(interface, w->interface->name) == 0)
+        w->bound = wl_registry_bind(registry, name, w->interface,
+                                    version < w->version ? version : w->version);
+}
+
+static void on_global_remove(void* data, struct wl_registry* registry, uint32_t name) {
+    (void)data;
+    (void)registry;
+    (void)name;
+}
+
+static const struct wl_registry_listener registry_listener = {on_global, on_global_remove};
+
+void* bind_global(struct wl_display* display, const struct wl_interface* interface,
+                  uint32_t version) {
+    struct wanted w = {interface, version, NULL};
+    struct wl_registry* registry = wl_display_get_registry(display);
+    wl_registry_add_listener(registry, &registry_listener, &w);
+    wl_display_roundtrip(display);
+    wl_registry_destroy(registry);
+    return w.bound;
+}
+
+struct wl_buffer* solid_buffer(struct wl_shm* shm, int width, int height, uint32_t rgb) {
+    const int stride = width * 4, size = stride * height;
+    const int fd = memfd_create("test-client", MFD_CLOEXEC);
+    if (fd < 0 || ftruncate(fd, size) < 0) {
+        perror("test client: memfd");
+        exit(1);
+    }
+    uint32_t* pixels = mmap(NULL, (size_t)size, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
+    for (int i = 0; i < width * height; ++i) pixels[i] = 0xff000000u | rgb;
+    munmap(pixels, (size_t)size);
+    struct wl_shm_pool* pool = wl_shm_create_pool(shm, fd, size);
+    struct wl_buffer* buffer =
+        wl_shm_pool_create_buffer(pool, 0, width, height, stride, WL_SHM_FORMAT_XRGB8888);
+    wl_shm_pool_destroy(pool);
+    close(fd);
+    return buffer;
+}

@@ -1,0 +1,12 @@
+/* What the test clients share: binding a global, and a buffer of one colour. */
+#pragma once
+
+#include <stdint.h>
+#include <wayland-client.h>
+
+/* The first global of the interface, bound at most at the version; NULL when there is none. */
+void* bind_global(struct wl_display* display, const struct wl_interface* interface,
+                  uint32_t version);
+
+/* A width×height XRGB buffer filled with one colour (0xRRGGBB); exits on failure. */
+struct wl_buffer* solid_buffer(struct wl_shm* shm, int width, int height, uint32_t rgb);
