@@ -200,6 +200,9 @@ void Server::save_layout() {
         s.D_delta = b->params().D_delta;
         s.mode = std::string(warp::context_mode_name(b->params().mode));
         s.pose = b->pose();
+        if (const Annotations* notes = find_annotations(b->content()))
+            for (const auto& st : notes->strokes())
+                s.strokes.push_back({st.points, st.rgb, st.width});
         out.push_back(std::move(s));
     }
     // Apps that are not on the table now keep their saved layouts for when they come back.
@@ -244,6 +247,11 @@ bool Server::restore(Bubble& bubble) {
         p.mode = *mode;
         if (bubble.reshape(std::move(g), p)) continue;
         bubble.set_pose(s.pose);
+        if (const Annotations* had = find_annotations(bubble.content());
+            !s.strokes.empty() && (!had || had->empty())) {
+            Annotations& notes = annotations_of(bubble.content());
+            for (const auto& st : s.strokes) notes.add(st.points, st.rgb, st.width);
+        }
         wlr_log(WLR_INFO, "bubble %u: layout restored for '%s'", bubble.id(), app_id.c_str());
         return true;
     }

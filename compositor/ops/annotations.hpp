@@ -14,6 +14,13 @@ namespace bubbles {
 
 class Annotations {
 public:
+    struct Stroke {
+        warp::Polygon points;
+        uint32_t rgb;
+        double width;
+    };
+    const std::vector<Stroke>& strokes() const { return strokes_; }
+
     Annotations() = default;
     ~Annotations();
     Annotations(const Annotations&) = delete;
@@ -32,11 +39,6 @@ public:
     wlr_texture* texture() const { return strokes_.empty() ? nullptr : texture_; }
 
 private:
-    struct Stroke {
-        warp::Polygon points;
-        uint32_t rgb;
-        double width;
-    };
     std::vector<Stroke> strokes_;
     wlr_texture* texture_ = nullptr;
     // The pixels the texture was made from. wlroots 0.15's pixman renderer keeps pointing at

@@ -296,6 +296,7 @@ OpError Operations::annotate(uint32_t id, const warp::Polygon& stroke, uint32_t 
         }
         if (content.size() < 2) return "the stroke does not cross the bubble";
         server_.annotations_of(b.content()).add(std::move(content), rgb & 0xffffffu, width);
+        server_.layout_changed();
         for (const auto& other : server_.bubbles())
             if (&other->content() == &b.content()) server_.damage_bubble(*other);
         return std::nullopt;
@@ -305,6 +306,7 @@ OpError Operations::annotate(uint32_t id, const warp::Polygon& stroke, uint32_t 
 OpError Operations::clear_annotations(uint32_t id) {
     return on(id, [&](Bubble& b) -> OpError {
         if (Annotations* notes = server_.find_annotations(b.content())) notes->clear();
+        server_.layout_changed();
         for (const auto& other : server_.bubbles())
             if (&other->content() == &b.content()) server_.damage_bubble(*other);
         return std::nullopt;

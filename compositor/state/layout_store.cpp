@@ -22,6 +22,16 @@ json similarity_json(const warp::Similarity& s) {
         {"scale", s.scale}, {"angle", s.angle}, {"x", s.translation.x()}, {"y", s.translation.y()}};
 }
 
+json strokes_json(const std::vector<SavedBubble::Stroke>& strokes) {
+    json out = json::array();
+    for (const auto& st : strokes) {
+        json points = json::array();
+        for (const auto& p : st.points) points.push_back({p.x(), p.y()});
+        out.push_back({{"points", points}, {"rgb", st.rgb}, {"width", st.width}});
+    }
+    return out;
+}
+
 warp::Similarity similarity_of(const json& j) {
     warp::Similarity s;
     s.scale = j.at("scale").get<double>();
@@ -71,6 +81,16 @@ std::vector<SavedBubble> LayoutStore::load(std::string& error) const {
             s.D_delta = b.at("ddelta").get<double>();
             s.mode = b.at("mode").get<std::string>();
             s.pose = similarity_of(b.at("pose"));
+            // Files written before annotations were kept have none.
+            if (b.contains("strokes"))
+                for (const auto& st : b.at("strokes")) {
+                    SavedBubble::Stroke stroke;
+                    for (const auto& p : st.at("points"))
+                        stroke.points.push_back({p.at(0).get<double>(), p.at(1).get<double>()});
+                    stroke.rgb = st.at("rgb").get<uint32_t>();
+                    stroke.width = st.at("width").get<double>();
+                    s.strokes.push_back(std::move(stroke));
+                }
             out.push_back(std::move(s));
         }
     } catch (const std::exception& e) {
@@ -99,7 +119,8 @@ bool LayoutStore::save(const std::vector<SavedBubble>& bubbles, std::string& err
                         {"vdelta", s.V_delta},
                         {"ddelta", s.D_delta},
                         {"mode", s.mode},
-                        {"pose", similarity_json(s.pose)}});
+                        {"pose", similarity_json(s.pose)},
+                        {"strokes", strokes_json(s.strokes)}});
     }
     const std::string text = json{{"version", 1}, {"bubbles", list}}.dump(1);
     std::error_code ec;

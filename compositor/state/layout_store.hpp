@@ -23,6 +23,12 @@ struct SavedBubble {
     double V_delta = 0.12, D_delta = 40;
     std::string mode = "potential";
     warp::Similarity pose;
+    struct Stroke {
+        warp::Polygon points; // content coordinates
+        uint32_t rgb = 0;
+        double width = 4;
+    };
+    std::vector<Stroke> strokes; // the content's annotations
 };
 
 class LayoutStore {

@@ -68,7 +68,7 @@ _$XDG_CONFIG_HOME/bubbles/config_, _/etc/xdg/bubbles/config_
 	The configuration.
 
 _$XDG_STATE_HOME/bubbles/layout.json_ (_~/.local/state/bubbles/layout.json_)
-	Every bubble's shape, warp and pose, written atomically a moment after each change and
+	Every bubble's shape, warp and pose, and its content's annotations, written atomically a moment after each change and
 	given back to the same app (app_id and title, same window size) when it comes back,
 	also after a crash. A corrupt file is reported, moved aside as _layout.json.corrupt_,
 	and the compositor starts with defaults.

@@ -46,10 +46,14 @@ TEST(Persistence, ALayoutComesBackAfterTheCompositorIsKilled) {
         ASSERT_EQ(ctl(s, "vdelta " + id + " 0.4").status, 0);
         ASSERT_EQ(ctl(s, "move " + id + " 700 420").status, 0);
         ASSERT_EQ(ctl(s, "rotate " + id + " 12").status, 0);
+        const std::string stroke = s.runtime_dir + "/stroke.json";
+        std::ofstream(stroke) << "[[640, 420], [700, 420], [760, 430]]";
+        ASSERT_EQ(ctl(s, "annotate " + id + " " + stroke).status, 0);
         for (int i = 0; i < 100; ++i) {
             const json doc = read_json(file);
             if (doc.is_object() && !doc["bubbles"].empty() && doc["bubbles"][0]["vdelta"] == 0.4 &&
-                doc["bubbles"][0]["pose"]["angle"].get<double>() != 0)
+                doc["bubbles"][0]["pose"]["angle"].get<double>() != 0 &&
+                !doc["bubbles"][0]["strokes"].empty())
                 break;
             sleep_for(0.05);
         }
@@ -66,6 +70,7 @@ TEST(Persistence, ALayoutComesBackAfterTheCompositorIsKilled) {
     EXPECT_EQ((*after)["pose"], before["pose"]);
     EXPECT_EQ((*after)["shape"], before["shape"]);
     EXPECT_EQ((*after)["outline"].size(), before["outline"].size());
+    EXPECT_EQ((*after)["annotations"], 1) << "the annotation did not come back";
     fs::remove_all(state);
 }
 
