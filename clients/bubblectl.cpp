@@ -98,30 +98,33 @@ void print_stats(const json& doc) {
 }
 
 void print_bubble(const json& b) {
-    if (b.is_object() && b.contains("id")) {
-        std::printf("bubble %u: done\n", b["id"].get<unsigned>());
-    } else if (b.is_object() && (b.contains("deleted") || b.contains("cut"))) {
-        const char* what = b.contains("deleted") ? "deleted" : "cut";
-        std::printf("%s", what);
-        for (const auto& id : b[what]) std::printf(" %u", id.get<unsigned>());
+    std::printf("bubble %u: done\n", b["id"].get<unsigned>());
+}
+
+// "deleted 3 4", "cut 5": the ids the answer lists under its one key.
+Printer print_ids(const char* key) {
+    return [key](const json& b) {
+        std::printf("%s", key);
+        for (const auto& id : b[key]) std::printf(" %u", id.get<unsigned>());
         std::printf("\n");
-    } else if (b.is_object() && b.contains("flipped_triangles")) {
-        std::printf("bubble %u: a %dx%d grid, %d flipped triangles\n", b["bubble"].get<unsigned>(),
-                    b["width"].get<int>(), b["height"].get<int>(),
-                    b["flipped_triangles"].get<int>());
-    } else if (b.is_object() && b.contains("pasted")) {
-        std::printf("pasted");
-        for (const auto& p : b["pasted"]) std::printf(" %u", p["id"].get<unsigned>());
-        std::printf("\n");
-    } else {
-        std::printf("done\n");
-    }
+    };
+}
+
+void print_pasted(const json& b) {
+    std::printf("pasted");
+    for (const auto& p : b["pasted"]) std::printf(" %u", p["id"].get<unsigned>());
+    std::printf("\n");
+}
+
+void print_mesh(const json& b) {
+    std::printf("bubble %u: a %dx%d grid, %d flipped triangles\n", b["bubble"].get<unsigned>(),
+                b["width"].get<int>(), b["height"].get<int>(), b["flipped_triangles"].get<int>());
 }
 
 // An operation: arguments become a JSON document sent in chunks, then run.
 Command operation(const char* name, const char* synopsis, const char* summary,
                   std::vector<std::pair<const char*, char>> positional,
-                  std::vector<const char*> named = {}) {
+                  std::vector<const char*> named = {}, Printer print = print_bubble) {
     return {name,
             synopsis,
             summary,
@@ -134,7 +137,7 @@ Command operation(const char* name, const char* synopsis, const char* summary,
                     zbubbles_control_v1_add_chunk(c, a.operation.substr(at, chunk).c_str());
                 return zbubbles_control_v1_run(c);
             },
-            print_bubble,
+            std::move(print),
             std::move(positional),
             std::move(named)};
 }
@@ -199,18 +202,20 @@ const std::vector<Command>& commands() {
         operation("raise", "raise ID", "to the front", {{"id", 'i'}}),
         operation("lower", "lower ID", "to the back", {{"id", 'i'}}),
         operation("mesh", "mesh ID",
-                  "the warping grid: each vertex's content point and table point", {{"id", 'i'}}),
+                  "the warping grid: each vertex's content point and table point", {{"id", 'i'}},
+                  {}, print_mesh),
         operation("clone", "clone ID [X Y]",
                   "a second bubble of the same content, its S centred at (X, Y)",
                   {{"id", 'i'}, {"x", 'N'}, {"y", 'N'}}),
         operation("delete", "delete ID...",
-                  "delete bubbles (a client's last bubble asks it to close)", {{"ids", 'I'}}),
+                  "delete bubbles (a client's last bubble asks it to close)", {{"ids", 'I'}}, {},
+                  print_ids("deleted")),
         operation("cut", "cut ID...",
                   "take bubbles off the table into the cut buffer, their clients hidden",
-                  {{"ids", 'I'}}),
+                  {{"ids", 'I'}}, {}, print_ids("cut")),
         operation("paste", "paste [X Y]",
                   "the cut bubbles back on the table, the first one's S centred at (X, Y)",
-                  {{"x", 'N'}, {"y", 'N'}}),
+                  {{"x", 'N'}, {"y", 'N'}}, {}, print_pasted),
         operation("instantiate", "instantiate FILE.json",
                   "a bubble from a closed curve traced on the table: [[x, y], ...], showing an "
                   "unassigned content",

@@ -413,16 +413,11 @@ void Server::remove_bubbles_of(const Content& content) {
     std::erase(hidden_, &content);
     annotations_.erase(&content);
     std::erase_if(cut_, [&](const auto& b) { return &b->content() == &content; });
-    for (auto it = bubbles_.begin(); it != bubbles_.end();) {
-        if (&(*it)->content() == &content) {
-            damage_bubble(**it);
-            seat->bubble_going(**it);
-            wlr_log(WLR_INFO, "bubble %u: removed", (*it)->id());
-            it = bubbles_.erase(it);
-        } else {
-            ++it;
-        }
-    }
+    for (size_t k = 0; k < bubbles_.size();)
+        if (&bubbles_[k]->content() == &content)
+            take_off_table(bubbles_.begin() + static_cast<std::ptrdiff_t>(k), "removed");
+        else
+            ++k;
 }
 
 Bubble* Server::clone_bubble(const Bubble& original) {
@@ -436,26 +431,31 @@ Bubble* Server::clone_bubble(const Bubble& original) {
     return b;
 }
 
-void Server::remove_bubble(Bubble& bubble) {
-    auto it = std::find_if(bubbles_.begin(), bubbles_.end(),
-                           [&](const auto& b) { return b.get() == &bubble; });
-    if (it == bubbles_.end()) return;
-    damage_bubble(bubble);
-    seat->bubble_going(bubble);
-    wlr_log(WLR_INFO, "bubble %u: deleted", bubble.id());
+std::vector<std::unique_ptr<Bubble>>::iterator Server::slot_of(const Bubble& bubble) {
+    return std::find_if(bubbles_.begin(), bubbles_.end(),
+                        [&](const auto& b) { return b.get() == &bubble; });
+}
+
+// Takes a bubble off the table (its pixels repainted, the seat told) and hands it over.
+std::unique_ptr<Bubble> Server::take_off_table(std::vector<std::unique_ptr<Bubble>>::iterator it,
+                                               const char* why) {
+    std::unique_ptr<Bubble> b = std::move(*it);
     bubbles_.erase(it);
+    damage_bubble(*b);
+    seat->bubble_going(*b);
+    wlr_log(WLR_INFO, "bubble %u: %s", b->id(), why);
+    return b;
+}
+
+void Server::remove_bubble(Bubble& bubble) {
+    if (auto it = slot_of(bubble); it != bubbles_.end()) take_off_table(it, "deleted");
 }
 
 void Server::cut_bubble(Bubble& bubble, bool first) {
-    auto it = std::find_if(bubbles_.begin(), bubbles_.end(),
-                           [&](const auto& b) { return b.get() == &bubble; });
+    auto it = slot_of(bubble);
     if (it == bubbles_.end()) return;
     if (first) cut_.clear();
-    damage_bubble(bubble);
-    seat->bubble_going(bubble);
-    wlr_log(WLR_INFO, "bubble %u: cut", bubble.id());
-    cut_.push_back(std::move(*it));
-    bubbles_.erase(it);
+    cut_.push_back(take_off_table(it, "cut"));
 }
 
 size_t Server::bubbles_showing(const Content& content) const {
@@ -487,18 +487,14 @@ Bubble* Server::bubble_at(const warp::Vec2& table, ContentHit* hit) const {
 }
 
 void Server::raise(Bubble& bubble) {
-    auto it = std::find_if(bubbles_.begin(), bubbles_.end(),
-                           [&](const auto& b) { return b.get() == &bubble; });
+    auto it = slot_of(bubble);
     if (it == bubbles_.end() || it + 1 == bubbles_.end()) return;
-    auto owned = std::move(*it);
-    bubbles_.erase(it);
-    bubbles_.push_back(std::move(owned));
+    std::rotate(it, it + 1, bubbles_.end());
     damage_bubble(bubble);
 }
 
 void Server::lower(Bubble& bubble) {
-    auto it = std::find_if(bubbles_.begin(), bubbles_.end(),
-                           [&](const auto& b) { return b.get() == &bubble; });
+    auto it = slot_of(bubble);
     if (it == bubbles_.end() || it == bubbles_.begin()) return;
     std::rotate(bubbles_.begin(), it, it + 1);
     damage_bubble(bubble);

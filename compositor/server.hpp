@@ -118,6 +118,9 @@ private:
     void handle_new_output(wlr_output* output);
     void publish_output_configuration();
     void place(Bubble& bubble);
+    std::vector<std::unique_ptr<Bubble>>::iterator slot_of(const Bubble& bubble);
+    std::unique_ptr<Bubble> take_off_table(std::vector<std::unique_ptr<Bubble>>::iterator it,
+                                           const char* why);
 
     std::string socket_;
     uint32_t next_bubble_id_ = 1;

@@ -76,6 +76,10 @@ bool Output::covers_its_content(const Bubble& bubble, wlr_surface* surface) cons
     if (geo.x < 0 || geo.y < 0 || geo.x + geo.width > surface->current.width ||
         geo.y + geo.height > surface->current.height)
         return false;
+    return surface_is_opaque(surface, tex);
+}
+
+bool Output::surface_is_opaque(wlr_surface* surface, wlr_texture* tex) const {
     pixman_box32_t whole{0, 0, surface->current.width, surface->current.height};
     return server_.painter->opaque_format(tex) ||
            pixman_region32_contains_rectangle(&surface->opaque_region, &whole) == PIXMAN_REGION_IN;
@@ -138,12 +142,8 @@ void Output::draw_bubbles(const pixman_region32_t& damage) {
             bubbles[k]->content().for_each_surface([&](wlr_surface* s, double x, double y) {
                 wlr_texture* tex = wlr_surface_get_texture(s);
                 if (!tex) return;
-                pixman_box32_t whole{0, 0, s->current.width, s->current.height};
-                const bool opaque = server_.painter->opaque_format(tex) ||
-                                    pixman_region32_contains_rectangle(&s->opaque_region, &whole) ==
-                                        PIXMAN_REGION_IN;
-                textures_.push_back(
-                    {tex, x, y, double(s->current.width), double(s->current.height), opaque});
+                textures_.push_back({tex, x, y, double(s->current.width), double(s->current.height),
+                                     surface_is_opaque(s, tex)});
             });
             // Annotations lie over the client's surfaces, in the content's own frame.
             if (Annotations* notes = server_.find_annotations(bubbles[k]->content())) {

@@ -47,6 +47,8 @@ private:
     void draw_bubbles(const pixman_region32_t& damage);
     // The bubble's main surface is opaque and covers its content rectangle.
     bool covers_its_content(const Bubble& bubble, wlr_surface* surface) const;
+    // The surface's texture has no alpha, or the client declared the whole surface opaque.
+    bool surface_is_opaque(wlr_surface* surface, wlr_texture* tex) const;
 
     // A bubble's mesh on this output and what it surely covers, kept while neither its warp,
     // its pose nor the output's place in the table changes.

@@ -62,12 +62,6 @@ void DrawMesh::build(const warp::WarpMesh& mesh, const warp::Similarity& local_t
     classify_cells();
 }
 
-namespace {
-
-constexpr double offset_eps = 2e-3; // px: float vertices round at about 1e-4 px
-
-} // namespace
-
 void DrawMesh::classify_cells() {
     const int cells = std::max(0, grid_w - 1) * std::max(0, grid_h - 1);
     undistorted.assign(static_cast<size_t>(cells), 0);
@@ -81,10 +75,10 @@ void DrawMesh::classify_cells() {
         for (int i = 0; i + 1 < grid_w; ++i) {
             const warp::Vec2 o = offset(i, j);
             const warp::Vec2 r(std::round(o.x()), std::round(o.y()));
-            if ((o - r).cwiseAbs().maxCoeff() > offset_eps) continue;
-            if ((offset(i + 1, j) - r).cwiseAbs().maxCoeff() > offset_eps ||
-                (offset(i, j + 1) - r).cwiseAbs().maxCoeff() > offset_eps ||
-                (offset(i + 1, j + 1) - r).cwiseAbs().maxCoeff() > offset_eps)
+            if ((o - r).cwiseAbs().maxCoeff() > whole_pixel_eps) continue;
+            if ((offset(i + 1, j) - r).cwiseAbs().maxCoeff() > whole_pixel_eps ||
+                (offset(i, j + 1) - r).cwiseAbs().maxCoeff() > whole_pixel_eps ||
+                (offset(i + 1, j + 1) - r).cwiseAbs().maxCoeff() > whole_pixel_eps)
                 continue;
             const size_t cell = static_cast<size_t>(j * (grid_w - 1) + i);
             undistorted[cell] = 1;

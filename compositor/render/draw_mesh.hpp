@@ -24,6 +24,11 @@ struct PixelBox {
     PixelBox unite(const PixelBox& o) const;
 };
 
+// How far a vertex may be from a whole-pixel offset and still count as one: float vertices
+// round at about 1e-4 px. The mesh's cell classification and the rasteriser's per-triangle
+// test share it.
+inline constexpr double whole_pixel_eps = 2e-3;
+
 struct DrawMesh {
     std::vector<MeshVertex> vertices;
     std::vector<warp::Triangle> triangles; // as grid_triangles: two per grid cell, row by row

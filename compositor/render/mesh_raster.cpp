@@ -68,8 +68,6 @@ bool triangle_affine(const Vertex& p0, const Vertex& p1, const Vertex& p2, const
     return true;
 }
 
-constexpr double offset_eps = 2e-3; // px; float vertices round at about 1e-4 px
-
 bool is_whole_pixel_translation(const Vertex& p0, const Vertex& p1, const Vertex& p2,
                                 const MeshSource& source) {
     if (source.scale_x != 1 || source.scale_y != 1) return false;
@@ -142,6 +140,18 @@ struct Sampler {
         return lerp_pixel(top, bottom, fy);
     }
 };
+
+// A run of pixels shown unchanged: stored when opaque, blended otherwise. Stats count it.
+inline void copy_span(uint32_t* row, const uint32_t* in, int x0, int x1, bool opaque,
+                      RasterStats& stats) {
+    if (opaque) {
+        for (int x = x0; x < x1; ++x) row[x] = in[x] | 0xff000000u;
+    } else {
+        for (int x = x0; x < x1; ++x) row[x] = over(in[x], row[x]);
+    }
+    stats.copied_pixels += x1 - x0;
+    stats.pixels += x1 - x0;
+}
 
 struct SpanLimits {
     int32_t lo, shi, thi;    // the image with half a pixel of slack, 16.16
@@ -223,13 +233,7 @@ RasterStats draw_mesh(const DrawMesh& mesh, const MeshSource& source, Image32& d
                     uint32_t* row = dst.data + static_cast<ptrdiff_t>(y) * dst.stride;
                     const uint32_t* in =
                         src.data + static_cast<ptrdiff_t>(y + dy) * src.stride + dx;
-                    if (src.opaque) {
-                        for (int x = x0; x < x1; ++x) row[x] = in[x] | 0xff000000u;
-                    } else {
-                        for (int x = x0; x < x1; ++x) row[x] = over(in[x], row[x]);
-                    }
-                    stats.copied_pixels += x1 - x0;
-                    stats.pixels += x1 - x0;
+                    copy_span(row, in, x0, x1, src.opaque, stats);
                 }
                 stats.triangles += 2 * (k - i);
                 i = k;
@@ -307,13 +311,7 @@ RasterStats draw_mesh(const DrawMesh& mesh, const MeshSource& source, Image32& d
                 x1 = std::min(x1, src.width - dx);
                 if (x0 >= x1) continue;
                 const uint32_t* in = src.data + static_cast<ptrdiff_t>(sy) * src.stride + dx;
-                if (src.opaque) {
-                    for (int x = x0; x < x1; ++x) row[x] = in[x] | 0xff000000u;
-                } else {
-                    for (int x = x0; x < x1; ++x) row[x] = over(in[x], row[x]);
-                }
-                stats.copied_pixels += x1 - x0;
-                stats.pixels += x1 - x0;
+                copy_span(row, in, x0, x1, src.opaque, stats);
                 any = true;
                 continue;
             }

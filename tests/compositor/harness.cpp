@@ -240,13 +240,29 @@ std::optional<json> Session::wait_bubble(const std::string& app_id, double secon
 }
 
 std::optional<json> Session::map(uint32_t id, double x, double y) {
+    return map_query("map", id, x, y);
+}
+
+std::optional<json> Session::map_surface(uint32_t id, double x, double y) {
+    return map_query("map-surface", id, x, y);
+}
+
+std::optional<json> Session::map_query(const char* command, uint32_t id, double x, double y) {
     std::ostringstream cmd;
-    cmd << tool("BUBBLECTL", "bubblectl") << " map " << id << " " << x << " " << y << " --json";
+    cmd << tool("BUBBLECTL", "bubblectl") << " " << command << " " << id << " " << x << " " << y
+        << " --json";
     const CommandResult r = run(cmd.str(), 10);
     if (r.status != 0) return std::nullopt;
     const json doc = json::parse(r.out, nullptr, false);
     if (doc.is_discarded()) return std::nullopt;
     return doc;
+}
+
+CommandResult Session::click_at(double x, double y) {
+    std::ostringstream steps;
+    steps << "move " << std::lround(x) + 1 << " " << std::lround(y) << " move " << std::lround(x)
+          << " " << std::lround(y) << " click 272";
+    return pointer(steps.str());
 }
 
 std::optional<Image> Session::screenshot(const std::string& name) {

@@ -78,6 +78,11 @@ public:
     // The first bubble whose app_id contains app_id, once it has a warp (waits for it).
     std::optional<json> wait_bubble(const std::string& app_id, double seconds = 15);
     std::optional<json> map(uint32_t id, double x, double y);
+    // The other direction: a point of the bubble's main surface to the table.
+    std::optional<json> map_surface(uint32_t id, double x, double y);
+    // Moves the pointer onto the table point (from its neighbour, so that the client gets a
+    // motion event) and clicks the left button.
+    CommandResult click_at(double x, double y);
     // A screenshot through grim, kept as a test artefact.
     std::optional<Image> screenshot(const std::string& name);
     // Waits until a screenshot stops changing (the clients have drawn).
@@ -94,6 +99,7 @@ public:
     int table_width = 1920, table_height = 1080;
 
 private:
+    std::optional<json> map_query(const char* command, uint32_t id, double x, double y);
     std::unique_ptr<Process> compositor_;
     std::vector<std::unique_ptr<Process>> clients_;
 };

@@ -85,10 +85,7 @@ TEST(Input, PointerReachesTheSurfacePointThatBubblectlPredicts) {
                 << region << " at " << x << "," << y;
             // And the point maps forward onto where the pointer is: within 1 px in S (the
             // identity there) and within a fraction of a pixel in C.
-            std::ostringstream cmd;
-            cmd << tool("BUBBLECTL", "bubblectl") << " map-surface " << id << " " << got->x << " "
-                << got->y << " --json";
-            const auto back = json::parse(s.run(cmd.str()).out, nullptr, false);
+            const json back = s.map_surface(id, got->x, got->y).value_or(nullptr);
             ASSERT_TRUE(back.is_object());
             EXPECT_EQ(back["region"], region);
             EXPECT_NEAR(back["x"].get<double>(), x, region == "S" ? 0.02 : 0.5);
@@ -148,16 +145,9 @@ TEST(Input, AClickPressesTheGtkButtonUnderTheWarpedPointer) {
     std::map<std::string, int> regions_clicked;
     for (const std::string name : {"b5", "b6", "b0", "b11"}) {
         const GtkButton& g = buttons.at(name);
-        std::ostringstream cmd;
-        cmd << tool("BUBBLECTL", "bubblectl") << " map-surface " << id << " " << g.x << " " << g.y
-            << " --json";
-        const auto where = json::parse(s.run(cmd.str()).out, nullptr, false);
+        const json where = s.map_surface(id, g.x, g.y).value_or(nullptr);
         ASSERT_TRUE(where.is_object()) << name << " is not on the bubble";
-        const double x = where["x"].get<double>(), y = where["y"].get<double>();
-        std::ostringstream steps;
-        steps << "move " << std::lround(x) + 1 << " " << std::lround(y) << " move "
-              << std::lround(x) << " " << std::lround(y) << " click 272";
-        ASSERT_EQ(s.pointer(steps.str()).status, 0);
+        ASSERT_EQ(s.click_at(where["x"].get<double>(), where["y"].get<double>()).status, 0);
         const std::string expected = "clicked " + name + "\n";
         for (int i = 0; i < 60 && app.out().find(expected) == std::string::npos; ++i)
             sleep_for(0.05);
@@ -182,16 +172,9 @@ TEST(Input, APopupMenuOpensInsideTheBubbleAndTakesInputThere) {
     ASSERT_TRUE(buttons.count("menu")) << app.out();
     const uint32_t id = (*b)["id"].get<uint32_t>();
     const auto click_surface_point = [&](double sx, double sy) {
-        std::ostringstream cmd;
-        cmd << tool("BUBBLECTL", "bubblectl") << " map-surface " << id << " " << sx << " " << sy
-            << " --json";
-        const auto where = json::parse(s.run(cmd.str()).out, nullptr, false);
+        const json where = s.map_surface(id, sx, sy).value_or(nullptr);
         ASSERT_TRUE(where.is_object()) << sx << "," << sy << " is not on the bubble";
-        const long x = std::lround(where["x"].get<double>()),
-                   y = std::lround(where["y"].get<double>());
-        std::ostringstream steps;
-        steps << "move " << x + 1 << " " << y << " move " << x << " " << y << " click 272";
-        ASSERT_EQ(s.pointer(steps.str()).status, 0);
+        ASSERT_EQ(s.click_at(where["x"].get<double>(), where["y"].get<double>()).status, 0);
     };
     click_surface_point(buttons.at("menu").x, buttons.at("menu").y);
     // The menu is a second surface of the same bubble, not a bubble of its own.
