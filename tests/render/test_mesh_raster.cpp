@@ -200,16 +200,23 @@ TEST(MeshRaster, ContentDamageMapsToTheOutputPixelsItCanReach) {
         << "the damage box is far too large";
 }
 
-TEST(Occlusion, TheSolidBoxIsInsideTheCopiedPixels) {
+// The default warp of an 800×600 bubble with a demo focus shape, placed on the output.
+DrawMesh demo_bubble(const char* shape, const warp::Vec2& at) {
     const warp::Rect R = warp::Rect::from_size(800, 600);
     warp::Warper warper;
+    auto w = warper.compute(warp::demo_shape(shape, R), R, {});
+    EXPECT_TRUE(w) << shape;
+    DrawMesh draw;
+    if (!w) return draw;
+    warp::Similarity place;
+    place.translation = at;
+    draw.build(w->mesh, place);
+    return draw;
+}
+
+TEST(Occlusion, TheSolidBoxIsInsideTheCopiedPixels) {
     for (const char* name : {"blob", "kidney", "star"}) {
-        auto w = warper.compute(warp::demo_shape(name, R), R, {});
-        ASSERT_TRUE(w);
-        warp::Similarity place;
-        place.translation = {211, 97};
-        DrawMesh draw;
-        draw.build(w->mesh, place);
+        const DrawMesh draw = demo_bubble(name, {211, 97});
         const PixelBox solid = solid_box(draw);
         ASSERT_FALSE(solid.empty()) << name;
         // Every pixel of the box is written by the copy of the content, and shows exactly
@@ -226,15 +233,8 @@ TEST(Occlusion, TheSolidBoxIsInsideTheCopiedPixels) {
 }
 
 TEST(Occlusion, TheInscribedBoxIsWrittenEverywhereByOpaqueContent) {
-    const warp::Rect R = warp::Rect::from_size(800, 600);
-    warp::Warper warper;
     for (const char* name : {"blob", "kidney", "star"}) {
-        auto w = warper.compute(warp::demo_shape(name, R), R, {});
-        ASSERT_TRUE(w);
-        warp::Similarity place;
-        place.translation = {150.25, 80.5};
-        DrawMesh draw;
-        draw.build(w->mesh, place);
+        const DrawMesh draw = demo_bubble(name, {150.25, 80.5});
         const PixelBox box = inscribed_box(draw);
         ASSERT_FALSE(box.empty()) << name;
         // Opaque content into a frame of a colour the content never has: no pixel of the box
