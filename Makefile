@@ -2,7 +2,7 @@
 BUILD ?= build
 MESON_OPTIONS ?= -Dwerror=true
 
-.PHONY: run test build deps bench bench-compositor viz clean format
+.PHONY: run test build deps bench bench-compositor bench-layout viz clean format
 
 deps:
 	@scripts/install-deps
@@ -28,6 +28,9 @@ bench: build
 	$(BUILD)/warp/tools/warp-bench --json
 
 # The compositor's costs: the CPU painter alone, then the real compositor against sway.
+bench-layout: build
+	$(BUILD)/bench/layout-bench --json
+
 bench-compositor: build
 	$(BUILD)/bench/render-bench --json
 	BUILD=$(BUILD) scripts/bench-compositor --json

@@ -25,6 +25,7 @@ thread_dep = dependency('threads')
 project_include = include_directories('.', 'protocols')
 
 subdir('warp')
+subdir('sensing')
 subdir('protocols')
 subdir('compositor')
 subdir('clients')

@@ -1,2 +1,3 @@
 # Benchmarks print figures; they are not tests.
 render_bench = executable('render-bench', 'render_bench.cpp', dependencies : [render_core_dep, warp_dep])
+layout_bench = executable('layout-bench', 'layout_bench.cpp', dependencies : [layout_dep, warp_dep])

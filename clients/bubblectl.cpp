@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <string>
@@ -65,8 +66,9 @@ struct Command {
     enum class Shape { none, point, optional_count, operation } shape;
     Request request;
     Printer print;
-    // For operations: the positional arguments (name and kind: i an id, n a number, w a
-    // word, f a points file) and the --named ones (numbers).
+    // For operations: the positional arguments (name and kind: i an id, I ids to the end,
+    // n a number, N an optional one, w a word, f a points file, P an optional path) and the
+    // --named ones (numbers).
     std::vector<std::pair<const char*, char>> positional = {};
     std::vector<const char*> named = {};
 };
@@ -119,6 +121,14 @@ void print_pasted(const json& b) {
 void print_mesh(const json& b) {
     std::printf("bubble %u: a %dx%d grid, %d flipped triangles\n", b["bubble"].get<unsigned>(),
                 b["width"].get<int>(), b["height"].get<int>(), b["flipped_triangles"].get<int>());
+}
+
+void print_obstacles(const json& b) {
+    if (b["obstacles"].get<bool>())
+        std::printf("obstacles: a %dx%d mask over the table\n", b["width"].get<int>(),
+                    b["height"].get<int>());
+    else
+        std::printf("no obstacles\n");
 }
 
 // An operation: arguments become a JSON document sent in chunks, then run.
@@ -199,6 +209,17 @@ const std::vector<Command>& commands() {
                   {{"id", 'i'}, {"degrees", 'n'}}),
         operation("scale", "scale ID F", "scale the bubble around the centre of S",
                   {{"id", 'i'}, {"factor", 'n'}}),
+        operation("push", "push ID VX VY",
+                  "hand the bubble a velocity of (VX, VY) table pixels a second",
+                  {{"id", 'i'}, {"vx", 'n'}, {"vy", 'n'}}),
+        operation("group", "group ID ID...", "bind bubbles together with elastic bonds",
+                  {{"ids", 'I'}}),
+        operation("ungroup", "ungroup ID", "free the bubble from its group", {{"id", 'i'}}),
+        operation("pin", "pin ID on|off", "keep the bubble where it is, or let it move again",
+                  {{"id", 'i'}, {"state", 'w'}}),
+        operation("obstacles", "obstacles load FILE.png | obstacles clear",
+                  "where bubbles may not be: an image over the whole table, white on obstacles",
+                  {{"action", 'w'}, {"path", 'P'}}, {}, print_obstacles),
         operation("raise", "raise ID", "to the front", {{"id", 'i'}}),
         operation("lower", "lower ID", "to the back", {{"id", 'i'}}),
         operation("mesh", "mesh ID",
@@ -274,7 +295,7 @@ bool parse_args(const Command& c, const std::vector<std::string>& words, Args& a
         json doc = {{"op", c.name}};
         size_t next = 1;
         for (const auto& [key, kind] : c.positional) {
-            if (kind == 'N' && next >= words.size()) break; // optional from here on
+            if ((kind == 'N' || kind == 'P') && next >= words.size()) break; // optional on
             if (next >= words.size())
                 return error = std::string("usage: bubblectl ") + c.synopsis, false;
             if (kind == 'I') { // one or more ids, to the end
@@ -300,6 +321,12 @@ bool parse_args(const Command& c, const std::vector<std::string>& words, Args& a
                 doc[key] = v;
             } else if (kind == 'w') {
                 doc[key] = w;
+            } else if (kind == 'P') {
+                // The compositor reads the file from its own working directory.
+                std::error_code ec;
+                const auto path = std::filesystem::absolute(w, ec);
+                if (ec) return error = "'" + w + "' is not a path", false;
+                doc[key] = path.string();
             } else {
                 std::ifstream in(w);
                 if (!in) return error = "cannot read " + w, false;

@@ -28,12 +28,23 @@ render_core_dep = declare_dependency(link_with : [render_core, warp_lib],
 config_lib = static_library('bubbles-config', 'config/config.cpp', include_directories : project_include)
 config_dep = declare_dependency(link_with : config_lib, include_directories : project_include)
 
+# The layout engine knows nothing of wlroots either: it is tested and measured alone.
+box2d_dep = dependency('box2d', version : '>= 2.4', include_type : 'system')
+layout_lib = static_library('bubbles-layout',
+  'layout/convex_pieces.cpp', 'layout/layout_engine.cpp', 'layout/obstacle_field.cpp',
+  'layout/room_finder.cpp',
+  include_directories : project_include,
+  dependencies : [box2d_dep, sensing_dep, eigen_dep])
+layout_dep = declare_dependency(link_with : [layout_lib, warp_lib],
+  include_directories : project_include, dependencies : [box2d_dep, sensing_dep, eigen_dep])
+
 compositor_sources = files(
   'bubble/bubble.cpp',
   'control/control_server.cpp',
   'ops/annotations.cpp',
   'ops/operations.cpp',
   'input/seat.cpp',
+  'layout/table_layout.cpp',
   'main.cpp',
   'output/output.cpp',
   'render/gles2_painter.cpp',
@@ -51,7 +62,8 @@ bubbles_exe = executable('bubbles',
   include_directories : project_include,
   cpp_args : ['-DBUBBLES_VERSION="' + meson.project_version() + '"', '-DWLR_USE_UNSTABLE'],
   dependencies : [wlroots_dep, wayland_server_dep, xkbcommon_dep, pixman_dep, gles2_dep, egl_dep,
-                  libinput_dep, xcb_dep, json_dep, render_core_dep, config_dep, warp_dep, cairo_dep],
+                  libinput_dep, xcb_dep, json_dep, render_core_dep, config_dep, warp_dep, cairo_dep,
+                  layout_dep],
   install : true)
 
 install_data(meson.project_source_root() / 'data/bubbles.desktop',

@@ -1,5 +1,7 @@
 #include "server.hpp"
 
+#include "layout/table_layout.hpp"
+
 #include "control/control_server.hpp"
 #include "input/seat.hpp"
 #include "output/output.hpp"
@@ -28,6 +30,7 @@ Server::~Server() {
     wl_display_destroy_clients(display);
     if (save_timer_) wl_event_source_remove(save_timer_);
     save_timer_ = nullptr;
+    table_layout.reset();
     control.reset();
     xwayland.reset();
     layer_shell.reset();
@@ -175,10 +178,16 @@ bool Server::start(std::string& error) {
             return 0;
         },
         this);
+    table_layout = std::make_unique<TableLayout>(*this);
     return true;
 }
 
 void Server::layout_changed() {
+    if (table_layout) table_layout->wake();
+    save_layout_soon();
+}
+
+void Server::save_layout_soon() {
     if (save_timer_) wl_event_source_timer_update(save_timer_, 100);
 }
 
@@ -266,6 +275,7 @@ void Server::reload_config() {
     // Autostart commands ran once at start; a reload does not start them again.
     config = std::move(fresh);
     seat->apply_keyboard_config();
+    if (table_layout) table_layout->configure();
     damage_whole();
     wlr_log(WLR_INFO, "configuration reloaded; %zu bubbles kept", bubbles_.size());
 }
@@ -346,15 +356,28 @@ Bubble* Server::add_bubble(Content& content) {
     Bubble* b = bubble.get();
     bubbles_.push_back(std::move(bubble));
     damage_bubble(*b);
+    if (table_layout) table_layout->wake();
     wlr_log(WLR_INFO, "bubble %u: %s '%s' (%s)", b->id(), content.kind(), content.app_id().c_str(),
             content.title().c_str());
     return b;
 }
 
-// New bubbles go where they overlap the others least, nearest the table's centre when
-// several spots are equally free. (The layout engine will refine this with obstacles.)
+// New bubbles go where they have the most room (the layout engine knows the obstacles and
+// the outlines); without it, or with no room anywhere, where they overlap the others' boxes
+// least, nearest the table's centre when several spots are equally free.
 void Server::place(Bubble& bubble) {
     const warp::Rect table = layer_shell ? layer_shell->usable_area(table_box()) : table_box();
+    // With the layout engine: the place with the most room among obstacles and bubbles.
+    if (table_layout && table_layout->enabled() && bubble.has_warp()) {
+        warp::Polygon outline = bubble.outline_table();
+        for (warp::Vec2& p : outline) p -= bubble.pose().translation;
+        if (const auto at = table_layout->roomiest(outline, table, &bubble)) {
+            warp::Similarity pose = bubble.pose();
+            pose.translation = {std::round(at->x()), std::round(at->y())};
+            bubble.set_pose(pose);
+            return;
+        }
+    }
     const double w = bubble.has_warp() ? bubble.geometry().content_w : 400;
     const double h = bubble.has_warp() ? bubble.geometry().content_h : 300;
     const double span_x = std::max(0.0, table.width() - w),
@@ -443,6 +466,7 @@ std::unique_ptr<Bubble> Server::take_off_table(std::vector<std::unique_ptr<Bubbl
     bubbles_.erase(it);
     damage_bubble(*b);
     seat->bubble_going(*b);
+    if (table_layout) table_layout->wake();
     wlr_log(WLR_INFO, "bubble %u: %s", b->id(), why);
     return b;
 }
@@ -508,6 +532,7 @@ void Server::content_committed(const Content& content, wlr_surface* surface) {
         if (b->update_size(geo.width, geo.height)) {
             damage_table(before);
             damage_bubble(*b);
+            if (table_layout) table_layout->wake();
             continue;
         }
         if (!b->has_warp()) continue;

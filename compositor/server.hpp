@@ -27,6 +27,7 @@ class XdgShell;
 class XwaylandShell;
 class LayerShell;
 class ControlServer;
+class TableLayout;
 
 class Server {
 public:
@@ -47,8 +48,10 @@ public:
 
     void remove_output(Output& output);
 
-    // The layout changed: it is saved shortly (several changes in a row make one write).
+    // The layout changed: the layout engine looks at it, and it is saved shortly (several
+    // changes in a row make one write).
     void layout_changed();
+    void save_layout_soon();
     void save_layout();
 
     // Bubbles
@@ -111,6 +114,8 @@ public:
     std::unique_ptr<XwaylandShell> xwayland;
     std::unique_ptr<LayerShell> layer_shell;
     std::unique_ptr<ControlServer> control;
+    // The rigid-body layout of the bubbles on the table.
+    std::unique_ptr<TableLayout> table_layout;
     // Every bubble operation; the control protocol and the user interfaces call these.
     Operations operations{*this};
 

@@ -23,6 +23,12 @@ compositor_unit_exe = executable('compositor-unit-tests',
   dependencies : [render_core_dep, config_dep, warp_dep, gtest_dep])
 test('compositor-units', compositor_unit_exe, suite : 'compositor')
 
+# The layout engine with real warp outlines and obstacle masks read from PNG files.
+layout_test_exe = executable('layout-tests',
+  'layout/test_convex_pieces.cpp', 'layout/test_layout_engine.cpp',
+  dependencies : [layout_dep, warp_dep, gtest_dep])
+test('layout', layout_test_exe, suite : 'layout', timeout : 300)
+
 # The GLES2 painter's shaders, checked by the reference GLSL compiler: there is no GPU here.
 glslang = find_program('glslangValidator')
 foreach shader : ['mesh.vert', 'mesh.frag', 'mesh_external.frag']
@@ -46,7 +52,7 @@ compositor_test_exe = executable('compositor-tests',
   'compositor/harness.cpp', 'compositor/picture_checks.cpp',
   'compositor/test_clients.cpp', 'compositor/test_input.cpp', 'compositor/test_robustness.cpp',
   'compositor/test_protocols.cpp', 'compositor/test_session.cpp', 'compositor/test_operations.cpp',
-  'compositor/test_persistence.cpp',
+  'compositor/test_persistence.cpp', 'compositor/test_layout.cpp',
   dependencies : [gtest_dep, json_dep, cairo_dep])
 test('compositor', compositor_test_exe, suite : 'compositor', timeout : 600, is_parallel : false,
   env : [

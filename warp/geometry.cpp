@@ -37,17 +37,24 @@ bool polygon_contains(const Polygon& points, const Vec2& p) {
     return inside;
 }
 
-double distance_to_boundary(const Polygon& points, const Vec2& p) {
+Vec2 nearest_boundary_point(const Polygon& points, const Vec2& p) {
     double best = std::numeric_limits<double>::max();
+    Vec2 at = p;
     const size_t n = points.size();
     for (size_t i = 0; i < n; ++i) {
         const Vec2& a = points[i];
         const Vec2 ab = points[(i + 1) % n] - a;
         const double len2 = ab.squaredNorm();
         const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-        best = std::min(best, (a + t * ab - p).norm());
+        const Vec2 q = a + t * ab;
+        const double d = (q - p).squaredNorm();
+        if (d < best) best = d, at = q;
     }
-    return n ? best : 0;
+    return at;
+}
+
+double distance_to_boundary(const Polygon& points, const Vec2& p) {
+    return (nearest_boundary_point(points, p) - p).norm();
 }
 
 namespace {

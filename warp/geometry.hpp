@@ -56,8 +56,10 @@ double signed_area(const Polygon& points);
 // Even-odd rule; points exactly on an edge may go either way.
 bool polygon_contains(const Polygon& points, const Vec2& p);
 
-// Distance from p to the polygon's boundary.
+// Distance from p to the polygon's boundary, and the boundary point where it is reached
+// (p itself for an empty polygon).
 double distance_to_boundary(const Polygon& points, const Vec2& p);
+Vec2 nearest_boundary_point(const Polygon& points, const Vec2& p);
 
 // Proper or touching intersection of the closed segments ab and cd.
 bool segments_intersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);

@@ -95,6 +95,32 @@ Directive keyboard_word(std::string KeyboardConfig::*field) {
     };
 }
 
+Directive on_off(bool LayoutConfig::*field) {
+    return [field](Config& c, const Words& w, const std::string&) {
+        if (auto e = want_args(w, 1); !e.empty()) return e;
+        if (w[1] != "on" && w[1] != "off")
+            return "'" + w[0] + "' wants on or off, not '" + w[1] + "'";
+        c.layout.*field = w[1] == "on";
+        return std::string();
+    };
+}
+
+Directive number_in(double LayoutConfig::*field, double lo, double hi) {
+    return [=](Config& c, const Words& w, const std::string&) {
+        if (auto e = want_args(w, 1); !e.empty()) return e;
+        char* end = nullptr;
+        const double v = std::strtod(w[1].c_str(), &end);
+        if (end != w[1].c_str() + w[1].size() || !(v >= lo && v <= hi)) {
+            std::ostringstream m;
+            m << "'" << w[0] << "' wants a number from " << lo << " to " << hi << ", not '" << w[1]
+              << "'";
+            return m.str();
+        }
+        c.layout.*field = v;
+        return std::string();
+    };
+}
+
 const std::map<std::string, Directive>& directives() {
     static const std::map<std::string, Directive> table = {
         {"keyboard-layout", keyboard_word(&KeyboardConfig::layout)},
@@ -172,6 +198,12 @@ const std::map<std::string, Directive>& directives() {
              c.close_with_last_bubble = w[1] == "close";
              return std::string();
          }},
+        {"layout", on_off(&LayoutConfig::enabled)},
+        {"layout-damping", number_in(&LayoutConfig::damping, 0, 100)},
+        {"obstacle-margin", number_in(&LayoutConfig::margin, 0, 200)},
+        {"bond-length", number_in(&LayoutConfig::bond_length, 0, 2000)},
+        {"bond-stiffness", number_in(&LayoutConfig::bond_frequency, 0.05, 20)},
+        {"bond-damping", number_in(&LayoutConfig::bond_damping, 0, 10)},
         {"exec",
          [](Config& c, const Words&, const std::string& rest) {
              if (rest.empty()) return std::string("'exec' wants a command");

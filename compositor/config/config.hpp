@@ -16,6 +16,16 @@ struct KeyboardConfig {
     int repeat_delay = 600; // milliseconds
 };
 
+// The layout engine's settings (see bubbles(5)).
+struct LayoutConfig {
+    bool enabled = true;
+    double damping = 3;          // 1/s
+    double margin = 8;           // table pixels kept clear around obstacles
+    double bond_length = 40;     // pixels between grouped bubbles' outlines
+    double bond_frequency = 1.5; // Hz
+    double bond_damping = 0.8;   // damping ratio
+};
+
 struct Config {
     KeyboardConfig keyboard;
     std::string focus_shape = "blob"; // a demo shape name or `rect`
@@ -26,6 +36,7 @@ struct Config {
     // When the last bubble of a client is deleted: ask the client to close, or keep it
     // running, hidden.
     bool close_with_last_bubble = true;
+    LayoutConfig layout;
     std::vector<std::string> autostart;
 
     struct Problem {

@@ -1,5 +1,7 @@
 #include "control_server.hpp"
 
+#include "compositor/layout/table_layout.hpp"
+
 #include "bubbles-control-unstable-v1-protocol.h"
 #include "compositor/input/seat.hpp"
 #include "compositor/output/output.hpp"
@@ -150,6 +152,9 @@ json ControlServer::bubble_json(const Bubble& b) const {
         {"app_id", c.app_id()},
         {"title", c.title()},
         {"focused", server_.seat->focused() == &b},
+        {"pinned", server_.table_layout && server_.table_layout->pinned(b.id())},
+        {"group",
+         server_.table_layout ? server_.table_layout->group_of(b.id()) : std::vector<uint32_t>{}},
         {"pose",
          {{"x", b.pose().translation.x()},
           {"y", b.pose().translation.y()},
@@ -255,9 +260,13 @@ std::string ControlServer::stats_json() const {
                            {"last_cpu_ms", st.last_cpu_ms},
                            {"mean_cpu_ms", st.total_cpu_ms / n}});
     }
+    json layout = nullptr;
+    if (const TableLayout* t = server_.table_layout.get())
+        layout = {{"enabled", t->enabled()}, {"running", t->running()}, {"steps", t->steps()}};
     return json{{"painter", server_.painter->name()},
                 {"bubbles", server_.bubbles().size()},
-                {"outputs", outputs}}
+                {"outputs", outputs},
+                {"layout", layout}}
         .dump();
 }
 
@@ -412,6 +421,47 @@ bool ControlServer::run_json(const std::string& request, std::string& out, uint3
         id = a.id();
         const double f = a.number("factor");
         run([&] { return ops.scale(id, f); });
+    } else if (op == "push") {
+        id = a.id();
+        const warp::Vec2 v(a.number("vx"), a.number("vy"));
+        run([&] { return ops.push(id, v); });
+    } else if (op == "group") {
+        const std::vector<uint32_t> members = a.ids("ids");
+        run([&] { return ops.group(members); });
+        if (!error && !members.empty()) id = members[0];
+    } else if (op == "ungroup") {
+        id = a.id();
+        run([&] { return ops.ungroup(id); });
+    } else if (op == "pin") {
+        id = a.id();
+        const std::string state = a.word("state");
+        if (a.error().empty() && state != "on" && state != "off") {
+            out = "pin wants on or off, not '" + state + "'";
+            return false;
+        }
+        run([&] { return ops.pin(id, state == "on"); });
+    } else if (op == "obstacles") {
+        const std::string what = a.word("action");
+        if (a.error().empty() && what == "load") {
+            const std::string path = a.word("path");
+            run([&] { return ops.load_obstacles(path); });
+        } else if (a.error().empty() && what == "clear") {
+            run([&] { return ops.clear_obstacles(); });
+        } else if (a.error().empty()) {
+            out = "obstacles wants load or clear, not '" + what + "'";
+            return false;
+        } else {
+            out = a.error();
+            return false;
+        }
+        if (!error) {
+            const auto& mask = server_.table_layout->obstacles();
+            out = json{{"obstacles", !mask.empty()},
+                       {"width", mask.pixels.cols},
+                       {"height", mask.pixels.rows}}
+                      .dump();
+            return true;
+        }
     } else if (op == "raise") {
         id = a.id();
         run([&] { return ops.raise(id); });

@@ -1,6 +1,7 @@
 #include "operations.hpp"
 
 #include "compositor/bubble/bubble.hpp"
+#include "compositor/layout/table_layout.hpp"
 #include "compositor/server.hpp"
 
 #include <algorithm>
@@ -170,6 +171,74 @@ OpError Operations::scale(uint32_t id, double factor) {
         grow.translation = centre - grow.apply(centre);
         return repose(b, grow.compose(b.pose()));
     });
+}
+
+namespace {
+
+OpError layout_off(const Server& server) {
+    if (server.table_layout && server.table_layout->enabled()) return std::nullopt;
+    return "the layout engine is off (the configuration's 'layout off')";
+}
+
+} // namespace
+
+OpError Operations::push(uint32_t id, const warp::Vec2& velocity) {
+    return on(id, [&](Bubble& b) -> OpError {
+        if (!finite(velocity)) return "the velocity must be finite numbers";
+        if (auto off = layout_off(server_)) return off;
+        server_.table_layout->push(b, velocity);
+        return std::nullopt;
+    });
+}
+
+OpError Operations::group(const std::vector<uint32_t>& ids) {
+    if (ids.size() < 2) return "a group needs two bubbles at least";
+    for (size_t i = 0; i < ids.size(); ++i) {
+        OpError error;
+        if (!find(ids[i], error)) return error;
+        if (std::find(ids.begin(), ids.begin() + static_cast<std::ptrdiff_t>(i), ids[i]) !=
+            ids.begin() + static_cast<std::ptrdiff_t>(i))
+            return "bubble " + std::to_string(ids[i]) + " is named twice";
+    }
+    if (auto off = layout_off(server_)) return off;
+    server_.table_layout->group(ids);
+    server_.save_layout_soon();
+    return std::nullopt;
+}
+
+OpError Operations::ungroup(uint32_t id) {
+    return on(id, [&](Bubble& b) -> OpError {
+        if (auto off = layout_off(server_)) return off;
+        if (server_.table_layout->group_of(b.id()).empty())
+            return "bubble " + std::to_string(b.id()) + " is in no group";
+        server_.table_layout->ungroup(b.id());
+        server_.save_layout_soon();
+        return std::nullopt;
+    });
+}
+
+OpError Operations::pin(uint32_t id, bool pinned) {
+    return on(id, [&](Bubble& b) -> OpError {
+        if (auto off = layout_off(server_)) return off;
+        server_.table_layout->set_pinned(b, pinned);
+        server_.save_layout_soon();
+        return std::nullopt;
+    });
+}
+
+OpError Operations::load_obstacles(const std::string& path) {
+    if (!server_.table_layout) return "the layout engine is not running";
+    std::string error;
+    auto mask = sensing::load_obstacle_mask(path, server_.table_box(), error);
+    if (!mask) return error;
+    server_.table_layout->set_obstacles(*mask);
+    return std::nullopt;
+}
+
+OpError Operations::clear_obstacles() {
+    if (!server_.table_layout) return "the layout engine is not running";
+    server_.table_layout->set_obstacles({});
+    return std::nullopt;
 }
 
 OpError Operations::raise(uint32_t id) {

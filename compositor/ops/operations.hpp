@@ -45,6 +45,14 @@ public:
     OpError rotate(uint32_t id, double degrees);
     // Scales the bubble by the factor around the centre of S (the result stays in 0.1–10).
     OpError scale(uint32_t id, double factor);
+    // Hands the bubble a velocity (table pixels per second) in the layout engine.
+    OpError push(uint32_t id, const warp::Vec2& velocity);
+    // Elastic bonds between the bubbles (two at least, all on the table); each leaves the
+    // group it was in.
+    OpError group(const std::vector<uint32_t>& ids);
+    OpError ungroup(uint32_t id);
+    // A pinned bubble stays where it is; the others go round it.
+    OpError pin(uint32_t id, bool pinned);
     OpError raise(uint32_t id);
     OpError lower(uint32_t id);
 
@@ -75,6 +83,11 @@ public:
     // and shown on every bubble of that content. Points off the bubble are left out.
     OpError annotate(uint32_t id, const warp::Polygon& stroke, uint32_t rgb, double width);
     OpError clear_annotations(uint32_t id);
+
+    // The table's obstacles: an image file stretched over the whole table, white where
+    // bubbles may not be; or none.
+    OpError load_obstacles(const std::string& path);
+    OpError clear_obstacles();
 
     // The bubble's shape, warp and pose as they were before its last operation.
     OpError undo(uint32_t id);

@@ -23,8 +23,9 @@ short text, or with *--json* the JSON document the compositor sent.
 	(*xdg* or *xwayland*), *app_id*, *title*, *focused*, *pose* (*x*, *y*, *rotation* in
 	radians, *scale*: the bubble's local frame on the table), *content* (*width*,
 	*height*), *rect* (R in content coordinates), *shape* (the focus shape's points in
-	content coordinates), *vdelta*, *ddelta*, *mode*, *outline* (the warped border ∂C₂ in
-	table coordinates) and *bounds* (its bounding box).
+	content coordinates), *vdelta*, *ddelta*, *mode*, *pinned*, *group* (the ids of the
+	other bubbles in its group), *outline* (the warped border ∂C₂ in table coordinates)
+	and *bounds* (its bounding box).
 
 *map* _id_ _x_ _y_
 	The client surface point under table point (_x_, _y_) of bubble _id_: an object with
@@ -85,6 +86,26 @@ shape that would intersect itself or leave R) changes nothing.
 
 *rotate* _id_ _degrees_, *scale* _id_ _factor_
 	Turn or scale the bubble around the centre of S (the scale stays within 0.1 to 10).
+
+*push* _id_ _vx_ _vy_
+	Hands the bubble a velocity of (_vx_, _vy_) table pixels a second (at most 3000); it
+	glides, slows down, and stops at obstacles, other bubbles and the table's edge.
+
+*group* _id_ _id_...
+	Binds two or more bubbles with elastic bonds: they gather until their outlines are
+	within the configured bond length, and follow each other when moved. Each leaves the
+	group it was in.
+
+*ungroup* _id_
+	Frees the bubble from its group (an error when it is in none).
+
+*pin* _id_ *on*|*off*
+	A pinned bubble stays where it is, obstacles or not; the others go around it.
+
+*obstacles* *load* _file_, *obstacles* *clear*
+	Where bubbles may not be: an image (PNG or any format OpenCV reads) stretched over the
+	whole table, white (bright) on obstacles, black on free surface. Bubbles on an obstacle
+	leave it; a new file replaces the last. *clear* removes them.
 
 *raise* _id_, *lower* _id_
 	To the front or the back of the stack.

@@ -51,6 +51,28 @@ starting. *SIGHUP* reloads the file and keeps every bubble.
 	What happens to a client when its last bubble is deleted: it is asked to close, or it
 	keeps running without a bubble. Default: close.
 
+*layout* *on*|*off*
+	Whether the layout engine runs: bubbles are rigid bodies that keep off obstacles, off
+	each other and on the table; new bubbles go where there is most room. Off, bubbles stay
+	exactly where they are put and may overlap. Default: on.
+
+*layout-damping* _per-second_
+	How fast a moving bubble slows down (0 to 100): its speed falls by a factor e in
+	1/_per-second_ seconds. Default: 3.
+
+*obstacle-margin* _pixels_
+	Free surface kept around every obstacle (0 to 200). Default: 8.
+
+*bond-length* _pixels_
+	Grouped bubbles are drawn together until their outlines are this close (0 to 2000).
+	Default: 40.
+
+*bond-stiffness* _hertz_
+	The natural frequency of a group's elastic bonds (0.05 to 20). Default: 1.5.
+
+*bond-damping* _ratio_
+	The bonds' damping ratio (0 to 10; 1 is critically damped). Default: 0.8.
+
 *exec* _command_
 	Runs _command_ with _/bin/sh_ when the compositor starts (not on reload). May be given
 	any number of times.

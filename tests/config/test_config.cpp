@@ -29,6 +29,12 @@ TEST(Config, EveryDirectiveApplies) {
                                    "headless-size 1280x720\n"
                                    "xwayland off\n"
                                    "last-bubble hide\n"
+                                   "layout off\n"
+                                   "layout-damping 5\n"
+                                   "obstacle-margin 12\n"
+                                   "bond-length 60\n"
+                                   "bond-stiffness 2.5\n"
+                                   "bond-damping 1\n"
                                    "exec foot --app-id x sh -c 'echo # not a comment'\n",
                                    "cfg");
     EXPECT_TRUE(c.problems.empty()) << c.problems[0].text();
@@ -45,6 +51,12 @@ TEST(Config, EveryDirectiveApplies) {
     EXPECT_EQ(c.headless_height, 720);
     EXPECT_FALSE(c.xwayland);
     EXPECT_FALSE(c.close_with_last_bubble);
+    EXPECT_FALSE(c.layout.enabled);
+    EXPECT_DOUBLE_EQ(c.layout.damping, 5);
+    EXPECT_DOUBLE_EQ(c.layout.margin, 12);
+    EXPECT_DOUBLE_EQ(c.layout.bond_length, 60);
+    EXPECT_DOUBLE_EQ(c.layout.bond_frequency, 2.5);
+    EXPECT_DOUBLE_EQ(c.layout.bond_damping, 1);
     ASSERT_EQ(c.autostart.size(), 1u);
     EXPECT_EQ(c.autostart[0], "foot --app-id x sh -c 'echo # not a comment'");
 }
@@ -60,10 +72,12 @@ TEST(Config, EachBadLineIsReportedWithItsNumberAndSkipped) {
                                    "headless-size 10x10\n"
                                    "xwayland maybe\n"
                                    "keyboard-layout\n"
-                                   "exec\n",
+                                   "exec\n"
+                                   "layout sometimes\n"
+                                   "bond-length -3\n",
                                    "/etc/xdg/bubbles/config");
-    ASSERT_EQ(c.problems.size(), 9u);
-    const int lines[] = {3, 4, 5, 6, 7, 8, 9, 10, 11};
+    ASSERT_EQ(c.problems.size(), 11u);
+    const int lines[] = {3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13};
     for (size_t i = 0; i < c.problems.size(); ++i) {
         EXPECT_EQ(c.problems[i].line, lines[i]);
         EXPECT_EQ(c.problems[i].file, "/etc/xdg/bubbles/config");
@@ -72,6 +86,8 @@ TEST(Config, EachBadLineIsReportedWithItsNumberAndSkipped) {
     EXPECT_EQ(c.problems[1].text(), "/etc/xdg/bubbles/config:4: unknown directive 'frobnicate'");
     EXPECT_EQ(c.keyboard.repeat_rate, 30) << "the good line before the bad one applies";
     EXPECT_EQ(c.focus_shape, "blob");
+    EXPECT_EQ(c.problems[10].message, "'bond-length' wants a number from 0 to 2000, not '-3'");
+    EXPECT_TRUE(c.layout.enabled);
 }
 
 TEST(Config, AnUnreadableFileIsAProblemNotACrash) {

@@ -1,0 +1,15 @@
+# sensing/: cameras and image processing, OpenCV only (and warp/'s geometry types). No
+# wlroots header may appear here.
+opencv_dep = dependency('opencv4', include_type : 'system')
+
+sensing_lib = static_library('bubbles-sensing',
+  'obstacle_mask.cpp',
+  dependencies : [opencv_dep, eigen_dep],
+  include_directories : include_directories('..'),
+)
+
+sensing_dep = declare_dependency(
+  link_with : sensing_lib,
+  dependencies : [opencv_dep, eigen_dep],
+  include_directories : include_directories('..'),
+)

@@ -1,0 +1,276 @@
+// The layout engine in the running compositor: obstacle masks loaded from PNG files through
+// bubblectl push bubbles off them, pushed bubbles stop at the table's edge, grouped bubbles
+// gather, pinned ones stay; a screenshot sequence shows a bubble avoiding a moving obstacle.
+#include "harness.hpp"
+
+#include <cairo.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace bubbles::test {
+namespace {
+
+struct Box {
+    double x0, y0, x1, y1;
+};
+
+CommandResult ctl(Session& s, const std::string& args) {
+    return s.run(tool("BUBBLECTL", "bubblectl") + " " + args);
+}
+
+// A mask the size of the table at a quarter of its resolution, white on the boxes.
+std::string write_mask(const std::string& name, const std::vector<Box>& boxes) {
+    const int w = 480, h = 270;
+    cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+    cairo_t* cr = cairo_create(surface);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_paint(cr);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    for (const Box& b : boxes)
+        cairo_rectangle(cr, b.x0 / 4, b.y0 / 4, (b.x1 - b.x0) / 4, (b.y1 - b.y0) / 4);
+    cairo_fill(cr);
+    cairo_destroy(cr);
+    const std::string path = artefact_dir() + "/" + name + ".png";
+    cairo_surface_write_to_png(surface, path.c_str());
+    cairo_surface_destroy(surface);
+    return path;
+}
+
+// The bubble's warping grid on the table: its vertices cover the bubble, its border is the
+// outline.
+std::vector<Point> mesh_points(Session& s, uint32_t id) {
+    const CommandResult r = ctl(s, "--json mesh " + std::to_string(id));
+    const json doc = json::parse(r.out, nullptr, false);
+    if (doc.is_discarded() || !doc.contains("table")) return {};
+    return polygon_of(doc["table"]);
+}
+
+// How far the bubble reaches into the box (0: not at all).
+double depth_in(const std::vector<Point>& points, const Box& b) {
+    double worst = 0;
+    for (const auto& [x, y] : points)
+        if (x > b.x0 && x < b.x1 && y > b.y0 && y < b.y1)
+            worst = std::max(worst, std::min({x - b.x0, b.x1 - x, y - b.y0, b.y1 - y}));
+    return worst;
+}
+
+double gap_between(const std::vector<Point>& a, const std::vector<Point>& b) {
+    double best = 1e300;
+    for (const auto& [ax, ay] : a)
+        for (const auto& [bx, by] : b) best = std::min(best, std::hypot(ax - bx, ay - by));
+    return best;
+}
+
+// Waits until no bubble has moved for a while; the last list.
+json wait_rest(Session& s, double seconds = 10) {
+    json last = s.list();
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    int still = 0;
+    while (std::chrono::steady_clock::now() < end && still < 3) {
+        sleep_for(0.25);
+        json now = s.list();
+        bool same = now.size() == last.size();
+        for (size_t i = 0; same && i < now.size(); ++i)
+            same =
+                std::abs(now[i]["pose"]["x"].get<double>() - last[i]["pose"]["x"].get<double>()) <
+                    0.01 &&
+                std::abs(now[i]["pose"]["y"].get<double>() - last[i]["pose"]["y"].get<double>()) <
+                    0.01;
+        still = same ? still + 1 : 0;
+        last = std::move(now);
+    }
+    return last;
+}
+
+json entry(const json& list, uint32_t id) {
+    for (const auto& b : list)
+        if (b["id"] == id) return b;
+    return nullptr;
+}
+
+uint32_t start_foot(Session& s, const std::string& app) {
+    s.spawn("foot --app-id=" + app + " sh -c 'echo " + app + "; exec sleep 600'");
+    const auto b = s.wait_bubble(app, 30);
+    return b ? (*b)["id"].get<uint32_t>() : 0;
+}
+
+// Two foot bubbles with the centres of their S moved to the two points.
+std::pair<uint32_t, uint32_t> two_bubbles_at(Session& s, const std::string& app, Point first,
+                                             Point second) {
+    const uint32_t a = start_foot(s, app + "1"), b = start_foot(s, app + "2");
+    if (!a || !b) return {0, 0};
+    for (const auto& [id, at] : {std::pair(a, first), std::pair(b, second)})
+        if (ctl(s, "move " + std::to_string(id) + " " + std::to_string(at.first) + " " +
+                       std::to_string(at.second))
+                .status != 0)
+            return {0, 0};
+    return {a, b};
+}
+
+} // namespace
+
+TEST(Layout, AnObstacleUnderABubblePushesItOffAndPinningHoldsIt) {
+    Session s;
+    const uint32_t id = start_foot(s, "layout-a");
+    ASSERT_NE(id, 0u) << s.compositor().err();
+    wait_rest(s);
+    const std::vector<Point> before = mesh_points(s, id);
+    ASSERT_FALSE(before.empty());
+    // A block over the middle of the bubble.
+    double cx = 0, cy = 0;
+    for (const auto& [x, y] : before) cx += x, cy += y;
+    cx /= double(before.size()), cy /= double(before.size());
+    const Box block{cx - 120, cy - 100, cx + 120, cy + 100};
+    ASSERT_GT(depth_in(before, block), 50);
+
+    // Pinned, the bubble stays on it.
+    ASSERT_EQ(ctl(s, "pin " + std::to_string(id) + " on").status, 0);
+    const CommandResult loaded = ctl(s, "obstacles load " + write_mask("layout-block", {block}));
+    ASSERT_EQ(loaded.status, 0) << loaded.err;
+    EXPECT_NE(loaded.out.find("480x270"), std::string::npos) << loaded.out;
+    sleep_for(1.0);
+    EXPECT_TRUE(entry(s.list(), id)["pinned"].get<bool>());
+    EXPECT_GT(depth_in(mesh_points(s, id), block), 50);
+
+    // Let go, it is off the block within a few seconds and stays off.
+    ASSERT_EQ(ctl(s, "pin " + std::to_string(id) + " off").status, 0);
+    wait_rest(s);
+    const std::vector<Point> after = mesh_points(s, id);
+    EXPECT_LE(depth_in(after, block), 1.0);
+    for (const auto& [x, y] : after) {
+        EXPECT_GE(x, -1);
+        EXPECT_LE(x, 1921);
+    }
+    s.settled_screenshot("layout-off-the-block");
+
+    // Cleared, nothing moves it back.
+    const json placed = entry(s.list(), id)["pose"];
+    ASSERT_EQ(ctl(s, "obstacles clear").status, 0);
+    const json rest = wait_rest(s);
+    EXPECT_EQ(entry(rest, id)["pose"], placed);
+    // At rest the simulation sleeps: no steps, no timer.
+    const auto steps = [&] {
+        const json stats = json::parse(ctl(s, "--json stats").out, nullptr, false);
+        return stats.is_discarded() ? json() : stats["layout"];
+    };
+    const json before_sleep = steps();
+    ASSERT_TRUE(before_sleep.is_object());
+    EXPECT_FALSE(before_sleep["running"].get<bool>());
+    EXPECT_GT(before_sleep["steps"].get<uint64_t>(), 0u);
+    sleep_for(1.0);
+    EXPECT_EQ(steps()["steps"], before_sleep["steps"]);
+}
+
+TEST(Layout, APushedBubbleStopsAtTheTableEdge) {
+    Session s;
+    const uint32_t id = start_foot(s, "layout-push");
+    ASSERT_NE(id, 0u) << s.compositor().err();
+    wait_rest(s);
+    const double x0 = entry(s.list(), id)["pose"]["x"].get<double>();
+    ASSERT_EQ(ctl(s, "push " + std::to_string(id) + " 100000 0").status, 0);
+    const json rest = wait_rest(s);
+    EXPECT_GT(entry(rest, id)["pose"]["x"].get<double>(), x0 + 100);
+    const auto points = mesh_points(s, id);
+    ASSERT_FALSE(points.empty());
+    double right = 0;
+    for (const auto& [x, y] : points) right = std::max(right, x);
+    EXPECT_LE(right, 1921);
+    EXPECT_GT(right, 1900); // it went all the way
+}
+
+TEST(Layout, GroupedBubblesGatherWithinTheirBondLength) {
+    Session s("bond-length 40\n");
+    const auto [a, b] = two_bubbles_at(s, "layout-g", {300, 300}, {1600, 800});
+    ASSERT_NE(a, 0u) << s.compositor().err();
+    ASSERT_EQ(ctl(s, "scale " + std::to_string(a) + " 0.5").status, 0);
+    ASSERT_EQ(ctl(s, "scale " + std::to_string(b) + " 0.5").status, 0);
+    wait_rest(s);
+    ASSERT_GT(gap_between(mesh_points(s, a), mesh_points(s, b)), 500);
+
+    // Bad groups change nothing.
+    EXPECT_EQ(ctl(s, "group " + std::to_string(a)).status, 1);
+    EXPECT_EQ(ctl(s, "group " + std::to_string(a) + " 999").status, 1);
+    EXPECT_EQ(ctl(s, "group " + std::to_string(a) + " " + std::to_string(a)).status, 1);
+    EXPECT_EQ(ctl(s, "ungroup " + std::to_string(a)).status, 1);
+
+    const CommandResult grouped = ctl(s, "group " + std::to_string(a) + " " + std::to_string(b));
+    ASSERT_EQ(grouped.status, 0) << grouped.err;
+    const json rest = wait_rest(s, 20);
+    EXPECT_EQ(entry(rest, a)["group"], json::array({b}));
+    const double gap = gap_between(mesh_points(s, a), mesh_points(s, b));
+    EXPECT_LE(gap, 40 + 2);
+    EXPECT_GT(gap, 0);
+    s.settled_screenshot("layout-grouped");
+    ASSERT_EQ(ctl(s, "ungroup " + std::to_string(b)).status, 0);
+    EXPECT_TRUE(entry(s.list(), a)["group"].empty());
+}
+
+TEST(Layout, ABubbleAvoidsAnObstacleThatMoves) {
+    Session s;
+    const uint32_t id = start_foot(s, "layout-avoid");
+    ASSERT_NE(id, 0u) << s.compositor().err();
+    wait_rest(s);
+    // A hand's shadow sweeping in from the left, across the bubble.
+    for (int k = 0; k < 6; ++k) {
+        const double x = 150.0 * k;
+        const Box shadow{x, 250, x + 300, 830};
+        const std::string name = "layout-avoid-" + std::to_string(k);
+        const CommandResult r = ctl(s, "obstacles load " + write_mask(name + "-mask", {shadow}));
+        ASSERT_EQ(r.status, 0) << r.err;
+        wait_rest(s);
+        EXPECT_LE(depth_in(mesh_points(s, id), shadow), 1.0) << "step " << k;
+        // The picture, with the shadow drawn in where it lies.
+        if (!s.settled_screenshot(name)) continue;
+        const std::string path = artefact_dir() + "/" + name + ".png";
+        cairo_surface_t* shot = cairo_image_surface_create_from_png(path.c_str());
+        cairo_t* cr = cairo_create(shot);
+        cairo_set_source_rgba(cr, 0.8, 0.2, 0.2, 0.45);
+        cairo_rectangle(cr, shadow.x0, shadow.y0, shadow.x1 - shadow.x0, shadow.y1 - shadow.y0);
+        cairo_fill(cr);
+        cairo_destroy(cr);
+        cairo_surface_write_to_png(shot, path.c_str());
+        cairo_surface_destroy(shot);
+        std::filesystem::remove(artefact_dir() + "/" + name + "-mask.png");
+    }
+}
+
+TEST(Layout, BadInputChangesNothing) {
+    Session s;
+    const uint32_t id = start_foot(s, "layout-bad");
+    ASSERT_NE(id, 0u);
+    const std::string sid = std::to_string(id);
+    const json before = entry(wait_rest(s), id);
+    const CommandResult missing = ctl(s, "obstacles load /nonexistent/mask.png");
+    EXPECT_EQ(missing.status, 1);
+    EXPECT_NE(missing.err.find("no such file"), std::string::npos) << missing.err;
+    const std::string not_png = artefact_dir() + "/layout-not-an-image.png";
+    { std::ofstream(not_png) << "not an image"; }
+    EXPECT_EQ(ctl(s, "obstacles load " + not_png).status, 1);
+    EXPECT_EQ(ctl(s, "obstacles shake").status, 1);
+    EXPECT_EQ(ctl(s, "pin " + sid + " maybe").status, 1);
+    EXPECT_EQ(ctl(s, "push " + sid + " nan 0").status, 2); // refused by bubblectl itself
+    EXPECT_EQ(ctl(s, "push 999 10 0").status, 1);
+    EXPECT_EQ(ctl(s, "pin 999 on").status, 1);
+    sleep_for(0.5);
+    const json after = entry(s.list(), id);
+    EXPECT_EQ(after["pose"], before["pose"]);
+    EXPECT_FALSE(after["pinned"].get<bool>());
+}
+
+TEST(Layout, WithTheEngineOffBubblesStayWhereTheyArePut) {
+    Session s("layout off\n");
+    // Right on top of each other.
+    const auto [a, b] = two_bubbles_at(s, "layout-off", {1000, 560}, {960, 540});
+    ASSERT_NE(a, 0u) << s.compositor().err();
+    sleep_for(1.0);
+    const json list = s.list();
+    EXPECT_EQ(ctl(s, "push " + std::to_string(a) + " 100 0").status, 1);
+    const json later = s.list();
+    EXPECT_EQ(entry(later, a)["pose"], entry(list, a)["pose"]);
+    EXPECT_EQ(entry(later, b)["pose"], entry(list, b)["pose"]);
+}
+
+} // namespace bubbles::test
