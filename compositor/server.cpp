@@ -212,6 +212,10 @@ void Server::save_layout() {
         if (const Annotations* notes = find_annotations(b->content()))
             for (const auto& st : notes->strokes())
                 s.strokes.push_back({st.points, st.rgb, st.width});
+        if (table_layout) {
+            s.pinned = table_layout->pinned(b->id());
+            s.group = group_name(*b);
+        }
         out.push_back(std::move(s));
     }
     // Apps that are not on the table now keep their saved layouts for when they come back.
@@ -226,10 +230,37 @@ void Server::save_layout() {
     if (!layout_store_.save(saved_, error)) wlr_log(WLR_ERROR, "layout: %s", error.c_str());
 }
 
+std::string Server::group_name(const Bubble& bubble) const {
+    std::vector<uint32_t> members = table_layout->group_of(bubble.id());
+    if (members.empty()) return {};
+    members.push_back(bubble.id());
+    std::vector<std::string> names;
+    for (uint32_t id : members)
+        if (const Bubble* m = find_bubble(id))
+            names.push_back(m->content().app_id() + "\x1f" + m->content().title());
+    std::sort(names.begin(), names.end());
+    std::string name;
+    for (const auto& n : names) name += n + "\x1e";
+    return name;
+}
+
+void Server::restore_arrangement(Bubble& bubble, const SavedBubble& saved) {
+    if (!table_layout || !table_layout->enabled()) return;
+    if (saved.pinned) operations.pin(bubble.id(), true);
+    if (saved.group.empty()) return;
+    // The group forms again as its members come back.
+    std::vector<uint32_t>& members = returning_groups_[saved.group];
+    members.erase(std::remove_if(members.begin(), members.end(),
+                                 [&](uint32_t id) { return !find_bubble(id); }),
+                  members.end());
+    members.push_back(bubble.id());
+    if (members.size() >= 2) operations.group(members);
+}
+
 // A bubble of an app that comes back gets the layout it had, when its window has the size it
 // had then.
-bool Server::restore(Bubble& bubble) {
-    if (!bubble.has_warp()) return false;
+const SavedBubble* Server::restore(Bubble& bubble) {
+    if (!bubble.has_warp()) return nullptr;
     const std::string app_id = bubble.content().app_id(), title = bubble.content().title();
     for (const SavedBubble& s : saved_) {
         if (s.app_id != app_id || s.title != title) continue;
@@ -262,9 +293,9 @@ bool Server::restore(Bubble& bubble) {
             for (const auto& st : s.strokes) notes.add(st.points, st.rgb, st.width);
         }
         wlr_log(WLR_INFO, "bubble %u: layout restored for '%s'", bubble.id(), app_id.c_str());
-        return true;
+        return &s;
     }
-    return false;
+    return nullptr;
 }
 
 void Server::reload_config() {
@@ -352,11 +383,13 @@ Bubble* Server::add_bubble(Content& content) {
     if (!bubble->update_size(geo.width, geo.height))
         wlr_log(WLR_INFO, "bubble %u: waits for a usable size (now %dx%d)", bubble->id(), geo.width,
                 geo.height);
-    if (!restore(*bubble)) place(*bubble);
+    const SavedBubble* saved = restore(*bubble);
+    if (!saved) place(*bubble);
     Bubble* b = bubble.get();
     bubbles_.push_back(std::move(bubble));
     damage_bubble(*b);
     if (table_layout) table_layout->wake();
+    if (saved) restore_arrangement(*b, *saved);
     wlr_log(WLR_INFO, "bubble %u: %s '%s' (%s)", b->id(), content.kind(), content.app_id().c_str(),
             content.title().c_str());
     return b;

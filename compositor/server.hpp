@@ -137,7 +137,12 @@ private:
     LayoutStore layout_store_;
     std::vector<SavedBubble> saved_;
     wl_event_source* save_timer_ = nullptr;
-    bool restore(Bubble& bubble);
+    const SavedBubble* restore(Bubble& bubble);
+    // Pin and group from a saved layout, once the bubble is on the table.
+    void restore_arrangement(Bubble& bubble, const SavedBubble& saved);
+    // The saved name of the bubble's group (empty when it is in none).
+    std::string group_name(const Bubble& bubble) const;
+    std::map<std::string, std::vector<uint32_t>> returning_groups_;
     Listener new_output_, layout_change_, output_apply_, output_test_;
     Listener xdg_activation_request_;
     wlr_xdg_activation_v1* xdg_activation_ = nullptr;

@@ -199,6 +199,7 @@ const std::map<std::string, Directive>& directives() {
              return std::string();
          }},
         {"layout", on_off(&LayoutConfig::enabled)},
+        {"auto-fit", on_off(&LayoutConfig::auto_fit)},
         {"layout-damping", number_in(&LayoutConfig::damping, 0, 100)},
         {"obstacle-margin", number_in(&LayoutConfig::margin, 0, 200)},
         {"bond-length", number_in(&LayoutConfig::bond_length, 0, 2000)},

@@ -19,6 +19,7 @@ struct KeyboardConfig {
 // The layout engine's settings (see bubbles(5)).
 struct LayoutConfig {
     bool enabled = true;
+    bool auto_fit = false;       // a bubble with no room shrinks to fit
     double damping = 3;          // 1/s
     double margin = 8;           // table pixels kept clear around obstacles
     double bond_length = 40;     // pixels between grouped bubbles' outlines

@@ -101,6 +101,11 @@ Seat::Seat(Server& server)
     });
     button_.connect(&cursor->events.button, [this](void* data) {
         auto* ev = static_cast<wlr_event_pointer_button*>(data);
+        if (move_grab_ && ev->button == BTN_LEFT && ev->state == WLR_BUTTON_RELEASED) {
+            server_.operations.drop(move_grab_->bubble);
+            move_grab_.reset();
+            return;
+        }
         if (ev->state == WLR_BUTTON_PRESSED) {
             // Focus follows click, and the clicked bubble comes to the front.
             const InputTarget t = target_at({cursor->x, cursor->y});
@@ -108,6 +113,7 @@ Seat::Seat(Server& server)
                 server_.raise(*t.bubble);
                 focus(t.bubble);
             }
+            if (start_move(t, ev->button)) return;
         }
         wlr_seat_pointer_notify_button(wlr, ev->time_msec, ev->button, ev->state);
     });
@@ -286,8 +292,25 @@ InputTarget Seat::target_at(const warp::Vec2& table) const {
     return t;
 }
 
+bool Seat::start_move(const InputTarget& t, uint32_t button) {
+    // As in sway's floating windows: Super and the left button drag a bubble, whatever the
+    // client under the pointer would have done with the click.
+    wlr_keyboard* keyboard = wlr_seat_get_keyboard(wlr);
+    if (!t.bubble || button != BTN_LEFT || !keyboard ||
+        !(wlr_keyboard_get_modifiers(keyboard) & WLR_MODIFIER_LOGO))
+        return false;
+    move_grab_ =
+        MoveGrab{t.bubble->id(), t.bubble->pose().translation - warp::Vec2(cursor->x, cursor->y)};
+    return true;
+}
+
 void Seat::pointer_moved(uint32_t time_msec) {
     wlr_idle_notify_activity(server_.idle, wlr);
+    if (move_grab_) {
+        const warp::Vec2 to = warp::Vec2(cursor->x, cursor->y) + move_grab_->offset;
+        if (server_.operations.drag(move_grab_->bubble, to)) move_grab_.reset();
+        return;
+    }
     const InputTarget t = target_at({cursor->x, cursor->y});
     pointer_bubble_ = t.bubble;
     if (!t.surface) {
@@ -342,6 +365,7 @@ void Seat::focus(Bubble* bubble) {
 
 void Seat::bubble_going(Bubble& bubble) {
     if (pointer_bubble_ == &bubble) pointer_bubble_ = nullptr;
+    if (move_grab_ && move_grab_->bubble == bubble.id()) move_grab_.reset();
     for (auto& [id, b] : touch_bubbles_)
         if (b == &bubble) b = nullptr;
     if (focused_ != &bubble) return;

@@ -10,6 +10,7 @@
 #include <list>
 #include <map>
 #include <memory>
+#include <optional>
 
 namespace bubbles {
 
@@ -55,6 +56,13 @@ private:
     wlr_pointer_constraint_v1* active_constraint_ = nullptr;
     Bubble* focused_ = nullptr;
     Bubble* pointer_bubble_ = nullptr;
+    // Super and the left button held on a bubble: it follows the pointer.
+    struct MoveGrab {
+        uint32_t bubble;
+        warp::Vec2 offset; // from the pointer to the bubble's pose translation
+    };
+    std::optional<MoveGrab> move_grab_;
+    bool start_move(const InputTarget& target, uint32_t button);
     std::map<int32_t, Bubble*> touch_bubbles_;
     std::list<std::unique_ptr<Keyboard>> keyboards_;
     int pointers_ = 0;

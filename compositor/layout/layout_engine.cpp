@@ -218,6 +218,9 @@ bool LayoutEngine::set_body(uint32_t id, const Polygon& outline, const BodyPose&
     b->outline = outline;
     b->simple = simple;
     b->samples = sample_points(simple, pieces);
+    // A new shape may fit where the old one did not.
+    b->no_room = false;
+    b->stuck = 0;
     b->body->SetAwake(true);
     return true;
 }
@@ -638,6 +641,13 @@ double LayoutEngine::distance(uint32_t a, uint32_t b) const {
     const Body *ba = find(a), *bb = find(b);
     if (!ba || !bb) return 0;
     return closest_points(*ba->body, *bb->body).distance;
+}
+
+std::vector<uint32_t> LayoutEngine::crowded() const {
+    std::vector<uint32_t> out;
+    for (const auto& [id, b] : bodies_)
+        if (b->no_room) out.push_back(id);
+    return out;
 }
 
 size_t LayoutEngine::fixture_count() const {

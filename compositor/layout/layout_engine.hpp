@@ -88,6 +88,8 @@ public:
     warp::Polygon outline(uint32_t id) const;
     // The closest distance between two bodies' outlines (0 when they touch or overlap).
     double distance(uint32_t a, uint32_t b) const;
+    // Bodies that overlap something and found no place with room: they rest where they are.
+    std::vector<uint32_t> crowded() const;
     size_t body_count() const { return bodies_.size(); }
     size_t fixture_count() const;
 

@@ -5,6 +5,7 @@
 #include "server.hpp"
 #include "shell/layer_shell.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace bubbles {
@@ -58,6 +59,7 @@ void TableLayout::configure() {
     const bool margin_changed = p.margin != engine_.params().margin;
     engine_.set_params(p);
     enabled_ = c.enabled;
+    auto_fit_ = c.auto_fit;
     if (margin_changed && !mask_.empty()) set_obstacles(mask_);
     wake();
 }
@@ -79,7 +81,9 @@ void TableLayout::set_obstacles(const sensing::ObstacleMask& mask) {
     engine_.set_obstacles(
         mask.empty() ? nullptr
                      : std::make_shared<layout::ObstacleField>(mask, engine_.params().margin));
+    fitted_.clear();
     server_.damage_whole();
+    if (auto_fit_) grow_back();
     wake();
 }
 
@@ -120,8 +124,10 @@ bool TableLayout::sync() {
             continue;
         }
         engine_.remove_body(it->first);
+        shrunk_.erase(it->first);
         it = synced_.erase(it);
         changed = true;
+        fitted_.clear(); // its room may fit another
     }
     return changed;
 }
@@ -165,6 +171,7 @@ void TableLayout::tick() {
     }
     if (n == max_steps) backlog_ = 0;
     write_back();
+    if (auto_fit_) fit_crowded();
     if (engine_.at_rest()) {
         running_ = false;
         // Where the bubbles came to rest is the layout to keep.
@@ -192,10 +199,74 @@ void TableLayout::ungroup(uint32_t id) {
     wake();
 }
 
+void TableLayout::drag(const Bubble& bubble, const warp::Similarity& pose) {
+    sync();
+    engine_.drag(bubble.id(), {pose.translation, pose.angle});
+    wake();
+}
+
+void TableLayout::release(const Bubble& bubble) {
+    engine_.release(bubble.id());
+    wake();
+}
+
 void TableLayout::set_pinned(const Bubble& bubble, bool pinned) {
     sync();
     engine_.set_pinned(bubble.id(), pinned);
     wake();
+}
+
+namespace {
+
+warp::Polygon relative_outline(const Bubble& b, double factor) {
+    warp::Polygon out = b.outline_table();
+    for (warp::Vec2& p : out) p = (p - b.pose().translation) * factor;
+    return out;
+}
+
+} // namespace
+
+bool TableLayout::fits_somewhere(const warp::Polygon& outline, const Bubble& except) const {
+    std::vector<warp::Polygon> others;
+    for (const auto& b : server_.bubbles())
+        if (b.get() != &except && b->has_warp()) others.push_back(b->outline_table());
+    const layout::RoomFinder finder(engine_.table(), engine_.obstacles(), others);
+    return finder.nearest(outline, except.pose().translation).has_value();
+}
+
+void TableLayout::fit_crowded() {
+    for (uint32_t id : engine_.crowded()) {
+        if (std::find(fitted_.begin(), fitted_.end(), id) != fitted_.end()) continue;
+        fitted_.push_back(id);
+        const Bubble* b = server_.find_bubble(id);
+        if (!b) continue;
+        // The largest factor (by bisection) at which the outline fits somewhere; the scale
+        // operation's own limit is the floor.
+        double lo = std::max(0.1 / b->pose().scale, 0.2), hi = 1;
+        if (lo >= hi || !fits_somewhere(relative_outline(*b, lo), *b)) continue;
+        for (int i = 0; i < 6; ++i) {
+            const double mid = (lo + hi) / 2;
+            (fits_somewhere(relative_outline(*b, mid), *b) ? lo : hi) = mid;
+        }
+        // A little smaller than just fitting, so that the simulation can settle it.
+        const double factor = lo * 0.97;
+        if (server_.operations.scale(id, factor)) continue;
+        auto [it, fresh] = shrunk_.emplace(id, factor);
+        if (!fresh) it->second *= factor;
+    }
+}
+
+void TableLayout::grow_back() {
+    for (auto it = shrunk_.begin(); it != shrunk_.end();) {
+        const Bubble* b = server_.find_bubble(it->first);
+        const double back = 1 / it->second;
+        if (b && fits_somewhere(relative_outline(*b, back), *b) &&
+            !server_.operations.scale(it->first, back)) {
+            it = shrunk_.erase(it);
+            continue;
+        }
+        ++it;
+    }
 }
 
 std::optional<warp::Vec2> TableLayout::roomiest(const warp::Polygon& outline,

@@ -43,6 +43,9 @@ public:
     void ungroup(uint32_t id);
     std::vector<uint32_t> group_of(uint32_t id) const { return engine_.group_of(id); }
     void set_pinned(const Bubble& bubble, bool pinned);
+    // A user's drag: the bubble goes to the pose, and keeps its velocity when released.
+    void drag(const Bubble& bubble, const warp::Similarity& pose);
+    void release(const Bubble& bubble);
     bool pinned(uint32_t id) const { return engine_.pinned(id); }
 
     // Where a new bubble of this outline (relative to its pose's translation) has the most
@@ -56,6 +59,13 @@ public:
 
 private:
     void tick();
+    // Auto-fit: a bubble that found no room shrinks until it fits somewhere; one that shrank
+    // grows back once there is room for its size again.
+    void fit_crowded();
+    void grow_back();
+    // Whether an outline (relative to the position) fits anywhere on the table, with the
+    // obstacles and every bubble but `except` in place.
+    bool fits_somewhere(const warp::Polygon& outline, const Bubble& except) const;
     // Bodies for new and changed bubbles, none for those gone; true when any changed.
     bool sync();
     void write_back();
@@ -73,8 +83,11 @@ private:
     std::map<uint32_t, Synced> synced_;
     wl_event_source* timer_ = nullptr;
     std::chrono::steady_clock::time_point last_tick_;
-    double backlog_ = 0; // simulated seconds owed
+    double backlog_ = 0;                // simulated seconds owed
+    std::map<uint32_t, double> shrunk_; // auto-fit: a bubble and the factor it shrank by
+    std::vector<uint32_t> fitted_;      // crowded bubbles already tried since the last change
     bool enabled_ = true;
+    bool auto_fit_ = false;
     bool running_ = false;
     bool moved_ = false; // since the layout was last handed over for saving
     uint64_t steps_ = 0;

@@ -217,6 +217,30 @@ OpError Operations::ungroup(uint32_t id) {
     });
 }
 
+OpError Operations::drag(uint32_t id, const warp::Vec2& translation) {
+    return on(id, [&](Bubble& b) -> OpError {
+        if (!finite(translation)) return "the place must be finite numbers";
+        warp::Similarity pose = b.pose();
+        pose.translation = translation;
+        if (!layout_off(server_)) {
+            server_.table_layout->drag(b, pose);
+            return std::nullopt;
+        }
+        server_.damage_bubble(b);
+        b.set_pose(pose);
+        server_.damage_bubble(b);
+        return std::nullopt;
+    });
+}
+
+OpError Operations::drop(uint32_t id) {
+    return on(id, [&](Bubble& b) -> OpError {
+        if (!layout_off(server_)) server_.table_layout->release(b);
+        server_.save_layout_soon();
+        return std::nullopt;
+    });
+}
+
 OpError Operations::pin(uint32_t id, bool pinned) {
     return on(id, [&](Bubble& b) -> OpError {
         if (auto off = layout_off(server_)) return off;

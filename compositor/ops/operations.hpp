@@ -51,6 +51,10 @@ public:
     // group it was in.
     OpError group(const std::vector<uint32_t>& ids);
     OpError ungroup(uint32_t id);
+    // A user drags the bubble: its pose's translation follows (the layout engine does not
+    // fight it and others give way); dropped, it keeps the drag's velocity.
+    OpError drag(uint32_t id, const warp::Vec2& translation);
+    OpError drop(uint32_t id);
     // A pinned bubble stays where it is; the others go round it.
     OpError pin(uint32_t id, bool pinned);
     OpError raise(uint32_t id);

@@ -91,6 +91,9 @@ std::vector<SavedBubble> LayoutStore::load(std::string& error) const {
                     stroke.width = st.at("width").get<double>();
                     s.strokes.push_back(std::move(stroke));
                 }
+            // Files written before the layout engine have neither.
+            s.pinned = b.value("pinned", false);
+            s.group = b.value("group", std::string());
             out.push_back(std::move(s));
         }
     } catch (const std::exception& e) {
@@ -120,7 +123,9 @@ bool LayoutStore::save(const std::vector<SavedBubble>& bubbles, std::string& err
                         {"ddelta", s.D_delta},
                         {"mode", s.mode},
                         {"pose", similarity_json(s.pose)},
-                        {"strokes", strokes_json(s.strokes)}});
+                        {"strokes", strokes_json(s.strokes)},
+                        {"pinned", s.pinned},
+                        {"group", s.group}});
     }
     const std::string text = json{{"version", 1}, {"bubbles", list}}.dump(1);
     std::error_code ec;

@@ -1,6 +1,6 @@
 // Layouts that survive a restart: each bubble's geometry (S, R, placement, focus offset),
-// warp parameters and pose, saved under $XDG_STATE_HOME/bubbles/ and given back to the same
-// app (app_id and title) when it comes back. Writes are atomic (a temporary file, fsync,
+// warp parameters, pose, pin and group, saved under $XDG_STATE_HOME/bubbles/ and given back to the
+// same app (app_id and title) when it comes back. Writes are atomic (a temporary file, fsync,
 // rename), so a crash leaves the old layout or the new one, never a broken one.
 #pragma once
 
@@ -29,6 +29,10 @@ struct SavedBubble {
         double width = 4;
     };
     std::vector<Stroke> strokes; // the content's annotations
+    bool pinned = false;
+    // The layout engine's group, named by its members (empty: none), so that the name is
+    // the same whichever session saved it.
+    std::string group;
 };
 
 class LayoutStore {

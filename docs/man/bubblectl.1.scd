@@ -46,7 +46,8 @@ short text, or with *--json* the JSON document the compositor sent.
 
 *stats*
 	Per output: frames drawn, and the wall and CPU milliseconds a frame took (last and
-	mean), with the painter in use.
+	mean), with the painter in use; and the layout engine's state (*layout*: *enabled*,
+	*running*, and the *steps* simulated so far).
 
 *repaint* [_frames_]
 	Repaints every output in full for the next _frames_ frames (default 1) and starts the

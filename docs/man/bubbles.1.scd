@@ -47,6 +47,13 @@ systemd user manager and the D-Bus activation environment where they exist.
 *-h, --help*
 	Prints a short help and exits.
 
+# POINTER
+
+Clicks go to the application under the pointer, through the bubble's inverse warp; a click
+raises its bubble and gives it the keyboard. Super and the left button held on a bubble drag
+it: it follows the pointer, other bubbles give way, and when let go it glides on with the
+drag's speed (with the layout engine on; see *layout* in *bubbles*(5)).
+
 # SIGNALS
 
 *SIGHUP* re-reads the configuration; every bubble stays. *SIGINT* and *SIGTERM* end the

@@ -56,6 +56,11 @@ starting. *SIGHUP* reloads the file and keeps every bubble.
 	each other and on the table; new bubbles go where there is most room. Off, bubbles stay
 	exactly where they are put and may overlap. Default: on.
 
+*auto-fit* *on*|*off*
+	With the layout engine: a bubble that finds no free place large enough shrinks until
+	it fits among the obstacles and the other bubbles (to a fifth of its size at most),
+	and grows back once there is room again (when the obstacles change). Default: off.
+
 *layout-damping* _per-second_
 	How fast a moving bubble slows down (0 to 100): its speed falls by a factor e in
 	1/_per-second_ seconds. Default: 3.

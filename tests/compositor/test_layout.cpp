@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace bubbles::test {
 namespace {
@@ -235,6 +236,72 @@ TEST(Layout, ABubbleAvoidsAnObstacleThatMoves) {
         cairo_surface_destroy(shot);
         std::filesystem::remove(artefact_dir() + "/" + name + "-mask.png");
     }
+}
+
+TEST(Layout, AutoFitShrinksABubbleWithNoRoomAndGrowsItBack) {
+    // Free surface only in the top-left corner, smaller than the bubble.
+    const Box blocked_right{560, 0, 1920, 1080}, blocked_below{0, 380, 560, 1080};
+    const std::string mask = write_mask("layout-corner", {blocked_right, blocked_below});
+    for (const bool fit : {false, true}) {
+        SCOPED_TRACE(fit ? "auto-fit on" : "auto-fit off");
+        Session s(fit ? "auto-fit on\n" : "");
+        const uint32_t id = start_foot(s, fit ? "layout-fit" : "layout-nofit");
+        ASSERT_NE(id, 0u) << s.compositor().err();
+        wait_rest(s);
+        ASSERT_EQ(ctl(s, "obstacles load " + mask).status, 0);
+        const json rest = wait_rest(s, 15);
+        const double scale = entry(rest, id)["pose"]["scale"].get<double>();
+        const auto points = mesh_points(s, id);
+        const double depth =
+            std::max(depth_in(points, blocked_right), depth_in(points, blocked_below));
+        if (!fit) {
+            // No room anywhere: it stays as big as it is, where it is.
+            EXPECT_DOUBLE_EQ(scale, 1.0);
+            EXPECT_GT(depth, 1.0);
+            continue;
+        }
+        EXPECT_LT(scale, 1.0);
+        EXPECT_GT(scale, 0.5);
+        EXPECT_LE(depth, 1.0);
+        s.settled_screenshot("layout-auto-fit");
+        // The obstacles gone, it has its size back.
+        ASSERT_EQ(ctl(s, "obstacles clear").status, 0);
+        EXPECT_NEAR(entry(wait_rest(s), id)["pose"]["scale"].get<double>(), 1.0, 1e-9);
+    }
+}
+
+TEST(Layout, SuperAndTheLeftButtonDragABubbleThatOthersGiveWayTo) {
+    Session s;
+    const auto [a, b] = two_bubbles_at(s, "layout-drag", {500, 540}, {1400, 540});
+    ASSERT_NE(a, 0u) << s.compositor().err();
+    const json before = wait_rest(s);
+    const double ax = entry(before, a)["pose"]["x"].get<double>();
+    const double bx = entry(before, b)["pose"]["x"].get<double>();
+    // Super held (wtype keeps it down while it sleeps) while the pointer drags bubble a
+    // 500 px to the right, into bubble b's place.
+    Process& super = s.spawn("wtype -M logo -s 4000 -m logo");
+    sleep_for(0.5);
+    std::ostringstream steps;
+    steps << "move 500 540 press 272";
+    for (int k = 1; k <= 25; ++k) steps << " move " << 500 + 20 * k << " 540";
+    steps << " release 272";
+    const CommandResult dragged = s.pointer(steps.str());
+    ASSERT_EQ(dragged.status, 0) << dragged.err;
+    const json after = wait_rest(s);
+    super.wait(5);
+    // The dragged bubble went where the pointer took it, most of 500 px (the two part once
+    // it is let go), and the other made way.
+    EXPECT_GT(entry(after, a)["pose"]["x"].get<double>(), ax + 300);
+    EXPECT_GT(std::abs(entry(after, b)["pose"]["x"].get<double>() - bx) +
+                  std::abs(entry(after, b)["pose"]["y"].get<double>() -
+                           entry(before, b)["pose"]["y"].get<double>()),
+              20);
+    // At rest they do not overlap: no point of one is more than a pixel inside the other.
+    const auto outline_b = polygon_of(entry(after, b)["outline"]);
+    int inside = 0;
+    for (const auto& [x, y] : mesh_points(s, a))
+        if (polygon_contains(outline_b, x, y) && distance_to_polygon(outline_b, x, y) > 1) ++inside;
+    EXPECT_EQ(inside, 0);
 }
 
 TEST(Layout, BadInputChangesNothing) {

@@ -7,6 +7,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 namespace bubbles::test {
@@ -71,6 +72,62 @@ TEST(Persistence, ALayoutComesBackAfterTheCompositorIsKilled) {
     EXPECT_EQ((*after)["shape"], before["shape"]);
     EXPECT_EQ((*after)["outline"].size(), before["outline"].size());
     EXPECT_EQ((*after)["annotations"], 1) << "the annotation did not come back";
+    fs::remove_all(state);
+}
+
+TEST(Persistence, GroupsAndPinsComeBackWithTheirBubbles) {
+    const std::string state = temp_dir();
+    const std::string file = state + "/bubbles/layout.json";
+    // Both apps in a session on the state directory, and their list entries.
+    const auto start_both = [&](std::unique_ptr<Session>& s) {
+        s = std::make_unique<Session>("", std::vector<std::string>{}, state);
+        for (const char* name : {"kept-a", "kept-b"})
+            s->spawn(std::string("foot --app-id=") + name +
+                     " --window-size-pixels=500x350 sh -c 'exec sleep 600'");
+        return std::pair(s->wait_bubble("kept-a"), s->wait_bubble("kept-b"));
+    };
+    {
+        std::unique_ptr<Session> session;
+        const auto [a, b] = start_both(session);
+        Session& s = *session;
+        ASSERT_TRUE(a && b) << s.compositor().err();
+        const std::string ia = std::to_string((*a)["id"].get<uint32_t>());
+        const std::string ib = std::to_string((*b)["id"].get<uint32_t>());
+        ASSERT_EQ(ctl(s, "group " + ia + " " + ib).status, 0);
+        ASSERT_EQ(ctl(s, "pin " + ib + " on").status, 0);
+        for (int i = 0; i < 100; ++i) {
+            const json doc = read_json(file);
+            int grouped = 0, pinned = 0;
+            if (doc.is_object())
+                for (const auto& e : doc["bubbles"]) {
+                    grouped += e.contains("group") && e["group"] != "";
+                    pinned += e.contains("pinned") && e["pinned"] == true;
+                }
+            if (grouped == 2 && pinned == 1) break;
+            sleep_for(0.05);
+        }
+        s.compositor().signal(SIGKILL);
+        s.compositor().wait(5);
+    }
+    std::unique_ptr<Session> session;
+    const auto [a, b] = start_both(session);
+    Session& s = *session;
+    ASSERT_TRUE(a && b) << s.compositor().err();
+    const auto again = s.wait_list([&](const json& list) {
+        for (const auto& e : list)
+            if (e["app_id"] == "kept-a") return e["group"].size() == 1;
+        return false;
+    });
+    ASSERT_TRUE(again) << "the group did not come back";
+    for (const auto& e : *again) {
+        if (e["app_id"] == "kept-a") {
+            EXPECT_EQ(e["group"], json::array({(*b)["id"]}));
+            EXPECT_FALSE(e["pinned"].get<bool>());
+        }
+        if (e["app_id"] == "kept-b") {
+            EXPECT_TRUE(e["pinned"].get<bool>());
+        }
+    }
     fs::remove_all(state);
 }
 

@@ -30,6 +30,7 @@ TEST(Config, EveryDirectiveApplies) {
                                    "xwayland off\n"
                                    "last-bubble hide\n"
                                    "layout off\n"
+                                   "auto-fit on\n"
                                    "layout-damping 5\n"
                                    "obstacle-margin 12\n"
                                    "bond-length 60\n"
@@ -52,6 +53,7 @@ TEST(Config, EveryDirectiveApplies) {
     EXPECT_FALSE(c.xwayland);
     EXPECT_FALSE(c.close_with_last_bubble);
     EXPECT_FALSE(c.layout.enabled);
+    EXPECT_TRUE(c.layout.auto_fit);
     EXPECT_DOUBLE_EQ(c.layout.damping, 5);
     EXPECT_DOUBLE_EQ(c.layout.margin, 12);
     EXPECT_DOUBLE_EQ(c.layout.bond_length, 60);
