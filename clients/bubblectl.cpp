@@ -53,7 +53,6 @@ struct Args {
     double x = 0, y = 0;
     uint32_t count = 1;
     std::string operation; // an operation's JSON document
-    int status = 2;        // the exit status when the arguments are refused
 };
 
 using Request = std::function<zbubbles_control_result_v1*(zbubbles_control_v1*, const Args&)>;
@@ -336,7 +335,6 @@ bool parse_args(const Command& c, const std::vector<std::string>& words, Args& a
                     file.is_object() && file.contains("points") ? file["points"] : file;
                 // The compositor refuses it too; refusing it here spares sending megabytes.
                 if (points.is_array() && points.size() > 10000) {
-                    a.status = 1;
                     return error = "a shape has at most 10000 points, not " +
                                    std::to_string(points.size()),
                            false;
@@ -394,21 +392,21 @@ int main(int argc, char** argv) {
     }
     if (words.empty()) {
         usage(stderr);
-        return 2;
+        return 1;
     }
     const Command* command = nullptr;
     for (const auto& c : commands())
         if (words[0] == c.name) command = &c;
     if (!command) {
-        std::fprintf(stderr, "bubblectl: unknown command '%s'\n", words[0].c_str());
-        usage(stderr);
-        return 2;
+        std::fprintf(stderr, "bubblectl: unknown command '%s' (bubblectl --help lists them)\n",
+                     words[0].c_str());
+        return 1;
     }
     Args args;
     std::string error;
     if (!parse_args(*command, words, args, error)) {
         std::fprintf(stderr, "bubblectl: %s\n", error.c_str());
-        return args.status;
+        return 1;
     }
 
     wl_display* display = wl_display_connect(nullptr);

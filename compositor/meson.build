@@ -43,6 +43,7 @@ compositor_sources = files(
   'control/control_server.cpp',
   'ops/annotations.cpp',
   'ops/operations.cpp',
+  'input/edge_scroll.cpp',
   'input/seat.cpp',
   'layout/table_layout.cpp',
   'main.cpp',

@@ -28,8 +28,7 @@ Server::~Server() {
     if (!display) return;
     // Clients go first, so that their resources are released while the globals exist.
     wl_display_destroy_clients(display);
-    if (save_timer_) wl_event_source_remove(save_timer_);
-    save_timer_ = nullptr;
+    save_timer_.reset();
     table_layout.reset();
     control.reset();
     xwayland.reset();
@@ -171,13 +170,7 @@ bool Server::start(std::string& error) {
         wlr_log(WLR_ERROR, "%s", state_error.c_str());
         std::fprintf(stderr, "bubbles: %s\n", state_error.c_str());
     }
-    save_timer_ = wl_event_loop_add_timer(
-        loop,
-        [](void* data) {
-            static_cast<Server*>(data)->save_layout();
-            return 0;
-        },
-        this);
+    save_timer_ = std::make_unique<Timer>(loop, [this] { save_layout(); });
     table_layout = std::make_unique<TableLayout>(*this);
     return true;
 }
@@ -188,7 +181,7 @@ void Server::layout_changed() {
 }
 
 void Server::save_layout_soon() {
-    if (save_timer_) wl_event_source_timer_update(save_timer_, 100);
+    if (save_timer_) save_timer_->arm(100);
 }
 
 void Server::save_layout() {
@@ -221,13 +214,18 @@ void Server::save_layout() {
     // Apps that are not on the table now keep their saved layouts for when they come back.
     for (const auto& old : saved_) {
         const bool present = std::any_of(out.begin(), out.end(), [&](const SavedBubble& s) {
-            return s.app_id == old.app_id && s.title == old.title;
+            return same_app(s.app_id, s.title, old);
         });
         if (!present) out.push_back(old);
     }
     saved_ = out;
     std::string error;
     if (!layout_store_.save(saved_, error)) wlr_log(WLR_ERROR, "layout: %s", error.c_str());
+}
+
+bool Server::same_app(const std::string& app_id, const std::string& title,
+                      const SavedBubble& saved) const {
+    return app_id == saved.app_id && (!config.restore_by_title || title == saved.title);
 }
 
 std::string Server::group_name(const Bubble& bubble) const {
@@ -263,14 +261,15 @@ const SavedBubble* Server::restore(Bubble& bubble) {
     if (!bubble.has_warp()) return nullptr;
     const std::string app_id = bubble.content().app_id(), title = bubble.content().title();
     for (const SavedBubble& s : saved_) {
-        if (s.app_id != app_id || s.title != title) continue;
+        if (!same_app(app_id, title, s)) continue;
         if (std::abs(s.content_w - bubble.geometry().content_w) > 0.5 ||
             std::abs(s.content_h - bubble.geometry().content_h) > 0.5)
             continue;
         // Another bubble of the same app already took this layout.
         const bool taken = std::any_of(bubbles_.begin(), bubbles_.end(), [&](const auto& b) {
-            return b.get() != &bubble && b->has_warp() && b->content().app_id() == app_id &&
-                   b->content().title() == title && b->pose().translation == s.pose.translation;
+            return b.get() != &bubble && b->has_warp() &&
+                   same_app(b->content().app_id(), b->content().title(), s) &&
+                   b->pose().translation == s.pose.translation;
         });
         if (taken) continue;
         auto S = warp::Shape::make_inside(s.shape, s.rect);

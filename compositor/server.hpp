@@ -11,6 +11,7 @@
 #include "render/painter.hpp"
 #include "state/layout_store.hpp"
 #include "util/listener.hpp"
+#include "util/timer.hpp"
 #include "wlr.hpp"
 
 #include <list>
@@ -136,8 +137,11 @@ private:
     // Saved layouts: of the bubbles on the table, and of apps that are gone for now.
     LayoutStore layout_store_;
     std::vector<SavedBubble> saved_;
-    wl_event_source* save_timer_ = nullptr;
+    std::unique_ptr<Timer> save_timer_;
     const SavedBubble* restore(Bubble& bubble);
+    // Whether a saved layout belongs to this app (the config's restore-match).
+    bool same_app(const std::string& app_id, const std::string& title,
+                  const SavedBubble& saved) const;
     // Pin and group from a saved layout, once the bubble is on the table.
     void restore_arrangement(Bubble& bubble, const SavedBubble& saved);
     // The saved name of the bubble's group (empty when it is in none).

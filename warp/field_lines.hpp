@@ -24,6 +24,7 @@ struct TraceOptions {
     double tolerance_cells = 1e-2; // adaptive: local error per step
     double max_step_cells = 8;     // adaptive
     int max_steps = 20000;
+    bool operator==(const TraceOptions&) const = default;
 };
 
 struct PathPoint {

@@ -38,6 +38,7 @@ struct WarpParams {
 
     // Checks every number; the error names the parameter.
     std::optional<Error> check() const;
+    bool operator==(const WarpParams&) const = default;
 };
 
 // The tolerance and tracer that go with a solver: SOR + Euler as in the paper, or

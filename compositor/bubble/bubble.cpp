@@ -68,6 +68,15 @@ bool Bubble::update_size(int width, int height) {
 
 std::optional<warp::Error> Bubble::reshape(warp::BubbleGeometry geometry, warp::WarpParams params) {
     if (auto err = params.check()) return err;
+    // The warp depends on S, R and the parameters only: a new focus offset or placement (a
+    // focus change, an edge scroll) keeps it, and costs no solve.
+    if (warp_ && geometry_ && params == params_ && geometry.R.x0 == geometry_->R.x0 &&
+        geometry.R.y0 == geometry_->R.y0 && geometry.R.x1 == geometry_->R.x1 &&
+        geometry.R.y1 == geometry_->R.y1 && geometry.S.points() == geometry_->S.points()) {
+        geometry_.emplace(std::move(geometry));
+        ++generation_;
+        return std::nullopt;
+    }
     auto w = warper_.compute(geometry.S, geometry.R, params);
     if (!w) return w.error();
     if (geometry_ && !(geometry.S.points() == geometry_->S.points())) shaped_by_user_ = true;

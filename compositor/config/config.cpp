@@ -95,14 +95,23 @@ Directive keyboard_word(std::string KeyboardConfig::*field) {
     };
 }
 
-Directive on_off(bool LayoutConfig::*field) {
-    return [field](Config& c, const Words& w, const std::string&) {
+// A setting that is one of two words.
+Directive either(std::function<bool&(Config&)> field, std::string yes, std::string no) {
+    return [=](Config& c, const Words& w, const std::string&) {
         if (auto e = want_args(w, 1); !e.empty()) return e;
-        if (w[1] != "on" && w[1] != "off")
-            return "'" + w[0] + "' wants on or off, not '" + w[1] + "'";
-        c.layout.*field = w[1] == "on";
+        if (w[1] != yes && w[1] != no)
+            return "'" + w[0] + "' wants " + yes + " or " + no + ", not '" + w[1] + "'";
+        field(c) = w[1] == yes;
         return std::string();
     };
+}
+
+Directive on_off(bool Config::*field) {
+    return either([field](Config& c) -> bool& { return c.*field; }, "on", "off");
+}
+
+Directive on_off(bool LayoutConfig::*field) {
+    return either([field](Config& c) -> bool& { return c.layout.*field; }, "on", "off");
 }
 
 Directive number_in(double LayoutConfig::*field, double lo, double hi) {
@@ -182,22 +191,9 @@ const std::map<std::string, Directive>& directives() {
              c.headless_height = *ht;
              return std::string();
          }},
-        {"xwayland",
-         [](Config& c, const Words& w, const std::string&) {
-             if (auto e = want_args(w, 1); !e.empty()) return e;
-             if (w[1] != "on" && w[1] != "off")
-                 return "'xwayland' wants on or off, not '" + w[1] + "'";
-             c.xwayland = w[1] == "on";
-             return std::string();
-         }},
+        {"xwayland", on_off(&Config::xwayland)},
         {"last-bubble",
-         [](Config& c, const Words& w, const std::string&) {
-             if (auto e = want_args(w, 1); !e.empty()) return e;
-             if (w[1] != "close" && w[1] != "hide")
-                 return "'last-bubble' wants close or hide, not '" + w[1] + "'";
-             c.close_with_last_bubble = w[1] == "close";
-             return std::string();
-         }},
+         either([](Config& c) -> bool& { return c.close_with_last_bubble; }, "close", "hide")},
         {"layout", on_off(&LayoutConfig::enabled)},
         {"auto-fit", on_off(&LayoutConfig::auto_fit)},
         {"layout-damping", number_in(&LayoutConfig::damping, 0, 100)},
@@ -205,6 +201,9 @@ const std::map<std::string, Directive>& directives() {
         {"bond-length", number_in(&LayoutConfig::bond_length, 0, 2000)},
         {"bond-stiffness", number_in(&LayoutConfig::bond_frequency, 0.05, 20)},
         {"bond-damping", number_in(&LayoutConfig::bond_damping, 0, 10)},
+        {"edge-scroll", on_off(&Config::edge_scroll)},
+        {"restore-match", either([](Config& c) -> bool& { return c.restore_by_title; },
+                                 "app-id-and-title", "app-id")},
         {"exec",
          [](Config& c, const Words&, const std::string& rest) {
              if (rest.empty()) return std::string("'exec' wants a command");

@@ -37,6 +37,11 @@ struct Config {
     // When the last bubble of a client is deleted: ask the client to close, or keep it
     // running, hidden.
     bool close_with_last_bubble = true;
+    // Which saved layout a returning app gets: the one of the same app_id and title, or of
+    // the same app_id whatever its title now (terminals put their directory in the title).
+    bool restore_by_title = true;
+    // A pointer resting at a bubble's outer edge scrolls its content (paper 6.4).
+    bool edge_scroll = true;
     LayoutConfig layout;
     std::vector<std::string> autostart;
 

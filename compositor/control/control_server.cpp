@@ -181,6 +181,7 @@ json ControlServer::bubble_json(const Bubble& b) const {
             for (const auto& p : g.S.points()) on_table.push_back(m.apply(p));
             entry["shape_table"] = points_json(on_table);
         }
+        entry["focus"] = {g.focus_offset.x(), g.focus_offset.y()};
         entry["vdelta"] = b.params().V_delta;
         entry["ddelta"] = b.params().D_delta;
         entry["mode"] = warp::context_mode_name(b.params().mode);

@@ -50,7 +50,8 @@ Seat::Seat(Server& server)
     , server_(server)
     , xcursor_(wlr_xcursor_manager_create(nullptr, 24))
     , relative_(wlr_relative_pointer_manager_v1_create(server.display))
-    , constraints_(wlr_pointer_constraints_v1_create(server.display)) {
+    , constraints_(wlr_pointer_constraints_v1_create(server.display))
+    , edge_scroll_(server) {
     wlr_cursor_attach_output_layout(cursor, server.output_layout);
     wlr_xcursor_manager_load(xcursor_, 1);
 
@@ -313,6 +314,7 @@ void Seat::pointer_moved(uint32_t time_msec) {
     }
     const InputTarget t = target_at({cursor->x, cursor->y});
     pointer_bubble_ = t.bubble;
+    edge_scroll_.pointer_at({cursor->x, cursor->y}, t.bubble);
     if (!t.surface) {
         wlr_xcursor_manager_set_cursor_image(xcursor_, "left_ptr", cursor);
         wlr_seat_pointer_clear_focus(wlr);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "compositor/bubble/bubble.hpp"
+#include "compositor/input/edge_scroll.hpp"
 #include "compositor/util/listener.hpp"
 #include "compositor/wlr.hpp"
 
@@ -62,6 +63,7 @@ private:
         warp::Vec2 offset; // from the pointer to the bubble's pose translation
     };
     std::optional<MoveGrab> move_grab_;
+    EdgeScroll edge_scroll_;
     bool start_move(const InputTarget& target, uint32_t button);
     std::map<int32_t, Bubble*> touch_bubbles_;
     std::list<std::unique_ptr<Keyboard>> keyboards_;

@@ -33,19 +33,9 @@ layout::BodyPose body_pose(const Bubble& b) {
 } // namespace
 
 TableLayout::TableLayout(Server& server)
-    : server_(server) {
-    timer_ = wl_event_loop_add_timer(
-        server.loop,
-        [](void* data) {
-            static_cast<TableLayout*>(data)->tick();
-            return 0;
-        },
-        this);
+    : server_(server)
+    , timer_(server.loop, [this] { tick(); }) {
     configure();
-}
-
-TableLayout::~TableLayout() {
-    if (timer_) wl_event_source_remove(timer_);
 }
 
 void TableLayout::configure() {
@@ -64,16 +54,12 @@ void TableLayout::configure() {
     wake();
 }
 
-void TableLayout::arm(int ms) {
-    if (timer_) wl_event_source_timer_update(timer_, ms);
-}
-
 void TableLayout::wake() {
     if (!enabled_ || running_) return;
     running_ = true;
     last_tick_ = std::chrono::steady_clock::now();
     backlog_ = 0;
-    arm(1);
+    timer_.arm(1);
 }
 
 void TableLayout::set_obstacles(const sensing::ObstacleMask& mask) {
@@ -179,7 +165,7 @@ void TableLayout::tick() {
         moved_ = false;
         return;
     }
-    arm(tick_ms);
+    timer_.arm(tick_ms);
 }
 
 void TableLayout::push(const Bubble& bubble, const warp::Vec2& velocity) {

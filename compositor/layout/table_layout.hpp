@@ -4,6 +4,7 @@
 // puts the bodies' places back into the bubbles' poses. It sleeps when everything rests.
 #pragma once
 
+#include "compositor/util/timer.hpp"
 #include "layout_engine.hpp"
 #include "sensing/obstacle_mask.hpp"
 
@@ -13,8 +14,6 @@
 #include <optional>
 #include <string>
 
-struct wl_event_source;
-
 namespace bubbles {
 
 class Server;
@@ -23,9 +22,6 @@ class Bubble;
 class TableLayout {
 public:
     explicit TableLayout(Server& server);
-    ~TableLayout();
-    TableLayout(const TableLayout&) = delete;
-    TableLayout& operator=(const TableLayout&) = delete;
 
     // Something on the table changed: look at it at the next tick.
     void wake();
@@ -69,7 +65,6 @@ private:
     // Bodies for new and changed bubbles, none for those gone; true when any changed.
     bool sync();
     void write_back();
-    void arm(int ms);
 
     struct Synced {
         uint64_t generation = 0;
@@ -81,7 +76,7 @@ private:
     layout::LayoutEngine engine_;
     sensing::ObstacleMask mask_;
     std::map<uint32_t, Synced> synced_;
-    wl_event_source* timer_ = nullptr;
+    Timer timer_;
     std::chrono::steady_clock::time_point last_tick_;
     double backlog_ = 0;                // simulated seconds owed
     std::map<uint32_t, double> shrunk_; // auto-fit: a bubble and the factor it shrank by

@@ -23,7 +23,8 @@ short text, or with *--json* the JSON document the compositor sent.
 	(*xdg* or *xwayland*), *app_id*, *title*, *focused*, *pose* (*x*, *y*, *rotation* in
 	radians, *scale*: the bubble's local frame on the table), *content* (*width*,
 	*height*), *rect* (R in content coordinates), *shape* (the focus shape's points in
-	content coordinates), *vdelta*, *ddelta*, *mode*, *pinned*, *group* (the ids of the
+	content coordinates), *focus* (the focus change's offset of the content, in content
+	pixels), *vdelta*, *ddelta*, *mode*, *pinned*, *group* (the ids of the
 	other bubbles in its group), *outline* (the warped border ∂C₂ in table coordinates)
 	and *bounds* (its bounding box).
 
@@ -157,9 +158,9 @@ shape that would intersect itself or leave R) changes nothing.
 
 # EXIT STATUS
 
-0 on success; 1 when the compositor refused the request (an unknown bubble, a bad value) or
-cannot be reached; 2 for a wrong command line (an unknown command, a missing argument, a word
-where a number belongs).
+0 on success; 1 with a one-line error on standard error otherwise: the compositor refused
+the request (an unknown bubble, a bad value) or cannot be reached, or the command line is
+wrong (an unknown command, a missing argument, a word where a number belongs).
 
 # EXAMPLES
 

@@ -52,7 +52,8 @@ systemd user manager and the D-Bus activation environment where they exist.
 Clicks go to the application under the pointer, through the bubble's inverse warp; a click
 raises its bubble and gives it the keyboard. Super and the left button held on a bubble drag
 it: it follows the pointer, other bubbles give way, and when let go it glides on with the
-drag's speed (with the layout engine on; see *layout* in *bubbles*(5)).
+drag's speed (with the layout engine on; see *layout* in *bubbles*(5)). Resting the pointer
+at a bubble's outer edge scrolls its content into the focus (*edge-scroll*).
 
 # SIGNALS
 

@@ -51,6 +51,17 @@ starting. *SIGHUP* reloads the file and keeps every bubble.
 	What happens to a client when its last bubble is deleted: it is asked to close, or it
 	keeps running without a bubble. Default: close.
 
+*edge-scroll* *on*|*off*
+	A pointer resting for a moment in the outer edge of a bubble's context ring (the
+	last 16 pixels inside its outline) scrolls the content towards it, as the focus-change
+	operation does, until it moves away or the content ends. Default: on.
+
+*restore-match* *app-id-and-title*|*app-id*
+	Which saved layout a returning app gets (layouts are kept in
+	_$XDG_STATE_HOME/bubbles/layout.json_): the one saved for the same app id and window
+	title, or for the same app id whatever the title is now (for apps that put changing
+	things in their title, as terminals do). Default: app-id-and-title.
+
 *layout* *on*|*off*
 	Whether the layout engine runs: bubbles are rigid bodies that keep off obstacles, off
 	each other and on the table; new bubbles go where there is most room. Off, bubbles stay

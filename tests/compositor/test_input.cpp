@@ -268,3 +268,54 @@ TEST(Input, CopyAndPasteBetweenClients) {
 
 } // namespace
 } // namespace bubbles::test
+
+namespace bubbles::test {
+
+// Paper 6.4: the pointer resting at a bubble's outer edge scrolls the content towards it;
+// moved into S it stops. With edge-scroll off nothing scrolls.
+TEST(Input, APointerRestingAtABubblesEdgeScrollsItsContent) {
+    for (const bool on : {true, false}) {
+        SCOPED_TRACE(on ? "edge-scroll on" : "edge-scroll off");
+        Session s(on ? "" : "edge-scroll off\n");
+        s.spawn("foot --app-id=edge sh -c 'seq 1 200; exec sleep 600'");
+        const auto b = s.wait_bubble("edge", 30);
+        ASSERT_TRUE(b) << s.compositor().err();
+        const uint32_t id = (*b)["id"].get<uint32_t>();
+        // A point 6 px inside the outline's rightmost point, towards the middle of S.
+        const auto outline = polygon_of((*b)["outline"]), shape = polygon_of((*b)["shape_table"]);
+        Point right = outline[0], centre{0, 0};
+        for (const auto& p : outline)
+            if (p.first > right.first) right = p;
+        for (const auto& [x, y] : shape) centre.first += x, centre.second += y;
+        centre.first /= double(shape.size()), centre.second /= double(shape.size());
+        const double dx = centre.first - right.first, dy = centre.second - right.second;
+        const double len = std::hypot(dx, dy);
+        const Point edge{right.first + 6 * dx / len, right.second + 6 * dy / len};
+        const auto at = s.map(id, edge.first, edge.second);
+        ASSERT_TRUE(at);
+        ASSERT_EQ((*at)["region"], "C"); // the context ring
+
+        const auto focus_x = [&] {
+            for (const auto& e : s.list())
+                if (e["id"] == id) return e["focus"][0].get<double>();
+            return 0.0;
+        };
+        const double before = focus_x();
+        s.move_pointer(edge.first, edge.second);
+        sleep_for(1.5);
+        const double scrolled = focus_x();
+        if (!on) {
+            EXPECT_EQ(scrolled, before);
+            continue;
+        }
+        // The content under the pointer came towards S: leftwards.
+        EXPECT_LT(scrolled, before - 50);
+        s.move_pointer(centre.first, centre.second);
+        sleep_for(0.3);
+        const double stopped = focus_x();
+        sleep_for(1.0);
+        EXPECT_EQ(focus_x(), stopped);
+    }
+}
+
+} // namespace bubbles::test

@@ -318,7 +318,7 @@ TEST(Layout, BadInputChangesNothing) {
     EXPECT_EQ(ctl(s, "obstacles load " + not_png).status, 1);
     EXPECT_EQ(ctl(s, "obstacles shake").status, 1);
     EXPECT_EQ(ctl(s, "pin " + sid + " maybe").status, 1);
-    EXPECT_EQ(ctl(s, "push " + sid + " nan 0").status, 2); // refused by bubblectl itself
+    EXPECT_EQ(ctl(s, "push " + sid + " nan 0").status, 1); // refused by bubblectl itself
     EXPECT_EQ(ctl(s, "push 999 10 0").status, 1);
     EXPECT_EQ(ctl(s, "pin 999 on").status, 1);
     sleep_for(0.5);

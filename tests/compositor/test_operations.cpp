@@ -168,7 +168,7 @@ TEST(Operations, MoveRotateAndScaleThePoseAndInputFollows) {
     EXPECT_NEAR(c.first, 900, 0.5) << "rotation and scale turn around the centre of S";
     EXPECT_NEAR(c.second, 500, 0.5);
     EXPECT_EQ(ctl(s, "scale " + sid + " 100").status, 1);
-    EXPECT_EQ(ctl(s, "rotate " + sid + " inf").status, 2);
+    EXPECT_EQ(ctl(s, "rotate " + sid + " inf").status, 1);
     // The pointer follows the pose: a point near the centre reaches the point map predicts.
     const auto predicted = s.map(id, 920, 515);
     ASSERT_TRUE(predicted && predicted->is_object());
@@ -213,7 +213,7 @@ TEST(Operations, RectangleAlignmentMovesTheContentUnderAFixedS) {
     EXPECT_NE(after["outline"], f.before["outline"]);
     EXPECT_TRUE(f.s.settled_screenshot("op-align", 3));
     EXPECT_EQ(ctl(f.s, "align " + f.sid() + " --zoom 0").status, 1);
-    EXPECT_EQ(ctl(f.s, "align " + f.sid() + " --spin 3").status, 2);
+    EXPECT_EQ(ctl(f.s, "align " + f.sid() + " --spin 3").status, 1);
     EXPECT_EQ(bubble(f.s, f.id)["shape"], after["shape"]);
 }
 

@@ -131,6 +131,47 @@ TEST(Persistence, GroupsAndPinsComeBackWithTheirBubbles) {
     fs::remove_all(state);
 }
 
+TEST(Persistence, TheMatchingRuleDecidesWhetherARenamedAppGetsItsLayout) {
+    for (const bool by_app_id : {false, true}) {
+        SCOPED_TRACE(by_app_id ? "restore-match app-id" : "the default");
+        const std::string config = by_app_id ? "restore-match app-id\n" : "";
+        const std::string state = temp_dir();
+        const std::string file = state + "/bubbles/layout.json";
+        const auto app = [](const char* title) {
+            return std::string("foot --app-id=renamed --title=") + title +
+                   " --window-size-pixels=500x350 sh -c 'exec sleep 600'";
+        };
+        json moved;
+        {
+            Session s(config, {}, state);
+            s.spawn(app("first"));
+            const auto b = s.wait_bubble("renamed");
+            ASSERT_TRUE(b) << s.compositor().err();
+            ASSERT_EQ(
+                ctl(s, "move " + std::to_string((*b)["id"].get<uint32_t>()) + " 500 300").status,
+                0);
+            moved = (*s.wait_bubble("renamed"))["pose"];
+            for (int i = 0; i < 100; ++i) {
+                const json doc = read_json(file);
+                if (doc.is_object() && !doc["bubbles"].empty() &&
+                    doc["bubbles"][0]["pose"]["x"] == moved["x"])
+                    break;
+                sleep_for(0.05);
+            }
+        }
+        Session s(config, {}, state);
+        s.spawn(app("second"));
+        const auto b = s.wait_bubble("renamed");
+        ASSERT_TRUE(b) << s.compositor().err();
+        EXPECT_EQ((*b)["title"], "second");
+        if (by_app_id)
+            EXPECT_EQ((*b)["pose"], moved);
+        else
+            EXPECT_NE((*b)["pose"], moved);
+        fs::remove_all(state);
+    }
+}
+
 TEST(Persistence, AKillDuringAHundredEditsLeavesTheOldOrTheNewLayout) {
     const std::string state = temp_dir();
     const std::string file = state + "/bubbles/layout.json";

@@ -141,7 +141,8 @@ TEST(Robustness, AFailedControlRequestIsAnAnswerNotADisconnect) {
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find("no bubble 999"), std::string::npos) << r.err;
     const CommandResult bad = s.run(tool("BUBBLECTL", "bubblectl") + " map one two three");
-    EXPECT_EQ(bad.status, 2);
+    EXPECT_EQ(bad.status, 1);
+    EXPECT_NE(bad.err.find("bubblectl: "), std::string::npos) << bad.err;
     const CommandResult help = s.run(tool("BUBBLECTL", "bubblectl") + " edit --help");
     EXPECT_EQ(help.status, 0);
     EXPECT_NE(help.out.find("edit ID X0 Y0 X1 Y1"), std::string::npos) << help.out;

@@ -31,6 +31,8 @@ TEST(Config, EveryDirectiveApplies) {
                                    "last-bubble hide\n"
                                    "layout off\n"
                                    "auto-fit on\n"
+                                   "restore-match app-id\n"
+                                   "edge-scroll off\n"
                                    "layout-damping 5\n"
                                    "obstacle-margin 12\n"
                                    "bond-length 60\n"
@@ -54,6 +56,8 @@ TEST(Config, EveryDirectiveApplies) {
     EXPECT_FALSE(c.close_with_last_bubble);
     EXPECT_FALSE(c.layout.enabled);
     EXPECT_TRUE(c.layout.auto_fit);
+    EXPECT_FALSE(c.restore_by_title);
+    EXPECT_FALSE(c.edge_scroll);
     EXPECT_DOUBLE_EQ(c.layout.damping, 5);
     EXPECT_DOUBLE_EQ(c.layout.margin, 12);
     EXPECT_DOUBLE_EQ(c.layout.bond_length, 60);
