@@ -186,31 +186,34 @@ void Server::save_layout_soon() {
 
 void Server::save_layout() {
     std::vector<SavedBubble> out;
-    for (const auto& b : bubbles_) {
-        if (!b->has_warp()) continue;
-        const warp::BubbleGeometry& g = b->geometry();
+    const auto keep = [&](const Bubble& b, bool in_cut_buffer) {
+        if (!b.has_warp()) return;
+        const warp::BubbleGeometry& g = b.geometry();
         SavedBubble s;
-        s.app_id = b->content().app_id();
-        s.title = b->content().title();
+        s.app_id = b.content().app_id();
+        s.title = b.content().title();
         s.content_w = g.content_w;
         s.content_h = g.content_h;
         s.shape = g.S.points();
         s.rect = g.R;
         s.placement = g.content_to_local;
         s.focus_offset = g.focus_offset;
-        s.V_delta = b->params().V_delta;
-        s.D_delta = b->params().D_delta;
-        s.mode = std::string(warp::context_mode_name(b->params().mode));
-        s.pose = b->pose();
-        if (const Annotations* notes = find_annotations(b->content()))
+        s.V_delta = b.params().V_delta;
+        s.D_delta = b.params().D_delta;
+        s.mode = std::string(warp::context_mode_name(b.params().mode));
+        s.pose = b.pose();
+        if (const Annotations* notes = find_annotations(b.content()))
             for (const auto& st : notes->strokes())
                 s.strokes.push_back({st.points, st.rgb, st.width});
-        if (table_layout) {
-            s.pinned = table_layout->pinned(b->id());
-            s.group = group_name(*b);
+        s.cut = in_cut_buffer;
+        if (table_layout && !in_cut_buffer) {
+            s.pinned = table_layout->pinned(b.id());
+            s.group = group_name(b);
         }
         out.push_back(std::move(s));
-    }
+    };
+    for (const auto& b : bubbles_) keep(*b, false);
+    for (const auto& b : cut_) keep(*b, true);
     // Apps that are not on the table now keep their saved layouts for when they come back.
     for (const auto& old : saved_) {
         const bool present = std::any_of(out.begin(), out.end(), [&](const SavedBubble& s) {
@@ -388,9 +391,14 @@ Bubble* Server::add_bubble(Content& content) {
     bubbles_.push_back(std::move(bubble));
     damage_bubble(*b);
     if (table_layout) table_layout->wake();
-    if (saved) restore_arrangement(*b, *saved);
     wlr_log(WLR_INFO, "bubble %u: %s '%s' (%s)", b->id(), content.kind(), content.app_id().c_str(),
             content.title().c_str());
+    if (saved && saved->cut) {
+        // It was in the cut buffer: it goes back there, its client hidden.
+        cut_bubble(*b, false);
+        return nullptr;
+    }
+    if (saved) restore_arrangement(*b, *saved);
     return b;
 }
 
@@ -512,6 +520,7 @@ void Server::cut_bubble(Bubble& bubble, bool first) {
     if (it == bubbles_.end()) return;
     if (first) cut_.clear();
     cut_.push_back(take_off_table(it, "cut"));
+    save_layout_soon();
 }
 
 size_t Server::bubbles_showing(const Content& content) const {

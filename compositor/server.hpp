@@ -56,6 +56,8 @@ public:
     void save_layout();
 
     // Bubbles
+    // A bubble for the content; null when a saved layout puts it straight into the cut
+    // buffer.
     Bubble* add_bubble(Content& content);
     void remove_bubbles_of(const Content& content);
     // A second bubble showing the same content, above the original.

@@ -128,8 +128,7 @@ void XdgToplevel::handle_map() {
         }
     });
     handle_request_close_.connect(&handle_->events.request_close, [this](void*) { close(); });
-    Bubble* bubble = server_.add_bubble(*this);
-    server_.seat->focus(bubble);
+    if (Bubble* bubble = server_.add_bubble(*this)) server_.seat->focus(bubble);
 }
 
 void XdgToplevel::handle_unmap() {

@@ -114,6 +114,7 @@ void XwaylandWindow::handle_map() {
         return;
     }
     Bubble* bubble = server.add_bubble(*this);
+    if (!bubble) return; // restored into the cut buffer
     // The window sits on the X root where its bubble sits on the table, so that X's idea of
     // which windows overlap matches the table's, near enough for its own stacking.
     const warp::Vec2 at = bubble->pose().translation;

@@ -93,6 +93,7 @@ std::vector<SavedBubble> LayoutStore::load(std::string& error) const {
                 }
             // Files written before the layout engine have neither.
             s.pinned = b.value("pinned", false);
+            s.cut = b.value("cut", false);
             s.group = b.value("group", std::string());
             out.push_back(std::move(s));
         }
@@ -125,6 +126,7 @@ bool LayoutStore::save(const std::vector<SavedBubble>& bubbles, std::string& err
                         {"pose", similarity_json(s.pose)},
                         {"strokes", strokes_json(s.strokes)},
                         {"pinned", s.pinned},
+                        {"cut", s.cut},
                         {"group", s.group}});
     }
     const std::string text = json{{"version", 1}, {"bubbles", list}}.dump(1);

@@ -30,6 +30,7 @@ struct SavedBubble {
     };
     std::vector<Stroke> strokes; // the content's annotations
     bool pinned = false;
+    bool cut = false; // in the cut buffer rather than on the table
     // The layout engine's group, named by its members (empty: none), so that the name is
     // the same whichever session saved it.
     std::string group;

@@ -76,9 +76,11 @@ _$XDG_CONFIG_HOME/bubbles/config_, _/etc/xdg/bubbles/config_
 	The configuration.
 
 _$XDG_STATE_HOME/bubbles/layout.json_ (_~/.local/state/bubbles/layout.json_)
-	Every bubble's shape, warp and pose, and its content's annotations, written atomically a moment after each change and
-	given back to the same app (app_id and title, same window size) when it comes back,
-	also after a crash. A corrupt file is reported, moved aside as _layout.json.corrupt_,
+	Every bubble's shape, warp and pose, its content's annotations, whether it is pinned,
+	its group, and whether it is in the cut buffer; written atomically a moment after each
+	change (and where the layout engine brings bubbles to rest) and given back to the same
+	app (app_id and title, or app_id alone with *restore-match app-id*; same window size)
+	when it comes back, also after a crash. A corrupt file is reported, moved aside as _layout.json.corrupt_,
 	and the compositor starts with defaults.
 
 _share/wayland-sessions/bubbles.desktop_

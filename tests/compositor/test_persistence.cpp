@@ -172,6 +172,42 @@ TEST(Persistence, TheMatchingRuleDecidesWhetherARenamedAppGetsItsLayout) {
     }
 }
 
+TEST(Persistence, ACutBubbleGoesBackIntoTheCutBufferAfterARestart) {
+    const std::string state = temp_dir();
+    const std::string file = state + "/bubbles/layout.json";
+    json shape;
+    {
+        Session s("", {}, state);
+        s.spawn(kept_app);
+        const auto b = s.wait_bubble("kept");
+        ASSERT_TRUE(b) << s.compositor().err();
+        const std::string id = std::to_string((*b)["id"].get<uint32_t>());
+        ASSERT_EQ(ctl(s, "edit " + id + " 700 300 700 260").status, 0);
+        shape = (*s.wait_bubble("kept"))["shape"];
+        ASSERT_EQ(ctl(s, "cut " + id).status, 0);
+        for (int i = 0; i < 100; ++i) {
+            const json doc = read_json(file);
+            if (doc.is_object() && doc["bubbles"].size() == 1 && doc["bubbles"][0]["cut"] == true)
+                break;
+            sleep_for(0.05);
+        }
+        s.compositor().signal(SIGKILL);
+        s.compositor().wait(5);
+    }
+    Session s("", {}, state);
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    s.spawn(kept_app);
+    sleep_for(2.0);
+    // The app came back, into the cut buffer: nothing of it on the table until a paste.
+    EXPECT_TRUE(s.list().empty());
+    const CommandResult pasted = ctl(s, "--json paste 900 500");
+    ASSERT_EQ(pasted.status, 0) << pasted.err;
+    const auto b = s.wait_bubble("kept");
+    ASSERT_TRUE(b);
+    EXPECT_EQ((*b)["shape"], shape);
+    fs::remove_all(state);
+}
+
 TEST(Persistence, AKillDuringAHundredEditsLeavesTheOldOrTheNewLayout) {
     const std::string state = temp_dir();
     const std::string file = state + "/bubbles/layout.json";
