@@ -219,6 +219,12 @@ const std::vector<Command>& commands() {
         operation("obstacles", "obstacles load FILE.png | obstacles clear",
                   "where bubbles may not be: an image over the whole table, white on obstacles",
                   {{"action", 'w'}, {"path", 'P'}}, {}, print_obstacles),
+        operation("light new", "light new [X Y] [--colour RRGGBB-as-number] [--intensity I]",
+                  "a bubble of light (white and full by default), its S centred at (X, Y)",
+                  {{"x", 'N'}, {"y", 'N'}}, {"colour", "intensity"}),
+        operation("light set", "light set ID [--colour RRGGBB-as-number] [--intensity I]",
+                  "another colour or intensity (0 to 1) for the light bubble ID shows",
+                  {{"id", 'i'}}, {"colour", "intensity"}),
         operation("raise", "raise ID", "to the front", {{"id", 'i'}}),
         operation("lower", "lower ID", "to the back", {{"id", 'i'}}),
         operation("mesh", "mesh ID",
@@ -294,7 +300,10 @@ bool parse_args(const Command& c, const std::vector<std::string>& words, Args& a
         json doc = {{"op", c.name}};
         size_t next = 1;
         for (const auto& [key, kind] : c.positional) {
-            if ((kind == 'N' || kind == 'P') && next >= words.size()) break; // optional on
+            // Optional from here on; --named options may follow instead.
+            if ((kind == 'N' || kind == 'P') &&
+                (next >= words.size() || words[next].rfind("--", 0) == 0))
+                break;
             if (next >= words.size())
                 return error = std::string("usage: bubblectl ") + c.synopsis, false;
             if (kind == 'I') { // one or more ids, to the end
@@ -380,6 +389,14 @@ int main(int argc, char** argv) {
             words.push_back(a);
         }
     }
+    // Commands of two words ("light new"): the two become one.
+    if (words.size() >= 2)
+        for (const auto& c : commands())
+            if (c.name == words[0] + " " + words[1]) {
+                words[0] = c.name;
+                words.erase(words.begin() + 1);
+                break;
+            }
     if (help) {
         // bubblectl COMMAND --help: that command alone; otherwise every command.
         for (const auto& c : commands())

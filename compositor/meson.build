@@ -40,6 +40,7 @@ layout_dep = declare_dependency(link_with : [layout_lib, warp_lib],
 
 compositor_sources = files(
   'bubble/bubble.cpp',
+  'bubble/light.cpp',
   'control/control_server.cpp',
   'ops/annotations.cpp',
   'ops/operations.cpp',

@@ -2,6 +2,7 @@
 
 #include "layout/table_layout.hpp"
 
+#include "bubble/light.hpp"
 #include "control/control_server.hpp"
 #include "input/seat.hpp"
 #include "output/output.hpp"
@@ -37,6 +38,7 @@ Server::~Server() {
     bubbles_.clear();
     cut_.clear();
     annotations_.clear();
+    lights_.clear(); // after every bubble that showed one
     seat.reset();
     outputs.clear();
     new_output_.disconnect();
@@ -187,7 +189,8 @@ void Server::save_layout_soon() {
 void Server::save_layout() {
     std::vector<SavedBubble> out;
     const auto keep = [&](const Bubble& b, bool in_cut_buffer) {
-        if (!b.has_warp()) return;
+        // Lights have no app that comes back; they are not saved (yet).
+        if (!b.has_warp() || !b.content().keeps_without_bubble()) return;
         const warp::BubbleGeometry& g = b.geometry();
         SavedBubble s;
         s.app_id = b.content().app_id();
@@ -377,7 +380,7 @@ warp::Rect Server::table_box() const {
     return {double(box.x), double(box.y), double(box.x + box.width), double(box.y + box.height)};
 }
 
-Bubble* Server::add_bubble(Content& content) {
+Bubble* Server::add_bubble(Content& content, bool restore_saved) {
     const wlr_box geo = content.geometry();
     warp::WarpParams params;
     params.V_delta = config.V_delta;
@@ -385,7 +388,7 @@ Bubble* Server::add_bubble(Content& content) {
     if (!bubble->update_size(geo.width, geo.height))
         wlr_log(WLR_INFO, "bubble %u: waits for a usable size (now %dx%d)", bubble->id(), geo.width,
                 geo.height);
-    const SavedBubble* saved = restore(*bubble);
+    const SavedBubble* saved = restore_saved ? restore(*bubble) : nullptr;
     if (!saved) place(*bubble);
     Bubble* b = bubble.get();
     bubbles_.push_back(std::move(bubble));
@@ -470,6 +473,23 @@ Content* Server::take_hidden_content() {
     Content* c = hidden_.front();
     hidden_.erase(hidden_.begin());
     return c;
+}
+
+Bubble* Server::add_light(uint32_t rgb, double intensity) {
+    lights_.push_back(std::make_unique<Light>(*this, next_light_++, rgb, intensity));
+    Light& light = *lights_.back();
+    Bubble* b = add_bubble(light, false);
+    if (!b || !b->has_warp()) {
+        remove_light(light);
+        return nullptr;
+    }
+    return b;
+}
+
+void Server::remove_light(Light& light) {
+    remove_bubbles_of(light);
+    // The light may be the caller (Light::close): nothing of it is touched after this.
+    std::erase_if(lights_, [&](const auto& l) { return l.get() == &light; });
 }
 
 void Server::remove_bubbles_of(const Content& content) {

@@ -29,6 +29,7 @@ class XwaylandShell;
 class LayerShell;
 class ControlServer;
 class TableLayout;
+class Light;
 
 class Server {
 public:
@@ -58,7 +59,7 @@ public:
     // Bubbles
     // A bubble for the content; null when a saved layout puts it straight into the cut
     // buffer.
-    Bubble* add_bubble(Content& content);
+    Bubble* add_bubble(Content& content, bool restore_saved = true);
     void remove_bubbles_of(const Content& content);
     // A second bubble showing the same content, above the original.
     Bubble* clone_bubble(const Bubble& original);
@@ -72,6 +73,10 @@ public:
     // The cut buffer: bubbles taken off the table, their content kept alive and hidden.
     void cut_bubble(Bubble& bubble, bool first);
     const std::vector<std::unique_ptr<Bubble>>& cut_buffer() const { return cut_; }
+    // Lights: contents of their own, owned here. A new light gets a bubble (null when the
+    // bubble cannot be made); removing one takes its bubbles off the table.
+    Bubble* add_light(uint32_t rgb, double intensity);
+    void remove_light(Light& light);
     // The annotations of a content (made on first use), or null when it has none.
     Annotations& annotations_of(const Content& content);
     Annotations* find_annotations(const Content& content) const;
@@ -135,6 +140,8 @@ private:
     std::vector<std::unique_ptr<Bubble>> bubbles_; // back to front
     std::vector<std::unique_ptr<Bubble>> cut_;     // not drawn; pasted as clones
     std::vector<Content*> hidden_;
+    std::vector<std::unique_ptr<Light>> lights_;
+    uint32_t next_light_ = 1;
     std::map<const Content*, std::unique_ptr<Annotations>> annotations_;
     // Saved layouts: of the bubbles on the table, and of apps that are gone for now.
     LayoutStore layout_store_;

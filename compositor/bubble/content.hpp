@@ -1,5 +1,5 @@
-// What a bubble shows: an xdg toplevel or an Xwayland window (later also lights and
-// remote desktops). The bubble code talks to every kind of content through this interface,
+// What a bubble shows: an xdg toplevel, an Xwayland window or a light (later also remote
+// desktops). The bubble code talks to every kind of content through this interface,
 // so moving, drawing and input are written once.
 #pragma once
 
@@ -35,6 +35,14 @@ public:
     virtual void close() = 0;
     // Tells the client the size the bubble gives it (0 lets it choose).
     virtual void configure(int width, int height) = 0;
+    // Content drawn from its own pixels rather than from client surfaces (a light), made in
+    // prepare(), which runs before each frame is rendered; null for clients' windows.
+    virtual wlr_texture* own_texture() const { return nullptr; }
+    virtual bool opaque() const { return false; }
+    virtual void prepare(wlr_renderer*) {}
+    // Whether the content is worth keeping, hidden, without a bubble (a client is: it holds
+    // its user's work; a light is not).
+    virtual bool keeps_without_bubble() const { return true; }
     // The client whose surfaces these are, to match seat requests.
     wl_client* client() const {
         wlr_surface* s = surface();

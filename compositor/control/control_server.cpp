@@ -359,6 +359,12 @@ private:
 
 constexpr double degrees = 3.14159265358979323846 / 180;
 
+// A colour sent as a JSON number: 0xRRGGBB.
+bool whole_colour(double c) {
+    return c >= 0 && c <= double(0xffffff) && c == std::floor(c);
+}
+constexpr const char* colour_error = "a colour is 0xRRGGBB as a whole number, at most 16777215";
+
 } // namespace
 
 bool ControlServer::run_json(const std::string& request, std::string& out, uint32_t& code) {
@@ -463,6 +469,32 @@ bool ControlServer::run_json(const std::string& request, std::string& out, uint3
                       .dump();
             return true;
         }
+    } else if (op == "light new") {
+        std::optional<warp::Vec2> at;
+        if (doc.contains("x") || doc.contains("y")) at = warp::Vec2(a.number("x"), a.number("y"));
+        const double colour = a.number("colour", double(0xffffff));
+        const double intensity = a.number("intensity", 1.0);
+        if (a.error().empty() && !whole_colour(colour)) {
+            out = colour_error;
+            return false;
+        }
+        uint32_t made = 0;
+        run([&] { return ops.light_new(static_cast<uint32_t>(colour), intensity, at, made); });
+        if (!error) id = made;
+    } else if (op == "light set") {
+        id = a.id();
+        std::optional<uint32_t> rgb;
+        std::optional<double> intensity;
+        if (doc.contains("colour")) {
+            const double colour = a.number("colour");
+            if (a.error().empty() && !whole_colour(colour)) {
+                out = colour_error;
+                return false;
+            }
+            rgb = static_cast<uint32_t>(colour);
+        }
+        if (doc.contains("intensity")) intensity = a.number("intensity");
+        run([&] { return ops.light_set(id, rgb, intensity); });
     } else if (op == "raise") {
         id = a.id();
         run([&] { return ops.raise(id); });

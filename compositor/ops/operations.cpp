@@ -1,6 +1,7 @@
 #include "operations.hpp"
 
 #include "compositor/bubble/bubble.hpp"
+#include "compositor/bubble/light.hpp"
 #include "compositor/layout/table_layout.hpp"
 #include "compositor/server.hpp"
 
@@ -298,7 +299,7 @@ OpError Operations::remove(const std::vector<uint32_t>& ids) {
         Content& content = b->content();
         const bool last = server_.bubbles_showing(content) == 1;
         server_.remove_bubble(*b);
-        if (last && server_.config.close_with_last_bubble)
+        if (last && (server_.config.close_with_last_bubble || !content.keeps_without_bubble()))
             content.close();
         else if (last)
             server_.hide_content(content);
@@ -329,6 +330,41 @@ OpError Operations::paste(const std::optional<warp::Vec2>& at, std::vector<uint3
         if (copy->has_warp()) move(copy->id(), centre(*copy) + shift);
     }
     return std::nullopt;
+}
+
+namespace {
+
+OpError check_light(std::optional<uint32_t> rgb, std::optional<double> intensity) {
+    if (rgb && *rgb > 0xffffff) return "a colour is 0xRRGGBB, at most 16777215";
+    if (intensity && !(std::isfinite(*intensity) && *intensity >= 0 && *intensity <= 1))
+        return "an intensity is a number from 0 to 1";
+    return std::nullopt;
+}
+
+} // namespace
+
+OpError Operations::light_new(uint32_t rgb, double intensity, const std::optional<warp::Vec2>& at,
+                              uint32_t& new_id) {
+    if (OpError e = check_light(rgb, intensity)) return e;
+    if (at && !finite(*at)) return "the place must be finite numbers";
+    Bubble* b = server_.add_light(rgb, intensity);
+    if (!b) return "a light could not be made";
+    new_id = b->id();
+    if (at) move(new_id, *at);
+    return std::nullopt;
+}
+
+OpError Operations::light_set(uint32_t id, std::optional<uint32_t> rgb,
+                              std::optional<double> intensity) {
+    return on(id, [&](Bubble& b) -> OpError {
+        auto* light = dynamic_cast<Light*>(&b.content());
+        if (!light) return "bubble " + std::to_string(id) + " shows no light";
+        if (OpError e = check_light(rgb, intensity)) return e;
+        light->set(rgb.value_or(light->rgb()), intensity.value_or(light->intensity()));
+        for (const auto& other : server_.bubbles())
+            if (&other->content() == light) server_.damage_bubble(*other);
+        return std::nullopt;
+    });
 }
 
 OpError Operations::cycle(uint32_t id) {
@@ -413,14 +449,20 @@ OpError Operations::instantiate(const warp::Polygon& curve, uint32_t& new_id) {
         if (!finite(p)) return "the curve's points must be finite numbers";
     auto traced = warp::Shape::make(curve);
     if (!traced) return "the curve is refused: " + traced.error().message;
+    // The next unassigned content, else a light (paper 6.3).
+    Bubble* b = nullptr;
     Content* content = server_.take_hidden_content();
-    if (!content)
-        return "no unassigned content to show (delete a bubble with last-bubble hide first)";
-    Bubble* b = server_.add_bubble(*content);
-    if (!b->has_warp()) {
-        server_.remove_bubble(*b);
-        server_.hide_content(*content);
-        return "the content has no size yet";
+    if (content) {
+        b = server_.add_bubble(*content, false);
+        if (!b->has_warp()) {
+            server_.remove_bubble(*b);
+            server_.hide_content(*content);
+            return "the content has no size yet";
+        }
+    } else {
+        b = server_.add_light(0xffffff, 1.0);
+        if (!b) return "a light could not be made";
+        content = &b->content();
     }
     new_id = b->id();
     // The content fills R: scaled so that it covers the enlarged box, centred on it.

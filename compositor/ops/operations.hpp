@@ -77,6 +77,13 @@ public:
     // at `at` (default: where it was cut); may be done any number of times.
     OpError paste(const std::optional<warp::Vec2>& at, std::vector<uint32_t>& new_ids);
 
+    // A light bubble (paper 4.2): colour 0xRRGGBB, intensity 0 to 1, its S centred at `at`
+    // (default: where there is most room).
+    OpError light_new(uint32_t rgb, double intensity, const std::optional<warp::Vec2>& at,
+                      uint32_t& new_id);
+    // Another colour or intensity for the light a bubble shows (and every bubble of it).
+    OpError light_set(uint32_t id, std::optional<uint32_t> rgb, std::optional<double> intensity);
+
     // 6.4 application interface
     // The bubble shows the next content on the table (in stacking order) instead of its own.
     OpError cycle(uint32_t id);

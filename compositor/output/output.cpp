@@ -127,7 +127,8 @@ void Output::draw_bubbles(const pixman_region32_t& damage) {
             static_cast<unsigned>(std::max(0, mesh.bounds.x1 - mesh.bounds.x0)),
             static_cast<unsigned>(std::max(0, mesh.bounds.y1 - mesh.bounds.y0)));
         pixman_region32_subtract(&clips[k], &clips[k], &hidden);
-        if (covers_its_content(bubble, bubble.content().surface())) {
+        const bool own_opaque = bubble.content().own_texture() && bubble.content().opaque();
+        if (own_opaque || covers_its_content(bubble, bubble.content().surface())) {
             for (const render::PixelBox& solid : {p.solid, p.inscribed})
                 if (!solid.empty())
                     pixman_region32_union_rect(&hidden, &hidden, solid.x0, solid.y0,
@@ -145,6 +146,11 @@ void Output::draw_bubbles(const pixman_region32_t& damage) {
                 textures_.push_back({tex, x, y, double(s->current.width), double(s->current.height),
                                      surface_is_opaque(s, tex)});
             });
+            if (wlr_texture* own = bubbles[k]->content().own_texture()) {
+                const auto& g = bubbles[k]->geometry();
+                textures_.push_back(
+                    {own, 0, 0, g.content_w, g.content_h, bubbles[k]->content().opaque()});
+            }
             // Annotations lie over the client's surfaces, in the content's own frame.
             if (Annotations* notes = server_.find_annotations(bubbles[k]->content())) {
                 const auto& g = bubbles[k]->geometry();
@@ -180,7 +186,8 @@ void Output::render() {
         server_.frame_done(*this, now);
         return;
     }
-    // Annotation layers are (re)made before rendering starts.
+    // Annotation layers and contents' own pixels are (re)made before rendering starts.
+    for (const auto& bubble : server_.bubbles()) bubble->content().prepare(server_.renderer);
     for (const auto& bubble : server_.bubbles())
         if (Annotations* notes = server_.find_annotations(bubble->content());
             notes && bubble->has_warp())

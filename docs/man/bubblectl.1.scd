@@ -109,6 +109,16 @@ shape that would intersect itself or leave R) changes nothing.
 	whole table, white (bright) on obstacles, black on free surface. Bubbles on an obstacle
 	leave it; a new file replaces the last. *clear* removes them.
 
+*light new* [_x_ _y_] [*--colour* _rgb_] [*--intensity* _i_]
+	A bubble of light: plain colour _rgb_ (0xRRGGBB written as a decimal number; white by
+	default) at intensity _i_ (0 to 1; 1 by default), its S centred at (_x_, _y_) or where
+	there is most room. Shaped, moved, cloned and laid out like any bubble; deleted, it
+	goes out. A traced curve (*instantiate*) with no unassigned content makes one too.
+
+*light set* _id_ [*--colour* _rgb_] [*--intensity* _i_]
+	Another colour or intensity for the light that bubble _id_ shows (every bubble of it
+	changes).
+
 *raise* _id_, *lower* _id_
 	To the front or the back of the stack.
 
@@ -135,7 +145,8 @@ shape that would intersect itself or leave R) changes nothing.
 	A new bubble from a closed curve traced on the table (a JSON array of [_x_, _y_]
 	points in table coordinates): S is the curve, R its bounding box enlarged by a tenth
 	on every side, filled by the next unassigned content (a client kept running after
-	its last bubble was deleted, see *last-bubble* in *bubbles*(5)).
+	its last bubble was deleted, see *last-bubble* in *bubbles*(5)), or, when there is
+	none, by a white light.
 
 *cycle* _id_
 	The bubble shows the next content on the table (in stacking order) instead of its

@@ -1,5 +1,7 @@
 #include "harness.hpp"
 
+#include <cstdio>
+
 #include <cairo.h>
 
 #include <cmath>
@@ -163,6 +165,13 @@ Session::Session(const std::string& config_text, const std::vector<std::string>&
             break;
         }
         sleep_for(0.02);
+    }
+    if (wayland_display.empty()) {
+        // Said here, so that a test that fails for it says why.
+        const std::optional<int> status = compositor_->wait(0);
+        std::fprintf(stderr, "harness: bubbles did not start: %s\n",
+                     status ? ("exited with status " + std::to_string(*status)).c_str()
+                            : "no WAYLAND_DISPLAY after 15 s");
     }
 }
 

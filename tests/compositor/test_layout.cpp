@@ -93,6 +93,10 @@ json entry(const json& list, uint32_t id) {
 }
 
 uint32_t start_foot(Session& s, const std::string& app) {
+    if (!s.started()) {
+        ADD_FAILURE() << "the compositor did not start: " << s.compositor().err();
+        return 0;
+    }
     s.spawn("foot --app-id=" + app + " sh -c 'echo " + app + "; exec sleep 600'");
     const auto b = s.wait_bubble(app, 30);
     return b ? (*b)["id"].get<uint32_t>() : 0;

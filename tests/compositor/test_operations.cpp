@@ -71,7 +71,7 @@ TEST(Operations, AFreeformEditMovesTheOutlineAsEquation5Says) {
         << "the dragged point follows the drag";
     EXPECT_NEAR(bottom_after, bottom_before, 1.0) << "the far side stays";
     EXPECT_NE(after["outline"], f.before["outline"]);
-    EXPECT_TRUE(f.s.settled_screenshot("op-edit", 3));
+    EXPECT_TRUE(f.s.settled_screenshot("op-edit"));
     // A drag that would fold S onto itself, or out of R, is refused and changes nothing.
     std::ostringstream fold;
     fold << "edit " << f.id << " " << L0.first << " " << L0.second << " " << L0.first << " "
@@ -178,7 +178,7 @@ TEST(Operations, MoveRotateAndScaleThePoseAndInputFollows) {
     ASSERT_TRUE(got) << "no motion reached the client";
     EXPECT_NEAR(got->first, (*predicted)["x"].get<double>(), 0.02);
     EXPECT_NEAR(got->second, (*predicted)["y"].get<double>(), 0.02);
-    EXPECT_TRUE(s.settled_screenshot("op-rotate-scale", 3));
+    EXPECT_TRUE(s.settled_screenshot("op-rotate-scale"));
 }
 
 TEST(Operations, FocusChangeSlidesTheContentUnderS) {
@@ -211,7 +211,7 @@ TEST(Operations, RectangleAlignmentMovesTheContentUnderAFixedS) {
                                                f.before["shape_table"][k][1].get<double>()));
     EXPECT_LT(worst, 0.5) << "S moved on the table";
     EXPECT_NE(after["outline"], f.before["outline"]);
-    EXPECT_TRUE(f.s.settled_screenshot("op-align", 3));
+    EXPECT_TRUE(f.s.settled_screenshot("op-align"));
     EXPECT_EQ(ctl(f.s, "align " + f.sid() + " --zoom 0").status, 1);
     EXPECT_EQ(ctl(f.s, "align " + f.sid() + " --spin 3").status, 1);
     EXPECT_EQ(bubble(f.s, f.id)["shape"], after["shape"]);
@@ -257,7 +257,7 @@ TEST(Operations, ACloneShowsTheSamePixelsAndTakesInputForTheSameClient) {
     const Point oc = centroid_table(o), cc = centroid_table(c);
     EXPECT_NEAR(cc.first, 1300, 0.5);
     EXPECT_NEAR(cc.second, 650, 0.5);
-    const auto img = s.settled_screenshot("op-clone", 3);
+    const auto img = s.settled_screenshot("op-clone");
     ASSERT_TRUE(img);
     int same = 0, total = 0;
     for (int dy = -60; dy <= 60; dy += 4)
@@ -343,7 +343,7 @@ TEST(Operations, ThreePastesOfACutBubbleGiveThreeBubblesOfItsContent) {
     ASSERT_EQ(l.size(), 3u);
     for (const auto& p : l) EXPECT_EQ(p["app_id"], "pasted");
     // All three show the terminal's text in their S, pixel for pixel.
-    const auto img = s.settled_screenshot("op-paste", 3);
+    const auto img = s.settled_screenshot("op-paste");
     ASSERT_TRUE(img);
     int same = 0, total = 0;
     for (int dy = -100; dy <= 100; dy += 3)
@@ -377,7 +377,7 @@ TEST(Operations, SwapAndCycleGiveBubblesOtherContents) {
     EXPECT_EQ(first["pose"], (*a)["pose"]) << "each bubble keeps its place";
     EXPECT_EQ(first["content"]["width"], (*b)["content"]["width"])
         << "the geometry follows the new content";
-    EXPECT_TRUE(s.settled_screenshot("op-swap", 3));
+    EXPECT_TRUE(s.settled_screenshot("op-swap"));
     EXPECT_EQ(ctl(s, "swap " + ia + " " + ia).status, 1);
     EXPECT_EQ(ctl(s, "swap " + ia).status, 1);
     // Cycling the first bubble shows the next content on the table: foot again.
@@ -415,7 +415,7 @@ TEST(Operations, AnAnnotationDrawnOnOneBubbleAppearsWarpedOnItsClone) {
         ctl(s, "annotate " + id + " " + stroke + " --width 8 --colour 0x00ff00");
     ASSERT_EQ(drawn.status, 0) << drawn.err;
     EXPECT_EQ(bubble(s, (*b)["id"].get<uint32_t>())["annotations"], 1);
-    auto img = s.settled_screenshot("op-annotate", 3);
+    auto img = s.settled_screenshot("op-annotate");
     ASSERT_TRUE(img);
     // In S the warp is the identity: the stroke is where it was drawn, on both bubbles.
     EXPECT_EQ(img->at(480, 540), 0x00ff00u);
@@ -434,7 +434,7 @@ TEST(Operations, AnAnnotationDrawnOnOneBubbleAppearsWarpedOnItsClone) {
     EXPECT_EQ(ctl(s, "annotate " + id + " " + s.runtime_dir + "/off.json").status, 1)
         << "a stroke off the bubble";
     ASSERT_EQ(ctl(s, "clear-annotations " + id).status, 0);
-    img = s.settled_screenshot("op-annotate-cleared", 3);
+    img = s.settled_screenshot("op-annotate-cleared");
     ASSERT_TRUE(img);
     EXPECT_NE(img->at(480, 540), 0x00ff00u);
     EXPECT_NE(img->at(1440, 540), 0x00ff00u);
@@ -506,7 +506,13 @@ TEST(Operations, ATracedCurveBecomesABubbleOfAnUnassignedContent) {
         }
         out << "]";
     }
-    EXPECT_EQ(ctl(s, "instantiate " + curve).status, 1) << "no unassigned content yet";
+    // No unassigned content yet: the traced bubble is a light (paper 6.3), and deleted it
+    // goes out rather than waiting hidden.
+    const CommandResult light = ctl(s, "--json instantiate " + curve);
+    ASSERT_EQ(light.status, 0) << light.err;
+    EXPECT_EQ(json::parse(light.out)["kind"], "light");
+    ASSERT_EQ(
+        ctl(s, "delete " + std::to_string(json::parse(light.out)["id"].get<uint32_t>())).status, 0);
     s.spawn("foot --app-id=traced sh -c 'i=0; while [ $i -lt 40 ]; do i=$((i+1)); echo traced line "
             "$i; done; exec "
             "sleep 600'");
@@ -529,8 +535,10 @@ TEST(Operations, ATracedCurveBecomesABubbleOfAnUnassignedContent) {
         worst = std::max(worst, std::abs(std::hypot(dx, dy) - 1) * 140);
     }
     EXPECT_LT(worst, 2.0) << "S is not the traced curve";
-    EXPECT_TRUE(s.settled_screenshot("op-instantiate", 3));
-    EXPECT_EQ(ctl(s, "instantiate " + curve).status, 1) << "the only unassigned content is taken";
+    EXPECT_TRUE(s.settled_screenshot("op-instantiate"));
+    const CommandResult again = ctl(s, "--json instantiate " + curve);
+    ASSERT_EQ(again.status, 0) << again.err;
+    EXPECT_EQ(json::parse(again.out)["kind"], "light") << "the only unassigned content is taken";
 }
 
 TEST(Operations, EveryOperationRefusesAnUnknownBubble) {
@@ -551,4 +559,59 @@ TEST(Operations, EveryOperationRefusesAnUnknownBubble) {
 }
 
 } // namespace
+} // namespace bubbles::test
+
+namespace bubbles::test {
+
+// Paper 4.2: a bubble of light, shaped and moved like any other; its colour and intensity
+// can be changed; bad values are refused.
+TEST(Operations, ALightBubbleShowsItsColourAndIntensity) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    const CommandResult made = ctl(s, "--json light new 700 500 --colour 16764006 --intensity 0.8");
+    ASSERT_EQ(made.status, 0) << made.err;
+    const json light = json::parse(made.out);
+    EXPECT_EQ(light["kind"], "light");
+    const std::string id = std::to_string(light["id"].get<uint32_t>());
+    const Point centre = centroid_table(light);
+    EXPECT_NEAR(centre.first, 700, 1);
+    EXPECT_NEAR(centre.second, 500, 1);
+    const auto channel = [](uint32_t rgb, int shift) { return int((rgb >> shift) & 0xff); };
+    const auto expect_colour = [&](const Image& shot, uint32_t rgb, const char* what) {
+        const uint32_t got = shot.at(int(centre.first), int(centre.second));
+        for (int shift : {16, 8, 0})
+            EXPECT_NEAR(channel(got, shift), channel(rgb, shift), 2) << what << std::hex << got;
+    };
+    auto shot = s.settled_screenshot("op-light");
+    ASSERT_TRUE(shot);
+    expect_colour(*shot, 0xcca352, "0xffcc66 at 0.8: "); // 255·0.8, 204·0.8, 102·0.8
+    // Outside its outline the table shows.
+    const auto outline = polygon_of(light["outline"]);
+    EXPECT_FALSE(polygon_contains(outline, centre.first + 400, centre.second));
+    EXPECT_EQ(shot->at(int(centre.first) + 400, int(centre.second)), 0x202830u);
+
+    ASSERT_EQ(ctl(s, "light set " + id + " --colour 255 --intensity 1").status, 0);
+    shot = s.settled_screenshot("op-light-blue");
+    ASSERT_TRUE(shot);
+    expect_colour(*shot, 0x0000ff, "set to blue: ");
+
+    // Refused, and nothing changes.
+    EXPECT_EQ(ctl(s, "light new --colour 16777216").status, 1);
+    EXPECT_EQ(ctl(s, "light new --intensity 2").status, 1);
+    EXPECT_EQ(ctl(s, "light set " + id + " --intensity -1").status, 1);
+    EXPECT_EQ(ctl(s, "light set 999 --intensity 1").status, 1);
+    EXPECT_EQ(s.list().size(), 1u);
+    s.spawn("foot --app-id=notlight sh -c 'exec sleep 600'");
+    const auto foot = s.wait_bubble("notlight");
+    ASSERT_TRUE(foot);
+    EXPECT_EQ(
+        ctl(s, "light set " + std::to_string((*foot)["id"].get<uint32_t>()) + " --intensity 1")
+            .status,
+        1);
+    // Deleted, it goes out.
+    ASSERT_EQ(ctl(s, "delete " + id).status, 0);
+    EXPECT_EQ(s.list().size(), 1u);
+    EXPECT_TRUE(s.compositor().alive());
+}
+
 } // namespace bubbles::test
