@@ -428,6 +428,10 @@ bool ControlServer::run_json(const std::string& request, std::string& out, uint3
         id = a.id();
         const double f = a.number("factor");
         run([&] { return ops.scale(id, f); });
+    } else if (op == "aspect") {
+        id = a.id();
+        const double ratio = a.number("ratio");
+        run([&] { return ops.aspect(id, ratio); });
     } else if (op == "push") {
         id = a.id();
         const warp::Vec2 v(a.number("vx"), a.number("vy"));

@@ -183,6 +183,22 @@ OpError layout_off(const Server& server) {
 
 } // namespace
 
+OpError Operations::aspect(uint32_t id, double ratio) {
+    return on(id, [&](Bubble& b) -> OpError {
+        if (!(std::isfinite(ratio) && ratio >= 0.1 && ratio <= 10))
+            return "an aspect ratio is a number from 0.1 to 10";
+        if (!b.content().surface())
+            return "bubble " + std::to_string(id) + " has no window to reshape";
+        const wlr_box geo = b.content().geometry();
+        const double area = double(geo.width) * geo.height;
+        const int w = static_cast<int>(std::lround(std::sqrt(area * ratio)));
+        const int h = static_cast<int>(std::lround(std::sqrt(area / ratio)));
+        if (w < 16 || h < 16) return "the window would be too small";
+        b.content().configure(w, h);
+        return std::nullopt;
+    });
+}
+
 OpError Operations::push(uint32_t id, const warp::Vec2& velocity) {
     return on(id, [&](Bubble& b) -> OpError {
         if (!finite(velocity)) return "the velocity must be finite numbers";

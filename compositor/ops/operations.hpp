@@ -45,6 +45,9 @@ public:
     OpError rotate(uint32_t id, double degrees);
     // Scales the bubble by the factor around the centre of S (the result stays in 0.1–10).
     OpError scale(uint32_t id, double factor);
+    // Changes the bubble's aspect ratio (width / height) keeping its area: the client is
+    // asked for a window of that shape, and the bubble follows when it commits one.
+    OpError aspect(uint32_t id, double ratio);
     // Hands the bubble a velocity (table pixels per second) in the layout engine.
     OpError push(uint32_t id, const warp::Vec2& velocity);
     // Elastic bonds between the bubbles (two at least, all on the table); each leaves the

@@ -89,6 +89,11 @@ shape that would intersect itself or leave R) changes nothing.
 *rotate* _id_ _degrees_, *scale* _id_ _factor_
 	Turn or scale the bubble around the centre of S (the scale stays within 0.1 to 10).
 
+*aspect* _id_ _ratio_
+	Changes the bubble's aspect ratio (width / height, 0.1 to 10) keeping its area: the
+	client is asked for a window of that shape (as a resize would), and the bubble, its
+	focus shape scaled with it, follows when the client draws one.
+
 *push* _id_ _vx_ _vy_
 	Hands the bubble a velocity of (_vx_, _vy_) table pixels a second (at most 3000); it
 	glides, slows down, and stops at obstacles, other bubbles and the table's edge.

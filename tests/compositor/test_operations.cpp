@@ -615,3 +615,35 @@ TEST(Operations, ALightBubbleShowsItsColourAndIntensity) {
 }
 
 } // namespace bubbles::test
+
+namespace bubbles::test {
+
+// Paper 6.2: changing a bubble's aspect ratio asks its client for a window of that shape.
+TEST(Operations, AspectGivesTheWindowAnotherShapeAndTheBubbleFollows) {
+    Fixture f("aspect");
+    ASSERT_NE(f.id, 0u) << f.s.compositor().err();
+    const double w0 = f.before["content"]["width"].get<double>();
+    const double h0 = f.before["content"]["height"].get<double>();
+    ASSERT_EQ(ctl(f.s, "aspect " + f.sid() + " 2").status, 0);
+    const auto wide = f.s.wait_list([&](const json& l) {
+        for (const auto& b : l)
+            if (b["id"] == f.id && b["content"].is_object())
+                return b["content"]["width"].get<double>() / b["content"]["height"].get<double>() >
+                       1.8;
+        return false;
+    });
+    ASSERT_TRUE(wide) << "the client did not take the new shape";
+    for (const auto& b : *wide)
+        if (b["id"] == f.id) {
+            const double w = b["content"]["width"].get<double>(),
+                         h = b["content"]["height"].get<double>();
+            EXPECT_NEAR(w / h, 2, 0.2); // foot rounds to whole character cells
+            EXPECT_NEAR(w * h, w0 * h0, 0.1 * w0 * h0);
+            EXPECT_TRUE(b["outline"].is_array());
+        }
+    EXPECT_EQ(ctl(f.s, "aspect " + f.sid() + " 0").status, 1);
+    EXPECT_EQ(ctl(f.s, "aspect " + f.sid() + " 50").status, 1);
+    EXPECT_EQ(ctl(f.s, "aspect 999 2").status, 1);
+}
+
+} // namespace bubbles::test
