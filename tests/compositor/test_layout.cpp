@@ -184,6 +184,7 @@ TEST(Layout, APushedBubbleStopsAtTheTableEdge) {
     for (const auto& [x, y] : points) right = std::max(right, x);
     EXPECT_LE(right, 1921);
     EXPECT_GT(right, 1900); // it went all the way
+    EXPECT_TRUE(s.settled_screenshot("layout-pushed"));
 }
 
 TEST(Layout, GroupedBubblesGatherWithinTheirBondLength) {

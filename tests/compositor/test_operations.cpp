@@ -546,11 +546,33 @@ TEST(Operations, EveryOperationRefusesAnUnknownBubble) {
     ASSERT_TRUE(s.started()) << s.compositor().err();
     const std::string file = s.runtime_dir + "/s.json";
     std::ofstream(file) << "[[1,1],[5,1],[5,5]]";
-    for (const std::string& args : std::vector<std::string>{
-             "edit 999 1 2 3 4", "shape 999 " + file, "align 999 --dx 1", "focus 999 1 1",
-             "vdelta 999 1", "ddelta 999 10", "mode 999 distance", "move 999 5 5", "rotate 999 5",
-             "scale 999 2", "raise 999", "lower 999", "clone 999", "delete 999", "cut 999",
-             "cycle 999", "undo 999", "swap 999 998", "mesh 999"}) {
+    for (const std::string& args : std::vector<std::string>{"edit 999 1 2 3 4",
+                                                            "shape 999 " + file,
+                                                            "align 999 --dx 1",
+                                                            "focus 999 1 1",
+                                                            "vdelta 999 1",
+                                                            "ddelta 999 10",
+                                                            "mode 999 distance",
+                                                            "move 999 5 5",
+                                                            "rotate 999 5",
+                                                            "scale 999 2",
+                                                            "raise 999",
+                                                            "lower 999",
+                                                            "clone 999",
+                                                            "delete 999",
+                                                            "cut 999",
+                                                            "cycle 999",
+                                                            "undo 999",
+                                                            "swap 999 998",
+                                                            "mesh 999",
+                                                            "aspect 999 2",
+                                                            "push 999 1 1",
+                                                            "group 999 998",
+                                                            "ungroup 999",
+                                                            "pin 999 on",
+                                                            "light set 999 --intensity 1",
+                                                            "annotate 999 " + file,
+                                                            "clear-annotations 999"}) {
         const CommandResult r = ctl(s, args);
         EXPECT_EQ(r.status, 1) << args;
         EXPECT_NE(r.err.find("no bubble 999"), std::string::npos) << args << ": " << r.err;
@@ -641,6 +663,7 @@ TEST(Operations, AspectGivesTheWindowAnotherShapeAndTheBubbleFollows) {
             EXPECT_NEAR(w * h, w0 * h0, 0.1 * w0 * h0);
             EXPECT_TRUE(b["outline"].is_array());
         }
+    EXPECT_TRUE(f.s.settled_screenshot("op-aspect"));
     EXPECT_EQ(ctl(f.s, "aspect " + f.sid() + " 0").status, 1);
     EXPECT_EQ(ctl(f.s, "aspect " + f.sid() + " 50").status, 1);
     EXPECT_EQ(ctl(f.s, "aspect 999 2").status, 1);
