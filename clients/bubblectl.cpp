@@ -247,7 +247,7 @@ const std::vector<Command>& commands() {
                   {{"x", 'N'}, {"y", 'N'}}, {}, print_pasted),
         operation("instantiate", "instantiate FILE.json",
                   "a bubble from a closed curve traced on the table: [[x, y], ...], showing an "
-                  "unassigned content",
+                  "unassigned content, or a light",
                   {{"points", 'f'}}),
         operation("cycle", "cycle ID", "the bubble shows the next content on the table",
                   {{"id", 'i'}}),
