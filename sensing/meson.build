@@ -4,6 +4,7 @@ opencv_dep = dependency('opencv4', include_type : 'system')
 
 sensing_lib = static_library('bubbles-sensing',
   'obstacle_mask.cpp',
+  'surface_scanner.cpp',
   dependencies : [opencv_dep, eigen_dep],
   include_directories : include_directories('..'),
 )
@@ -13,3 +14,6 @@ sensing_dep = declare_dependency(
   dependencies : [opencv_dep, eigen_dep],
   include_directories : include_directories('..'),
 )
+
+bubbles_sense = executable('bubbles-sense', 'tools/bubbles_sense.cpp',
+  dependencies : [sensing_dep], install : true)

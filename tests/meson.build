@@ -29,6 +29,12 @@ layout_test_exe = executable('layout-tests',
   dependencies : [layout_dep, warp_dep, gtest_dep])
 test('layout', layout_test_exe, suite : 'layout', timeout : 300)
 
+# The surface scanner on camera images made with known clutter and shadows.
+sensing_test_exe = executable('sensing-tests', 'sensing/test_surface_scanner.cpp',
+  dependencies : [sensing_dep, gtest_dep])
+test('sensing', sensing_test_exe, suite : 'sensing',
+  env : ['BUBBLES_SENSE=' + bubbles_sense.full_path()], depends : [bubbles_sense])
+
 # The GLES2 painter's shaders, checked by the reference GLSL compiler: there is no GPU here.
 glslang = find_program('glslangValidator')
 foreach shader : ['mesh.vert', 'mesh.frag', 'mesh_external.frag']

@@ -1,0 +1,38 @@
+// The surface scanner of paper 5.1: the table, lit by a stripe pattern, is seen by the
+// camera; a Gabor filter tuned to the stripes' period and orientation answers strongly where
+// the stripes show undisturbed (flat, bright, even surface) and weakly where they do not
+// (clutter, dark or uneven surface, depth edges, shadows). A weak answer, eroded and
+// thresholded, marks surface not admissible for display.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+namespace bubbles::sensing {
+
+struct ScanParams {
+    double period = 8;      // the stripes' period in the image, pixels
+    double orientation = 0; // degrees; 0: the intensity varies along x (vertical stripes)
+    // The Gaussian envelope's width in periods: wider is steadier, narrower sharper.
+    double envelope = 0.6;
+    // Surface answering less than this fraction of the typical free surface's response is
+    // not admissible.
+    double threshold = 0.4;
+    int erosion = 2; // pixels by which the admissible area shrinks (obstacles grow)
+};
+
+class SurfaceScanner {
+public:
+    explicit SurfaceScanner(ScanParams params = {});
+    const ScanParams& params() const { return params_; }
+    // The Gabor response magnitude of a camera image (grey or colour, 8-bit or float),
+    // normalised so that typical free surface answers about 1; empty for an empty image.
+    cv::Mat1f response(const cv::Mat& image) const;
+    // Not admissible (255) where the response is weak, after erosion of the admissible area.
+    cv::Mat1b scan(const cv::Mat& image) const;
+
+private:
+    ScanParams params_;
+    cv::Mat1f even_, odd_; // the quadrature pair of Gabor kernels
+};
+
+} // namespace bubbles::sensing
