@@ -18,6 +18,11 @@ struct ScanParams {
     // not admissible.
     double threshold = 0.4;
     int erosion = 2; // pixels by which the admissible area shrinks (obstacles grow)
+    // Beyond the paper: surface whose stripes are shifted by more than this (radians) from
+    // the table's (a flat raised object, a book) is not admissible either, though its
+    // response is as strong as free surface's. 0 turns it off. Needs the camera image in
+    // table space (no perspective), as without a calibration.
+    double phase_threshold = 0;
 };
 
 class SurfaceScanner {
@@ -29,8 +34,17 @@ public:
     cv::Mat1f response(const cv::Mat& image) const;
     // Not admissible (255) where the response is weak, after erosion of the admissible area.
     cv::Mat1b scan(const cv::Mat& image) const;
+    // How far (radians, 0 to π) the stripes' phase is shifted from the table's, which is
+    // taken as the phase of most of the strongly answering surface.
+    cv::Mat1f phase_shift(const cv::Mat& image) const;
 
 private:
+    // The even and odd answers of a camera image; false for an empty image.
+    bool filter(const cv::Mat& image, cv::Mat1f& even, cv::Mat1f& odd) const;
+    cv::Mat1f normalised_magnitude(const cv::Mat1f& even, const cv::Mat1f& odd) const;
+    cv::Mat1f shift_of(const cv::Mat1f& even, const cv::Mat1f& odd,
+                       const cv::Mat1f& magnitude) const;
+
     ScanParams params_;
     cv::Mat1f even_, odd_; // the quadrature pair of Gabor kernels
 };

@@ -1,9 +1,10 @@
 // bubbles-sense: the sensing library for offline work and debugging.
 //   bubbles-sense scan --input IMAGE|VIDEO|DEVICE --period PX --orientation DEG
-//                      --out MASK.png [--debug-dir DIR]
+//                      --out MASK.png [--phase RAD] [--debug-dir DIR]
 // Without a calibration the camera image is taken as table space; the stripes' period and
 // orientation are in camera pixels and degrees (0: the intensity varies along x). The mask
-// is white where the surface is not admissible. Bad input: one line on stderr, exit 2.
+// is white where the surface is not admissible; with --phase, also where the stripes are
+// shifted by more than RAD (a flat raised object). Bad input: one line on stderr, exit 2.
 #include "sensing/surface_scanner.hpp"
 
 #include <cmath>
@@ -53,7 +54,7 @@ cv::Mat first_frame(const std::string& input, std::string& error) {
 int scan(const std::map<std::string, std::string>& options) {
     for (const auto& [key, value] : options)
         if (key != "--input" && key != "--period" && key != "--orientation" && key != "--out" &&
-            key != "--debug-dir")
+            key != "--debug-dir" && key != "--phase")
             return fail("scan does not know " + key);
     for (const char* required : {"--input", "--period", "--orientation", "--out"})
         if (!options.count(required)) return fail(std::string("scan needs ") + required);
@@ -64,12 +65,17 @@ int scan(const std::map<std::string, std::string>& options) {
     if (!number(options.at("--orientation"), orientation))
         return fail("--orientation wants a number of degrees, not '" + options.at("--orientation") +
                     "'");
+    double phase = 0;
+    if (options.count("--phase") &&
+        (!number(options.at("--phase"), phase) || phase < 0 || phase > CV_PI))
+        return fail("--phase wants radians from 0 to 3.14, not '" + options.at("--phase") + "'");
     std::string error;
     const cv::Mat frame = first_frame(options.at("--input"), error);
     if (frame.empty()) return fail(error);
     bubbles::sensing::ScanParams params;
     params.period = period;
     params.orientation = orientation;
+    params.phase_threshold = phase;
     const bubbles::sensing::SurfaceScanner scanner(params);
     const cv::Mat1b mask = scanner.scan(frame);
     try {
@@ -98,7 +104,7 @@ int scan(const std::map<std::string, std::string>& options) {
 int main(int argc, char** argv) {
     const std::string usage =
         "usage: bubbles-sense scan --input IMAGE|VIDEO|DEVICE --period PX --orientation DEG "
-        "--out MASK.png [--debug-dir DIR]";
+        "--out MASK.png [--phase RAD] [--debug-dir DIR]";
     if (argc < 2) return fail(usage);
     const std::string command = argv[1];
     if (command == "--help" || command == "-h") {

@@ -86,6 +86,33 @@ TEST(SurfaceScanner, TheFilterIsTunedToThePeriodAndOrientation) {
     EXPECT_GT(eroded, plain * 1.05);
 }
 
+TEST(SurfaceScanner, TheStripesPhaseFindsAFlatRaisedObject) {
+    // A book: flat, so its stripes are as strong as the table's, but raised, so they fall a
+    // quarter period further along (the projector sees it nearer than the table).
+    Scene s = make_scene(8);
+    const cv::Rect book(120, 150, 70, 60);
+    for (int y = book.y; y < book.y + book.height; ++y)
+        for (int x = book.x; x < book.x + book.width; ++x)
+            s.image(y, x) = static_cast<float>(0.5 + 0.35 * std::cos(2 * CV_PI * (x + 2) / 8));
+    const auto inner = [](cv::Rect r) {
+        return cv::Rect(r.x + 10, r.y + 10, r.width - 20, r.height - 20);
+    };
+    // By magnitude alone (the paper's filter) the book is free surface.
+    const cv::Mat1b plain = SurfaceScanner({8, 0}).scan(s.image);
+    EXPECT_LT(blocked_fraction(plain, inner(book)), 0.05);
+    // With the phase it is not.
+    ScanParams with_phase{8, 0};
+    with_phase.phase_threshold = 0.8;
+    const cv::Mat1b mask = SurfaceScanner(with_phase).scan(s.image);
+    EXPECT_GT(blocked_fraction(mask, inner(book)), 0.95);
+    const cv::Mat1f shift = SurfaceScanner(with_phase).phase_shift(s.image);
+    EXPECT_NEAR(cv::mean(shift(inner(book)))[0], CV_PI / 2, 0.2);
+    // Free surface stays free.
+    const cv::Rect free_patch(20, 170, 60, 50);
+    EXPECT_LT(blocked_fraction(mask, free_patch), 0.02);
+    EXPECT_LT(cv::mean(shift(free_patch))[0], 0.2);
+}
+
 TEST(SurfaceScanner, AnEmptyOrUniformImageGivesNoNonsense) {
     const SurfaceScanner scanner;
     EXPECT_TRUE(scanner.scan(cv::Mat1b()).empty());
@@ -132,7 +159,7 @@ TEST(BubblesSense, ScanWritesTheMaskAndTheDebugPictures) {
     const std::string input = (dir / "camera.png").string(), out = (dir / "mask.png").string();
     ASSERT_TRUE(cv::imwrite(input, camera));
     const SenseRun ok = sense("scan --input " + input + " --period 8 --orientation 0 --out " + out +
-                         " --debug-dir " + (dir / "debug").string());
+                              " --debug-dir " + (dir / "debug").string());
     ASSERT_EQ(ok.status, 0) << ok.err;
     const cv::Mat mask = cv::imread(out, cv::IMREAD_GRAYSCALE);
     ASSERT_EQ(mask.size(), camera.size());
@@ -146,6 +173,7 @@ TEST(BubblesSense, ScanWritesTheMaskAndTheDebugPictures) {
           "scan --input " + input + " --period one --orientation 0 --out " + out,
           "scan --input " + input + " --period 8 --out " + out,
           "scan --input " + input + " --period 8 --orientation 0 --out " + out + " --pariod 3",
+          "scan --input " + input + " --period 8 --orientation 0 --out " + out + " --phase 9",
           std::string("frobnicate"), std::string("")}) {
         const SenseRun bad = sense(args);
         EXPECT_EQ(bad.status, 2) << args;
