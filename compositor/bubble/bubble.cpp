@@ -54,6 +54,7 @@ bool Bubble::update_size(int width, int height) {
         return false;
     }
     geometry_.emplace(std::move(*g));
+    ++generation_; // even should the warp fail: the placement is new
     // The warping grid follows the window's size, about one vertex every 20 content pixels
     // up to the default 40×30: a small window with the full grid would spend its frame on
     // the set-up of triangles a few pixels large.
@@ -164,16 +165,19 @@ BubbleRegion Bubble::region_of_content(const warp::Vec2& surface_content) const 
     return geometry_->S.contains(p) ? BubbleRegion::focus : BubbleRegion::context;
 }
 
-warp::Polygon Bubble::outline_table() const {
-    warp::Polygon out;
-    if (!warp_) return out;
-    const warp::Similarity m = content_to_table();
-    for (const auto& p : warp_->mesh.outline()) out.push_back(m.apply(p));
-    return out;
+const warp::Polygon& Bubble::outline_table() const {
+    if (outline_generation_ == generation_) return outline_;
+    outline_.clear();
+    if (warp_) {
+        const warp::Similarity m = content_to_table();
+        for (const auto& p : warp_->mesh.outline()) outline_.push_back(m.apply(p));
+    }
+    outline_generation_ = generation_;
+    return outline_;
 }
 
 warp::Rect Bubble::table_bounds() const {
-    const warp::Polygon outline = outline_table();
+    const warp::Polygon& outline = outline_table();
     if (outline.empty()) return {};
     return warp::bounding_box(outline);
 }

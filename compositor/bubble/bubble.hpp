@@ -76,8 +76,9 @@ public:
     // None outside R.
     std::optional<warp::Vec2> table_point(const warp::Vec2& surface_content) const;
     BubbleRegion region_of_content(const warp::Vec2& surface_content) const;
-    // ∂C₂ in table coordinates.
-    warp::Polygon outline_table() const;
+    // ∂C₂ in table coordinates, kept until the warp or the pose changes (the pointer asks
+    // for it on every motion).
+    const warp::Polygon& outline_table() const;
     // The table box that the bubble covers (empty without a warp).
     warp::Rect table_bounds() const;
 
@@ -96,6 +97,8 @@ private:
     std::unique_ptr<warp::InverseLookup> inverse_;
     uint64_t generation_ = 0;
     std::optional<State> undo_;
+    mutable warp::Polygon outline_;
+    mutable std::optional<uint64_t> outline_generation_;
 };
 
 // The focus shape a new bubble of the given content size starts with.

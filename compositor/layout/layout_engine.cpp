@@ -408,8 +408,9 @@ void LayoutEngine::apply_escape(Body& b) {
             depth = (in - p).norm();
             away = (in - p) / depth;
         } else if (obstacles_) {
-            depth = obstacles_->depth(p);
-            if (depth > 0) away = obstacles_->escape(p);
+            const ObstacleField::WayOut w = obstacles_->way_out(p);
+            depth = w.depth;
+            away = w.direction;
         }
         if (depth <= 0) continue;
         ++inside;

@@ -67,17 +67,12 @@ Vec2 ObstacleField::nearest_boundary(const Vec2& p) const {
     return at;
 }
 
-double ObstacleField::depth(const Vec2& p) const {
-    if (!blocked(p)) return 0;
-    // On an obstacle's pixel, if only just: never less than a hair.
-    return std::max(0.25, (nearest_boundary(p) - p).norm());
-}
-
-Vec2 ObstacleField::escape(const Vec2& p) const {
-    if (!blocked(p)) return Vec2::Zero();
+ObstacleField::WayOut ObstacleField::way_out(const Vec2& p) const {
+    if (!blocked(p)) return {};
     const Vec2 d = nearest_boundary(p) - p;
     const double n = d.norm();
-    return n > 1e-9 ? Vec2(d / n) : Vec2(Vec2::Zero());
+    // On an obstacle's pixel, if only just: never less than a hair deep.
+    return {std::max(0.25, n), n > 1e-9 ? Vec2(d / n) : Vec2(Vec2::Zero())};
 }
 
 } // namespace bubbles::layout

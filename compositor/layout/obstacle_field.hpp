@@ -24,13 +24,21 @@ public:
 
     const std::vector<warp::Polygon>& contours() const { return contours_; }
     bool empty() const { return grown_.empty(); }
-    // Distance (table units) from the point to the nearest free surface: 0 off obstacles.
-    double depth(const warp::Vec2& table_point) const;
-    // The direction (unit, or zero on a ridge) in which the depth falls fastest.
-    warp::Vec2 escape(const warp::Vec2& table_point) const;
+    // Whether the point lies on a (grown) obstacle.
+    bool blocked(const warp::Vec2& table_point) const;
+    // Distance (table units) from a point to the nearest free surface (0 off obstacles),
+    // and the direction to it (unit, or zero exactly on a contour).
+    struct WayOut {
+        double depth = 0;
+        warp::Vec2 direction = warp::Vec2::Zero();
+    };
+    WayOut way_out(const warp::Vec2& table_point) const;
+    double depth(const warp::Vec2& table_point) const { return way_out(table_point).depth; }
+    warp::Vec2 escape(const warp::Vec2& table_point) const {
+        return way_out(table_point).direction;
+    }
 
 private:
-    bool blocked(const warp::Vec2& p) const;
     // The nearest point of any contour.
     warp::Vec2 nearest_boundary(const warp::Vec2& p) const;
 

@@ -43,7 +43,7 @@ RoomFinder::RoomFinder(const warp::Rect& table, const ObstacleField* obstacles,
                 for (const Vec2& p :
                      {Vec2(x0, y0), Vec2(x0 + cell, y0), Vec2(x0, y0 + cell),
                       Vec2(x0 + cell, y0 + cell), Vec2(x0 + cell / 2, y0 + cell / 2)})
-                    if (obstacles->depth(p) > 0) {
+                    if (obstacles->blocked(p)) {
                         taken(y, x) = 255;
                         break;
                     }

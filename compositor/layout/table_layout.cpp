@@ -1,7 +1,6 @@
 #include "table_layout.hpp"
 
 #include "bubble/bubble.hpp"
-#include "room_finder.hpp"
 #include "server.hpp"
 #include "shell/layer_shell.hpp"
 
@@ -212,12 +211,11 @@ warp::Polygon relative_outline(const Bubble& b, double factor) {
 
 } // namespace
 
-bool TableLayout::fits_somewhere(const warp::Polygon& outline, const Bubble& except) const {
+layout::RoomFinder TableLayout::finder_without(const Bubble* except, const warp::Rect& area) const {
     std::vector<warp::Polygon> others;
     for (const auto& b : server_.bubbles())
-        if (b.get() != &except && b->has_warp()) others.push_back(b->outline_table());
-    const layout::RoomFinder finder(engine_.table(), engine_.obstacles(), others);
-    return finder.nearest(outline, except.pose().translation).has_value();
+        if (b.get() != except && b->has_warp()) others.push_back(b->outline_table());
+    return layout::RoomFinder(area, engine_.obstacles(), others);
 }
 
 void TableLayout::fit_crowded() {
@@ -226,13 +224,17 @@ void TableLayout::fit_crowded() {
         fitted_.push_back(id);
         const Bubble* b = server_.find_bubble(id);
         if (!b) continue;
+        const layout::RoomFinder finder = finder_without(b, engine_.table());
+        const auto fits = [&](double factor) {
+            return finder.nearest(relative_outline(*b, factor), b->pose().translation).has_value();
+        };
         // The largest factor (by bisection) at which the outline fits somewhere; the scale
         // operation's own limit is the floor.
         double lo = std::max(0.1 / b->pose().scale, 0.2), hi = 1;
-        if (lo >= hi || !fits_somewhere(relative_outline(*b, lo), *b)) continue;
+        if (lo >= hi || !fits(lo)) continue;
         for (int i = 0; i < 6; ++i) {
             const double mid = (lo + hi) / 2;
-            (fits_somewhere(relative_outline(*b, mid), *b) ? lo : hi) = mid;
+            (fits(mid) ? lo : hi) = mid;
         }
         // A little smaller than just fitting, so that the simulation can settle it.
         const double factor = lo * 0.97;
@@ -246,7 +248,9 @@ void TableLayout::grow_back() {
     for (auto it = shrunk_.begin(); it != shrunk_.end();) {
         const Bubble* b = server_.find_bubble(it->first);
         const double back = 1 / it->second;
-        if (b && fits_somewhere(relative_outline(*b, back), *b) &&
+        if (b &&
+            finder_without(b, engine_.table())
+                .nearest(relative_outline(*b, back), b->pose().translation) &&
             !server_.operations.scale(it->first, back)) {
             it = shrunk_.erase(it);
             continue;
@@ -258,11 +262,7 @@ void TableLayout::grow_back() {
 std::optional<warp::Vec2> TableLayout::roomiest(const warp::Polygon& outline,
                                                 const warp::Rect& area,
                                                 const Bubble* except) const {
-    std::vector<warp::Polygon> others;
-    for (const auto& b : server_.bubbles())
-        if (b.get() != except && b->has_warp()) others.push_back(b->outline_table());
-    const layout::RoomFinder finder(area, engine_.obstacles(), others);
-    return finder.roomiest(outline);
+    return finder_without(except, area).roomiest(outline);
 }
 
 } // namespace bubbles

@@ -6,6 +6,7 @@
 
 #include "compositor/util/timer.hpp"
 #include "layout_engine.hpp"
+#include "room_finder.hpp"
 #include "sensing/obstacle_mask.hpp"
 
 #include <chrono>
@@ -59,9 +60,8 @@ private:
     // grows back once there is room for its size again.
     void fit_crowded();
     void grow_back();
-    // Whether an outline (relative to the position) fits anywhere on the table, with the
-    // obstacles and every bubble but `except` in place.
-    bool fits_somewhere(const warp::Polygon& outline, const Bubble& except) const;
+    // Where there is room on the area, with the obstacles and every bubble but `except`.
+    layout::RoomFinder finder_without(const Bubble* except, const warp::Rect& area) const;
     // Bodies for new and changed bubbles, none for those gone; true when any changed.
     bool sync();
     void write_back();

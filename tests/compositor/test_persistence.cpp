@@ -29,6 +29,18 @@ json read_json(const std::string& path) {
 
 const char* kept_app = "foot --app-id=kept --window-size-pixels=600x400 sh -c 'exec sleep 600'";
 
+// Starts the kept app in the session; its bubble once it is warped (none if the session or
+// the app did not start).
+std::optional<json> start_kept(Session& s) {
+    if (!s.started()) return std::nullopt;
+    s.spawn(kept_app);
+    return s.wait_bubble("kept");
+}
+
+std::string id_of(const json& bubble) {
+    return std::to_string(bubble["id"].get<uint32_t>());
+}
+
 CommandResult ctl(Session& s, const std::string& args) {
     return s.run(tool("BUBBLECTL", "bubblectl") + " " + args);
 }
@@ -39,11 +51,9 @@ TEST(Persistence, ALayoutComesBackAfterTheCompositorIsKilled) {
     json before;
     {
         Session s("", {}, state);
-        ASSERT_TRUE(s.started()) << s.compositor().err();
-        s.spawn(kept_app);
-        const auto b = s.wait_bubble("kept");
-        ASSERT_TRUE(b);
-        const std::string id = std::to_string((*b)["id"].get<uint32_t>());
+        const auto b = start_kept(s);
+        ASSERT_TRUE(b) << s.compositor().err();
+        const std::string id = id_of(*b);
         ASSERT_EQ(ctl(s, "vdelta " + id + " 0.4").status, 0);
         ASSERT_EQ(ctl(s, "move " + id + " 700 420").status, 0);
         ASSERT_EQ(ctl(s, "rotate " + id + " 12").status, 0);
@@ -63,10 +73,8 @@ TEST(Persistence, ALayoutComesBackAfterTheCompositorIsKilled) {
         s.compositor().wait(5);
     }
     Session s("", {}, state);
-    ASSERT_TRUE(s.started()) << s.compositor().err();
-    s.spawn(kept_app);
-    const auto after = s.wait_bubble("kept");
-    ASSERT_TRUE(after);
+    const auto after = start_kept(s);
+    ASSERT_TRUE(after) << s.compositor().err();
     EXPECT_DOUBLE_EQ((*after)["vdelta"].get<double>(), 0.4);
     EXPECT_EQ((*after)["pose"], before["pose"]);
     EXPECT_EQ((*after)["shape"], before["shape"]);
@@ -178,10 +186,9 @@ TEST(Persistence, ACutBubbleGoesBackIntoTheCutBufferAfterARestart) {
     json shape;
     {
         Session s("", {}, state);
-        s.spawn(kept_app);
-        const auto b = s.wait_bubble("kept");
+        const auto b = start_kept(s);
         ASSERT_TRUE(b) << s.compositor().err();
-        const std::string id = std::to_string((*b)["id"].get<uint32_t>());
+        const std::string id = id_of(*b);
         ASSERT_EQ(ctl(s, "edit " + id + " 700 300 700 260").status, 0);
         shape = (*s.wait_bubble("kept"))["shape"];
         ASSERT_EQ(ctl(s, "cut " + id).status, 0);
@@ -213,11 +220,9 @@ TEST(Persistence, AKillDuringAHundredEditsLeavesTheOldOrTheNewLayout) {
     const std::string file = state + "/bubbles/layout.json";
     {
         Session s("", {}, state);
-        ASSERT_TRUE(s.started()) << s.compositor().err();
-        s.spawn(kept_app);
-        const auto b = s.wait_bubble("kept");
-        ASSERT_TRUE(b);
-        const std::string id = std::to_string((*b)["id"].get<uint32_t>());
+        const auto b = start_kept(s);
+        ASSERT_TRUE(b) << s.compositor().err();
+        const std::string id = id_of(*b);
         s.spawn("i=100; while [ $i -lt 200 ]; do i=$((i+1)); " + tool("BUBBLECTL", "bubblectl") +
                 " vdelta " + id + " 0.$i; done");
         // Somewhere in the middle of the edits (they keep saving), the compositor dies.
@@ -233,10 +238,8 @@ TEST(Persistence, AKillDuringAHundredEditsLeavesTheOldOrTheNewLayout) {
     EXPECT_GE(saved, 0.101);
     EXPECT_LE(saved, 0.2);
     Session s("", {}, state);
-    ASSERT_TRUE(s.started()) << s.compositor().err();
-    s.spawn(kept_app);
-    const auto after = s.wait_bubble("kept");
-    ASSERT_TRUE(after);
+    const auto after = start_kept(s);
+    ASSERT_TRUE(after) << s.compositor().err();
     EXPECT_DOUBLE_EQ((*after)["vdelta"].get<double>(), saved) << "the bubble came back as saved";
     fs::remove_all(state);
 }
