@@ -130,6 +130,10 @@ void print_obstacles(const json& b) {
         std::printf("no obstacles\n");
 }
 
+void print_vnc(const json& b) {
+    std::printf("bubble-vnc started for %s\n", b["vnc"].get<std::string>().c_str());
+}
+
 // An operation: arguments become a JSON document sent in chunks, then run.
 Command operation(const char* name, const char* synopsis, const char* summary,
                   std::vector<std::pair<const char*, char>> positional,
@@ -228,6 +232,10 @@ const std::vector<Command>& commands() {
         operation("light set", "light set ID [--colour RRGGBB-as-number] [--intensity I]",
                   "another colour or intensity (0 to 1) for the light bubble ID shows",
                   {{"id", 'i'}}, {"colour", "intensity"}),
+        operation("vnc connect", "vnc connect HOST[:PORT] [PASSWORD-FILE]",
+                  "a remote desktop in a bubble of its own (bubble-vnc), the password read from "
+                  "the file if the server wants one",
+                  {{"address", 'w'}, {"password_file", 'P'}}, {}, print_vnc),
         operation("raise", "raise ID", "to the front", {{"id", 'i'}}),
         operation("lower", "lower ID", "to the back", {{"id", 'i'}}),
         operation("mesh", "mesh ID",

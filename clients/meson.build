@@ -3,3 +3,21 @@ wayland_client_dep = dependency('wayland-client', include_type : 'system')
 bubblectl = executable('bubblectl', 'bubblectl.cpp', client_protocol_sources,
   dependencies : [wayland_client_dep, json_dep],
   install : true)
+
+# The small toolkit of bubbles' own Wayland clients: a toplevel with shm buffers and the seat.
+xkbcommon_client_dep = dependency('xkbcommon', include_type : 'system')
+pangocairo_dep = dependency('pangocairo', include_type : 'system')
+client_toolkit_lib = static_library('bubbles-client-toolkit',
+  'toolkit/shm_buffer.cpp', 'toolkit/toplevel_window.cpp', toolkit_protocol_sources,
+  include_directories : project_include,
+  dependencies : [wayland_client_dep, xkbcommon_client_dep, cairo_dep])
+client_toolkit_dep = declare_dependency(link_with : client_toolkit_lib,
+  sources : toolkit_protocol_sources, include_directories : project_include,
+  dependencies : [wayland_client_dep, xkbcommon_client_dep, cairo_dep])
+
+vncclient_dep = dependency('libvncclient', include_type : 'system')
+bubble_vnc = executable('bubble-vnc',
+  'vnc/main.cpp', 'vnc/vnc_connection.cpp', 'vnc/vnc_window.cpp', 'vnc/key_codes.cpp',
+  'vnc/password.cpp', 'vnc/text_encoding.cpp',
+  dependencies : [client_toolkit_dep, vncclient_dep, pangocairo_dep, thread_dep],
+  install : true)

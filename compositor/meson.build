@@ -55,6 +55,7 @@ compositor_sources = files(
   'server.cpp',
   'shell/layer_shell.cpp',
   'state/layout_store.cpp',
+  'util/spawn.cpp',
   'shell/xdg_shell.cpp',
   'shell/xwayland_shell.cpp',
 )

@@ -9,6 +9,7 @@
 #include "shell/layer_shell.hpp"
 #include "shell/xdg_shell.hpp"
 #include "shell/xwayland_shell.hpp"
+#include "util/spawn.hpp"
 
 #include <algorithm>
 #include <csignal>
@@ -317,25 +318,8 @@ void Server::reload_config() {
 }
 
 void Server::spawn(const std::string& command) const {
-    const pid_t pid = fork();
-    if (pid < 0) {
+    if (!spawn_detached({"/bin/sh", "-c", command}))
         wlr_log(WLR_ERROR, "cannot start '%s'", command.c_str());
-        return;
-    }
-    if (pid == 0) {
-        // A grandchild, so that nobody has to reap it.
-        setsid();
-        sigset_t set;
-        sigemptyset(&set);
-        sigprocmask(SIG_SETMASK, &set, nullptr);
-        if (fork() == 0) {
-            execl("/bin/sh", "/bin/sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-            _exit(127);
-        }
-        _exit(0);
-    }
-    int status = 0;
-    waitpid(pid, &status, 0);
 }
 
 void Server::handle_new_output(wlr_output* o) {

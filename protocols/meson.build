@@ -42,3 +42,4 @@ virtual_pointer_client_sources = client_protocol_code['wlr-virtual-pointer-unsta
 # The layer-shell protocol names xdg_popup, so its clients link the xdg-shell code too.
 layer_shell_client_sources = client_protocol_code['wlr-layer-shell-unstable-v1'] + client_protocol_code['xdg-shell']
 xdg_shell_client_sources = client_protocol_code['xdg-shell']
+toolkit_protocol_sources = client_protocol_code['xdg-shell']

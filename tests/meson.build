@@ -58,7 +58,7 @@ compositor_test_exe = executable('compositor-tests',
   'compositor/harness.cpp', 'compositor/picture_checks.cpp',
   'compositor/test_clients.cpp', 'compositor/test_input.cpp', 'compositor/test_robustness.cpp',
   'compositor/test_protocols.cpp', 'compositor/test_session.cpp', 'compositor/test_operations.cpp',
-  'compositor/test_persistence.cpp', 'compositor/test_layout.cpp',
+  'compositor/test_persistence.cpp', 'compositor/test_layout.cpp', 'compositor/test_vnc.cpp',
   dependencies : [gtest_dep, json_dep, cairo_dep])
 test('compositor', compositor_test_exe, suite : 'compositor', timeout : 600, is_parallel : false,
   env : [
@@ -68,6 +68,9 @@ test('compositor', compositor_test_exe, suite : 'compositor', timeout : 600, is_
     'POINTER_SCRIPT=' + pointer_script.full_path(),
     'LAYER_PANEL=' + layer_panel.full_path(),
     'BAD_CLIENT=' + bad_client.full_path(),
+    'BUBBLE_VNC=' + bubble_vnc.full_path(),
+    'BAD_VNC_SERVER=' + meson.current_source_dir() / 'clients/bad_vnc_server.py',
     'BUBBLES_ARTEFACTS=' + meson.current_build_dir() / 'artefacts',
   ],
-  depends : [bubbles_exe, bubblectl, gtk_buttons, pointer_script, layer_panel, bad_client])
+  depends : [bubbles_exe, bubblectl, gtk_buttons, pointer_script, layer_panel, bad_client,
+             bubble_vnc])

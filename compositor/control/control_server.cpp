@@ -499,6 +499,15 @@ bool ControlServer::run_json(const std::string& request, std::string& out, uint3
         }
         if (doc.contains("intensity")) intensity = a.number("intensity");
         run([&] { return ops.light_set(id, rgb, intensity); });
+    } else if (op == "vnc connect") {
+        const std::string address = a.word("address");
+        const std::string password_file =
+            doc.contains("password_file") ? a.word("password_file") : "";
+        run([&] { return ops.vnc_connect(address, password_file); });
+        if (!error) {
+            out = json{{"vnc", address}, {"started", true}}.dump();
+            return true;
+        }
     } else if (op == "raise") {
         id = a.id();
         run([&] { return ops.raise(id); });

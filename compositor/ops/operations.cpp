@@ -4,10 +4,12 @@
 #include "compositor/bubble/light.hpp"
 #include "compositor/layout/table_layout.hpp"
 #include "compositor/server.hpp"
+#include "compositor/util/spawn.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <unistd.h>
 
 namespace bubbles {
 
@@ -381,6 +383,21 @@ OpError Operations::light_set(uint32_t id, std::optional<uint32_t> rgb,
             if (&other->content() == light) server_.damage_bubble(*other);
         return std::nullopt;
     });
+}
+
+OpError Operations::vnc_connect(const std::string& address, const std::string& password_file) {
+    // bubble-vnc checks the address itself; here only what would make it an option or several
+    // words is refused, so that the error comes back to whoever asked.
+    if (address.empty() || address[0] == '-' || address.find_first_of(" \t\n") != std::string::npos)
+        return "'" + address + "' is not a VNC server's HOST[:PORT]";
+    std::vector<std::string> argv = {companion_program("bubble-vnc"), address};
+    if (!password_file.empty()) {
+        if (access(password_file.c_str(), R_OK) != 0)
+            return "cannot read the password file " + password_file;
+        argv.insert(argv.end(), {"--password-file", password_file});
+    }
+    if (!spawn_detached(argv)) return "bubble-vnc could not be started";
+    return std::nullopt;
 }
 
 OpError Operations::cycle(uint32_t id) {

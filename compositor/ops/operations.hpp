@@ -86,6 +86,10 @@ public:
                       uint32_t& new_id);
     // Another colour or intensity for the light a bubble shows (and every bubble of it).
     OpError light_set(uint32_t id, std::optional<uint32_t> rgb, std::optional<double> intensity);
+    // A laptop's desktop over VNC (paper 4.2): starts bubble-vnc for HOST[:PORT], which shows it
+    // in a bubble of its own once it connects; the password, if the server wants one, is read
+    // from password_file.
+    OpError vnc_connect(const std::string& address, const std::string& password_file);
 
     // 6.4 application interface
     // The bubble shows the next content on the table (in stacking order) instead of its own.

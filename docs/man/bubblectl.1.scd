@@ -124,6 +124,12 @@ shape that would intersect itself or leave R) changes nothing.
 	Another colour or intensity for the light that bubble _id_ shows (every bubble of it
 	changes).
 
+*vnc connect* _host_[:_port_] [_password-file_]
+	Starts *bubble-vnc*(1) for the VNC server at _host_ (a _port_ below 100 is a display
+	number, 5900 + _port_; _host_::_port_ is a port as written). The remote desktop comes as
+	a bubble of its own once connected. A server that asks for a password gets the first
+	line of _password-file_; a password is never given on a command line.
+
 *raise* _id_, *lower* _id_
 	To the front or the back of the stack.
 

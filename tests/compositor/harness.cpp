@@ -232,13 +232,13 @@ std::optional<json> Session::wait_list(const std::function<bool(const json&)>& p
     return std::nullopt;
 }
 
-std::optional<json> Session::wait_bubble(const std::string& app_id, double seconds) {
+std::optional<json> Session::wait_bubble_where(const std::function<bool(const json&)>& pred,
+                                               double seconds) {
     std::optional<json> found;
     wait_list(
         [&](const json& l) {
             for (const auto& b : l)
-                if (b["app_id"].get<std::string>().find(app_id) != std::string::npos &&
-                    b["outline"].is_array()) {
+                if (b["outline"].is_array() && pred(b)) {
                     found = b;
                     return true;
                 }
@@ -246,6 +246,14 @@ std::optional<json> Session::wait_bubble(const std::string& app_id, double secon
         },
         seconds);
     return found;
+}
+
+std::optional<json> Session::wait_bubble(const std::string& app_id, double seconds) {
+    return wait_bubble_where(
+        [&](const json& b) {
+            return b["app_id"].get<std::string>().find(app_id) != std::string::npos;
+        },
+        seconds);
 }
 
 std::optional<json> Session::map(uint32_t id, double x, double y) {

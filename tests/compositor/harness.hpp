@@ -77,6 +77,9 @@ public:
                                   double seconds = 15);
     // The first bubble whose app_id contains app_id, once it has a warp (waits for it).
     std::optional<json> wait_bubble(const std::string& app_id, double seconds = 15);
+    // The first bubble for which pred holds, once it has a warp (waits for it).
+    std::optional<json> wait_bubble_where(const std::function<bool(const json&)>& pred,
+                                          double seconds = 15);
     std::optional<json> map(uint32_t id, double x, double y);
     // The other direction: a point of the bubble's main surface to the table.
     std::optional<json> map_surface(uint32_t id, double x, double y);
