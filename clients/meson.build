@@ -8,7 +8,8 @@ bubblectl = executable('bubblectl', 'bubblectl.cpp', client_protocol_sources,
 xkbcommon_client_dep = dependency('xkbcommon', include_type : 'system')
 pangocairo_dep = dependency('pangocairo', include_type : 'system')
 client_toolkit_lib = static_library('bubbles-client-toolkit',
-  'toolkit/shm_buffer.cpp', 'toolkit/toplevel_window.cpp', toolkit_protocol_sources,
+  'toolkit/clipboard.cpp', 'toolkit/shm_buffer.cpp', 'toolkit/toplevel_window.cpp',
+  toolkit_protocol_sources,
   include_directories : project_include,
   dependencies : [wayland_client_dep, xkbcommon_client_dep, cairo_dep])
 client_toolkit_dep = declare_dependency(link_with : client_toolkit_lib,
@@ -20,4 +21,17 @@ bubble_vnc = executable('bubble-vnc',
   'vnc/main.cpp', 'vnc/vnc_connection.cpp', 'vnc/vnc_window.cpp', 'vnc/key_codes.cpp',
   'vnc/password.cpp', 'vnc/text_encoding.cpp',
   dependencies : [client_toolkit_dep, vncclient_dep, pangocairo_dep, thread_dep],
+  install : true)
+
+# Widgets: plain Wayland clients drawn with cairo and pango.
+widget_window_lib = static_library('bubbles-widget-window', 'widgets/widget_window.cpp',
+  dependencies : [client_toolkit_dep, pangocairo_dep])
+agenda_lib = static_library('bubbles-agenda', 'widgets/agenda.cpp',
+  include_directories : project_include)
+agenda_dep = declare_dependency(link_with : agenda_lib, include_directories : project_include)
+bubble_clock = executable('bubble-clock', 'widgets/clock_main.cpp',
+  link_with : widget_window_lib, dependencies : [client_toolkit_dep, pangocairo_dep],
+  install : true)
+bubble_agenda = executable('bubble-agenda', 'widgets/agenda_main.cpp',
+  link_with : widget_window_lib, dependencies : [client_toolkit_dep, pangocairo_dep, agenda_dep],
   install : true)

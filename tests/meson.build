@@ -35,6 +35,11 @@ sensing_test_exe = executable('sensing-tests', 'sensing/test_surface_scanner.cpp
 test('sensing', sensing_test_exe, suite : 'sensing',
   env : ['BUBBLES_SENSE=' + bubbles_sense.full_path()], depends : [bubbles_sense])
 
+# The widgets' own logic: reading agendas.
+client_unit_exe = executable('client-unit-tests', 'clients/test_agenda.cpp',
+  dependencies : [agenda_dep, gtest_dep])
+test('clients', client_unit_exe, suite : 'clients')
+
 # The GLES2 painter's shaders, checked by the reference GLSL compiler: there is no GPU here.
 glslang = find_program('glslangValidator')
 foreach shader : ['mesh.vert', 'mesh.frag', 'mesh_external.frag']
@@ -59,6 +64,7 @@ compositor_test_exe = executable('compositor-tests',
   'compositor/test_clients.cpp', 'compositor/test_input.cpp', 'compositor/test_robustness.cpp',
   'compositor/test_protocols.cpp', 'compositor/test_session.cpp', 'compositor/test_operations.cpp',
   'compositor/test_persistence.cpp', 'compositor/test_layout.cpp', 'compositor/test_vnc.cpp',
+  'compositor/test_widgets.cpp',
   dependencies : [gtest_dep, json_dep, cairo_dep])
 test('compositor', compositor_test_exe, suite : 'compositor', timeout : 600, is_parallel : false,
   env : [
@@ -69,8 +75,10 @@ test('compositor', compositor_test_exe, suite : 'compositor', timeout : 600, is_
     'LAYER_PANEL=' + layer_panel.full_path(),
     'BAD_CLIENT=' + bad_client.full_path(),
     'BUBBLE_VNC=' + bubble_vnc.full_path(),
+    'BUBBLE_CLOCK=' + bubble_clock.full_path(),
+    'BUBBLE_AGENDA=' + bubble_agenda.full_path(),
     'BAD_VNC_SERVER=' + meson.current_source_dir() / 'clients/bad_vnc_server.py',
     'BUBBLES_ARTEFACTS=' + meson.current_build_dir() / 'artefacts',
   ],
   depends : [bubbles_exe, bubblectl, gtk_buttons, pointer_script, layer_panel, bad_client,
-             bubble_vnc])
+             bubble_vnc, bubble_clock, bubble_agenda])

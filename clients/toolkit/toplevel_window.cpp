@@ -46,7 +46,8 @@ const xdg_toplevel_listener toplevel_listener = {
 
 const wl_pointer_listener pointer_listener = {
     .enter =
-        [](void* data, wl_pointer*, uint32_t, wl_surface*, wl_fixed_t x, wl_fixed_t y) {
+        [](void* data, wl_pointer*, uint32_t serial, wl_surface*, wl_fixed_t x, wl_fixed_t y) {
+            self(data).note_serial(serial);
             self(data).events.pointer_motion(wl_fixed_to_double(x), wl_fixed_to_double(y));
         },
     .leave = [](void*, wl_pointer*, uint32_t, wl_surface*) {},
@@ -55,7 +56,8 @@ const wl_pointer_listener pointer_listener = {
             self(data).events.pointer_motion(wl_fixed_to_double(x), wl_fixed_to_double(y));
         },
     .button =
-        [](void* data, wl_pointer*, uint32_t, uint32_t, uint32_t button, uint32_t state) {
+        [](void* data, wl_pointer*, uint32_t serial, uint32_t, uint32_t button, uint32_t state) {
+            self(data).note_serial(serial);
             self(data).events.pointer_button(button, state == WL_POINTER_BUTTON_STATE_PRESSED);
         },
     .axis =
@@ -75,10 +77,14 @@ const wl_keyboard_listener keyboard_listener = {
             if (format == WL_KEYBOARD_KEYMAP_FORMAT_XKB_V1) self(data).on_keymap(fd, size);
             close(fd);
         },
-    .enter = [](void*, wl_keyboard*, uint32_t, wl_surface*, wl_array*) {},
+    .enter = [](void* data, wl_keyboard*, uint32_t serial, wl_surface*,
+                wl_array*) { self(data).note_serial(serial); },
     .leave = [](void*, wl_keyboard*, uint32_t, wl_surface*) {},
-    .key = [](void* data, wl_keyboard*, uint32_t, uint32_t, uint32_t key,
-              uint32_t state) { self(data).on_key(key, state == WL_KEYBOARD_KEY_STATE_PRESSED); },
+    .key =
+        [](void* data, wl_keyboard*, uint32_t serial, uint32_t, uint32_t key, uint32_t state) {
+            self(data).note_serial(serial);
+            self(data).on_key(key, state == WL_KEYBOARD_KEY_STATE_PRESSED);
+        },
     .modifiers = [](void* data, wl_keyboard*, uint32_t, uint32_t depressed, uint32_t latched,
                     uint32_t locked,
                     uint32_t group) { self(data).on_modifiers(depressed, latched, locked, group); },
@@ -109,6 +115,10 @@ ToplevelWindow::ToplevelWindow(const std::string& app_id, const std::string& tit
     if (!compositor_ || !shm_ || !wm_base_)
         throw std::runtime_error("the compositor lacks wl_compositor, wl_shm or xdg_wm_base");
     wl_display_roundtrip(display_); // the seat's capabilities
+    if (seat_ && data_device_manager_)
+        clipboard_ = std::make_unique<Clipboard>(
+            data_device_manager_, seat_,
+            [this](const std::string& text) { events.selection(text); });
     surface_ = wl_compositor_create_surface(compositor_);
     xdg_surface_ = xdg_wm_base_get_xdg_surface(wm_base_, surface_);
     xdg_surface_add_listener(xdg_surface_, &xdg_surface_listener_, this);
@@ -124,6 +134,8 @@ ToplevelWindow::ToplevelWindow(const std::string& app_id, const std::string& tit
 
 ToplevelWindow::~ToplevelWindow() {
     buffers_.clear();
+    clipboard_.reset();
+    if (data_device_manager_) wl_data_device_manager_destroy(data_device_manager_);
     if (frame_callback_) wl_callback_destroy(frame_callback_);
     if (toplevel_) xdg_toplevel_destroy(toplevel_);
     if (xdg_surface_) xdg_surface_destroy(xdg_surface_);
@@ -156,6 +168,10 @@ void ToplevelWindow::on_global(wl_registry* r, uint32_t name, const char* interf
     } else if (std::strcmp(interface, wl_seat_interface.name) == 0 && !seat_) {
         seat_ = static_cast<wl_seat*>(bind(&wl_seat_interface, 5));
         wl_seat_add_listener(seat_, &seat_listener, this);
+    } else if (std::strcmp(interface, wl_data_device_manager_interface.name) == 0 &&
+               !data_device_manager_) {
+        data_device_manager_ =
+            static_cast<wl_data_device_manager*>(bind(&wl_data_device_manager_interface, 3));
     }
 }
 
@@ -232,6 +248,10 @@ void ToplevelWindow::on_frame_done(uint32_t ms) {
     events.frame_done();
 }
 
+void ToplevelWindow::set_selection(const std::string& text) {
+    if (clipboard_ && last_serial_) clipboard_->set(text, last_serial_);
+}
+
 void ToplevelWindow::set_title(const std::string& title) {
     xdg_toplevel_set_title(toplevel_, title.c_str());
 }
@@ -276,6 +296,8 @@ bool ToplevelWindow::wait(std::span<pollfd> extra, int timeout_ms) {
     std::vector<pollfd> fds;
     fds.push_back({wl_display_get_fd(display_), POLLIN, 0});
     for (const pollfd& p : extra) fds.push_back({p.fd, p.events, 0});
+    const int clipboard_fd = clipboard_ ? clipboard_->reading_fd() : -1;
+    if (clipboard_fd >= 0) fds.push_back({clipboard_fd, POLLIN, 0});
     const int n = poll(fds.data(), fds.size(), timeout_ms);
     if (n > 0 && (fds[0].revents & POLLIN)) {
         if (wl_display_read_events(display_) < 0) return false;
@@ -284,6 +306,7 @@ bool ToplevelWindow::wait(std::span<pollfd> extra, int timeout_ms) {
         if (fds[0].revents & (POLLERR | POLLHUP)) return false;
     }
     for (size_t i = 0; i < extra.size(); ++i) extra[i].revents = fds[i + 1].revents;
+    if (clipboard_fd >= 0 && fds.back().revents) clipboard_->read_some();
     return wl_display_dispatch_pending(display_) >= 0;
 }
 

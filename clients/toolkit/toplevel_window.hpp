@@ -3,6 +3,7 @@
 // only draws and reacts.
 #pragma once
 
+#include "clients/toolkit/clipboard.hpp"
 #include "clients/toolkit/shm_buffer.hpp"
 
 #include <cstdint>
@@ -22,6 +23,7 @@ struct wl_pointer;
 struct wl_keyboard;
 struct wl_surface;
 struct wl_callback;
+struct wl_data_device_manager;
 struct xdg_wm_base;
 struct xdg_surface;
 struct xdg_toplevel;
@@ -47,6 +49,8 @@ public:
     // keymap is an evdev one, where keycodes name places on a real keyboard.
     virtual void key(uint32_t /*evdev_code*/, uint32_t /*keysym*/, bool /*pressed*/,
                      bool /*physical*/) {}
+    // Another client made this text the selection (offered while the window has focus).
+    virtual void selection(const std::string& /*text*/) {}
 };
 
 class ToplevelWindow {
@@ -61,6 +65,8 @@ public:
     // Fixes the window's size (the remote desktop's, a widget's own).
     void set_fixed_size(int width, int height);
     bool configured() const { return configured_; }
+    // Makes text the seat's selection (once the window has had an input event).
+    void set_selection(const std::string& text);
 
     // A buffer the compositor does not hold, of that size; null when all are busy.
     ShmBuffer* free_buffer(int width, int height);
@@ -88,6 +94,7 @@ public:
     void on_key(uint32_t key, bool pressed);
     void on_modifiers(uint32_t depressed, uint32_t latched, uint32_t locked, uint32_t group);
     void on_frame_done(uint32_t ms);
+    void note_serial(uint32_t serial) { last_serial_ = serial; }
     WindowEvents& events;
 
 private:
@@ -108,6 +115,9 @@ private:
     xkb_keymap* keymap_ = nullptr;
     xkb_state* xkb_state_ = nullptr;
     bool physical_keymap_ = false;
+    wl_data_device_manager* data_device_manager_ = nullptr;
+    std::unique_ptr<Clipboard> clipboard_;
+    uint32_t last_serial_ = 0;
     bool configured_ = false;
     int pending_width_ = 0, pending_height_ = 0;
     std::vector<std::unique_ptr<ShmBuffer>> buffers_;

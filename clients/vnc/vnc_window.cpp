@@ -69,6 +69,7 @@ void VncWindow::take_changes() {
         unpresented_.push_back(r);
         needs_draw_ = true;
     }
+    if (c.cut_text) window_.set_selection(*c.cut_text);
     if (c.state_changed) {
         state_ = c.state;
         message_ = c.message;
@@ -208,6 +209,10 @@ void VncWindow::pointer_axis(uint32_t axis, double value) {
         connection_.pointer(pointer_x_, pointer_y_, button_mask_ | bit);
         connection_.pointer(pointer_x_, pointer_y_, button_mask_);
     }
+}
+
+void VncWindow::selection(const std::string& text) {
+    if (state_ == LinkState::connected) connection_.cut_text(text);
 }
 
 void VncWindow::key(uint32_t evdev_code, uint32_t keysym, bool pressed, bool physical) {

@@ -34,6 +34,7 @@ public:
     void pointer_button(uint32_t button, bool pressed) override;
     void pointer_axis(uint32_t axis, double value) override;
     void key(uint32_t evdev_code, uint32_t keysym, bool pressed, bool physical) override;
+    void selection(const std::string& text) override;
 
 private:
     void take_changes();

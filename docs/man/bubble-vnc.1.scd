@@ -17,7 +17,9 @@ remoted onto the table without moving its apps or data.
 
 Pointer motion, buttons and the wheel, keys (as keysyms; as QEMU extended key events with
 the key's XT code as well when the server takes them and the keyboard is a physical one)
-are sent to the server. The window follows the remote desktop's size when the server
+are sent to the server. The clipboard goes both ways: the server's cut text becomes the
+seat's selection, and text another client selects while *bubble-vnc* has the keyboard focus
+is sent to the server. The window follows the remote desktop's size when the server
 changes it.
 
 Network traffic runs on a thread of its own: the window keeps answering the compositor

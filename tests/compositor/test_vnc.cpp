@@ -216,6 +216,24 @@ TEST(Vnc, TheRemotePictureClicksAndTypedTextReachTheXServer) {
         text = content.str();
     }
     EXPECT_EQ(text, "hello over vnc\n");
+
+    // The clipboard both ways: the X server's CLIPBOARD becomes the table's selection, and
+    // what a Wayland client copies becomes the X server's.
+    s.spawn("DISPLAY=:" + std::to_string(display) +
+            " sh -c 'printf \"from the remote side\" | xclip -selection clipboard -loops 5'");
+    std::string pasted;
+    for (int i = 0; i < 50 && pasted != "from the remote side"; ++i) {
+        sleep_for(0.1);
+        pasted = s.run("wl-paste -n", 5).out;
+    }
+    EXPECT_EQ(pasted, "from the remote side");
+    s.spawn("wl-copy 'from the table'");
+    std::string remote_clipboard;
+    for (int i = 0; i < 50 && remote_clipboard != "from the table"; ++i) {
+        sleep_for(0.1);
+        remote_clipboard = server.x("xclip -o -selection clipboard", 5).out;
+    }
+    EXPECT_EQ(remote_clipboard, "from the table");
 }
 
 TEST(Vnc, AKilledServerShowsDisconnectedAndTheBubbleRecoversWhenItReturns) {

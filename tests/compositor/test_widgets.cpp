@@ -1,0 +1,94 @@
+// The widgets as bubbles: a clock that ticks, an agenda that follows its file.
+#include "harness.hpp"
+
+#include <gtest/gtest.h>
+
+#include <ctime>
+#include <fstream>
+
+namespace bubbles::test {
+namespace {
+
+int differing_pixels(const Image& a, const Image& b, const std::vector<Point>& outline) {
+    int n = 0;
+    for (int y = 0; y < a.height; y += 2)
+        for (int x = 0; x < a.width; x += 2)
+            if (a.at(x, y) != b.at(x, y) && polygon_contains(outline, x, y)) ++n;
+    return n;
+}
+
+// A content point's colour in the screenshot.
+std::optional<uint32_t> colour_at(Session& s, const Image& img, uint32_t id, double x, double y) {
+    const auto p = s.map_surface(id, x, y);
+    if (!p || p->is_null()) return std::nullopt;
+    return img.at(int((*p)["x"].get<double>()), int((*p)["y"].get<double>()));
+}
+
+TEST(Widgets, TheClockTicksInItsBubble) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    s.spawn(tool("BUBBLE_CLOCK", "bubble-clock") + " --size 240");
+    const auto b = s.wait_bubble("bubble-clock");
+    ASSERT_TRUE(b) << s.compositor().err();
+    const auto first = s.settled_screenshot("widget-clock-0", 0.5);
+    ASSERT_TRUE(first);
+    sleep_for(1.2);
+    const auto second = s.screenshot("widget-clock-1");
+    ASSERT_TRUE(second);
+    EXPECT_GT(differing_pixels(*first, *second, polygon_of((*b)["outline"])), 20)
+        << "the clock did not move in a second";
+    // The face is white at the centre, between the hands' pivot and the "3".
+    const auto face = colour_at(s, *second, (*b)["id"].get<uint32_t>(), 120 + 45, 94 + 20);
+    ASSERT_TRUE(face);
+    EXPECT_GE(*face & 0xff, 0xe0u);
+    EXPECT_GE((*face >> 16) & 0xff, 0xe0u);
+}
+
+TEST(Widgets, TheAgendaShowsWhatIsComingFollowsItsFileAndReportsBadLines) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    const std::string path = s.runtime_dir + "/agenda.ics";
+    const std::time_t now = std::time(nullptr);
+    const auto stamp = [](std::time_t t) {
+        char text[32];
+        std::tm utc{};
+        gmtime_r(&t, &utc);
+        std::strftime(text, sizeof text, "%Y%m%dT%H%M%SZ", &utc);
+        return std::string(text);
+    };
+    const auto event = [&](std::time_t t, const std::string& what) {
+        return "BEGIN:VEVENT\nDTSTART:" + stamp(t) + "\nSUMMARY:" + what + "\nEND:VEVENT\n";
+    };
+    std::ofstream(path) << "BEGIN:VCALENDAR\n"
+                        << event(now + 3600, "Review of the table")
+                        << "BEGIN:VEVENT\nDTSTART:not-a-date\nSUMMARY:broken\nEND:VEVENT\n"
+                        << event(now + 86400, "Demo day") << event(now - 3600, "Already over")
+                        << "END:VCALENDAR\n";
+    Process& agenda = s.spawn(tool("BUBBLE_AGENDA", "bubble-agenda") + " " + path);
+    ASSERT_TRUE(s.wait_bubble_where([](const json& b) { return b["title"] == "Agenda: 2 events"; }))
+        << agenda.err();
+    EXPECT_NE(agenda.err().find(path + ":7: 'not-a-date' is not a date or time"), std::string::npos)
+        << agenda.err();
+    const auto b = s.wait_bubble("bubble-agenda");
+    ASSERT_TRUE(b);
+    const auto shot = s.settled_screenshot("widget-agenda");
+    ASSERT_TRUE(shot);
+    // The header band is blue; the first event's time is written in the same blue below it.
+    const auto header = colour_at(s, *shot, (*b)["id"].get<uint32_t>(), 160, 30);
+    ASSERT_TRUE(header);
+    EXPECT_LE(std::abs(int((*header >> 16) & 0xff) - 0x33), 24);
+    EXPECT_LE(std::abs(int(*header & 0xff) - 0x8c), 24);
+
+    // The file changes: the widget reads it again.
+    std::ofstream(path) << "BEGIN:VCALENDAR\n"
+                        << event(now + 3600, "Review of the table") << event(now + 7200, "Coffee")
+                        << event(now + 86400, "Demo day") << "END:VCALENDAR\n";
+    EXPECT_TRUE(s.wait_bubble_where(
+        [](const json& bubble) { return bubble["title"] == "Agenda: 3 events"; }, 5));
+    const auto after = s.settled_screenshot("widget-agenda-changed");
+    ASSERT_TRUE(after);
+    EXPECT_GT(differing_pixels(*shot, *after, polygon_of((*b)["outline"])), 50);
+}
+
+} // namespace
+} // namespace bubbles::test
