@@ -2,7 +2,7 @@
 BUILD ?= build
 MESON_OPTIONS ?= -Dwerror=true
 
-.PHONY: run test build deps bench bench-compositor bench-layout bench-vnc viz clean format
+.PHONY: run test build deps bench bench-compositor bench-layout bench-sensing bench-vnc viz clean format
 
 deps:
 	@scripts/install-deps
@@ -34,6 +34,10 @@ bench-layout: build
 bench-compositor: build
 	$(BUILD)/bench/render-bench --json
 	BUILD=$(BUILD) scripts/bench-compositor --json
+
+# The surface scanner on one core, and a camera frame's way to the layout engine.
+bench-sensing: build
+	$(BUILD)/bench/sensing-bench tests/sensing/scenes/clutter.json --json
 
 # A 1920x1080 remote desktop in a bubble: latency from the VNC server to the repaint.
 bench-vnc: build

@@ -130,6 +130,20 @@ void print_obstacles(const json& b) {
         std::printf("no obstacles\n");
 }
 
+void print_sensing(const json& s) {
+    if (!s.value("enabled", false)) {
+        std::printf("sensing off (no sensing-camera in the configuration)\n");
+        return;
+    }
+    std::printf("%s: %s, %llu frames, %.1f a second, scan %.2f ms, newest mask %.2f s old\n",
+                s["source"].get<std::string>().c_str(),
+                s["running"].get<bool>()
+                    ? "running"
+                    : ("not running: " + s["problem"].get<std::string>()).c_str(),
+                s["frames"].get<unsigned long long>(), s["fps"].get<double>(),
+                s["last_scan_ms"].get<double>(), s["last_mask_age"].get<double>());
+}
+
 void print_vnc(const json& b) {
     std::printf("bubble-vnc started for %s\n", b["vnc"].get<std::string>().c_str());
 }
@@ -236,6 +250,9 @@ const std::vector<Command>& commands() {
                   "a remote desktop in a bubble of its own (bubble-vnc), the password read from "
                   "the file if the server wants one",
                   {{"address", 'w'}, {"password_file", 'P'}}, {}, print_vnc),
+        operation("sensing status", "sensing status",
+                  "the camera, its frame rate and the age of the newest obstacle mask", {}, {},
+                  print_sensing),
         operation("raise", "raise ID", "to the front", {{"id", 'i'}}),
         operation("lower", "lower ID", "to the back", {{"id", 'i'}}),
         operation("mesh", "mesh ID",

@@ -1,6 +1,7 @@
 #include "server.hpp"
 
 #include "layout/table_layout.hpp"
+#include "sensing/sensing_feed.hpp"
 
 #include "bubble/light.hpp"
 #include "control/control_server.hpp"
@@ -31,6 +32,7 @@ Server::~Server() {
     // Clients go first, so that their resources are released while the globals exist.
     wl_display_destroy_clients(display);
     save_timer_.reset();
+    sensing.reset();
     table_layout.reset();
     control.reset();
     xwayland.reset();
@@ -175,6 +177,8 @@ bool Server::start(std::string& error) {
     }
     save_timer_ = std::make_unique<Timer>(loop, [this] { save_layout(); });
     table_layout = std::make_unique<TableLayout>(*this);
+    sensing = std::make_unique<SensingFeed>(*this);
+    sensing->configure(config.sensing);
     return true;
 }
 
@@ -313,6 +317,7 @@ void Server::reload_config() {
     config = std::move(fresh);
     seat->apply_keyboard_config();
     if (table_layout) table_layout->configure();
+    if (sensing) sensing->configure(config.sensing);
     damage_whole();
     wlr_log(WLR_INFO, "configuration reloaded; %zu bubbles kept", bubbles_.size());
 }

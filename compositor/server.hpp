@@ -29,6 +29,7 @@ class XwaylandShell;
 class LayerShell;
 class ControlServer;
 class TableLayout;
+class SensingFeed;
 class Light;
 
 class Server {
@@ -124,6 +125,7 @@ public:
     std::unique_ptr<ControlServer> control;
     // The rigid-body layout of the bubbles on the table.
     std::unique_ptr<TableLayout> table_layout;
+    std::unique_ptr<SensingFeed> sensing;
     // Every bubble operation; the control protocol and the user interfaces call these.
     Operations operations{*this};
 

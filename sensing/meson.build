@@ -3,15 +3,18 @@
 opencv_dep = dependency('opencv4', include_type : 'system')
 
 sensing_lib = static_library('bubbles-sensing',
+  'frame_source.cpp',
   'obstacle_mask.cpp',
+  'sensing_thread.cpp',
   'surface_scanner.cpp',
-  dependencies : [opencv_dep, eigen_dep],
+  'tabletop_sim.cpp',
+  dependencies : [opencv_dep, eigen_dep, json_dep, thread_dep],
   include_directories : include_directories('..'),
 )
 
 sensing_dep = declare_dependency(
   link_with : sensing_lib,
-  dependencies : [opencv_dep, eigen_dep],
+  dependencies : [opencv_dep, eigen_dep, json_dep, thread_dep],
   include_directories : include_directories('..'),
 )
 

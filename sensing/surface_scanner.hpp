@@ -7,6 +7,8 @@
 
 #include <opencv2/core.hpp>
 
+#include <mutex>
+
 namespace bubbles::sensing {
 
 struct ScanParams {
@@ -18,6 +20,11 @@ struct ScanParams {
     // not admissible.
     double threshold = 0.4;
     int erosion = 2; // pixels by which the admissible area shrinks (obstacles grow)
+    // Beyond the paper: gaps in an obstacle up to twice this many pixels wide are closed. An
+    // uneven object (crumpled paper, a hand) bends its stripes unevenly, and where they happen
+    // to run straight for a moment the filter answers as on free surface: holes far too small
+    // for any bubble, which only give the layout engine needless contours.
+    int closing = 8;
     // Beyond the paper: surface whose stripes are shifted by more than this (radians) from
     // the table's (a flat raised object, a book) is not admissible either, though its
     // response is as strong as free surface's. 0 turns it off. Needs the camera image in
@@ -28,6 +35,7 @@ struct ScanParams {
 class SurfaceScanner {
 public:
     explicit SurfaceScanner(ScanParams params = {});
+    SurfaceScanner(const SurfaceScanner& other);
     const ScanParams& params() const { return params_; }
     // The Gabor response magnitude of a camera image (grey or colour, 8-bit or float),
     // normalised so that typical free surface answers about 1; empty for an empty image.
@@ -45,8 +53,16 @@ private:
     cv::Mat1f shift_of(const cv::Mat1f& even, const cv::Mat1f& odd,
                        const cv::Mat1f& magnitude) const;
 
+    // The stripes' carrier, cos and -sin of its phase at every pixel of a frame size, made
+    // once per size.
+    struct Carrier {
+        cv::Mat1f cos, sin;
+    };
+    const Carrier& carrier(cv::Size size) const;
+
     ScanParams params_;
-    cv::Mat1f even_, odd_; // the quadrature pair of Gabor kernels
+    mutable std::mutex carrier_mutex_;
+    mutable Carrier carrier_;
 };
 
 } // namespace bubbles::sensing

@@ -1,10 +1,12 @@
 #include "config.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iomanip>
 #include <map>
 #include <sstream>
 
@@ -114,20 +116,38 @@ Directive on_off(bool LayoutConfig::*field) {
     return either([field](Config& c) -> bool& { return c.layout.*field; }, "on", "off");
 }
 
-Directive number_in(double LayoutConfig::*field, double lo, double hi) {
+// A number from lo to hi, wherever in the configuration it goes.
+Directive number_in(std::function<double&(Config&)> field, double lo, double hi) {
     return [=](Config& c, const Words& w, const std::string&) {
         if (auto e = want_args(w, 1); !e.empty()) return e;
         char* end = nullptr;
         const double v = std::strtod(w[1].c_str(), &end);
         if (end != w[1].c_str() + w[1].size() || !(v >= lo && v <= hi)) {
             std::ostringstream m;
-            m << "'" << w[0] << "' wants a number from " << lo << " to " << hi << ", not '" << w[1]
-              << "'";
+            m << std::fixed << std::setprecision(0);
+            const auto write = [&](double x) {
+                // Whole numbers as such (1000000, not 1e+06), fractions as written.
+                if (x != std::floor(x)) m << std::defaultfloat << std::setprecision(6);
+                m << x << std::fixed << std::setprecision(0);
+            };
+            m << "'" << w[0] << "' wants a number from ";
+            write(lo);
+            m << " to ";
+            write(hi);
+            m << ", not '" << w[1] << "'";
             return m.str();
         }
-        c.layout.*field = v;
+        field(c) = v;
         return std::string();
     };
+}
+
+Directive number_in(double LayoutConfig::*field, double lo, double hi) {
+    return number_in([field](Config& c) -> double& { return c.layout.*field; }, lo, hi);
+}
+
+Directive number_in(double SensingSettings::*field, double lo, double hi) {
+    return number_in([field](Config& c) -> double& { return c.sensing.*field; }, lo, hi);
 }
 
 const std::map<std::string, Directive>& directives() {
@@ -155,16 +175,7 @@ const std::map<std::string, Directive>& directives() {
                  }
              return "unknown focus shape '" + w[1] + "' (blob, kidney, star or rect)";
          }},
-        {"vdelta",
-         [](Config& c, const Words& w, const std::string&) {
-             if (auto e = want_args(w, 1); !e.empty()) return e;
-             char* end = nullptr;
-             const double v = std::strtod(w[1].c_str(), &end);
-             if (end != w[1].c_str() + w[1].size() || !(v >= 1e-4 && v <= 1e6))
-                 return "'vdelta' wants a number from 0.0001 to 1000000, not '" + w[1] + "'";
-             c.V_delta = v;
-             return std::string();
-         }},
+        {"vdelta", number_in([](Config& c) -> double& { return c.V_delta; }, 1e-4, 1e6)},
         {"background",
          [](Config& c, const Words& w, const std::string&) {
              if (auto e = want_args(w, 1); !e.empty()) return e;
@@ -202,6 +213,16 @@ const std::map<std::string, Directive>& directives() {
         {"bond-stiffness", number_in(&LayoutConfig::bond_frequency, 0.05, 20)},
         {"bond-damping", number_in(&LayoutConfig::bond_damping, 0, 10)},
         {"edge-scroll", on_off(&Config::edge_scroll)},
+        {"sensing-camera",
+         [](Config& c, const Words& w, const std::string&) {
+             if (auto e = want_args(w, 1); !e.empty()) return e;
+             c.sensing.camera = w[1] == "off" ? "" : w[1];
+             return std::string();
+         }},
+        {"sensing-stripe-period", number_in(&SensingSettings::stripe_period, 2, 1000)},
+        {"sensing-stripe-orientation", number_in(&SensingSettings::stripe_orientation, -360, 360)},
+        {"sensing-phase", number_in(&SensingSettings::phase, 0, 3.1416)},
+        {"sensing-threshold", number_in(&SensingSettings::threshold, 0.01, 1)},
         {"restore-match", either([](Config& c) -> bool& { return c.restore_by_title; },
                                  "app-id-and-title", "app-id")},
         {"exec",

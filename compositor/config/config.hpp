@@ -27,6 +27,17 @@ struct LayoutConfig {
     double bond_damping = 0.8;   // damping ratio
 };
 
+// The sensing thread's settings (see bubbles(5)): which camera looks at the table and how the
+// projected stripes look to it.
+struct SensingSettings {
+    std::string camera;            // empty: no sensing
+    double stripe_period = 8;      // camera pixels
+    double stripe_orientation = 0; // degrees; 0: the intensity varies along x
+    double phase = 0;              // radians of stripe shift that make an obstacle; 0: off
+    double threshold = 0.4;        // response below this fraction of free surface's: obstacle
+    bool operator==(const SensingSettings&) const = default;
+};
+
 struct Config {
     KeyboardConfig keyboard;
     std::string focus_shape = "blob"; // a demo shape name or `rect`
@@ -43,6 +54,7 @@ struct Config {
     // A pointer resting at a bubble's outer edge scrolls its content (paper 6.4).
     bool edge_scroll = true;
     LayoutConfig layout;
+    SensingSettings sensing;
     std::vector<std::string> autostart;
 
     struct Problem {

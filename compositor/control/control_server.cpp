@@ -5,6 +5,7 @@
 #include "bubbles-control-unstable-v1-protocol.h"
 #include "compositor/input/seat.hpp"
 #include "compositor/output/output.hpp"
+#include "compositor/sensing/sensing_feed.hpp"
 #include "compositor/server.hpp"
 
 #include <nlohmann/json.hpp>
@@ -508,6 +509,9 @@ bool ControlServer::run_json(const std::string& request, std::string& out, uint3
             out = json{{"vnc", address}, {"started", true}}.dump();
             return true;
         }
+    } else if (op == "sensing status") {
+        out = server_.sensing ? server_.sensing->status().dump() : json{{"enabled", false}}.dump();
+        return true;
     } else if (op == "raise") {
         id = a.id();
         run([&] { return ops.raise(id); });

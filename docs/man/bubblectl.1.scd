@@ -124,6 +124,11 @@ shape that would intersect itself or leave R) changes nothing.
 	Another colour or intensity for the light that bubble _id_ shows (every bubble of it
 	changes).
 
+*sensing status*
+	The sensing thread: its source, whether frames are coming (and why not), the frame
+	rate, the last scan's time, the newest mask's age, how many masks reached the layout
+	engine, and the latency from a frame's arrival to the engine having its obstacles.
+
 *vnc connect* _host_[:_port_] [_password-file_]
 	Starts *bubble-vnc*(1) for the VNC server at _host_ (a _port_ below 100 is a display
 	number, 5900 + _port_; _host_::_port_ is a port as written). The remote desktop comes as

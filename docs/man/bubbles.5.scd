@@ -89,6 +89,32 @@ starting. *SIGHUP* reloads the file and keeps every bubble.
 *bond-damping* _ratio_
 	The bonds' damping ratio (0 to 10; 1 is critically damped). Default: 0.8.
 
+*sensing-camera* _source_|*off*
+	The camera that looks at the table, for the sensing thread (paper 5.1): a V4L2 device
+	(_/dev/video0_ or _0_), a video file, an image sequence (_frame\_%04d.png_), an image, or
+	a simulated table (*sim:*_scene.json_, see *bubbles-sense*(1)). Its frames are scanned
+	off the main loop; surface that does not show the projected stripes cleanly (clutter,
+	dark or uneven objects, shadows of hands) becomes obstacles for the layout engine, in
+	place of any mask loaded with *bubblectl obstacles load*. The camera's picture is taken
+	as the whole table (no calibration yet). The stripes are projected from outside the
+	compositor for now. A camera that is missing or stops is reported once and opened again
+	with back-off; the compositor never waits for it. Default: off.
+
+*sensing-stripe-period* _pixels_
+	The projected stripes' period as the camera sees them (2 to 1000). Default: 8.
+
+*sensing-stripe-orientation* _degrees_
+	Their orientation; 0 means the light varies along the camera's x (vertical stripes).
+	Default: 0.
+
+*sensing-phase* _radians_
+	Surface whose stripes are shifted by more than this from the table's is an obstacle
+	too: a flat raised object such as a book (0 to 3.1416; 0 turns it off). Default: 0.
+
+*sensing-threshold* _fraction_
+	Surface answering the stripe filter less than this fraction of free surface's is an
+	obstacle (0.01 to 1). Default: 0.4.
+
 *exec* _command_
 	Runs _command_ with _/bin/sh_ when the compositor starts (not on reload). May be given
 	any number of times.

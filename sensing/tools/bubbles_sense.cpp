@@ -1,11 +1,14 @@
 // bubbles-sense: the sensing library for offline work and debugging.
-//   bubbles-sense scan --input IMAGE|VIDEO|DEVICE --period PX --orientation DEG
+//   bubbles-sense scan --input IMAGE|VIDEO|DEVICE|sim:SCENE.json --period PX --orientation DEG
 //                      --out MASK.png [--phase RAD] [--debug-dir DIR]
+//   bubbles-sense simulate --scene SCENE.json --out DIR [--frames N]
 // Without a calibration the camera image is taken as table space; the stripes' period and
 // orientation are in camera pixels and degrees (0: the intensity varies along x). The mask
 // is white where the surface is not admissible; with --phase, also where the stripes are
 // shifted by more than RAD (a flat raised object). Bad input: one line on stderr, exit 2.
+#include "sensing/frame_source.hpp"
 #include "sensing/surface_scanner.hpp"
+#include "sensing/tabletop_sim.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -29,26 +32,68 @@ bool number(const std::string& text, double& out) {
     return !text.empty() && end == text.c_str() + text.size() && std::isfinite(out);
 }
 
-// One frame of the input: an image file, or the first frame of a video file or camera
-// device (/dev/videoN).
+// One frame of the input: an image file, the first frame of a video file or camera device
+// (/dev/videoN), or of a simulated scene (sim:SCENE.json).
 cv::Mat first_frame(const std::string& input, std::string& error) {
-    std::error_code ec;
-    if (!std::filesystem::exists(input, ec)) {
-        error = input + ": no such file or device";
+    auto source = bubbles::sensing::open_frame_source(input, false, error);
+    if (!source) return {};
+    auto frame = source->next(error);
+    if (!frame || frame->image.empty()) {
+        if (error.empty()) error = input + ": gives no frame";
         return {};
     }
-    cv::Mat frame;
-    try {
-        frame = cv::imread(input, cv::IMREAD_GRAYSCALE);
-        if (frame.empty()) {
-            cv::VideoCapture capture(input);
-            if (capture.isOpened()) capture.read(frame);
+    return frame->image;
+}
+
+// simulate --scene FILE --out DIR [--frames N]: the simulated camera's frames and their truth.
+int simulate(const std::map<std::string, std::string>& options) {
+    for (const auto& [key, value] : options)
+        if (key != "--scene" && key != "--out" && key != "--frames")
+            return fail("simulate does not know " + key);
+    for (const char* required : {"--scene", "--out"})
+        if (!options.count(required)) return fail(std::string("simulate needs ") + required);
+    double frames = 1;
+    if (options.count("--frames") && (!number(options.at("--frames"), frames) || frames < 1 ||
+                                      frames > 100000 || frames != std::floor(frames)))
+        return fail("--frames wants a whole number from 1 to 100000, not '" +
+                    options.at("--frames") + "'");
+    std::string error;
+    const auto scene = bubbles::sensing::load_scene(options.at("--scene"), error);
+    if (!scene) return fail(error);
+    const std::filesystem::path dir = options.at("--out");
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    const bubbles::sensing::TabletopSimulator sim(*scene);
+    std::string lasers = "[";
+    for (int i = 0; i < int(frames); ++i) {
+        const double t = i / scene->fps;
+        const auto f = sim.render(t);
+        char name[32];
+        std::snprintf(name, sizeof name, "%04d.png", i);
+        try {
+            if (!cv::imwrite((dir / ("camera_" + std::string(name))).string(), f.camera) ||
+                !cv::imwrite((dir / ("truth_" + std::string(name))).string(), f.truth))
+                return fail(dir.string() + ": cannot be written");
+        } catch (const cv::Exception&) {
+            return fail(dir.string() + ": cannot be written");
         }
-    } catch (const cv::Exception&) {
-        frame.release();
+        lasers += std::string(i ? "," : "") + "{\"frame\":" + std::to_string(i) +
+                  ",\"time\":" + std::to_string(t) + ",\"lasers\":[";
+        for (size_t k = 0; k < f.lasers.size(); ++k)
+            lasers += std::string(k ? "," : "") + "[" + std::to_string(f.lasers[k].x()) + "," +
+                      std::to_string(f.lasers[k].y()) + "]";
+        lasers += "]}";
     }
-    if (frame.empty()) error = input + ": not an image, a video or a camera that gives frames";
-    return frame;
+    lasers += "]\n";
+    if (FILE* out = std::fopen((dir / "truth.json").c_str(), "w")) {
+        std::fputs(lasers.c_str(), out);
+        std::fclose(out);
+    } else {
+        return fail(dir.string() + ": cannot be written");
+    }
+    std::printf("%s: %d frames of %dx%d, truth in truth_*.png and truth.json\n", dir.c_str(),
+                int(frames), scene->camera_width, scene->camera_height);
+    return 0;
 }
 
 int scan(const std::map<std::string, std::string>& options) {
@@ -103,8 +148,9 @@ int scan(const std::map<std::string, std::string>& options) {
 
 int main(int argc, char** argv) {
     const std::string usage =
-        "usage: bubbles-sense scan --input IMAGE|VIDEO|DEVICE --period PX --orientation DEG "
-        "--out MASK.png [--phase RAD] [--debug-dir DIR]";
+        "usage: bubbles-sense scan --input IMAGE|VIDEO|DEVICE|sim:SCENE.json --period PX "
+        "--orientation DEG --out MASK.png [--phase RAD] [--debug-dir DIR] | bubbles-sense "
+        "simulate --scene SCENE.json --out DIR [--frames N]";
     if (argc < 2) return fail(usage);
     const std::string command = argv[1];
     if (command == "--help" || command == "-h") {
@@ -118,5 +164,6 @@ int main(int argc, char** argv) {
         options[key] = argv[i + 1];
     }
     if (command == "scan") return scan(options);
+    if (command == "simulate") return simulate(options);
     return fail("unknown command '" + command + "' (" + usage + ")");
 }

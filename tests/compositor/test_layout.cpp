@@ -346,3 +346,83 @@ TEST(Layout, WithTheEngineOffBubblesStayWhereTheyArePut) {
 }
 
 } // namespace bubbles::test
+
+namespace bubbles::test {
+namespace {
+
+// The scene a simulated camera sees: a table of 640x360 camera pixels (the 1920x1080 table
+// at a third), free, with a dark object appearing over the box (table coordinates) at
+// `appears` seconds after the camera opens.
+void write_scene(const std::string& path, const Box& box, double appears) {
+    std::ofstream(path) << "{\"table\": [640, 360], \"stripes\": {\"period\": 8},"
+                        << " \"objects\": [{\"name\": \"cup\", \"albedo\": 0.06, \"box\": ["
+                        << box.x0 / 3 << ", " << box.y0 / 3 << ", " << (box.x1 - box.x0) / 3
+                        << ", " << (box.y1 - box.y0) / 3 << "], \"appears\": " << appears
+                        << "}]}\n";
+}
+
+json sensing_status(Session& s) {
+    const json doc = json::parse(ctl(s, "--json sensing status").out, nullptr, false);
+    return doc.is_discarded() ? json::object() : doc;
+}
+
+} // namespace
+
+TEST(Sensing, AnObstacleTheCameraSeesAppearUnderABubbleMovesItOffWithinASecond) {
+    // The camera's scene is written once the bubble is placed; until then the camera is
+    // missing, which the sensing thread reports and retries.
+    const std::string scene = artefact_dir() + "/sensing-scene-" + std::to_string(getpid()) + ".json";
+    std::filesystem::remove(scene);
+    Session s("sensing-camera sim:" + scene + "\n");
+    const uint32_t id = start_foot(s, "sensed");
+    ASSERT_NE(id, 0u) << s.compositor().err();
+    wait_rest(s);
+    const std::vector<Point> before = mesh_points(s, id);
+    ASSERT_FALSE(before.empty());
+    double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+    for (const auto& [x, y] : before)
+        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    // A cup under the bubble, near its right edge.
+    const double cy = (y0 + y1) / 2;
+    const Box cup{x1 - 150, cy - 45, x1 - 60, cy + 45};
+    ASSERT_GT(depth_in(before, cup), 25);
+    const json missing = sensing_status(s);
+    EXPECT_TRUE(missing.value("enabled", false));
+    EXPECT_FALSE(missing.value("running", true));
+
+    write_scene(scene, cup, 1.0);
+    // Until the camera has seen the cup.
+    bool seen = false;
+    for (int i = 0; i < 400 && !seen; ++i) {
+        const json st = sensing_status(s);
+        seen = st.value("running", false) && st.value("last_frame_time", -1.0) >= 1.04;
+        if (!seen) sleep_for(0.02);
+    }
+    ASSERT_TRUE(seen) << sensing_status(s).dump() << s.compositor().err();
+    const auto t0 = std::chrono::steady_clock::now();
+    double depth = depth_in(mesh_points(s, id), cup), elapsed = 0;
+    while (depth > 1 && elapsed < 3) {
+        sleep_for(0.03);
+        depth = depth_in(mesh_points(s, id), cup);
+        elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    std::printf("off the cup %.2f s after the camera saw it\n", elapsed);
+    EXPECT_LE(depth, 1.0);
+    EXPECT_LE(elapsed, 1.0);
+
+    const json st = sensing_status(s);
+    EXPECT_GT(st.value("fps", 0.0), 10.0) << st.dump();
+    EXPECT_LT(st.value("last_mask_age", 9.0), 0.5) << st.dump();
+    EXPECT_GE(st.value("masks_applied", 0), 1);
+    EXPECT_LT(st.value("last_latency_ms", 99.0), 10.0) << st.dump();
+    // The missing camera was reported once, then its return.
+    const std::string err = s.compositor().err();
+    size_t reports = 0;
+    for (size_t at = err.find("sensing:"); at != std::string::npos; at = err.find("sensing:", at + 1))
+        ++reports;
+    EXPECT_EQ(reports, 2u) << err;
+    s.settled_screenshot("sensing-off-the-cup");
+    std::filesystem::remove(scene);
+}
+
+} // namespace bubbles::test

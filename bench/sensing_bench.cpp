@@ -1,0 +1,119 @@
+// sensing-bench SCENE.json [--json]: the surface scanner on 640x480 frames of a simulated
+// table on one core (frames a second, with and without the phase), and the sensing thread's
+// latency from a frame's arrival to its mask being collision geometry in the layout engine
+// (the consumer waits on the thread's eventfd as the compositor's event loop does).
+#include "compositor/layout/layout_engine.hpp"
+#include "sensing/sensing_thread.hpp"
+#include "sensing/surface_scanner.hpp"
+#include "sensing/tabletop_sim.hpp"
+
+#include <opencv2/core/utility.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <poll.h>
+#include <string>
+#include <vector>
+
+using namespace bubbles;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0 : v[v.size() / 2];
+}
+double p95(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0 : v[std::min(v.size() - 1, v.size() * 95 / 100)];
+}
+
+std::vector<double> scan_times(const sensing::SurfaceScanner& scanner, const cv::Mat& frame,
+                               int runs) {
+    std::vector<double> ms;
+    for (int i = 0; i < runs; ++i) {
+        const auto t0 = Clock::now();
+        const cv::Mat1b mask = scanner.scan(frame);
+        ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        if (mask.empty()) std::exit(1);
+    }
+    return ms;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    std::string scene_path;
+    bool json = false;
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--json") == 0)
+            json = true;
+        else
+            scene_path = argv[i];
+    }
+    std::string error;
+    const auto scene = sensing::load_scene(scene_path, error);
+    if (!scene) {
+        std::fprintf(stderr, "sensing-bench: %s\n", error.c_str());
+        return 2;
+    }
+    // One core, as the paper's budget and the compositor's other threads leave it.
+    cv::setNumThreads(1);
+    const sensing::TabletopSimulator sim(*scene);
+    const cv::Mat frame = sim.render(0).camera;
+    sensing::ScanParams params;
+    params.period = scene->stripe_period;
+    params.orientation = scene->stripe_orientation;
+    const auto plain = scan_times(sensing::SurfaceScanner(params), frame, 200);
+    params.phase_threshold = 1.0;
+    const auto phased = scan_times(sensing::SurfaceScanner(params), frame, 100);
+
+    // The thread, fed as fast as the simulator renders; the latency ends when the layout
+    // engine holds the mask's collision geometry.
+    sensing::SensingConfig config;
+    config.source = "sim:" + scene_path;
+    config.realtime = false;
+    config.scan.period = scene->stripe_period;
+    config.scan.orientation = scene->stripe_orientation;
+    layout::LayoutEngine engine;
+    engine.set_table(warp::Rect::from_size(scene->table_width, scene->table_height));
+    std::vector<double> latency, handoff;
+    {
+        sensing::SensingThread thread(config, [](const std::string&) {});
+        pollfd p{thread.notify_fd(), POLLIN, 0};
+        while (latency.size() < 60 && poll(&p, 1, 5000) == 1) {
+            const auto update = thread.take_mask();
+            if (!update) continue;
+            const auto taken = Clock::now();
+            sensing::ObstacleMask mask{
+                update->mask, warp::Rect::from_size(scene->table_width, scene->table_height)};
+            engine.set_obstacles(std::make_shared<layout::ObstacleField>(mask, 8));
+            latency.push_back(
+                std::chrono::duration<double, std::milli>(Clock::now() - update->arrived).count());
+            handoff.push_back(
+                std::chrono::duration<double, std::milli>(taken - update->arrived).count() -
+                update->scan_ms);
+        }
+    }
+    if (json) {
+        std::printf("{\"frame\":[%d,%d],\"scan_median_ms\":%.3f,\"scan_fps\":%.1f,"
+                    "\"scan_phase_median_ms\":%.3f,\"scan_phase_fps\":%.1f,"
+                    "\"frame_to_layout_median_ms\":%.3f,\"frame_to_layout_p95_ms\":%.3f,"
+                    "\"handoff_median_ms\":%.3f,\"samples\":%zu}\n",
+                    frame.cols, frame.rows, median(plain), 1000 / median(plain), median(phased),
+                    1000 / median(phased), median(latency), p95(latency), median(handoff),
+                    latency.size());
+    } else {
+        std::printf("scanner on %dx%d, one core: %.2f ms a frame (%.0f a second); with the "
+                    "phase %.2f ms (%.0f a second)\n",
+                    frame.cols, frame.rows, median(plain), 1000 / median(plain), median(phased),
+                    1000 / median(phased));
+        std::printf("frame arrival to layout geometry: median %.2f ms, 95th percentile %.2f ms "
+                    "(hand-off %.3f ms)\n",
+                    median(latency), p95(latency), median(handoff));
+    }
+    return 0;
+}

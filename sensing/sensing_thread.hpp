@@ -1,0 +1,83 @@
+// The sensing thread (paper 5.1, at camera rate rather than the paper's 5 frames a second):
+// frames from a source are scanned off the main thread; the newest mask is published behind
+// an eventfd that the compositor's event loop watches, so the compositor never waits for the
+// camera. A source that ends or fails is reported once, and opened again with back-off; its
+// return is reported once too.
+#pragma once
+
+#include "sensing/frame_source.hpp"
+#include "sensing/surface_scanner.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+namespace bubbles::sensing {
+
+struct SensingConfig {
+    std::string source; // as open_frame_source takes it
+    ScanParams scan;
+    bool realtime = true;                     // files and the simulator paced at their frame rate
+    double first_retry = 0.5, last_retry = 5; // seconds
+};
+
+struct MaskUpdate {
+    cv::Mat1b mask; // camera (= table, without a calibration) coordinates, 255 not admissible
+    uint64_t frame = 0;
+    double frame_time = 0;
+    std::chrono::steady_clock::time_point arrived; // when the frame came from the source
+    double scan_ms = 0;
+};
+
+struct SensingStatus {
+    std::string source;
+    bool running = false; // frames are coming
+    std::string problem;  // why not, when not
+    uint64_t frames = 0;
+    double fps = 0; // over the last second or so
+    double last_scan_ms = 0;
+    double last_mask_age = -1;   // seconds since the newest mask was published, -1 for none
+    double last_frame_time = -1; // the newest frame's time in its source (seconds since open)
+};
+
+class SensingThread {
+public:
+    using Report = std::function<void(const std::string&)>;
+    // report is called (on the sensing thread) with each new problem and each recovery.
+    SensingThread(SensingConfig config, Report report, ProjectedImage projected = {});
+    ~SensingThread();
+    SensingThread(const SensingThread&) = delete;
+    SensingThread& operator=(const SensingThread&) = delete;
+
+    // Readable when a new mask is there.
+    int notify_fd() const { return notify_fd_; }
+    // The newest mask not yet taken (older ones are dropped: only the newest matters).
+    std::optional<MaskUpdate> take_mask();
+    SensingStatus status() const;
+
+private:
+    void run();
+    bool wait_unless_stopped(double seconds);
+
+    SensingConfig config_;
+    Report report_;
+    ProjectedImage projected_;
+    SurfaceScanner scanner_;
+    int notify_fd_ = -1;
+    std::atomic<bool> stopping_{false};
+
+    mutable std::mutex mutex_; // guards what follows
+    std::optional<MaskUpdate> newest_;
+    SensingStatus status_;
+    std::chrono::steady_clock::time_point published_{};
+    std::chrono::steady_clock::time_point fps_window_start_{};
+    uint64_t fps_window_frames_ = 0;
+
+    std::thread thread_;
+};
+
+} // namespace bubbles::sensing

@@ -1,0 +1,86 @@
+// A simulated tabletop: what a camera above a projector-lit table would see, for a world of
+// objects described in a small JSON scene, with the truth that goes with every frame (which
+// table pixels are not admissible for display, where the laser dots are). No camera exists
+// on the machines bubbles is built on, and a real one gives no ground truth: the surface
+// scanner, the sensing thread and the compositor's hook-up are tested against this.
+//
+// The model: the projector lights the table with a stripe pattern (or any picture, for
+// instance the compositor's own output with the stripes in it). A surface at height h takes
+// the light meant for a point displaced by h along the parallax direction, so the stripes on a
+// raised object shift and those on an uneven one bend; a raised object throws a shadow,
+// its footprint displaced along the projector's direction by its height, where only ambient
+// light falls. The camera sees albedo × light through its homography, blurred by its lens,
+// with sensor noise, and the laser dots on top.
+#pragma once
+
+#include "warp/geometry.hpp"
+
+#include <opencv2/core.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace bubbles::sensing {
+
+struct SimObject {
+    enum class Shape { box, disc, polygon } shape = Shape::box;
+    std::vector<warp::Vec2> points;       // box: corner and size; disc: centre and (radius, 0)
+    double albedo = 0.2;                  // the table's is the scene's table_albedo
+    double height = 0;                    // table pixels above the table
+    double unevenness = 0;                // amplitude of the surface's height noise, table pixels
+    double appears = 0, vanishes = 1e300; // seconds
+    warp::Vec2 velocity{0, 0};            // table pixels a second, from `appears` on
+    bool obstacle = true;                 // part of the truth (a sheet of paper may not be)
+    std::string name;
+};
+
+struct SimLaser {
+    warp::Vec2 at{0, 0}, velocity{0, 0};
+    double appears = 0, vanishes = 1e300;
+};
+
+struct SimScene {
+    int table_width = 640, table_height = 480;
+    double table_albedo = 0.85, ambient = 0.12;
+    double stripe_period = 8, stripe_orientation = 0, stripe_contrast = 0.9; // pixels, degrees
+    warp::Vec2 parallax{0.5, 0}; // stripe displacement per unit height, table pixels
+    warp::Vec2 shadow{0.4, 0.3}; // shadow displacement per unit height, table pixels
+    int camera_width = 640, camera_height = 480;
+    cv::Matx33d table_to_camera = cv::Matx33d::eye();
+    double blur = 0.8;  // Gaussian σ of the lens, camera pixels
+    double noise = 2.0; // σ of the sensor noise, 8-bit levels
+    double gain = 1.0;
+    double fps = 30;
+    unsigned seed = 1;
+    std::vector<SimObject> objects;
+    std::vector<SimLaser> lasers;
+};
+
+// Reads a scene; nullopt with a one-line error (naming the JSON path of the bad value).
+std::optional<SimScene> load_scene(const std::string& path, std::string& error);
+std::optional<SimScene> parse_scene(const std::string& json_text, std::string& error);
+
+struct SimFrame {
+    cv::Mat3b camera;               // what the camera sees (BGR)
+    cv::Mat1b truth;                // table coordinates: 255 where not admissible
+    std::vector<warp::Vec2> lasers; // laser dots, table coordinates
+    double time = 0;
+};
+
+class TabletopSimulator {
+public:
+    explicit TabletopSimulator(SimScene scene);
+    const SimScene& scene() const { return scene_; }
+    // The frame at time t (seconds). projected, when given, is the projector's picture (table
+    // size, grey or BGR, 8-bit) in place of the stripe pattern alone.
+    SimFrame render(double t, const cv::Mat& projected = {}) const;
+    // The stripe pattern the projector shows, table size, 8-bit grey.
+    cv::Mat1b stripes() const;
+
+private:
+    SimScene scene_;
+    std::vector<cv::Mat1f> roughness_; // per object: its height noise over the table
+};
+
+} // namespace bubbles::sensing
