@@ -35,7 +35,7 @@ subdir('tests')
 scdoc = find_program('scdoc', required : false)
 if scdoc.found()
   foreach page : ['warp-tool.1', 'bubbles.1', 'bubbles.5', 'bubblectl.1', 'bubble-vnc.1',
-                 'bubble-clock.1', 'bubble-agenda.1']
+                 'bubble-clock.1', 'bubble-agenda.1', 'bubbles-sense.1']
     custom_target(page,
       input : 'docs/man/' + page + '.scd',
       output : page,

@@ -132,7 +132,10 @@ void print_obstacles(const json& b) {
 
 void print_sensing(const json& s) {
     if (!s.value("enabled", false)) {
-        std::printf("sensing off (no sensing-camera in the configuration)\n");
+        if (s.contains("problem"))
+            std::printf("sensing off: %s\n", s["problem"].get<std::string>().c_str());
+        else
+            std::printf("sensing off (no sensing-camera in the configuration)\n");
         return;
     }
     std::printf("%s: %s, %llu frames, %.1f a second, scan %.2f ms, newest mask %.2f s old\n",

@@ -102,7 +102,8 @@ void SensingThread::run() {
         }
         retry = config_.first_retry;
         MaskUpdate update;
-        update.mask = scanner_.scan(frame->image);
+        update.mask = scanner_.scan(
+            config_.calibration ? to_table(*config_.calibration, frame->image) : frame->image);
         update.frame = ++frames;
         update.frame_time = frame->time;
         update.arrived = arrived;

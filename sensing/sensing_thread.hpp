@@ -5,6 +5,7 @@
 // return is reported once too.
 #pragma once
 
+#include "sensing/calibration.hpp"
 #include "sensing/frame_source.hpp"
 #include "sensing/surface_scanner.hpp"
 
@@ -20,13 +21,16 @@ namespace bubbles::sensing {
 
 struct SensingConfig {
     std::string source; // as open_frame_source takes it
-    ScanParams scan;
+    ScanParams scan;    // in table pixels when calibrated, camera pixels otherwise
+    // Frames are warped to the table before the scan; without one the camera's picture is
+    // taken as the table.
+    std::optional<Calibration> calibration;
     bool realtime = true;                     // files and the simulator paced at their frame rate
     double first_retry = 0.5, last_retry = 5; // seconds
 };
 
 struct MaskUpdate {
-    cv::Mat1b mask; // camera (= table, without a calibration) coordinates, 255 not admissible
+    cv::Mat1b mask; // table coordinates (the camera's, without a calibration); 255: obstacle
     uint64_t frame = 0;
     double frame_time = 0;
     std::chrono::steady_clock::time_point arrived; // when the frame came from the source

@@ -219,6 +219,12 @@ const std::map<std::string, Directive>& directives() {
              c.sensing.camera = w[1] == "off" ? "" : w[1];
              return std::string();
          }},
+        {"sensing-calibration",
+         [](Config& c, const Words& w, const std::string&) {
+             if (auto e = want_args(w, 1); !e.empty()) return e;
+             c.sensing.calibration = w[1] == "none" ? "" : w[1];
+             return std::string();
+         }},
         {"sensing-stripe-period", number_in(&SensingSettings::stripe_period, 2, 1000)},
         {"sensing-stripe-orientation", number_in(&SensingSettings::stripe_orientation, -360, 360)},
         {"sensing-phase", number_in(&SensingSettings::phase, 0, 3.1416)},

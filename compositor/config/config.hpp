@@ -31,6 +31,7 @@ struct LayoutConfig {
 // projected stripes look to it.
 struct SensingSettings {
     std::string camera;            // empty: no sensing
+    std::string calibration;       // a bubbles-sense calibration file; empty: none
     double stripe_period = 8;      // camera pixels
     double stripe_orientation = 0; // degrees; 0: the intensity varies along x
     double phase = 0;              // radians of stripe shift that make an obstacle; 0: off

@@ -29,6 +29,7 @@ void SensingFeed::configure(const SensingSettings& settings) {
     if (settings == settings_ && (thread_ || settings.camera.empty())) return;
     const bool had_camera = !settings_.camera.empty();
     settings_ = settings;
+    problem_.clear();
     watch_.reset();
     thread_.reset();
     if (settings.camera.empty()) {
@@ -39,6 +40,16 @@ void SensingFeed::configure(const SensingSettings& settings) {
     }
     sensing::SensingConfig config;
     config.source = settings.camera;
+    if (!settings.calibration.empty()) {
+        std::string error;
+        config.calibration = sensing::load_calibration(settings.calibration, error);
+        if (!config.calibration) {
+            // Without its calibration the camera's obstacles would land in the wrong places.
+            std::fprintf(stderr, "bubbles: sensing: %s; sensing stays off\n", error.c_str());
+            problem_ = error;
+            return;
+        }
+    }
     config.scan.period = settings.stripe_period;
     config.scan.orientation = settings.stripe_orientation;
     config.scan.phase_threshold = settings.phase;
@@ -71,7 +82,9 @@ void SensingFeed::take() {
 
 nlohmann::json SensingFeed::status() const {
     nlohmann::json out = {{"enabled", thread_ != nullptr}, {"source", settings_.camera}};
+    if (!problem_.empty()) out["problem"] = problem_;
     if (!thread_) return out;
+    out["calibrated"] = !settings_.calibration.empty();
     const sensing::SensingStatus s = thread_->status();
     out["source"] = s.source;
     out["running"] = s.running;

@@ -32,7 +32,8 @@ private:
     SensingSettings settings_;
     std::unique_ptr<sensing::SensingThread> thread_;
     std::unique_ptr<FdWatch> watch_;
-    cv::Mat1b shown_; // the mask the layout engine has
+    cv::Mat1b shown_;     // the mask the layout engine has
+    std::string problem_; // why sensing is off though a camera is configured
     uint64_t masks_taken_ = 0, masks_applied_ = 0;
     double last_latency_ms_ = 0; // from the frame's arrival to the layout engine having it
 };

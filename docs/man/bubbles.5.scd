@@ -95,10 +95,16 @@ starting. *SIGHUP* reloads the file and keeps every bubble.
 	a simulated table (*sim:*_scene.json_, see *bubbles-sense*(1)). Its frames are scanned
 	off the main loop; surface that does not show the projected stripes cleanly (clutter,
 	dark or uneven objects, shadows of hands) becomes obstacles for the layout engine, in
-	place of any mask loaded with *bubblectl obstacles load*. The camera's picture is taken
-	as the whole table (no calibration yet). The stripes are projected from outside the
+	place of any mask loaded with *bubblectl obstacles load*. Without
+	*sensing-calibration* the camera's picture is taken as the whole table. The stripes are projected from outside the
 	compositor for now. A camera that is missing or stops is reported once and opened again
 	with back-off; the compositor never waits for it. Default: off.
+
+*sensing-calibration* _file_|*none*
+	The camera→table calibration written by *bubbles-sense calibrate*: frames are warped
+	onto the table before they are scanned, and the stripes' period is then in table
+	pixels. A file that cannot be read keeps sensing off, with the reason in *bubblectl
+	sensing status*. Default: none (the camera's picture is taken as the table).
 
 *sensing-stripe-period* _pixels_
 	The projected stripes' period as the camera sees them (2 to 1000). Default: 8.

@@ -2,10 +2,13 @@
 //   bubbles-sense scan --input IMAGE|VIDEO|DEVICE|sim:SCENE.json --period PX --orientation DEG
 //                      --out MASK.png [--phase RAD] [--debug-dir DIR]
 //   bubbles-sense simulate --scene SCENE.json --out DIR [--frames N]
+//   bubbles-sense patterns --table WxH --out DIR
+//   bubbles-sense calibrate --input sim:SCENE.json|DIR --table WxH --out CALIB.json
 // Without a calibration the camera image is taken as table space; the stripes' period and
 // orientation are in camera pixels and degrees (0: the intensity varies along x). The mask
 // is white where the surface is not admissible; with --phase, also where the stripes are
 // shifted by more than RAD (a flat raised object). Bad input: one line on stderr, exit 2.
+#include "sensing/calibration.hpp"
 #include "sensing/frame_source.hpp"
 #include "sensing/surface_scanner.hpp"
 #include "sensing/tabletop_sim.hpp"
@@ -43,6 +46,75 @@ cv::Mat first_frame(const std::string& input, std::string& error) {
         return {};
     }
     return frame->image;
+}
+
+// calibrate --input sim:SCENE.json|DIR --table WxH --out CALIB.json: the Gray-code patterns'
+// pictures, taken by the simulated camera or found in DIR as picture_NN.png (in the order
+// `patterns` writes them), decoded into the camera→table homography.
+int calibrate_command(const std::map<std::string, std::string>& options) {
+    for (const auto& [key, value] : options)
+        if (key != "--input" && key != "--table" && key != "--out")
+            return fail("calibrate does not know " + key);
+    for (const char* required : {"--input", "--table", "--out"})
+        if (!options.count(required)) return fail(std::string("calibrate needs ") + required);
+    int w = 0, h = 0;
+    char tail = 0;
+    if (std::sscanf(options.at("--table").c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 16 ||
+        h < 16 || w > 8192 || h > 8192)
+        return fail("--table wants WxH (16 to 8192), not '" + options.at("--table") + "'");
+    const cv::Size table(w, h);
+    const std::string input = options.at("--input");
+    const auto patterns = bubbles::sensing::calibration_patterns(table);
+    std::vector<cv::Mat> pictures;
+    std::string error;
+    if (input.rfind("sim:", 0) == 0) {
+        auto scene = bubbles::sensing::load_scene(input.substr(4), error);
+        if (!scene) return fail(error);
+        scene->objects.clear(); // calibration is done on the bare table
+        const bubbles::sensing::TabletopSimulator sim(*scene);
+        for (const auto& p : patterns) pictures.push_back(sim.render(0, p).camera);
+    } else {
+        for (size_t i = 0; i < patterns.size(); ++i) {
+            char name[48];
+            std::snprintf(name, sizeof name, "picture_%02zu.png", i);
+            const std::string path = (std::filesystem::path(input) / name).string();
+            cv::Mat picture = cv::imread(path, cv::IMREAD_GRAYSCALE);
+            if (picture.empty()) return fail(path + ": missing or not an image");
+            pictures.push_back(picture);
+        }
+    }
+    const auto c = bubbles::sensing::calibrate(pictures, table, error);
+    if (!c) return fail(error);
+    if (!bubbles::sensing::save_calibration(*c, options.at("--out"), error)) return fail(error);
+    std::printf("%s: %d projector pixels decoded, residual %.3f table pixels\n",
+                options.at("--out").c_str(), c->pairs, c->residual);
+    return 0;
+}
+
+// patterns --table WxH --out DIR: the pictures to project for calibration, pattern_NN.png.
+int patterns_command(const std::map<std::string, std::string>& options) {
+    for (const auto& [key, value] : options)
+        if (key != "--table" && key != "--out") return fail("patterns does not know " + key);
+    for (const char* required : {"--table", "--out"})
+        if (!options.count(required)) return fail(std::string("patterns needs ") + required);
+    int w = 0, h = 0;
+    char tail = 0;
+    if (std::sscanf(options.at("--table").c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 16 ||
+        h < 16 || w > 8192 || h > 8192)
+        return fail("--table wants WxH (16 to 8192), not '" + options.at("--table") + "'");
+    const std::filesystem::path dir = options.at("--out");
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    const auto patterns = bubbles::sensing::calibration_patterns({w, h});
+    for (size_t i = 0; i < patterns.size(); ++i) {
+        char name[48];
+        std::snprintf(name, sizeof name, "pattern_%02zu.png", i);
+        if (!cv::imwrite((dir / name).string(), patterns[i]))
+            return fail(dir.string() + ": cannot be written");
+    }
+    std::printf("%s: %zu patterns to project in turn; photograph each as picture_NN.png\n",
+                dir.c_str(), patterns.size());
+    return 0;
 }
 
 // simulate --scene FILE --out DIR [--frames N]: the simulated camera's frames and their truth.
@@ -150,7 +222,9 @@ int main(int argc, char** argv) {
     const std::string usage =
         "usage: bubbles-sense scan --input IMAGE|VIDEO|DEVICE|sim:SCENE.json --period PX "
         "--orientation DEG --out MASK.png [--phase RAD] [--debug-dir DIR] | bubbles-sense "
-        "simulate --scene SCENE.json --out DIR [--frames N]";
+        "simulate --scene SCENE.json --out DIR [--frames N] | bubbles-sense calibrate --input "
+        "sim:SCENE.json|DIR --table WxH --out CALIB.json | bubbles-sense patterns --table WxH "
+        "--out DIR";
     if (argc < 2) return fail(usage);
     const std::string command = argv[1];
     if (command == "--help" || command == "-h") {
@@ -165,5 +239,7 @@ int main(int argc, char** argv) {
     }
     if (command == "scan") return scan(options);
     if (command == "simulate") return simulate(options);
+    if (command == "calibrate") return calibrate_command(options);
+    if (command == "patterns") return patterns_command(options);
     return fail("unknown command '" + command + "' (" + usage + ")");
 }

@@ -356,9 +356,8 @@ namespace {
 void write_scene(const std::string& path, const Box& box, double appears) {
     std::ofstream(path) << "{\"table\": [640, 360], \"stripes\": {\"period\": 8},"
                         << " \"objects\": [{\"name\": \"cup\", \"albedo\": 0.06, \"box\": ["
-                        << box.x0 / 3 << ", " << box.y0 / 3 << ", " << (box.x1 - box.x0) / 3
-                        << ", " << (box.y1 - box.y0) / 3 << "], \"appears\": " << appears
-                        << "}]}\n";
+                        << box.x0 / 3 << ", " << box.y0 / 3 << ", " << (box.x1 - box.x0) / 3 << ", "
+                        << (box.y1 - box.y0) / 3 << "], \"appears\": " << appears << "}]}\n";
 }
 
 json sensing_status(Session& s) {
@@ -371,7 +370,8 @@ json sensing_status(Session& s) {
 TEST(Sensing, AnObstacleTheCameraSeesAppearUnderABubbleMovesItOffWithinASecond) {
     // The camera's scene is written once the bubble is placed; until then the camera is
     // missing, which the sensing thread reports and retries.
-    const std::string scene = artefact_dir() + "/sensing-scene-" + std::to_string(getpid()) + ".json";
+    const std::string scene =
+        artefact_dir() + "/sensing-scene-" + std::to_string(getpid()) + ".json";
     std::filesystem::remove(scene);
     Session s("sensing-camera sim:" + scene + "\n");
     const uint32_t id = start_foot(s, "sensed");
@@ -418,11 +418,32 @@ TEST(Sensing, AnObstacleTheCameraSeesAppearUnderABubbleMovesItOffWithinASecond) 
     // The missing camera was reported once, then its return.
     const std::string err = s.compositor().err();
     size_t reports = 0;
-    for (size_t at = err.find("sensing:"); at != std::string::npos; at = err.find("sensing:", at + 1))
+    for (size_t at = err.find("sensing:"); at != std::string::npos;
+         at = err.find("sensing:", at + 1))
         ++reports;
     EXPECT_EQ(reports, 2u) << err;
     s.settled_screenshot("sensing-off-the-cup");
     std::filesystem::remove(scene);
+}
+
+} // namespace bubbles::test
+
+namespace bubbles::test {
+
+TEST(Sensing, ABadCalibrationKeepsSensingOffAndSaysWhy) {
+    const std::string bad =
+        artefact_dir() + "/bad-calibration-" + std::to_string(getpid()) + ".json";
+    std::ofstream(bad) << "{\"camera\": [640, 480]}\n";
+    Session s("sensing-camera sim:/nonexistent.json\nsensing-calibration " + bad + "\n");
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    const uint32_t id = start_foot(s, "uncalibrated");
+    EXPECT_NE(id, 0u);
+    const json st = sensing_status(s);
+    EXPECT_FALSE(st.value("enabled", true)) << st.dump();
+    EXPECT_NE(st.value("problem", std::string()).find("not a calibration"), std::string::npos)
+        << st.dump();
+    EXPECT_NE(s.compositor().err().find("sensing stays off"), std::string::npos);
+    std::filesystem::remove(bad);
 }
 
 } // namespace bubbles::test

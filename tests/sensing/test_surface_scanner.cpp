@@ -1,5 +1,6 @@
 // The surface scanner on camera images made for the purpose: the projected stripes on free
 // surface, distorted on clutter, faint in a shadow, with sensor noise and lens blur.
+#include "sensing/calibration.hpp"
 #include "sensing/surface_scanner.hpp"
 
 #include <algorithm>
@@ -186,3 +187,57 @@ TEST(BubblesSense, ScanWritesTheMaskAndTheDebugPictures) {
         2);
     std::filesystem::remove_all(dir);
 }
+
+namespace bubbles::sensing {
+namespace {
+
+TEST(BubblesSense, SimulatesScansAndCalibratesFromAScene) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "bubbles-sense-sim";
+    std::filesystem::remove_all(dir);
+    const std::string scenes = BUBBLES_SCENES;
+    const SenseRun sim =
+        sense("simulate --scene " + scenes + "/clutter.json --out " + dir.string() + " --frames 2");
+    ASSERT_EQ(sim.status, 0) << sim.err;
+    EXPECT_EQ(cv::imread((dir / "camera_0001.png").string()).size(), cv::Size(640, 480));
+    const cv::Mat truth = cv::imread((dir / "truth_0000.png").string(), cv::IMREAD_GRAYSCALE);
+    ASSERT_FALSE(truth.empty());
+    EXPECT_GT(cv::countNonZero(truth), 1000);
+    EXPECT_TRUE(std::filesystem::exists(dir / "truth.json"));
+
+    const std::string mask = (dir / "mask.png").string();
+    ASSERT_EQ(sense("scan --input sim:" + scenes +
+                    "/clutter.json --period 8 --orientation 0 "
+                    "--out " +
+                    mask)
+                  .status,
+              0);
+    EXPECT_EQ(cv::imread(mask, cv::IMREAD_GRAYSCALE).size(), cv::Size(640, 480));
+
+    const std::string calibration = (dir / "calibration.json").string();
+    const SenseRun cal = sense("calibrate --input sim:" + scenes +
+                               "/perspective.json --table "
+                               "640x480 --out " +
+                               calibration);
+    ASSERT_EQ(cal.status, 0) << cal.err;
+    std::string error;
+    EXPECT_TRUE(load_calibration(calibration, error)) << error;
+    ASSERT_EQ(sense("patterns --table 64x48 --out " + (dir / "patterns").string()).status, 0);
+    EXPECT_TRUE(std::filesystem::exists(dir / "patterns/pattern_25.png"));
+    // The patterns' pictures are missing from an empty folder: one line, status 2.
+    const SenseRun missing =
+        sense("calibrate --input " + dir.string() + " --table 64x48 --out " + calibration);
+    EXPECT_EQ(missing.status, 2);
+    EXPECT_NE(missing.err.find("picture_00.png"), std::string::npos) << missing.err;
+    for (const std::string& args :
+         {"simulate --scene /nonexistent.json --out " + dir.string(),
+          "simulate --scene " + scenes + "/clutter.json --out " + dir.string() + " --frames 0",
+          "calibrate --input sim:" + scenes + "/perspective.json --table 640by480 --out x.json"}) {
+        const SenseRun bad = sense(args);
+        EXPECT_EQ(bad.status, 2) << args;
+        EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << args << ": " << bad.err;
+    }
+    std::filesystem::remove_all(dir);
+}
+
+} // namespace
+} // namespace bubbles::sensing

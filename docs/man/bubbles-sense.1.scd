@@ -1,0 +1,55 @@
+bubbles-sense(1)
+
+# NAME
+
+bubbles-sense - the table's sensing, offline: scan, simulate, calibrate
+
+# SYNOPSIS
+
+*bubbles-sense scan* *--input* _source_ *--period* _px_ *--orientation* _degrees_ *--out* _mask.png_ [*--phase* _radians_] [*--debug-dir* _dir_]
+
+*bubbles-sense simulate* *--scene* _scene.json_ *--out* _dir_ [*--frames* _n_]
+
+*bubbles-sense patterns* *--table* _w_x_h_ *--out* _dir_
+
+*bubbles-sense calibrate* *--input* sim:_scene.json_|_dir_ *--table* _w_x_h_ *--out* _calibration.json_
+
+# DESCRIPTION
+
+The sensing library of *bubbles*(1) as a command, for offline work and debugging.
+
+*scan* runs the surface scanner on the first frame of _source_ (an image, a video file, a
+camera device such as _/dev/video0_, or a simulated table *sim:*_scene.json_) and writes
+the mask: white where the surface is not admissible for display (clutter, dark or uneven
+surface, depth edges, shadows). The camera's picture is taken as the table; the stripes'
+period and orientation are in its pixels and degrees (0: the light varies along x).
+With *--phase*, surface whose stripes are shifted by more than _radians_ from the
+table's (a flat raised object) is not admissible either. *--debug-dir* receives the
+filter's response and the mask as PNGs.
+
+*simulate* renders a scene's camera frames (camera\_NNNN.png) and their truth: the
+non-admissible area (truth\_NNNN.png) and the laser dots (truth.json).
+
+*patterns* writes the Gray-code patterns to project for calibration (pattern\_NN.png), at
+the projector's (the table's) size; *calibrate* decodes the camera's pictures of them
+(picture\_NN.png in _dir_, or taken by a simulated camera) into the camera→table
+homography, written as JSON for *sensing-calibration* in *bubbles*(5).
+
+# SCENES
+
+A scene is a JSON object: *table* [_w_, _h_]; *stripes* {*period*, *orientation*,
+*contrast*}; *table_albedo*; *ambient*; *parallax* and *shadow* (displacements per unit
+of height, [_x_, _y_]); *camera* {*size*, *homography* (table to camera, 3 rows of 3),
+*blur*, *noise*, *gain*}; *fps*; *seed*; *objects*, each a *box* [_x_, _y_, _w_, _h_],
+*disc* [_x_, _y_, _r_] or *polygon* [[_x_, _y_], ...] with *albedo*, *height*,
+*unevenness*, *appears*, *vanishes* (seconds), *velocity* [_x_, _y_] and *obstacle*
+(false for what the truth leaves out); *lasers*, each with *at*, *velocity*, *appears*,
+*vanishes*.
+
+# EXIT STATUS
+
+0 on success; 2 with one line on standard error for bad input.
+
+# SEE ALSO
+
+*bubbles*(1), *bubbles*(5)

@@ -1,0 +1,198 @@
+#include "calibration.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/structured_light.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace bubbles::sensing {
+
+namespace {
+
+cv::Ptr<cv::structured_light::GrayCodePattern> gray_code(cv::Size table) {
+    cv::structured_light::GrayCodePattern::Params p;
+    p.width = table.width;
+    p.height = table.height;
+    return cv::structured_light::GrayCodePattern::create(p);
+}
+
+cv::Mat1b grey(const cv::Mat& picture) {
+    cv::Mat out;
+    if (picture.channels() == 3)
+        cv::cvtColor(picture, out, cv::COLOR_BGR2GRAY);
+    else if (picture.channels() == 4)
+        cv::cvtColor(picture, out, cv::COLOR_BGRA2GRAY);
+    else
+        out = picture;
+    cv::Mat1b bytes;
+    out.convertTo(bytes, CV_8U);
+    return bytes;
+}
+
+} // namespace
+
+std::vector<cv::Mat1b> calibration_patterns(cv::Size table) {
+    auto code = gray_code(table);
+    std::vector<cv::Mat> patterns;
+    code->generate(patterns);
+    cv::Mat white, black;
+    code->getImagesForShadowMasks(black, white);
+    patterns.push_back(white);
+    patterns.push_back(black);
+    std::vector<cv::Mat1b> out;
+    for (const cv::Mat& p : patterns) out.push_back(grey(p));
+    return out;
+}
+
+std::optional<Calibration> calibrate(const std::vector<cv::Mat>& pictures, cv::Size table,
+                                     std::string& error) {
+    auto code = gray_code(table);
+    const size_t patterns = code->getNumberOfPatternImages();
+    if (pictures.size() != patterns + 2) {
+        error = "calibration needs " + std::to_string(patterns + 2) + " pictures for a " +
+                std::to_string(table.width) + "x" + std::to_string(table.height) + " table, not " +
+                std::to_string(pictures.size());
+        return std::nullopt;
+    }
+    std::vector<cv::Mat> coded;
+    for (size_t i = 0; i < patterns; ++i) coded.push_back(grey(pictures[i]));
+    const cv::Mat1b white = grey(pictures[patterns]), black = grey(pictures[patterns + 1]);
+    for (const cv::Mat& m : coded)
+        if (m.size() != white.size()) {
+            error = "the calibration pictures are not all of one size";
+            return std::nullopt;
+        }
+    // Pixels the projector lights well enough to decode: white clearly above black.
+    code->setWhiteThreshold(5);
+    code->setBlackThreshold(40);
+    // Each projector pixel seen: the centroid of the camera pixels it lit, which is far more
+    // precise than any one of them. Pixel centres are at whole coordinates on both sides, as
+    // cv::warpPerspective takes them (half-pixel offsets would bend a perspective homography).
+    std::vector<cv::Point2d> sum(size_t(table.area()), cv::Point2d(0, 0));
+    std::vector<int> count(size_t(table.area()), 0);
+    for (int y = 0; y < white.rows; ++y)
+        for (int x = 0; x < white.cols; ++x) {
+            if (int(white(y, x)) - int(black(y, x)) < 40) continue;
+            cv::Point projector;
+            // getProjPixel answers true when the pixel cannot be decoded.
+            if (code->getProjPixel(coded, x, y, projector)) continue;
+            if (projector.x < 0 || projector.y < 0 || projector.x >= table.width ||
+                projector.y >= table.height)
+                continue;
+            const size_t k = size_t(projector.y) * size_t(table.width) + size_t(projector.x);
+            sum[k] += cv::Point2d(x, y);
+            ++count[k];
+        }
+    std::vector<cv::Point2d> from, to;
+    for (int y = 0; y < table.height; ++y)
+        for (int x = 0; x < table.width; ++x) {
+            const size_t k = size_t(y) * size_t(table.width) + size_t(x);
+            if (!count[k]) continue;
+            from.push_back(sum[k] / count[k]);
+            to.push_back(cv::Point2d(x, y));
+        }
+    if (from.size() < size_t(table.area()) / 20) {
+        error = "only " + std::to_string(from.size()) +
+                " projector pixels could be decoded: is the camera looking at the table?";
+        return std::nullopt;
+    }
+    cv::Mat inliers;
+    const cv::Mat H = cv::findHomography(from, to, cv::RANSAC, 1.5, inliers, 4000, 0.999);
+    if (H.empty()) {
+        error = "no homography fits the decoded pixels";
+        return std::nullopt;
+    }
+    // Refined on the inliers alone by least squares.
+    std::vector<cv::Point2d> in_from, in_to;
+    for (size_t i = 0; i < from.size(); ++i)
+        if (inliers.at<uchar>(int(i))) {
+            in_from.push_back(from[i]);
+            in_to.push_back(to[i]);
+        }
+    const cv::Mat refined = cv::findHomography(in_from, in_to, 0);
+    Calibration c;
+    c.camera = white.size();
+    c.table = table;
+    c.camera_to_table = cv::Matx33d(refined.empty() ? H : refined);
+    std::vector<cv::Point2d> mapped;
+    cv::perspectiveTransform(in_from, mapped, cv::Mat(c.camera_to_table));
+    double squares = 0;
+    for (size_t i = 0; i < mapped.size(); ++i) {
+        const cv::Point2d d = mapped[i] - in_to[i];
+        squares += d.dot(d);
+    }
+    c.residual = std::sqrt(squares / double(std::max<size_t>(mapped.size(), 1)));
+    c.pairs = int(in_from.size());
+    return c;
+}
+
+bool save_calibration(const Calibration& c, const std::string& path, std::string& error) {
+    nlohmann::json h = nlohmann::json::array();
+    for (int i = 0; i < 3; ++i)
+        h.push_back({c.camera_to_table(i, 0), c.camera_to_table(i, 1), c.camera_to_table(i, 2)});
+    const nlohmann::json doc = {{"camera", {c.camera.width, c.camera.height}},
+                                {"table", {c.table.width, c.table.height}},
+                                {"camera_to_table", h},
+                                {"residual", c.residual},
+                                {"pairs", c.pairs}};
+    std::ofstream out(path);
+    out << doc.dump(2) << "\n";
+    if (!out) {
+        error = path + ": cannot be written";
+        return false;
+    }
+    return true;
+}
+
+std::optional<Calibration> load_calibration(const std::string& path, std::string& error) {
+    std::ifstream in(path);
+    if (!in) {
+        error = path + ": cannot read the calibration";
+        return std::nullopt;
+    }
+    std::stringstream text;
+    text << in.rdbuf();
+    const nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, false);
+    const auto size_of = [&](const char* key, cv::Size& out) {
+        const auto it = doc.find(key);
+        if (it == doc.end() || !it->is_array() || it->size() != 2 ||
+            !(*it)[0].is_number_integer() || !(*it)[1].is_number_integer() ||
+            (*it)[0].get<int>() <= 0 || (*it)[1].get<int>() <= 0)
+            return false;
+        out = cv::Size((*it)[0].get<int>(), (*it)[1].get<int>());
+        return true;
+    };
+    Calibration c;
+    bool ok = doc.is_object() && size_of("camera", c.camera) && size_of("table", c.table);
+    const auto h = ok ? doc.find("camera_to_table") : doc.end();
+    ok = ok && h != doc.end() && h->is_array() && h->size() == 3;
+    for (int i = 0; ok && i < 3; ++i) {
+        const auto& row = (*h)[size_t(i)];
+        ok = row.is_array() && row.size() == 3;
+        for (int k = 0; ok && k < 3; ++k) {
+            ok = row[size_t(k)].is_number() && std::isfinite(row[size_t(k)].get<double>());
+            if (ok) c.camera_to_table(i, k) = row[size_t(k)].get<double>();
+        }
+    }
+    if (!ok || std::abs(cv::determinant(c.camera_to_table)) < 1e-12) {
+        error = path + ": not a calibration (camera, table, camera_to_table: 3 rows of 3)";
+        return std::nullopt;
+    }
+    c.residual = doc.value("residual", 0.0);
+    c.pairs = doc.value("pairs", 0);
+    return c;
+}
+
+cv::Mat to_table(const Calibration& c, const cv::Mat& camera_picture) {
+    cv::Mat out;
+    cv::warpPerspective(camera_picture, out, cv::Mat(c.camera_to_table), c.table, cv::INTER_LINEAR,
+                        cv::BORDER_REPLICATE);
+    return out;
+}
+
+} // namespace bubbles::sensing

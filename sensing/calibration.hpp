@@ -1,0 +1,37 @@
+// Projector–camera calibration by Gray code (OpenCV's structured_light module): the projector
+// shows the patterns, the camera takes one picture of each, and decoding tells for each
+// camera pixel which projector pixel lit it. The projector's picture is the table, so the
+// pairs give the camera→table homography. Saved as a small JSON file.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace bubbles::sensing {
+
+struct Calibration {
+    cv::Size camera, table;
+    cv::Matx33d camera_to_table = cv::Matx33d::eye();
+    double residual = 0; // RMS distance of the decoded pairs from the homography, table px
+    int pairs = 0;       // projector pixels decoded (after outliers were left out)
+};
+
+// What the projector shows, in order, at the table's size: each Gray-code pattern and its
+// inverse, then white, then black.
+std::vector<cv::Mat1b> calibration_patterns(cv::Size table);
+
+// The camera's pictures of the patterns (grey or BGR, same order); nullopt with a one-line
+// error when they are too few, of different sizes, or decode into too little of the table.
+std::optional<Calibration> calibrate(const std::vector<cv::Mat>& pictures, cv::Size table,
+                                     std::string& error);
+
+bool save_calibration(const Calibration& c, const std::string& path, std::string& error);
+std::optional<Calibration> load_calibration(const std::string& path, std::string& error);
+
+// The camera's picture seen from above: warped into table coordinates, at the table's size.
+cv::Mat to_table(const Calibration& c, const cv::Mat& camera_picture);
+
+} // namespace bubbles::sensing
