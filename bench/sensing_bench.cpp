@@ -71,16 +71,16 @@ int main(int argc, char** argv) {
     params.phase_threshold = 1.0;
     const auto phased = scan_times(sensing::SurfaceScanner(params), frame, 100);
 
-    // The thread, fed as fast as the simulator renders; the latency ends when the layout
-    // engine holds the mask's collision geometry.
+    // The thread, fed at the scene's frame rate as a camera would feed it; the latency ends
+    // when the layout engine holds the mask's collision geometry.
     sensing::SensingConfig config;
     config.source = "sim:" + scene_path;
-    config.realtime = false;
+    config.realtime = true;
     config.scan.period = scene->stripe_period;
     config.scan.orientation = scene->stripe_orientation;
     layout::LayoutEngine engine;
     engine.set_table(warp::Rect::from_size(scene->table_width, scene->table_height));
-    std::vector<double> latency, handoff;
+    std::vector<double> latency, handoff, scan_in_thread, geometry;
     {
         sensing::SensingThread thread(config, [](const std::string&) {});
         pollfd p{thread.notify_fd(), POLLIN, 0};
@@ -90,7 +90,11 @@ int main(int argc, char** argv) {
             const auto taken = Clock::now();
             sensing::ObstacleMask mask{
                 update->mask, warp::Rect::from_size(scene->table_width, scene->table_height)};
+            const auto g0 = Clock::now();
             engine.set_obstacles(std::make_shared<layout::ObstacleField>(mask, 8));
+            geometry.push_back(
+                std::chrono::duration<double, std::milli>(Clock::now() - g0).count());
+            scan_in_thread.push_back(update->scan_ms);
             latency.push_back(
                 std::chrono::duration<double, std::milli>(Clock::now() - update->arrived).count());
             handoff.push_back(
@@ -102,18 +106,20 @@ int main(int argc, char** argv) {
         std::printf("{\"frame\":[%d,%d],\"scan_median_ms\":%.3f,\"scan_fps\":%.1f,"
                     "\"scan_phase_median_ms\":%.3f,\"scan_phase_fps\":%.1f,"
                     "\"frame_to_layout_median_ms\":%.3f,\"frame_to_layout_p95_ms\":%.3f,"
-                    "\"handoff_median_ms\":%.3f,\"samples\":%zu}\n",
+                    "\"handoff_median_ms\":%.3f,\"thread_scan_median_ms\":%.3f,"
+                    "\"geometry_median_ms\":%.3f,\"samples\":%zu}\n",
                     frame.cols, frame.rows, median(plain), 1000 / median(plain), median(phased),
                     1000 / median(phased), median(latency), p95(latency), median(handoff),
-                    latency.size());
+                    median(scan_in_thread), median(geometry), latency.size());
     } else {
         std::printf("scanner on %dx%d, one core: %.2f ms a frame (%.0f a second); with the "
                     "phase %.2f ms (%.0f a second)\n",
                     frame.cols, frame.rows, median(plain), 1000 / median(plain), median(phased),
                     1000 / median(phased));
         std::printf("frame arrival to layout geometry: median %.2f ms, 95th percentile %.2f ms "
-                    "(hand-off %.3f ms)\n",
-                    median(latency), p95(latency), median(handoff));
+                    "(scan %.2f, hand-off %.3f, geometry %.2f ms)\n",
+                    median(latency), p95(latency), median(scan_in_thread), median(handoff),
+                    median(geometry));
     }
     return 0;
 }

@@ -1,5 +1,7 @@
 #include "calibration.hpp"
 
+#include "grey.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <opencv2/calib3d.hpp>
@@ -22,15 +24,8 @@ cv::Ptr<cv::structured_light::GrayCodePattern> gray_code(cv::Size table) {
 }
 
 cv::Mat1b grey(const cv::Mat& picture) {
-    cv::Mat out;
-    if (picture.channels() == 3)
-        cv::cvtColor(picture, out, cv::COLOR_BGR2GRAY);
-    else if (picture.channels() == 4)
-        cv::cvtColor(picture, out, cv::COLOR_BGRA2GRAY);
-    else
-        out = picture;
     cv::Mat1b bytes;
-    out.convertTo(bytes, CV_8U);
+    grey_of(picture).convertTo(bytes, CV_8U);
     return bytes;
 }
 

@@ -1,5 +1,7 @@
 #include "surface_scanner.hpp"
 
+#include "grey.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <mutex>
@@ -33,13 +35,7 @@ const SurfaceScanner::Carrier& SurfaceScanner::carrier(cv::Size size) const {
 
 bool SurfaceScanner::filter(const cv::Mat& image, cv::Mat1f& even, cv::Mat1f& odd) const {
     if (image.empty()) return false;
-    cv::Mat grey;
-    if (image.channels() == 3)
-        cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
-    else if (image.channels() == 4)
-        cv::cvtColor(image, grey, cv::COLOR_BGRA2GRAY);
-    else
-        grey = image;
+    const cv::Mat grey = grey_of(image);
     cv::Mat1f f;
     grey.convertTo(f, CV_32F, grey.depth() == CV_8U ? 1.0 / 255 : 1.0);
     // The complex Gabor filter as demodulation: the image times the conjugate carrier,

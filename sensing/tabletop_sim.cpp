@@ -51,50 +51,37 @@ private:
     }
 };
 
-bool inside(const SimObject& o, const warp::Vec2& offset, double x, double y) {
-    const double px = x - offset.x(), py = y - offset.y();
-    switch (o.shape) {
-    case SimObject::Shape::box:
-        return px >= o.points[0].x() && py >= o.points[0].y() &&
-               px < o.points[0].x() + o.points[1].x() && py < o.points[0].y() + o.points[1].y();
-    case SimObject::Shape::disc: {
-        const double dx = px - o.points[0].x(), dy = py - o.points[0].y();
-        return dx * dx + dy * dy <= o.points[1].x() * o.points[1].x();
-    }
-    case SimObject::Shape::polygon: {
-        bool in = false;
-        for (size_t i = 0, j = o.points.size() - 1; i < o.points.size(); j = i++) {
-            const auto& a = o.points[i];
-            const auto& b = o.points[j];
-            if ((a.y() > py) != (b.y() > py) &&
-                px < (b.x() - a.x()) * (py - a.y()) / (b.y() - a.y()) + a.x())
-                in = !in;
-        }
-        return in;
-    }
-    }
-    return false;
-}
-
-// The object's footprint at time t, drawn into a mask of the table's size.
+// The object's footprint at time t, drawn into a mask of the table's size. OpenCV's
+// rasteriser with sub-pixel vertices (4 fractional bits): a pixel is in when its centre is,
+// to within a sixteenth of a pixel.
 cv::Mat1b footprint(const SimObject& o, const warp::Vec2& offset, cv::Size size) {
     cv::Mat1b m(size, uchar(0));
-    std::vector<cv::Point> poly;
+    constexpr int shift = 4;
+    constexpr double one = 1 << shift;
+    const auto fixed = [&](double x, double y) {
+        return cv::Point(int(std::lround((x + offset.x()) * one)),
+                         int(std::lround((y + offset.y()) * one)));
+    };
     switch (o.shape) {
-    case SimObject::Shape::box:
-        cv::rectangle(m,
-                      cv::Rect2d(o.points[0].x() + offset.x(), o.points[0].y() + offset.y(),
-                                 o.points[1].x(), o.points[1].y()),
-                      255, cv::FILLED);
-        // cv::rectangle includes the far edge; the model's box does not.
-        for (int y = 0; y < m.rows; ++y)
-            for (int x = 0; x < m.cols; ++x)
-                if (m(y, x) && !inside(o, offset, x, y)) m(y, x) = 0;
+    case SimObject::Shape::box: {
+        // Pixel centres from x0 to x1 - 1 inclusive: the box's half-open extent.
+        const double x0 = o.points[0].x(), y0 = o.points[0].y();
+        const double x1 = x0 + o.points[1].x() - 1, y1 = y0 + o.points[1].y() - 1;
+        const std::vector<cv::Point> corners = {fixed(x0, y0), fixed(x1, y0), fixed(x1, y1),
+                                                fixed(x0, y1)};
+        cv::fillConvexPoly(m, corners, 255, cv::LINE_8, shift);
         break;
-    default:
-        for (int y = 0; y < m.rows; ++y)
-            for (int x = 0; x < m.cols; ++x)
-                if (inside(o, offset, x, y)) m(y, x) = 255;
+    }
+    case SimObject::Shape::disc:
+        cv::circle(m, fixed(o.points[0].x(), o.points[0].y()),
+                   int(std::lround(o.points[1].x() * one)), 255, cv::FILLED, cv::LINE_8, shift);
+        break;
+    case SimObject::Shape::polygon: {
+        std::vector<cv::Point> corners;
+        for (const auto& p : o.points) corners.push_back(fixed(p.x(), p.y()));
+        cv::fillPoly(m, std::vector<std::vector<cv::Point>>{corners}, 255, cv::LINE_8, shift);
+        break;
+    }
     }
     return m;
 }
@@ -292,12 +279,9 @@ SimFrame TabletopSimulator::render(double t, const cv::Mat& projected) const {
         const SimObject& o = scene_.objects[i];
         const warp::Vec2 offset = o.velocity * (t - o.appears);
         const cv::Mat1b mask = footprint(o, offset, table);
-        for (int y = 0; y < table.height; ++y)
-            for (int x = 0; x < table.width; ++x)
-                if (mask(y, x)) {
-                    height(y, x) = float(o.height) + roughness_[i](y, x);
-                    albedo(y, x) = float(o.albedo);
-                }
+        cv::Mat1f raised = roughness_[i] + float(o.height);
+        raised.copyTo(height, mask);
+        albedo.setTo(float(o.albedo), mask);
         if (o.obstacle) truth |= mask;
         if (o.height > 0) {
             // Its shadow: the footprint displaced along the projector's direction.

@@ -35,6 +35,17 @@ bool number(const std::string& text, double& out) {
     return !text.empty() && end == text.c_str() + text.size() && std::isfinite(out);
 }
 
+// "WxH", 16 to 8192 each.
+bool table_size(const std::string& text, cv::Size& out) {
+    int w = 0, h = 0;
+    char tail = 0;
+    if (std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 16 || h < 16 || w > 8192 ||
+        h > 8192)
+        return false;
+    out = cv::Size(w, h);
+    return true;
+}
+
 // One frame of the input: an image file, the first frame of a video file or camera device
 // (/dev/videoN), or of a simulated scene (sim:SCENE.json).
 cv::Mat first_frame(const std::string& input, std::string& error) {
@@ -57,12 +68,9 @@ int calibrate_command(const std::map<std::string, std::string>& options) {
             return fail("calibrate does not know " + key);
     for (const char* required : {"--input", "--table", "--out"})
         if (!options.count(required)) return fail(std::string("calibrate needs ") + required);
-    int w = 0, h = 0;
-    char tail = 0;
-    if (std::sscanf(options.at("--table").c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 16 ||
-        h < 16 || w > 8192 || h > 8192)
+    cv::Size table;
+    if (!table_size(options.at("--table"), table))
         return fail("--table wants WxH (16 to 8192), not '" + options.at("--table") + "'");
-    const cv::Size table(w, h);
     const std::string input = options.at("--input");
     const auto patterns = bubbles::sensing::calibration_patterns(table);
     std::vector<cv::Mat> pictures;
@@ -97,15 +105,13 @@ int patterns_command(const std::map<std::string, std::string>& options) {
         if (key != "--table" && key != "--out") return fail("patterns does not know " + key);
     for (const char* required : {"--table", "--out"})
         if (!options.count(required)) return fail(std::string("patterns needs ") + required);
-    int w = 0, h = 0;
-    char tail = 0;
-    if (std::sscanf(options.at("--table").c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 16 ||
-        h < 16 || w > 8192 || h > 8192)
+    cv::Size table;
+    if (!table_size(options.at("--table"), table))
         return fail("--table wants WxH (16 to 8192), not '" + options.at("--table") + "'");
     const std::filesystem::path dir = options.at("--out");
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    const auto patterns = bubbles::sensing::calibration_patterns({w, h});
+    const auto patterns = bubbles::sensing::calibration_patterns(table);
     for (size_t i = 0; i < patterns.size(); ++i) {
         char name[48];
         std::snprintf(name, sizeof name, "pattern_%02zu.png", i);
