@@ -112,6 +112,12 @@ std::optional<SimScene> parse_scene(const std::string& text, std::string& error)
     s.shadow = r.pair(doc, "shadow", s.shadow, "scene");
     s.fps = r.number(doc, "fps", s.fps, "scene", 0.1, 1000);
     s.seed = unsigned(r.number(doc, "seed", 1, "scene", 0, 1e9));
+    if (doc.contains("projector")) {
+        const json& pr = doc["projector"];
+        if (pr != "own" && pr != "compositor")
+            r.fail("scene.projector must be \"own\" (its stripes) or \"compositor\"");
+        s.projected_only = pr == "compositor";
+    }
     if (doc.contains("stripes")) {
         const json& st = doc["stripes"];
         s.stripe_period = r.number(st, "period", s.stripe_period, "scene.stripes", 2, 1000);
@@ -256,7 +262,9 @@ cv::Mat1b TabletopSimulator::stripes() const {
 SimFrame TabletopSimulator::render(double t, const cv::Mat& projected) const {
     const cv::Size table(scene_.table_width, scene_.table_height);
     cv::Mat1f light_source;
-    if (projected.empty()) {
+    if (projected.empty() && scene_.projected_only) {
+        light_source = cv::Mat1f(table, 0.f);
+    } else if (projected.empty()) {
         stripes().convertTo(light_source, CV_32F, 1.0 / 255);
     } else {
         cv::Mat grey = projected;

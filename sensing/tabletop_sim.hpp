@@ -44,6 +44,9 @@ struct SimScene {
     int table_width = 640, table_height = 480;
     double table_albedo = 0.85, ambient = 0.12;
     double stripe_period = 8, stripe_orientation = 0, stripe_contrast = 0.9; // pixels, degrees
+    // The projector's picture comes from outside (the compositor's pattern frames): without
+    // one, the table is lit by ambient light only, rather than by the scene's own stripes.
+    bool projected_only = false;
     warp::Vec2 parallax{0.5, 0}; // stripe displacement per unit height, table pixels
     warp::Vec2 shadow{0.4, 0.3}; // shadow displacement per unit height, table pixels
     int camera_width = 640, camera_height = 480;

@@ -225,6 +225,10 @@ const std::map<std::string, Directive>& directives() {
              c.sensing.calibration = w[1] == "none" ? "" : w[1];
              return std::string();
          }},
+        {"sensing-pattern", either([](Config& c) -> bool& { return c.sensing.pattern_frames; },
+                                   "interleaved", "external")},
+        {"sensing-pattern-period", number_in(&SensingSettings::pattern_period, 2, 1000)},
+        {"sensing-pattern-rate", number_in(&SensingSettings::pattern_rate, 1, 60)},
         {"sensing-stripe-period", number_in(&SensingSettings::stripe_period, 2, 1000)},
         {"sensing-stripe-orientation", number_in(&SensingSettings::stripe_orientation, -360, 360)},
         {"sensing-phase", number_in(&SensingSettings::phase, 0, 3.1416)},

@@ -1,11 +1,14 @@
 #include "output.hpp"
 
 #include "compositor/render/occlusion.hpp"
+#include "compositor/sensing/sensing_feed.hpp"
 #include "compositor/server.hpp"
 #include "compositor/shell/layer_shell.hpp"
 
 #include <chrono>
 #include <ctime>
+#include <drm_fourcc.h>
+#include <opencv2/core.hpp>
 
 namespace bubbles {
 
@@ -163,6 +166,34 @@ void Output::draw_bubbles(const pixman_region32_t& damage) {
     }
 }
 
+void Output::render_pattern(const timespec& now) {
+    wlr_renderer* r = server_.renderer;
+    const int w = wlr->width, h = wlr->height;
+    wlr_texture* stripes = server_.sensing->pattern_texture(r, w, h);
+    wlr_renderer_begin(r, static_cast<uint32_t>(w), static_cast<uint32_t>(h));
+    if (stripes) wlr_render_texture(r, stripes, wlr->transform_matrix, 0, 0, 1.0f);
+    // What the projector shows now, as a camera would see it lit: read back from the buffer
+    // just drawn (the in-process equivalent of a screencopy).
+    cv::Mat frame(h, w, CV_8UC4);
+    uint32_t flags = 0;
+    const bool read = wlr_renderer_read_pixels(
+        r, DRM_FORMAT_XRGB8888, &flags, static_cast<uint32_t>(w) * 4, static_cast<uint32_t>(w),
+        static_cast<uint32_t>(h), 0, 0, 0, 0, frame.data);
+    wlr_renderer_end(r);
+    if (read) {
+        if (flags & WLR_RENDERER_READ_PIXELS_Y_INVERT) cv::flip(frame, frame, 0);
+        server_.sensing->pattern_shown(std::move(frame));
+    }
+    pixman_region32_t whole;
+    pixman_region32_init_rect(&whole, 0, 0, static_cast<unsigned>(w), static_cast<unsigned>(h));
+    wlr_output_set_damage(wlr, &whole);
+    pixman_region32_fini(&whole);
+    if (!wlr_output_commit(wlr)) wlr_log(WLR_DEBUG, "output %s: commit failed", wlr->name);
+    // The next frame shows the table again.
+    damage_whole();
+    server_.frame_done(*this, now);
+}
+
 void Output::render() {
     bool needs_frame = false;
     pixman_region32_t damage;
@@ -180,6 +211,13 @@ void Output::render() {
     }
     timespec now{};
     clock_gettime(CLOCK_MONOTONIC, &now);
+    // A pattern frame for the camera, on the output that shows the table's origin.
+    if (needs_frame && server_.sensing && server_.sensing->pattern_due() &&
+        &*server_.outputs.front() == this) {
+        pixman_region32_fini(&damage);
+        render_pattern(now);
+        return;
+    }
     if (!needs_frame) {
         pixman_region32_fini(&damage);
         wlr_output_rollback(wlr);

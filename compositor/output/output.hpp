@@ -3,6 +3,8 @@
 // the layers below, bubbles back to front, the layers above, cursors.
 #pragma once
 
+#include <ctime>
+
 #include "compositor/bubble/bubble.hpp"
 #include "compositor/render/painter.hpp"
 #include "compositor/util/listener.hpp"
@@ -40,6 +42,8 @@ public:
 
 private:
     void render();
+    // The stripes alone, for the camera (sensing-pattern interleaved).
+    void render_pattern(const timespec& now);
 
     Server& server_;
     wlr_output_damage* damage_;

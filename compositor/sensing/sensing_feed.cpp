@@ -2,10 +2,14 @@
 
 #include "compositor/layout/table_layout.hpp"
 #include "compositor/server.hpp"
+#include "compositor/wlr.hpp"
 
 #include <opencv2/core.hpp>
 
+#include <cmath>
 #include <cstdio>
+#include <drm_fourcc.h>
+#include <vector>
 
 namespace bubbles {
 
@@ -21,8 +25,10 @@ SensingFeed::SensingFeed(Server& server)
     : server_(server) {}
 
 SensingFeed::~SensingFeed() {
+    pattern_timer_.reset();
     watch_.reset();
     thread_.reset();
+    if (pattern_texture_) wlr_texture_destroy(pattern_texture_);
 }
 
 void SensingFeed::configure(const SensingSettings& settings) {
@@ -30,8 +36,16 @@ void SensingFeed::configure(const SensingSettings& settings) {
     const bool had_camera = !settings_.camera.empty();
     settings_ = settings;
     problem_.clear();
+    pattern_timer_.reset();
+    pattern_due_ = false;
     watch_.reset();
     thread_.reset();
+    if (pattern_texture_) wlr_texture_destroy(pattern_texture_);
+    pattern_texture_ = nullptr;
+    {
+        std::lock_guard lock(projected_mutex_);
+        projected_.release();
+    }
     if (settings.camera.empty()) {
         // The obstacles the camera saw go with it.
         if (had_camera && server_.table_layout) server_.table_layout->set_obstacles({});
@@ -54,10 +68,21 @@ void SensingFeed::configure(const SensingSettings& settings) {
     config.scan.orientation = settings.stripe_orientation;
     config.scan.phase_threshold = settings.phase;
     config.scan.threshold = settings.threshold;
+    sensing::ProjectedImage projected;
+    if (settings.pattern_frames) {
+        projected = [this] { return projected_picture(); };
+        pattern_timer_ = std::make_unique<Timer>(server_.loop, [this] {
+            pattern_due_ = true;
+            server_.damage_whole();
+            pattern_timer_->arm(int(std::lround(1000 / settings_.pattern_rate)));
+        });
+        pattern_timer_->arm(1);
+    }
     // Reports come from the sensing thread: stderr takes whole lines from any thread.
-    thread_ = std::make_unique<sensing::SensingThread>(config, [](const std::string& line) {
-        std::fprintf(stderr, "bubbles: %s\n", line.c_str());
-    });
+    thread_ = std::make_unique<sensing::SensingThread>(
+        config,
+        [](const std::string& line) { std::fprintf(stderr, "bubbles: %s\n", line.c_str()); },
+        projected);
     watch_ = std::make_unique<FdWatch>(server_.loop, thread_->notify_fd(), [this] { take(); });
 }
 
@@ -80,11 +105,47 @@ void SensingFeed::take() {
                            .count();
 }
 
+wlr_texture* SensingFeed::pattern_texture(wlr_renderer* renderer, int width, int height) {
+    if (pattern_texture_ && pattern_width_ == width && pattern_height_ == height)
+        return pattern_texture_;
+    if (pattern_texture_) wlr_texture_destroy(pattern_texture_);
+    // The stripes' cosine profile, as the scanner's carrier expects it.
+    std::vector<uint32_t> pixels(size_t(width) * size_t(height));
+    const double k = 2 * M_PI / settings_.pattern_period;
+    const double theta = settings_.stripe_orientation * M_PI / 180;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const double v = 0.5 + 0.45 * std::cos(k * (x * std::cos(theta) + y * std::sin(theta)));
+            const uint32_t level = uint32_t(std::lround(255 * v));
+            pixels[size_t(y) * size_t(width) + size_t(x)] =
+                0xff000000u | (level << 16) | (level << 8) | level;
+        }
+    pattern_texture_ = wlr_texture_from_pixels(renderer, DRM_FORMAT_XRGB8888, uint32_t(width) * 4,
+                                               uint32_t(width), uint32_t(height), pixels.data());
+    pattern_width_ = width;
+    pattern_height_ = height;
+    return pattern_texture_;
+}
+
+void SensingFeed::pattern_shown(cv::Mat frame) {
+    pattern_due_ = false;
+    ++pattern_frames_;
+    std::lock_guard lock(projected_mutex_);
+    projected_ = std::move(frame);
+}
+
+cv::Mat SensingFeed::projected_picture() {
+    std::lock_guard lock(projected_mutex_);
+    return projected_; // shares the pixels: a new frame gets a new matrix
+}
+
 nlohmann::json SensingFeed::status() const {
     nlohmann::json out = {{"enabled", thread_ != nullptr}, {"source", settings_.camera}};
     if (!problem_.empty()) out["problem"] = problem_;
     if (!thread_) return out;
     out["calibrated"] = !settings_.calibration.empty();
+    out["pattern"] = settings_.pattern_frames ? "interleaved" : "external";
+    out["pattern_frames"] = pattern_frames_;
     const sensing::SensingStatus s = thread_->status();
     out["source"] = s.source;
     out["running"] = s.running;

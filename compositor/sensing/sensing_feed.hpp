@@ -6,11 +6,16 @@
 
 #include "compositor/config/config.hpp"
 #include "compositor/util/fd_watch.hpp"
+#include "compositor/util/timer.hpp"
 #include "sensing/sensing_thread.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <memory>
+#include <mutex>
+
+struct wlr_renderer;
+struct wlr_texture;
 
 namespace bubbles {
 
@@ -26,8 +31,19 @@ public:
     // For `bubblectl sensing status`.
     nlohmann::json status() const;
 
+    // Pattern frames (sensing-pattern interleaved): at the pattern rate an output shows the
+    // stripes alone for one frame, for the camera to take its picture by; the frames around
+    // it show the table as usual.
+    bool pattern_due() const { return pattern_due_; }
+    // The stripes at the output's size (made once per size and period).
+    wlr_texture* pattern_texture(wlr_renderer* renderer, int width, int height);
+    // The output's pixels of the pattern frame just drawn (XRGB8888), on the main loop.
+    void pattern_shown(cv::Mat frame);
+
 private:
     void take();
+    // What the projector shows for the camera, from the sensing thread.
+    cv::Mat projected_picture();
     Server& server_;
     SensingSettings settings_;
     std::unique_ptr<sensing::SensingThread> thread_;
@@ -36,6 +52,13 @@ private:
     std::string problem_; // why sensing is off though a camera is configured
     uint64_t masks_taken_ = 0, masks_applied_ = 0;
     double last_latency_ms_ = 0; // from the frame's arrival to the layout engine having it
+    std::unique_ptr<Timer> pattern_timer_;
+    bool pattern_due_ = false;
+    wlr_texture* pattern_texture_ = nullptr;
+    int pattern_width_ = 0, pattern_height_ = 0;
+    uint64_t pattern_frames_ = 0;
+    std::mutex projected_mutex_; // guards projected_, which the sensing thread reads
+    cv::Mat projected_;
 };
 
 } // namespace bubbles

@@ -106,6 +106,21 @@ starting. *SIGHUP* reloads the file and keeps every bubble.
 	pixels. A file that cannot be read keeps sensing off, with the reason in *bubblectl
 	sensing status*. Default: none (the camera's picture is taken as the table).
 
+*sensing-pattern* *external*|*interleaved*
+	Who projects the stripes the camera looks for. *external*: a projector of their own
+	(or, in a simulated scene, the scene's stripes). *interleaved*: the compositor itself,
+	in pattern frames between the table's ordinary frames, at *sensing-pattern-rate*; the
+	camera must take its pictures during them (a camera triggered by the projector), and
+	on anything but a fast DLP projector people see the stripes flicker. A simulated
+	camera takes the pattern frames as the compositor drew them. Default: external.
+
+*sensing-pattern-period* _pixels_
+	The pattern frames' stripe period in output pixels (2 to 1000). Default: 24.
+
+*sensing-pattern-rate* _per-second_
+	Pattern frames a second (1 to 60). Each one makes the next ordinary frame a full
+	repaint. Default: 15.
+
 *sensing-stripe-period* _pixels_
 	The projected stripes' period as the camera sees them (2 to 1000). Default: 8.
 

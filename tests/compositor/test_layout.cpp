@@ -353,8 +353,10 @@ namespace {
 // The scene a simulated camera sees: a table of 640x360 camera pixels (the 1920x1080 table
 // at a third), free, with a dark object appearing over the box (table coordinates) at
 // `appears` seconds after the camera opens.
-void write_scene(const std::string& path, const Box& box, double appears) {
+void write_scene(const std::string& path, const Box& box, double appears,
+                 const std::string& projector) {
     std::ofstream(path) << "{\"table\": [640, 360], \"stripes\": {\"period\": 8},"
+                        << " \"projector\": \"" << projector << "\","
                         << " \"objects\": [{\"name\": \"cup\", \"albedo\": 0.06, \"box\": ["
                         << box.x0 / 3 << ", " << box.y0 / 3 << ", " << (box.x1 - box.x0) / 3 << ", "
                         << (box.y1 - box.y0) / 3 << "], \"appears\": " << appears << "}]}\n";
@@ -367,13 +369,17 @@ json sensing_status(Session& s) {
 
 } // namespace
 
-TEST(Sensing, AnObstacleTheCameraSeesAppearUnderABubbleMovesItOffWithinASecond) {
+// A cup appears under a bubble's edge in the simulated camera's view; the time from the camera
+// seeing it to the bubble being off it. config: more configuration; projector: the scene's
+// "projector" (own stripes, or the compositor's pattern frames).
+void cup_appears_under_a_bubble(const std::string& config, const std::string& projector,
+                                const std::string& name) {
     // The camera's scene is written once the bubble is placed; until then the camera is
     // missing, which the sensing thread reports and retries.
     const std::string scene =
         artefact_dir() + "/sensing-scene-" + std::to_string(getpid()) + ".json";
     std::filesystem::remove(scene);
-    Session s("sensing-camera sim:" + scene + "\n");
+    Session s("sensing-camera sim:" + scene + "\n" + config);
     const uint32_t id = start_foot(s, "sensed");
     ASSERT_NE(id, 0u) << s.compositor().err();
     wait_rest(s);
@@ -390,7 +396,7 @@ TEST(Sensing, AnObstacleTheCameraSeesAppearUnderABubbleMovesItOffWithinASecond) 
     EXPECT_TRUE(missing.value("enabled", false));
     EXPECT_FALSE(missing.value("running", true));
 
-    write_scene(scene, cup, 1.0);
+    write_scene(scene, cup, 1.0, projector);
     // Until the camera has seen the cup.
     bool seen = false;
     for (int i = 0; i < 400 && !seen; ++i) {
@@ -414,6 +420,9 @@ TEST(Sensing, AnObstacleTheCameraSeesAppearUnderABubbleMovesItOffWithinASecond) 
     EXPECT_GT(st.value("fps", 0.0), 10.0) << st.dump();
     EXPECT_LT(st.value("last_mask_age", 9.0), 0.5) << st.dump();
     EXPECT_GE(st.value("masks_applied", 0), 1);
+    if (projector == "compositor") {
+        EXPECT_GT(st.value("pattern_frames", 0), 10) << st.dump();
+    }
     EXPECT_LT(st.value("last_latency_ms", 99.0), 10.0) << st.dump();
     // The missing camera was reported once, then its return.
     const std::string err = s.compositor().err();
@@ -422,8 +431,20 @@ TEST(Sensing, AnObstacleTheCameraSeesAppearUnderABubbleMovesItOffWithinASecond) 
          at = err.find("sensing:", at + 1))
         ++reports;
     EXPECT_EQ(reports, 2u) << err;
-    s.settled_screenshot("sensing-off-the-cup");
+    s.screenshot(name);
     std::filesystem::remove(scene);
+}
+
+TEST(Sensing, AnObstacleTheCameraSeesAppearUnderABubbleMovesItOffWithinASecond) {
+    cup_appears_under_a_bubble("", "own", "sensing-off-the-cup");
+}
+
+// The camera sees only what the compositor projects: its pattern frames, read back from the
+// output, are the only light on the simulated table.
+TEST(Sensing, WithTheCompositorsOwnPatternFramesTheBubbleKeepsOffTheCupToo) {
+    cup_appears_under_a_bubble("sensing-pattern interleaved\nsensing-pattern-rate 30\n"
+                               "sensing-pattern-period 24\n",
+                               "compositor", "sensing-pattern-frames");
 }
 
 } // namespace bubbles::test
