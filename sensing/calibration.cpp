@@ -123,18 +123,67 @@ std::optional<Calibration> calibrate(const std::vector<cv::Mat>& pictures, cv::S
     }
     c.residual = std::sqrt(squares / double(std::max<size_t>(mapped.size(), 1)));
     c.pairs = int(in_from.size());
+
+    // How far each decoded table pixel's camera pixel is from the homography's.
+    const cv::Matx33d to_camera = c.camera_to_table.inv();
+    cv::Mat2f departure(table, cv::Vec2f(0, 0));
+    cv::Mat1f weight(table, 0.f);
+    for (size_t i = 0; i < from.size(); ++i) {
+        const cv::Vec3d h = to_camera * cv::Vec3d(to[i].x, to[i].y, 1);
+        const cv::Vec2f d(float(from[i].x - h[0] / h[2]), float(from[i].y - h[1] / h[2]));
+        const int x = int(to[i].x), y = int(to[i].y);
+        departure(y, x) = d;
+        weight(y, x) = 1;
+        if (std::hypot(d[0], d[1]) > 1.0f) ++c.off_plane;
+    }
+    // A plane explains (nearly) all of them: no map.
+    if (c.off_plane < std::max(50, int(from.size()) / 200)) return c;
+    // Smoothed where decoded (normalised convolution), so that the decoding's own spread of a
+    // few tenths of a pixel does not shake the map, and filled where nothing was decoded.
+    cv::Mat2f smooth;
+    cv::Mat1f smooth_weight;
+    const double sigma = 2.0;
+    cv::GaussianBlur(departure, smooth, {0, 0}, sigma);
+    cv::GaussianBlur(weight, smooth_weight, {0, 0}, sigma);
+    c.table_to_camera.create(table);
+    for (int y = 0; y < table.height; ++y)
+        for (int x = 0; x < table.width; ++x) {
+            const cv::Vec3d h = to_camera * cv::Vec3d(x, y, 1);
+            cv::Vec2f d(0, 0);
+            if (smooth_weight(y, x) > 0.05f) d = smooth(y, x) / smooth_weight(y, x);
+            c.table_to_camera(y, x) =
+                cv::Vec2f(float(h[0] / h[2]) + d[0], float(h[1] / h[2]) + d[1]);
+        }
     return c;
 }
 
 bool save_calibration(const Calibration& c, const std::string& path, std::string& error) {
-    nlohmann::json h = nlohmann::json::array();
+    nlohmann::json rows = nlohmann::json::array();
     for (int i = 0; i < 3; ++i)
-        h.push_back({c.camera_to_table(i, 0), c.camera_to_table(i, 1), c.camera_to_table(i, 2)});
+        rows.push_back({c.camera_to_table(i, 0), c.camera_to_table(i, 1), c.camera_to_table(i, 2)});
     const nlohmann::json doc = {{"camera", {c.camera.width, c.camera.height}},
                                 {"table", {c.table.width, c.table.height}},
-                                {"camera_to_table", h},
+                                {"camera_to_table", rows},
                                 {"residual", c.residual},
-                                {"pairs", c.pairs}};
+                                {"pairs", c.pairs},
+                                {"off_plane", c.off_plane},
+                                {"map", !c.table_to_camera.empty()}};
+    if (!c.table_to_camera.empty()) {
+        // The map's departure from the homography: small numbers, one float pair a pixel.
+        std::ofstream raw(path + ".map", std::ios::binary);
+        const cv::Matx33d to_camera = c.camera_to_table.inv();
+        for (int y = 0; y < c.table.height && raw; ++y)
+            for (int x = 0; x < c.table.width; ++x) {
+                const cv::Vec3d h = to_camera * cv::Vec3d(x, y, 1);
+                const float d[2] = {c.table_to_camera(y, x)[0] - float(h[0] / h[2]),
+                                    c.table_to_camera(y, x)[1] - float(h[1] / h[2])};
+                raw.write(reinterpret_cast<const char*>(d), sizeof d);
+            }
+        if (!raw) {
+            error = path + ".map: cannot be written";
+            return false;
+        }
+    }
     std::ofstream out(path);
     out << doc.dump(2) << "\n";
     if (!out) {
@@ -180,11 +229,34 @@ std::optional<Calibration> load_calibration(const std::string& path, std::string
     }
     c.residual = doc.value("residual", 0.0);
     c.pairs = doc.value("pairs", 0);
+    c.off_plane = doc.value("off_plane", 0);
+    if (doc.value("map", false)) {
+        std::ifstream raw(path + ".map", std::ios::binary);
+        const cv::Matx33d to_camera = c.camera_to_table.inv();
+        c.table_to_camera.create(c.table);
+        for (int y = 0; y < c.table.height && raw; ++y)
+            for (int x = 0; x < c.table.width && raw; ++x) {
+                float d[2] = {0, 0};
+                raw.read(reinterpret_cast<char*>(d), sizeof d);
+                const cv::Vec3d at = to_camera * cv::Vec3d(x, y, 1);
+                c.table_to_camera(y, x) =
+                    cv::Vec2f(float(at[0] / at[2]) + d[0], float(at[1] / at[2]) + d[1]);
+            }
+        if (!raw || !std::isfinite(cv::sum(c.table_to_camera)[0])) {
+            error = path + ".map: missing, short or not numbers";
+            return std::nullopt;
+        }
+    }
     return c;
 }
 
 cv::Mat to_table(const Calibration& c, const cv::Mat& camera_picture) {
     cv::Mat out;
+    if (!c.table_to_camera.empty()) {
+        cv::remap(camera_picture, out, c.table_to_camera, cv::noArray(), cv::INTER_LINEAR,
+                  cv::BORDER_REPLICATE);
+        return out;
+    }
     cv::warpPerspective(camera_picture, out, cv::Mat(c.camera_to_table), c.table, cv::INTER_LINEAR,
                         cv::BORDER_REPLICATE);
     return out;

@@ -15,8 +15,14 @@ namespace bubbles::sensing {
 struct Calibration {
     cv::Size camera, table;
     cv::Matx33d camera_to_table = cv::Matx33d::eye();
+    // Where the table is not a plane (a raised shelf, a bowed board), the homography is off by
+    // the parallax there: then the camera pixel of every table pixel, from the decoded pairs
+    // themselves (what the homography says, plus their smoothed departure from it). Empty
+    // when the homography explains the pairs.
+    cv::Mat2f table_to_camera;
     double residual = 0; // RMS distance of the decoded pairs from the homography, table px
     int pairs = 0;       // projector pixels decoded (after outliers were left out)
+    int off_plane = 0;   // decoded pixels more than a pixel off the homography
 };
 
 // What the projector shows, in order, at the table's size: each Gray-code pattern and its
@@ -28,10 +34,13 @@ std::vector<cv::Mat1b> calibration_patterns(cv::Size table);
 std::optional<Calibration> calibrate(const std::vector<cv::Mat>& pictures, cv::Size table,
                                      std::string& error);
 
+// The JSON file, and beside it (path + ".map") the per-pixel map's departure from the
+// homography as raw little-endian floats, when there is a map.
 bool save_calibration(const Calibration& c, const std::string& path, std::string& error);
 std::optional<Calibration> load_calibration(const std::string& path, std::string& error);
 
-// The camera's picture seen from above: warped into table coordinates, at the table's size.
+// The camera's picture seen from above: warped into table coordinates, at the table's size
+// (through the per-pixel map when there is one).
 cv::Mat to_table(const Calibration& c, const cv::Mat& camera_picture);
 
 } // namespace bubbles::sensing

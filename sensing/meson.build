@@ -5,6 +5,7 @@ opencv_dep = dependency('opencv4', include_type : 'system')
 sensing_lib = static_library('bubbles-sensing',
   'calibration.cpp',
   'frame_source.cpp',
+  'laser_detector.cpp',
   'obstacle_mask.cpp',
   'sensing_thread.cpp',
   'surface_scanner.cpp',

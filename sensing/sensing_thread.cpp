@@ -1,5 +1,6 @@
 #include "sensing_thread.hpp"
 
+#include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <poll.h>
@@ -37,6 +38,14 @@ std::optional<MaskUpdate> SensingThread::take_mask() {
     (void)!read(notify_fd_, &count, sizeof count);
     std::lock_guard lock(mutex_);
     return std::exchange(newest_, std::nullopt);
+}
+
+std::vector<LaserSample> SensingThread::take_laser_samples() {
+    std::lock_guard lock(mutex_);
+    std::vector<LaserSample> out(std::make_move_iterator(lasers_.begin()),
+                                 std::make_move_iterator(lasers_.end()));
+    lasers_.clear();
+    return out;
 }
 
 SensingStatus SensingThread::status() const {
@@ -108,8 +117,31 @@ void SensingThread::run() {
         update.frame_time = frame->time;
         update.arrived = arrived;
         update.scan_ms = std::chrono::duration<double, std::milli>(steady::now() - arrived).count();
+        std::optional<LaserSample> laser;
+        if (config_.find_lasers) {
+            const std::vector<LaserDot> dots = find_laser_dots(frame->image, config_.lasers);
+            if (!dots.empty()) {
+                laser = LaserSample{update.frame, frame->time, arrived, {}};
+                std::vector<cv::Point2d> points, mapped;
+                for (const LaserDot& d : dots) points.emplace_back(d.at.x(), d.at.y());
+                if (config_.calibration)
+                    cv::perspectiveTransform(points, mapped,
+                                             cv::Mat(config_.calibration->camera_to_table));
+                else
+                    mapped = points;
+                for (const auto& p : mapped) laser->dots.push_back({p.x, p.y});
+            }
+        }
         {
             std::lock_guard lock(mutex_);
+            if (laser) {
+                lasers_.push_back(std::move(*laser));
+                ++status_.laser_samples;
+                if (lasers_.size() > max_queued_lasers) {
+                    lasers_.pop_front();
+                    ++status_.laser_samples_dropped;
+                }
+            }
             status_.running = true;
             status_.problem.clear();
             status_.source = source->name();

@@ -7,10 +7,12 @@
 
 #include "sensing/calibration.hpp"
 #include "sensing/frame_source.hpp"
+#include "sensing/laser_detector.hpp"
 #include "sensing/surface_scanner.hpp"
 
 #include <atomic>
 #include <chrono>
+#include <deque>
 #include <functional>
 #include <mutex>
 #include <optional>
@@ -27,6 +29,8 @@ struct SensingConfig {
     std::optional<Calibration> calibration;
     bool realtime = true;                     // files and the simulator paced at their frame rate
     double first_retry = 0.5, last_retry = 5; // seconds
+    bool find_lasers = true;
+    LaserParams lasers;
 };
 
 struct MaskUpdate {
@@ -35,6 +39,14 @@ struct MaskUpdate {
     double frame_time = 0;
     std::chrono::steady_clock::time_point arrived; // when the frame came from the source
     double scan_ms = 0;
+};
+
+// The laser dots of one frame, in table coordinates (the camera's, without a calibration).
+struct LaserSample {
+    uint64_t frame = 0;
+    double frame_time = 0;
+    std::chrono::steady_clock::time_point arrived;
+    std::vector<warp::Vec2> dots;
 };
 
 struct SensingStatus {
@@ -46,6 +58,7 @@ struct SensingStatus {
     double last_scan_ms = 0;
     double last_mask_age = -1;   // seconds since the newest mask was published, -1 for none
     double last_frame_time = -1; // the newest frame's time in its source (seconds since open)
+    uint64_t laser_samples = 0, laser_samples_dropped = 0;
 };
 
 class SensingThread {
@@ -61,6 +74,11 @@ public:
     int notify_fd() const { return notify_fd_; }
     // The newest mask not yet taken (older ones are dropped: only the newest matters).
     std::optional<MaskUpdate> take_mask();
+    // Every laser sample since the last call, oldest first (a frame with no dot gives none).
+    // Unlike masks they all matter (a gesture is their sequence); if nobody takes them, the
+    // oldest beyond max_queued_lasers are dropped and counted.
+    std::vector<LaserSample> take_laser_samples();
+    static constexpr size_t max_queued_lasers = 1024;
     SensingStatus status() const;
 
 private:
@@ -76,6 +94,7 @@ private:
 
     mutable std::mutex mutex_; // guards what follows
     std::optional<MaskUpdate> newest_;
+    std::deque<LaserSample> lasers_;
     SensingStatus status_;
     std::chrono::steady_clock::time_point published_{};
     std::chrono::steady_clock::time_point fps_window_start_{};

@@ -32,6 +32,7 @@ test('layout', layout_test_exe, suite : 'layout', timeout : 300)
 # The surface scanner on camera images made with known clutter and shadows.
 sensing_test_exe = executable('sensing-tests', 'sensing/test_surface_scanner.cpp',
   'sensing/test_tabletop.cpp', 'sensing/test_sensing_thread.cpp', 'sensing/test_calibration.cpp',
+  'sensing/test_lasers.cpp',
   cpp_args : ['-DBUBBLES_SCENES="' + meson.current_source_dir() / 'sensing/scenes' + '"',
               '-DBUBBLES_ARTEFACTS="' + meson.current_build_dir() / 'artefacts' + '"'],
   dependencies : [sensing_dep, gtest_dep])

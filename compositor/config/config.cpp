@@ -225,8 +225,19 @@ const std::map<std::string, Directive>& directives() {
              c.sensing.calibration = w[1] == "none" ? "" : w[1];
              return std::string();
          }},
-        {"sensing-pattern", either([](Config& c) -> bool& { return c.sensing.pattern_frames; },
-                                   "interleaved", "external")},
+        {"sensing-pattern",
+         [](Config& c, const Words& w, const std::string&) {
+             if (auto e = want_args(w, 1); !e.empty()) return e;
+             using P = SensingSettings::Pattern;
+             const std::map<std::string, P> modes = {
+                 {"external", P::external}, {"interleaved", P::interleaved}, {"scan", P::scan}};
+             const auto it = modes.find(w[1]);
+             if (it == modes.end())
+                 return "'sensing-pattern' wants external, interleaved or scan, not '" + w[1] + "'";
+             c.sensing.pattern = it->second;
+             return std::string();
+         }},
+
         {"sensing-pattern-period", number_in(&SensingSettings::pattern_period, 2, 1000)},
         {"sensing-pattern-rate", number_in(&SensingSettings::pattern_rate, 1, 60)},
         {"sensing-stripe-period", number_in(&SensingSettings::stripe_period, 2, 1000)},

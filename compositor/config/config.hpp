@@ -36,9 +36,10 @@ struct SensingSettings {
     double stripe_orientation = 0; // degrees; 0: the intensity varies along x
     double phase = 0;              // radians of stripe shift that make an obstacle; 0: off
     double threshold = 0.4;        // response below this fraction of free surface's: obstacle
-    // Who projects the stripes: an external projector, or the compositor in pattern frames
-    // interleaved with the picture (at pattern_rate a second, pattern_period output pixels).
-    bool pattern_frames = false;
+    // Who projects the stripes: an external projector, or the compositor: in pattern frames
+    // interleaved with the picture, or in every frame while scanning (at pattern_rate a
+    // second, pattern_period output pixels).
+    enum class Pattern { external, interleaved, scan } pattern = Pattern::external;
     double pattern_period = 24, pattern_rate = 15;
     bool operator==(const SensingSettings&) const = default;
 };

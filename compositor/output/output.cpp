@@ -189,8 +189,8 @@ void Output::render_pattern(const timespec& now) {
     wlr_output_set_damage(wlr, &whole);
     pixman_region32_fini(&whole);
     if (!wlr_output_commit(wlr)) wlr_log(WLR_DEBUG, "output %s: commit failed", wlr->name);
-    // The next frame shows the table again.
-    damage_whole();
+    // The next frame shows the table again (unless the table is being scanned).
+    if (server_.sensing->restores_after_pattern()) damage_whole();
     server_.frame_done(*this, now);
 }
 

@@ -69,7 +69,7 @@ void SensingFeed::configure(const SensingSettings& settings) {
     config.scan.phase_threshold = settings.phase;
     config.scan.threshold = settings.threshold;
     sensing::ProjectedImage projected;
-    if (settings.pattern_frames) {
+    if (settings.pattern != SensingSettings::Pattern::external) {
         projected = [this] { return projected_picture(); };
         pattern_timer_ = std::make_unique<Timer>(server_.loop, [this] {
             pattern_due_ = true;
@@ -88,6 +88,18 @@ void SensingFeed::configure(const SensingSettings& settings) {
 
 void SensingFeed::take() {
     std::optional<sensing::MaskUpdate> update = thread_ ? thread_->take_mask() : std::nullopt;
+    if (thread_) {
+        // Laser dots, on the table: the sensing picture stretched over it, as the masks are.
+        const auto samples = thread_->take_laser_samples();
+        laser_samples_ += samples.size();
+        if (!samples.empty() && update && !update->mask.empty()) {
+            const warp::Rect t = server_.table_box();
+            const double sx = t.width() / update->mask.cols, sy = t.height() / update->mask.rows;
+            last_lasers_.clear();
+            for (const auto& d : samples.back().dots)
+                last_lasers_.push_back({t.x0 + d.x() * sx, t.y0 + d.y() * sy});
+        }
+    }
     if (!update || !server_.table_layout) return;
     ++masks_taken_;
     if (!shown_.empty() && shown_.size() == update->mask.size()) {
@@ -144,8 +156,14 @@ nlohmann::json SensingFeed::status() const {
     if (!problem_.empty()) out["problem"] = problem_;
     if (!thread_) return out;
     out["calibrated"] = !settings_.calibration.empty();
-    out["pattern"] = settings_.pattern_frames ? "interleaved" : "external";
+    out["pattern"] = settings_.pattern == SensingSettings::Pattern::scan          ? "scan"
+                     : settings_.pattern == SensingSettings::Pattern::interleaved ? "interleaved"
+                                                                                  : "external";
     out["pattern_frames"] = pattern_frames_;
+    out["laser_samples"] = laser_samples_;
+    nlohmann::json dots = nlohmann::json::array();
+    for (const auto& d : last_lasers_) dots.push_back({d.x(), d.y()});
+    out["last_lasers"] = dots;
     const sensing::SensingStatus s = thread_->status();
     out["source"] = s.source;
     out["running"] = s.running;

@@ -31,10 +31,15 @@ public:
     // For `bubblectl sensing status`.
     nlohmann::json status() const;
 
-    // Pattern frames (sensing-pattern interleaved): at the pattern rate an output shows the
-    // stripes alone for one frame, for the camera to take its picture by; the frames around
-    // it show the table as usual.
+    // Pattern frames (sensing-pattern interleaved or scan): at the pattern rate an output
+    // shows the stripes alone, for the camera to take its picture by; interleaved, the frames
+    // around them show the table as usual.
     bool pattern_due() const { return pattern_due_; }
+    // Interleaved pattern frames are followed by the table's picture; while scanning, the
+    // stripes stay until the next pattern frame.
+    bool restores_after_pattern() const {
+        return settings_.pattern != SensingSettings::Pattern::scan;
+    }
     // The stripes at the output's size (made once per size and period).
     wlr_texture* pattern_texture(wlr_renderer* renderer, int width, int height);
     // The output's pixels of the pattern frame just drawn (XRGB8888), on the main loop.
@@ -57,7 +62,9 @@ private:
     wlr_texture* pattern_texture_ = nullptr;
     int pattern_width_ = 0, pattern_height_ = 0;
     uint64_t pattern_frames_ = 0;
-    std::mutex projected_mutex_; // guards projected_, which the sensing thread reads
+    uint64_t laser_samples_ = 0;
+    std::vector<warp::Vec2> last_lasers_; // table coordinates
+    std::mutex projected_mutex_;          // guards projected_, which the sensing thread reads
     cv::Mat projected_;
 };
 

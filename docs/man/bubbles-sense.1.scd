@@ -33,7 +33,8 @@ non-admissible area (truth\_NNNN.png) and the laser dots (truth.json).
 *patterns* writes the Gray-code patterns to project for calibration (pattern\_NN.png), at
 the projector's (the table's) size; *calibrate* decodes the camera's pictures of them
 (picture\_NN.png in _dir_, or taken by a simulated camera) into the camera→table
-homography, written as JSON for *sensing-calibration* in *bubbles*(5).
+homography, written as JSON for *sensing-calibration* in *bubbles*(5); where the table is
+not a plane, a per-pixel map goes beside it as _calibration.json_.map.
 
 # SCENES
 

@@ -106,13 +106,16 @@ starting. *SIGHUP* reloads the file and keeps every bubble.
 	pixels. A file that cannot be read keeps sensing off, with the reason in *bubblectl
 	sensing status*. Default: none (the camera's picture is taken as the table).
 
-*sensing-pattern* *external*|*interleaved*
+*sensing-pattern* *external*|*interleaved*|*scan*
 	Who projects the stripes the camera looks for. *external*: a projector of their own
 	(or, in a simulated scene, the scene's stripes). *interleaved*: the compositor itself,
 	in pattern frames between the table's ordinary frames, at *sensing-pattern-rate*; the
 	camera must take its pictures during them (a camera triggered by the projector), and
-	on anything but a fast DLP projector people see the stripes flicker. A simulated
-	camera takes the pattern frames as the compositor drew them. Default: external.
+	on anything but a fast DLP projector people see the stripes flicker. *scan*: the
+	compositor shows the stripes alone, all the time, while the table is being scanned
+	(the bubbles are not shown meanwhile); set it back to another mode and reload to see
+	them again. A simulated camera takes the pattern frames as the compositor drew them.
+	Default: external.
 
 *sensing-pattern-period* _pixels_
 	The pattern frames' stripe period in output pixels (2 to 1000). Default: 24.

@@ -451,6 +451,22 @@ TEST(Sensing, WithTheCompositorsOwnPatternFramesTheBubbleKeepsOffTheCupToo) {
 
 namespace bubbles::test {
 
+// While the table is scanned the output shows the stripes alone, in every frame.
+TEST(Sensing, InScanModeTheOutputShowsTheStripesAndTheCameraSeesThem) {
+    cup_appears_under_a_bubble("sensing-pattern scan\nsensing-pattern-rate 30\n"
+                               "sensing-pattern-period 24\n",
+                               "compositor", "sensing-scan-mode");
+    const auto shot = Image::load_png(artefact_dir() + "/sensing-scan-mode.png");
+    ASSERT_TRUE(shot);
+    // Along a row: bright and dark every 12 pixels, the period 24 of a cosine.
+    int crossings = 0;
+    for (int x = 1; x < 480; ++x) {
+        const bool a = (shot->at(x - 1, 540) & 0xff) > 128, b = (shot->at(x, 540) & 0xff) > 128;
+        if (a != b) ++crossings;
+    }
+    EXPECT_NEAR(crossings, 40, 2) << "no stripes of period 24 in the screenshot";
+}
+
 TEST(Sensing, ABadCalibrationKeepsSensingOffAndSaysWhy) {
     const std::string bad =
         artefact_dir() + "/bad-calibration-" + std::to_string(getpid()) + ".json";

@@ -37,6 +37,8 @@ TEST(Calibration, GrayCodeFindsTheCameraToTableHomographyWithinHalfAPixel) {
     const auto c = calibrate(pictures_of_patterns(scene), {640, 480}, error);
     ASSERT_TRUE(c) << error;
     EXPECT_GT(c->pairs, 640 * 480 / 3);
+    // A flat table needs no per-pixel map.
+    EXPECT_TRUE(c->table_to_camera.empty()) << c->off_plane << " pairs off the plane";
     // Against the truth: the simulator's table→camera homography, inverted.
     const cv::Matx33d truth = scene.table_to_camera.inv();
     double worst = 0, total = 0;
@@ -104,6 +106,63 @@ TEST(Calibration, IsSavedAndLoadedAndBadInputIsRefused) {
                                     cv::Mat1b(480, 640, uchar(20)));
     EXPECT_FALSE(calibrate(dark, {640, 480}, error));
     EXPECT_NE(error.find("decoded"), std::string::npos) << error;
+}
+
+// A raised shelf: the projector's light lands 8 px further along there (its parallax), which
+// no homography explains; the per-pixel map follows it.
+TEST(Calibration, WhereTheTableIsNotPlanarThePerPixelMapFollowsIt) {
+    std::string error;
+    auto scene = load_scene(std::string(BUBBLES_SCENES) + "/shelf.json", error);
+    ASSERT_TRUE(scene) << error;
+    // The shelf is part of the table: it stays for the calibration.
+    const TabletopSimulator sim(*scene);
+    std::vector<cv::Mat> pictures;
+    for (const cv::Mat1b& p : calibration_patterns({640, 480}))
+        pictures.push_back(sim.render(0, p).camera);
+    const auto c = calibrate(pictures, {640, 480}, error);
+    ASSERT_TRUE(c) << error;
+    ASSERT_FALSE(c->table_to_camera.empty())
+        << "no map though " << c->off_plane << " pairs are off the plane";
+    const auto camera_of = [&](double x, double y) {
+        const cv::Vec3d h = scene->table_to_camera * cv::Vec3d(x, y, 1);
+        return cv::Point2d(h[0] / h[2], h[1] / h[2]);
+    };
+    double on_shelf = 0, off_shelf = 0, homography_on_shelf = 0;
+    int n_on = 0, n_off = 0;
+    const cv::Matx33d to_camera = c->camera_to_table.inv();
+    for (int y = 20; y < 460; y += 6)
+        for (int x = 20; x < 620; x += 6) {
+            const bool inside = x > 92 && x < 80 + 240 - 20 && y > 92 && y < 80 + 200 - 12;
+            const bool near_edge =
+                !inside && x > 60 && x < 80 + 240 + 30 && y > 60 && y < 80 + 200 + 20;
+            if (near_edge) continue;
+            // The table pixel (x, y) lights the surface at (x + 8, y) on the shelf.
+            const cv::Point2d truth = camera_of(inside ? x + 8 : x, y);
+            const cv::Vec2f m = c->table_to_camera(y, x);
+            const double d = std::hypot(double(m[0]) - truth.x, double(m[1]) - truth.y);
+            if (inside) {
+                const cv::Vec3d h = to_camera * cv::Vec3d(x, y, 1);
+                homography_on_shelf += std::hypot(h[0] / h[2] - truth.x, h[1] / h[2] - truth.y);
+                on_shelf += d;
+                ++n_on;
+            } else {
+                off_shelf += d;
+                ++n_off;
+            }
+        }
+    std::printf("shelf: %d pairs off the plane; map error on the shelf %.3f px (homography "
+                "%.2f px), off it %.3f px\n",
+                c->off_plane, on_shelf / n_on, homography_on_shelf / n_on, off_shelf / n_off);
+    EXPECT_LE(on_shelf / n_on, 0.5);
+    EXPECT_LE(off_shelf / n_off, 0.5);
+    EXPECT_GT(homography_on_shelf / n_on, 5.0);
+    // Saved and loaded with its map.
+    const std::string path = std::string(BUBBLES_ARTEFACTS) + "/shelf-calibration.json";
+    ASSERT_TRUE(save_calibration(*c, path, error)) << error;
+    const auto back = load_calibration(path, error);
+    ASSERT_TRUE(back) << error;
+    ASSERT_EQ(back->table_to_camera.size(), c->table_to_camera.size());
+    EXPECT_LT(cv::norm(back->table_to_camera, c->table_to_camera, cv::NORM_INF), 1e-3);
 }
 
 } // namespace
