@@ -253,6 +253,13 @@ const std::vector<Command>& commands() {
                   "a remote desktop in a bubble of its own (bubble-vnc), the password read from "
                   "the file if the server wants one",
                   {{"address", 'w'}, {"password_file", 'P'}}, {}, print_vnc),
+        operation("sensing calibrate", "sensing calibrate FILE",
+                  "show the Gray-code patterns, decode the camera's pictures into FILE and use it",
+                  {{"path", 'P'}}, {},
+                  [](const json&) {
+                      std::printf("calibrating: the patterns are shown in turn; `bubblectl "
+                                  "sensing status` says when it is done\n");
+                  }),
         operation("sensing status", "sensing status",
                   "the camera, its frame rate and the age of the newest obstacle mask", {}, {},
                   print_sensing),

@@ -52,6 +52,7 @@ compositor_sources = files(
   'render/gles2_painter.cpp',
   'render/painter.cpp',
   'render/pixman_painter.cpp',
+  'sensing/calibration_run.cpp',
   'sensing/sensing_feed.cpp',
   'server.cpp',
   'shell/layer_shell.cpp',

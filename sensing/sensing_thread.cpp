@@ -40,6 +40,11 @@ std::optional<MaskUpdate> SensingThread::take_mask() {
     return std::exchange(newest_, std::nullopt);
 }
 
+std::optional<Frame> SensingThread::take_requested_frame() {
+    std::lock_guard lock(mutex_);
+    return std::exchange(requested_, std::nullopt);
+}
+
 std::vector<LaserSample> SensingThread::take_laser_samples() {
     std::lock_guard lock(mutex_);
     std::vector<LaserSample> out(std::make_move_iterator(lasers_.begin()),
@@ -105,6 +110,10 @@ void SensingThread::run() {
             continue;
         }
         const auto arrived = steady::now();
+        if (frame_requested_.exchange(false)) {
+            std::lock_guard lock(mutex_);
+            requested_ = Frame{frame->image.clone(), frame->time, std::nullopt};
+        }
         if (recovery_due) {
             if (report_) report_("sensing: " + source->name() + " gives frames again");
             recovery_due = false;

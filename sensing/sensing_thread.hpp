@@ -80,6 +80,9 @@ public:
     std::vector<LaserSample> take_laser_samples();
     static constexpr size_t max_queued_lasers = 1024;
     SensingStatus status() const;
+    // Keeps the next frame's picture as it came from the camera (for a calibration).
+    void request_frame() { frame_requested_ = true; }
+    std::optional<Frame> take_requested_frame();
 
 private:
     void run();
@@ -91,10 +94,12 @@ private:
     SurfaceScanner scanner_;
     int notify_fd_ = -1;
     std::atomic<bool> stopping_{false};
+    std::atomic<bool> frame_requested_{false};
 
     mutable std::mutex mutex_; // guards what follows
     std::optional<MaskUpdate> newest_;
     std::deque<LaserSample> lasers_;
+    std::optional<Frame> requested_;
     SensingStatus status_;
     std::chrono::steady_clock::time_point published_{};
     std::chrono::steady_clock::time_point fps_window_start_{};

@@ -509,6 +509,13 @@ bool ControlServer::run_json(const std::string& request, std::string& out, uint3
             out = json{{"vnc", address}, {"started", true}}.dump();
             return true;
         }
+    } else if (op == "sensing calibrate") {
+        const std::string path = doc.contains("path") ? a.word("path") : "";
+        run([&] { return ops.sensing_calibrate(path); });
+        if (!error) {
+            out = server_.sensing->status().dump();
+            return true;
+        }
     } else if (op == "sensing status") {
         out = server_.sensing ? server_.sensing->status().dump() : json{{"enabled", false}}.dump();
         return true;

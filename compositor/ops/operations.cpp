@@ -3,6 +3,7 @@
 #include "compositor/bubble/bubble.hpp"
 #include "compositor/bubble/light.hpp"
 #include "compositor/layout/table_layout.hpp"
+#include "compositor/sensing/sensing_feed.hpp"
 #include "compositor/server.hpp"
 #include "compositor/util/spawn.hpp"
 
@@ -397,6 +398,13 @@ OpError Operations::vnc_connect(const std::string& address, const std::string& p
         argv.insert(argv.end(), {"--password-file", password_file});
     }
     if (!spawn_detached(argv)) return "bubble-vnc could not be started";
+    return std::nullopt;
+}
+
+OpError Operations::sensing_calibrate(const std::string& path) {
+    if (!server_.sensing) return "sensing is off";
+    const std::string error = server_.sensing->calibrate(path);
+    if (!error.empty()) return error;
     return std::nullopt;
 }
 

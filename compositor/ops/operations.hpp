@@ -90,6 +90,9 @@ public:
     // in a bubble of its own once it connects; the password, if the server wants one, is read
     // from password_file.
     OpError vnc_connect(const std::string& address, const std::string& password_file);
+    // Calibrates the camera (paper 5.1): the Gray-code patterns are shown, the camera's
+    // pictures decoded, the calibration written to path and used from then on.
+    OpError sensing_calibrate(const std::string& path);
 
     // 6.4 application interface
     // The bubble shows the next content on the table (in stacking order) instead of its own.

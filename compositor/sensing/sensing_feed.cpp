@@ -5,6 +5,7 @@
 #include "compositor/wlr.hpp"
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -22,9 +23,16 @@ constexpr double negligible_change = 0.0005; // of the mask's pixels
 } // namespace
 
 SensingFeed::SensingFeed(Server& server)
-    : server_(server) {}
+    : server_(server)
+    ,
+    // Made once and only disarmed: a calibration's last step restarts the thread from
+    // within this timer's handler, which must not destroy the timer running it.
+    calibration_timer_(std::make_unique<Timer>(server.loop, [this] { step_calibration(); })) {}
 
 SensingFeed::~SensingFeed() {
+    calibration_timer_.reset();
+    calibration_.reset();
+    if (calibration_texture_) wlr_texture_destroy(calibration_texture_);
     pattern_timer_.reset();
     watch_.reset();
     thread_.reset();
@@ -35,7 +43,15 @@ void SensingFeed::configure(const SensingSettings& settings) {
     if (settings == settings_ && (thread_ || settings.camera.empty())) return;
     const bool had_camera = !settings_.camera.empty();
     settings_ = settings;
+    restart(had_camera);
+}
+
+void SensingFeed::restart(bool had_camera) {
+    const SensingSettings& settings = settings_;
     problem_.clear();
+    calibration_timer_->disarm();
+    calibration_.reset();
+    frame_asked_ = false;
     pattern_timer_.reset();
     pattern_due_ = false;
     watch_.reset();
@@ -68,9 +84,10 @@ void SensingFeed::configure(const SensingSettings& settings) {
     config.scan.orientation = settings.stripe_orientation;
     config.scan.phase_threshold = settings.phase;
     config.scan.threshold = settings.threshold;
-    sensing::ProjectedImage projected;
+    // The projector's picture goes to the frame source whenever the compositor draws one:
+    // pattern frames, and the patterns of a calibration.
+    sensing::ProjectedImage projected = [this] { return projected_picture(); };
     if (settings.pattern != SensingSettings::Pattern::external) {
-        projected = [this] { return projected_picture(); };
         pattern_timer_ = std::make_unique<Timer>(server_.loop, [this] {
             pattern_due_ = true;
             server_.damage_whole();
@@ -102,6 +119,8 @@ void SensingFeed::take() {
     }
     if (!update || !server_.table_layout) return;
     ++masks_taken_;
+    // While the calibration patterns are shown the camera sees no stripes.
+    if (calibration_) return;
     if (!shown_.empty() && shown_.size() == update->mask.size()) {
         cv::Mat1b changed;
         cv::compare(shown_, update->mask, changed, cv::CMP_NE);
@@ -117,7 +136,85 @@ void SensingFeed::take() {
                            .count();
 }
 
+std::string SensingFeed::calibrate(const std::string& path) {
+    if (!thread_) return "sensing is off: there is no camera to calibrate";
+    if (calibration_) return "a calibration is running already";
+    if (path.empty()) return "calibrate wants the file to write";
+    const warp::Rect t = server_.table_box();
+    // Projector pixels of 3x3 output pixels: a camera of a third of the output's resolution
+    // still resolves the finest pattern.
+    const cv::Size grid(std::max(16, int(t.width() / 3)), std::max(16, int(t.height() / 3)));
+    calibration_ = std::make_unique<CalibrationRun>(path, grid);
+    calibration_state_ = calibration_->state();
+    frame_asked_ = false;
+    calibration_timer_->arm(1);
+    return {};
+}
+
+void SensingFeed::step_calibration() {
+    if (!calibration_ || !thread_) return;
+    CalibrationRun& run = *calibration_;
+    if (run.pattern()) {
+        const uint64_t frames = thread_->status().frames;
+        if (frame_asked_) {
+            if (auto frame = thread_->take_requested_frame()) {
+                run.picture(std::move(frame->image));
+                frame_asked_ = false;
+                server_.damage_whole(); // the next pattern
+            }
+        } else if (run.wants_picture(frames)) {
+            thread_->request_frame();
+            frame_asked_ = true;
+        } else {
+            server_.damage_whole(); // until the pattern has been drawn
+        }
+        calibration_state_ = run.state();
+        calibration_timer_->arm(10);
+        return;
+    }
+    if (!run.poll()) {
+        calibration_state_ = run.state();
+        calibration_timer_->arm(20);
+        return;
+    }
+    calibration_state_ = run.state();
+    std::fprintf(stderr, "bubbles: sensing: calibration %s\n",
+                 run.result() ? ("written to " + run.path()).c_str() : calibration_state_.c_str());
+    const bool ok = run.result().has_value();
+    const std::string path = run.path();
+    const std::string state = calibration_state_;
+    {
+        std::lock_guard lock(projected_mutex_);
+        projected_.release();
+    }
+    server_.damage_whole();
+    if (ok) {
+        // From now on frames are warped onto the table by it (restart() ends this run).
+        settings_.calibration = path;
+        restart(true);
+    } else {
+        calibration_.reset();
+    }
+    calibration_state_ = state;
+}
+
 wlr_texture* SensingFeed::pattern_texture(wlr_renderer* renderer, int width, int height) {
+    if (calibration_ && calibration_->pattern()) {
+        if (calibration_texture_ && calibration_texture_index_ == calibration_->index() &&
+            calibration_texture_size_ == cv::Size(width, height))
+            return calibration_texture_;
+        if (calibration_texture_) wlr_texture_destroy(calibration_texture_);
+        cv::Mat1b big;
+        cv::resize(*calibration_->pattern(), big, {width, height}, 0, 0, cv::INTER_NEAREST);
+        cv::Mat bgrx;
+        cv::cvtColor(big, bgrx, cv::COLOR_GRAY2BGRA);
+        calibration_texture_ =
+            wlr_texture_from_pixels(renderer, DRM_FORMAT_XRGB8888, uint32_t(bgrx.step),
+                                    uint32_t(width), uint32_t(height), bgrx.data);
+        calibration_texture_index_ = calibration_->index();
+        calibration_texture_size_ = {width, height};
+        return calibration_texture_;
+    }
     if (pattern_texture_ && pattern_width_ == width && pattern_height_ == height)
         return pattern_texture_;
     if (pattern_texture_) wlr_texture_destroy(pattern_texture_);
@@ -142,6 +239,8 @@ wlr_texture* SensingFeed::pattern_texture(wlr_renderer* renderer, int width, int
 void SensingFeed::pattern_shown(cv::Mat frame) {
     pattern_due_ = false;
     ++pattern_frames_;
+    if (calibration_ && calibration_->pattern() && thread_)
+        calibration_->drawn(thread_->status().frames);
     std::lock_guard lock(projected_mutex_);
     projected_ = std::move(frame);
 }
@@ -161,6 +260,7 @@ nlohmann::json SensingFeed::status() const {
                                                                                   : "external";
     out["pattern_frames"] = pattern_frames_;
     out["laser_samples"] = laser_samples_;
+    if (!calibration_state_.empty()) out["calibration"] = calibration_state_;
     nlohmann::json dots = nlohmann::json::array();
     for (const auto& d : last_lasers_) dots.push_back({d.x(), d.y()});
     out["last_lasers"] = dots;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "compositor/config/config.hpp"
+#include "compositor/sensing/calibration_run.hpp"
 #include "compositor/util/fd_watch.hpp"
 #include "compositor/util/timer.hpp"
 #include "sensing/sensing_thread.hpp"
@@ -34,12 +35,18 @@ public:
     // Pattern frames (sensing-pattern interleaved or scan): at the pattern rate an output
     // shows the stripes alone, for the camera to take its picture by; interleaved, the frames
     // around them show the table as usual.
-    bool pattern_due() const { return pattern_due_; }
+    bool pattern_due() const { return pattern_due_ || (calibration_ && calibration_->pattern()); }
     // Interleaved pattern frames are followed by the table's picture; while scanning, the
     // stripes stay until the next pattern frame.
     bool restores_after_pattern() const {
-        return settings_.pattern != SensingSettings::Pattern::scan;
+        return settings_.pattern != SensingSettings::Pattern::scan &&
+               !(calibration_ && calibration_->pattern());
     }
+
+    // Calibrates the camera (bubblectl sensing calibrate): the compositor shows the Gray-code
+    // patterns, the camera's pictures are decoded, the result is written to path and used
+    // from then on. Empty, or why it cannot start.
+    std::string calibrate(const std::string& path);
     // The stripes at the output's size (made once per size and period).
     wlr_texture* pattern_texture(wlr_renderer* renderer, int width, int height);
     // The output's pixels of the pattern frame just drawn (XRGB8888), on the main loop.
@@ -47,9 +54,12 @@ public:
 
 private:
     void take();
+    void restart(bool had_camera);
+    void step_calibration();
     // What the projector shows for the camera, from the sensing thread.
     cv::Mat projected_picture();
     Server& server_;
+    std::unique_ptr<Timer> calibration_timer_;
     SensingSettings settings_;
     std::unique_ptr<sensing::SensingThread> thread_;
     std::unique_ptr<FdWatch> watch_;
@@ -64,7 +74,13 @@ private:
     uint64_t pattern_frames_ = 0;
     uint64_t laser_samples_ = 0;
     std::vector<warp::Vec2> last_lasers_; // table coordinates
-    std::mutex projected_mutex_;          // guards projected_, which the sensing thread reads
+    std::unique_ptr<CalibrationRun> calibration_;
+    std::string calibration_state_;
+    bool frame_asked_ = false;
+    wlr_texture* calibration_texture_ = nullptr;
+    size_t calibration_texture_index_ = 0;
+    cv::Size calibration_texture_size_;
+    std::mutex projected_mutex_; // guards projected_, which the sensing thread reads
     cv::Mat projected_;
 };
 

@@ -124,6 +124,13 @@ shape that would intersect itself or leave R) changes nothing.
 	Another colour or intensity for the light that bubble _id_ shows (every bubble of it
 	changes).
 
+*sensing calibrate* _file_
+	Calibrates the camera: the compositor shows the Gray-code patterns in turn (the
+	bubbles are hidden meanwhile, a few seconds), decodes the camera's pictures into the
+	camera→table mapping, writes it to _file_ and scans through it from then on. *sensing
+	status* tells how far it is. Add *sensing-calibration* _file_ to the configuration to
+	keep it.
+
 *sensing status*
 	The sensing thread: its source, whether frames are coming (and why not), the frame
 	rate, the last scan's time, the newest mask's age, how many masks reached the layout

@@ -467,6 +467,62 @@ TEST(Sensing, InScanModeTheOutputShowsTheStripesAndTheCameraSeesThem) {
     EXPECT_NEAR(crossings, 40, 2) << "no stripes of period 24 in the screenshot";
 }
 
+// bubblectl sensing calibrate: the compositor shows the Gray-code patterns, the simulated
+// camera (tilted, blurred, noisy) takes them, and the homography found is the true one.
+TEST(Sensing, TheCompositorCalibratesTheCameraByShowingThePatterns) {
+    const std::string scene = std::string(BUBBLES_SCENES) + "/table-camera.json";
+    const std::string file =
+        artefact_dir() + "/table-calibration-" + std::to_string(getpid()) + ".json";
+    std::filesystem::remove(file);
+    Session s("sensing-camera sim:" + scene + "\n");
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    for (int i = 0; i < 100 && !sensing_status(s).value("running", false); ++i) sleep_for(0.05);
+    const CommandResult started = ctl(s, "sensing calibrate " + file);
+    ASSERT_EQ(started.status, 0) << started.err;
+    EXPECT_EQ(ctl(s, "sensing calibrate " + file).status, 1) << "a second one while running";
+    json st;
+    for (int i = 0; i < 300; ++i) {
+        st = sensing_status(s);
+        if (st.value("calibrated", false) ||
+            st.value("calibration", std::string()).rfind("failed", 0) == 0)
+            break;
+        sleep_for(0.1);
+    }
+    ASSERT_TRUE(st.value("calibrated", false)) << st.dump() << s.compositor().err();
+    EXPECT_EQ(st.value("calibration", std::string()), "done");
+    std::ifstream in(file);
+    const json c = json::parse(in, nullptr, false);
+    ASSERT_FALSE(c.is_discarded());
+    EXPECT_EQ(c["table"], json::array({640, 360}));
+    // Against the scene's table→camera homography: camera points mapped to the table.
+    const double H[3][3] = {{0.9, 0.05, 30}, {-0.03, 1.1, 40}, {0.00006, 0.00009, 1}};
+    double worst = 0;
+    for (double ty = 40; ty < 330; ty += 40)
+        for (double tx = 40; tx < 610; tx += 50) {
+            const double w = H[2][0] * tx + H[2][1] * ty + H[2][2];
+            const double cx = (H[0][0] * tx + H[0][1] * ty + H[0][2]) / w;
+            const double cy = (H[1][0] * tx + H[1][1] * ty + H[1][2]) / w;
+            const auto& m = c["camera_to_table"];
+            const double v =
+                m[2][0].get<double>() * cx + m[2][1].get<double>() * cy + m[2][2].get<double>();
+            const double fx =
+                (m[0][0].get<double>() * cx + m[0][1].get<double>() * cy + m[0][2].get<double>()) /
+                v;
+            const double fy =
+                (m[1][0].get<double>() * cx + m[1][1].get<double>() * cy + m[1][2].get<double>()) /
+                v;
+            worst = std::max(worst, std::hypot(fx - tx, fy - ty));
+        }
+    std::printf("calibrated by the compositor: worst error %.3f table px\n", worst);
+    EXPECT_LE(worst, 0.5);
+    // It goes on scanning, now through the calibration.
+    const uint64_t frames = st.value("frames", 0);
+    sleep_for(0.5);
+    EXPECT_GT(sensing_status(s).value("frames", 0), frames);
+    std::filesystem::remove(file);
+    std::filesystem::remove(file + ".map");
+}
+
 TEST(Sensing, ABadCalibrationKeepsSensingOffAndSaysWhy) {
     const std::string bad =
         artefact_dir() + "/bad-calibration-" + std::to_string(getpid()) + ".json";
