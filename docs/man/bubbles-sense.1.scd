@@ -6,7 +6,7 @@ bubbles-sense - the table's sensing, offline: scan, simulate, calibrate
 
 # SYNOPSIS
 
-*bubbles-sense scan* *--input* _source_ *--period* _px_ *--orientation* _degrees_ *--out* _mask.png_ [*--phase* _radians_] [*--debug-dir* _dir_]
+*bubbles-sense scan* *--input* _source_ (*--calibration* _file_ | *--period* _px_ *--orientation* _degrees_) *--out* _mask.png_ [*--phase* _radians_] [*--debug-dir* _dir_]
 
 *bubbles-sense simulate* *--scene* _scene.json_ *--out* _dir_ [*--frames* _n_]
 
@@ -21,8 +21,11 @@ The sensing library of *bubbles*(1) as a command, for offline work and debugging
 *scan* runs the surface scanner on the first frame of _source_ (an image, a video file, a
 camera device such as _/dev/video0_, or a simulated table *sim:*_scene.json_) and writes
 the mask: white where the surface is not admissible for display (clutter, dark or uneven
-surface, depth edges, shadows). The camera's picture is taken as the table; the stripes'
-period and orientation are in its pixels and degrees (0: the light varies along x).
+surface, depth edges, shadows). With *--calibration* the picture is first warped onto the
+table, and the mask is in table pixels; the stripes' period and orientation are then as the
+projector drew them (8 and 0 unless given). Without one, the camera's picture is taken as the
+table, and the stripes' period and orientation must be given in its pixels and degrees (0:
+the light varies along x).
 With *--phase*, surface whose stripes are shifted by more than _radians_ from the
 table's (a flat raised object) is not admissible either. *--debug-dir* receives the
 filter's response and the mask as PNGs.

@@ -1,5 +1,6 @@
 // bubbles-sense: the sensing library for offline work and debugging.
-//   bubbles-sense scan --input IMAGE|VIDEO|DEVICE|sim:SCENE.json --period PX --orientation DEG
+//   bubbles-sense scan --input IMAGE|VIDEO|DEVICE|sim:SCENE.json
+//                      (--calibration FILE | --period PX --orientation DEG)
 //                      --out MASK.png [--phase RAD] [--debug-dir DIR]
 //   bubbles-sense simulate --scene SCENE.json --out DIR [--frames N]
 //   bubbles-sense patterns --table WxH --out DIR
@@ -20,6 +21,7 @@
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
+#include <optional>
 #include <string>
 
 namespace {
@@ -177,15 +179,24 @@ int simulate(const std::map<std::string, std::string>& options) {
 int scan(const std::map<std::string, std::string>& options) {
     for (const auto& [key, value] : options)
         if (key != "--input" && key != "--period" && key != "--orientation" && key != "--out" &&
-            key != "--debug-dir" && key != "--phase")
+            key != "--debug-dir" && key != "--phase" && key != "--calibration")
             return fail("scan does not know " + key);
-    for (const char* required : {"--input", "--period", "--orientation", "--out"})
+    // With a calibration the picture is warped onto the table first, and the stripes are as
+    // the projector drew them (table pixels; 8 and 0 unless given); without one, their
+    // period and orientation as the camera sees them must be given.
+    const bool calibrated = options.count("--calibration") > 0;
+    for (const char* required : {"--input", "--out"})
         if (!options.count(required)) return fail(std::string("scan needs ") + required);
-    double period = 0, orientation = 0;
-    if (!number(options.at("--period"), period) || period < 2 || period > 1000)
+    if (!calibrated)
+        for (const char* required : {"--period", "--orientation"})
+            if (!options.count(required))
+                return fail(std::string("scan needs ") + required + " or --calibration");
+    double period = 8, orientation = 0;
+    if (options.count("--period") &&
+        (!number(options.at("--period"), period) || period < 2 || period > 1000))
         return fail("--period wants a number of pixels from 2 to 1000, not '" +
                     options.at("--period") + "'");
-    if (!number(options.at("--orientation"), orientation))
+    if (options.count("--orientation") && !number(options.at("--orientation"), orientation))
         return fail("--orientation wants a number of degrees, not '" + options.at("--orientation") +
                     "'");
     double phase = 0;
@@ -193,8 +204,21 @@ int scan(const std::map<std::string, std::string>& options) {
         (!number(options.at("--phase"), phase) || phase < 0 || phase > CV_PI))
         return fail("--phase wants radians from 0 to 3.14, not '" + options.at("--phase") + "'");
     std::string error;
-    const cv::Mat frame = first_frame(options.at("--input"), error);
+    std::optional<bubbles::sensing::Calibration> calibration;
+    if (calibrated) {
+        calibration = bubbles::sensing::load_calibration(options.at("--calibration"), error);
+        if (!calibration) return fail(error);
+    }
+    cv::Mat frame = first_frame(options.at("--input"), error);
     if (frame.empty()) return fail(error);
+    if (calibration) {
+        if (frame.size() != calibration->camera)
+            return fail("the calibration is for a camera of " +
+                        std::to_string(calibration->camera.width) + "x" +
+                        std::to_string(calibration->camera.height) + ", not " +
+                        std::to_string(frame.cols) + "x" + std::to_string(frame.rows));
+        frame = bubbles::sensing::to_table(*calibration, frame);
+    }
     bubbles::sensing::ScanParams params;
     params.period = period;
     params.orientation = orientation;
@@ -226,8 +250,9 @@ int scan(const std::map<std::string, std::string>& options) {
 
 int main(int argc, char** argv) {
     const std::string usage =
-        "usage: bubbles-sense scan --input IMAGE|VIDEO|DEVICE|sim:SCENE.json --period PX "
-        "--orientation DEG --out MASK.png [--phase RAD] [--debug-dir DIR] | bubbles-sense "
+        "usage: bubbles-sense scan --input IMAGE|VIDEO|DEVICE|sim:SCENE.json (--calibration "
+        "FILE | --period PX --orientation DEG) --out MASK.png [--phase RAD] [--debug-dir DIR] | "
+        "bubbles-sense "
         "simulate --scene SCENE.json --out DIR [--frames N] | bubbles-sense calibrate --input "
         "sim:SCENE.json|DIR --table WxH --out CALIB.json | bubbles-sense patterns --table WxH "
         "--out DIR";

@@ -523,6 +523,39 @@ TEST(Sensing, TheCompositorCalibratesTheCameraByShowingThePatterns) {
     std::filesystem::remove(file + ".map");
 }
 
+// A camera that is a short image sequence: it ends, is reported once, is played again, and
+// the compositor draws on and answers meanwhile.
+TEST(Sensing, ACameraThatEndsIsReportedOnceAndTheCompositorKeepsDrawing) {
+    const std::string dir = artefact_dir() + "/sensing-short-" + std::to_string(getpid());
+    std::filesystem::create_directories(dir);
+    for (int i = 0; i < 3; ++i) {
+        cairo_surface_t* frame = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 320, 180);
+        cairo_t* cr = cairo_create(frame);
+        cairo_set_source_rgb(cr, 0.2 + 0.2 * i, 0.2 + 0.2 * i, 0.2 + 0.2 * i);
+        cairo_paint(cr);
+        cairo_destroy(cr);
+        cairo_surface_write_to_png(frame, (dir + "/frame_0" + std::to_string(i) + ".png").c_str());
+        cairo_surface_destroy(frame);
+    }
+    Session s("layout off\nsensing-camera " + dir + "/frame_%02d.png\n");
+    const uint32_t id = start_foot(s, "watched");
+    ASSERT_NE(id, 0u) << s.compositor().err();
+    sleep_for(2.5);
+    const std::string err = s.compositor().err();
+    const auto count = [&](const std::string& what) {
+        size_t n = 0;
+        for (size_t at = err.find(what); at != std::string::npos; at = err.find(what, at + 1)) ++n;
+        return n;
+    };
+    EXPECT_EQ(count("has ended"), 1u) << err;
+    EXPECT_EQ(count("gives frames again"), 1u) << err;
+    EXPECT_GT(sensing_status(s).value("frames", 0), 3) << "not played again";
+    EXPECT_EQ(ctl(s, "move " + std::to_string(id) + " 700 500").status, 0);
+    EXPECT_TRUE(s.screenshot("sensing-camera-ended"));
+    EXPECT_TRUE(s.compositor().alive());
+    std::filesystem::remove_all(dir);
+}
+
 TEST(Sensing, ABadCalibrationKeepsSensingOffAndSaysWhy) {
     const std::string bad =
         artefact_dir() + "/bad-calibration-" + std::to_string(getpid()) + ".json";

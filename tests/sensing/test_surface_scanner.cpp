@@ -221,6 +221,15 @@ TEST(BubblesSense, SimulatesScansAndCalibratesFromAScene) {
     ASSERT_EQ(cal.status, 0) << cal.err;
     std::string error;
     EXPECT_TRUE(load_calibration(calibration, error)) << error;
+    // Scanned through it: the mask is in table coordinates, the dark mug where it lies.
+    const SenseRun through =
+        sense("scan --input sim:" + scenes + "/perspective.json --calibration " + calibration +
+              " --out " + mask);
+    ASSERT_EQ(through.status, 0) << through.err;
+    const cv::Mat table_mask = cv::imread(mask, cv::IMREAD_GRAYSCALE);
+    ASSERT_EQ(table_mask.size(), cv::Size(640, 480));
+    EXPECT_EQ(table_mask.at<uchar>(140, 160), 255);
+    EXPECT_EQ(sense("scan --input sim:" + scenes + "/perspective.json --out " + mask).status, 2);
     ASSERT_EQ(sense("patterns --table 64x48 --out " + (dir / "patterns").string()).status, 0);
     EXPECT_TRUE(std::filesystem::exists(dir / "patterns/pattern_25.png"));
     // The patterns' pictures are missing from an empty folder: one line, status 2.
