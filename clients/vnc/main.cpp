@@ -31,6 +31,11 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         const bool has_value = i + 1 < argc;
+        if (arg == "--help" || arg == "-h") {
+            std::printf("usage: bubble-vnc HOST[:PORT] [--password-file FILE] [--jpeg-quality 0-9] "
+                        "[--trace-pixel X,Y] [--verbose]\n");
+            return 0;
+        }
         if (arg == "--password-file" && has_value) {
             std::string error;
             connection.password = read_password_file(argv[++i], error);

@@ -128,6 +128,10 @@ int main(int argc, char** argv) {
     int days = 7, width = 320, height = 400;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
+        if (a == "--help" || a == "-h") {
+            std::printf("usage: bubble-agenda FILE.ics|FILE.txt [--days N] [--size WxH]\n");
+            return 0;
+        }
         if (a == "--days" && i + 1 < argc) {
             days = std::atoi(argv[++i]);
             if (days < 1 || days > 366) return usage("--days takes 1 to 366");

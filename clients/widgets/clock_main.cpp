@@ -81,6 +81,10 @@ int main(int argc, char** argv) {
     int size = 240;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
+        if (a == "--help" || a == "-h") {
+            std::printf("usage: bubble-clock [--size PX]\n");
+            return 0;
+        }
         if (a == "--size" && i + 1 < argc) {
             size = std::atoi(argv[++i]);
             if (size < 64 || size > 4096) {
