@@ -23,6 +23,19 @@ cv::Ptr<cv::structured_light::GrayCodePattern> gray_code(cv::Size table) {
     return cv::structured_light::GrayCodePattern::create(p);
 }
 
+// Where the homography puts every table pixel in the camera: the map's plane part, which the
+// file leaves out (it keeps only the departure from it).
+cv::Mat2f homography_grid(const cv::Matx33d& camera_to_table, cv::Size table) {
+    const cv::Matx33d to_camera = camera_to_table.inv();
+    cv::Mat2f out(table);
+    for (int y = 0; y < table.height; ++y)
+        for (int x = 0; x < table.width; ++x) {
+            const cv::Vec3d h = to_camera * cv::Vec3d(x, y, 1);
+            out(y, x) = cv::Vec2f(float(h[0] / h[2]), float(h[1] / h[2]));
+        }
+    return out;
+}
+
 cv::Mat1b grey(const cv::Mat& picture) {
     cv::Mat1b bytes;
     grey_of(picture).convertTo(bytes, CV_8U);
@@ -145,15 +158,11 @@ std::optional<Calibration> calibrate(const std::vector<cv::Mat>& pictures, cv::S
     const double sigma = 2.0;
     cv::GaussianBlur(departure, smooth, {0, 0}, sigma);
     cv::GaussianBlur(weight, smooth_weight, {0, 0}, sigma);
-    c.table_to_camera.create(table);
+    c.table_to_camera = homography_grid(c.camera_to_table, table);
     for (int y = 0; y < table.height; ++y)
-        for (int x = 0; x < table.width; ++x) {
-            const cv::Vec3d h = to_camera * cv::Vec3d(x, y, 1);
-            cv::Vec2f d(0, 0);
-            if (smooth_weight(y, x) > 0.05f) d = smooth(y, x) / smooth_weight(y, x);
-            c.table_to_camera(y, x) =
-                cv::Vec2f(float(h[0] / h[2]) + d[0], float(h[1] / h[2]) + d[1]);
-        }
+        for (int x = 0; x < table.width; ++x)
+            if (smooth_weight(y, x) > 0.05f)
+                c.table_to_camera(y, x) += smooth(y, x) / smooth_weight(y, x);
     return c;
 }
 
@@ -171,14 +180,10 @@ bool save_calibration(const Calibration& c, const std::string& path, std::string
     if (!c.table_to_camera.empty()) {
         // The map's departure from the homography: small numbers, one float pair a pixel.
         std::ofstream raw(path + ".map", std::ios::binary);
-        const cv::Matx33d to_camera = c.camera_to_table.inv();
+        const cv::Mat2f departure = c.table_to_camera - homography_grid(c.camera_to_table, c.table);
         for (int y = 0; y < c.table.height && raw; ++y)
-            for (int x = 0; x < c.table.width; ++x) {
-                const cv::Vec3d h = to_camera * cv::Vec3d(x, y, 1);
-                const float d[2] = {c.table_to_camera(y, x)[0] - float(h[0] / h[2]),
-                                    c.table_to_camera(y, x)[1] - float(h[1] / h[2])};
-                raw.write(reinterpret_cast<const char*>(d), sizeof d);
-            }
+            raw.write(reinterpret_cast<const char*>(departure.ptr(y)),
+                      std::streamsize(sizeof(cv::Vec2f)) * c.table.width);
         if (!raw) {
             error = path + ".map: cannot be written";
             return false;
@@ -232,16 +237,11 @@ std::optional<Calibration> load_calibration(const std::string& path, std::string
     c.off_plane = doc.value("off_plane", 0);
     if (doc.value("map", false)) {
         std::ifstream raw(path + ".map", std::ios::binary);
-        const cv::Matx33d to_camera = c.camera_to_table.inv();
-        c.table_to_camera.create(c.table);
+        cv::Mat2f departure(c.table);
         for (int y = 0; y < c.table.height && raw; ++y)
-            for (int x = 0; x < c.table.width && raw; ++x) {
-                float d[2] = {0, 0};
-                raw.read(reinterpret_cast<char*>(d), sizeof d);
-                const cv::Vec3d at = to_camera * cv::Vec3d(x, y, 1);
-                c.table_to_camera(y, x) =
-                    cv::Vec2f(float(at[0] / at[2]) + d[0], float(at[1] / at[2]) + d[1]);
-            }
+            raw.read(reinterpret_cast<char*>(departure.ptr(y)),
+                     std::streamsize(sizeof(cv::Vec2f)) * c.table.width);
+        c.table_to_camera = homography_grid(c.camera_to_table, c.table) + departure;
         if (!raw || !std::isfinite(cv::sum(c.table_to_camera)[0])) {
             error = path + ".map: missing, short or not numbers";
             return std::nullopt;

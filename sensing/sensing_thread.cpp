@@ -126,31 +126,8 @@ void SensingThread::run() {
         update.frame_time = frame->time;
         update.arrived = arrived;
         update.scan_ms = std::chrono::duration<double, std::milli>(steady::now() - arrived).count();
-        std::optional<LaserSample> laser;
-        if (config_.find_lasers) {
-            const std::vector<LaserDot> dots = find_laser_dots(frame->image, config_.lasers);
-            if (!dots.empty()) {
-                laser = LaserSample{update.frame, frame->time, arrived, {}};
-                std::vector<cv::Point2d> points, mapped;
-                for (const LaserDot& d : dots) points.emplace_back(d.at.x(), d.at.y());
-                if (config_.calibration)
-                    cv::perspectiveTransform(points, mapped,
-                                             cv::Mat(config_.calibration->camera_to_table));
-                else
-                    mapped = points;
-                for (const auto& p : mapped) laser->dots.push_back({p.x, p.y});
-            }
-        }
         {
             std::lock_guard lock(mutex_);
-            if (laser) {
-                lasers_.push_back(std::move(*laser));
-                ++status_.laser_samples;
-                if (lasers_.size() > max_queued_lasers) {
-                    lasers_.pop_front();
-                    ++status_.laser_samples_dropped;
-                }
-            }
             status_.running = true;
             status_.problem.clear();
             status_.source = source->name();
@@ -171,6 +148,35 @@ void SensingThread::run() {
         }
         const uint64_t one = 1;
         (void)!write(notify_fd_, &one, sizeof one);
+        // The laser dots after the mask is out, so that looking for them adds nothing to the
+        // mask's way to the layout engine; their sample follows behind the same eventfd.
+        std::optional<LaserSample> laser;
+        if (config_.find_lasers) {
+            const std::vector<LaserDot> dots = find_laser_dots(frame->image, config_.lasers);
+            if (!dots.empty()) {
+                laser = LaserSample{frames, frame->time, arrived, {}};
+                std::vector<cv::Point2d> points, mapped;
+                for (const LaserDot& d : dots) points.emplace_back(d.at.x(), d.at.y());
+                if (config_.calibration)
+                    cv::perspectiveTransform(points, mapped,
+                                             cv::Mat(config_.calibration->camera_to_table));
+                else
+                    mapped = points;
+                for (const auto& p : mapped) laser->dots.push_back({p.x, p.y});
+            }
+        }
+        if (laser) {
+            {
+                std::lock_guard lock(mutex_);
+                lasers_.push_back(std::move(*laser));
+                ++status_.laser_samples;
+                if (lasers_.size() > max_queued_lasers) {
+                    lasers_.pop_front();
+                    ++status_.laser_samples_dropped;
+                }
+            }
+            (void)!write(notify_fd_, &one, sizeof one);
+        }
     }
 }
 

@@ -245,6 +245,8 @@ TabletopSimulator::TabletopSimulator(SimScene scene)
         cv::resize(coarse, fine, table, 0, 0, cv::INTER_CUBIC);
         roughness_.push_back(fine * float(o.unevenness));
     }
+    // The stripes do not change: made once, not every frame.
+    stripes().convertTo(stripe_light_, CV_32F, 1.0 / 255);
 }
 
 cv::Mat1b TabletopSimulator::stripes() const {
@@ -265,7 +267,7 @@ SimFrame TabletopSimulator::render(double t, const cv::Mat& projected) const {
     if (projected.empty() && scene_.projected_only) {
         light_source = cv::Mat1f(table, 0.f);
     } else if (projected.empty()) {
-        stripes().convertTo(light_source, CV_32F, 1.0 / 255);
+        light_source = stripe_light_;
     } else {
         cv::Mat grey = projected;
         if (projected.channels() == 3) cv::cvtColor(projected, grey, cv::COLOR_BGR2GRAY);

@@ -84,6 +84,7 @@ public:
 private:
     SimScene scene_;
     std::vector<cv::Mat1f> roughness_; // per object: its height noise over the table
+    cv::Mat1f stripe_light_;           // the stripe pattern as light, 0 to 1
 };
 
 } // namespace bubbles::sensing

@@ -109,8 +109,7 @@ VncConnection::VncConnection(Options options)
 
 VncConnection::~VncConnection() {
     stopping_ = true;
-    const uint64_t one = 1;
-    (void)!write(wake_fd_, &one, sizeof one);
+    wake_io_thread();
     const int s = socket_.load();
     if (s >= 0) shutdown(s, SHUT_RDWR);
     thread_.join();
@@ -158,24 +157,26 @@ void VncConnection::pointer(int x, int y, int button_mask) {
             queue_.pop_back();
         queue_.push_back({InputEvent::pointer, x, y, button_mask, 0, 0, false, {}});
     }
-    const uint64_t one = 1;
-    (void)!write(wake_fd_, &one, sizeof one);
+    wake_io_thread();
 }
 
 void VncConnection::key(uint32_t keysym, uint32_t xt_keycode, bool down) {
-    {
-        std::lock_guard lock(mutex_);
-        queue_.push_back({InputEvent::key, 0, 0, 0, keysym, xt_keycode, down, {}});
-    }
-    const uint64_t one = 1;
-    (void)!write(wake_fd_, &one, sizeof one);
+    enqueue({InputEvent::key, 0, 0, 0, keysym, xt_keycode, down, {}});
 }
 
 void VncConnection::cut_text(const std::string& utf8) {
+    enqueue({InputEvent::cut, 0, 0, 0, 0, 0, false, utf8_to_latin1(utf8)});
+}
+
+void VncConnection::enqueue(InputEvent event) {
     {
         std::lock_guard lock(mutex_);
-        queue_.push_back({InputEvent::cut, 0, 0, 0, 0, 0, false, utf8_to_latin1(utf8)});
+        queue_.push_back(std::move(event));
     }
+    wake_io_thread();
+}
+
+void VncConnection::wake_io_thread() {
     const uint64_t one = 1;
     (void)!write(wake_fd_, &one, sizeof one);
 }

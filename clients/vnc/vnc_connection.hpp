@@ -89,6 +89,8 @@ private:
         bool down = false;
         std::string text;
     };
+    void enqueue(InputEvent event);
+    void wake_io_thread();
     void run();
     bool session(void* client); // one connected session; false when stopping
     bool send_queued(void* client);

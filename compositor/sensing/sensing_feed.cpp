@@ -109,9 +109,10 @@ void SensingFeed::take() {
         // Laser dots, on the table: the sensing picture stretched over it, as the masks are.
         const auto samples = thread_->take_laser_samples();
         laser_samples_ += samples.size();
-        if (!samples.empty() && update && !update->mask.empty()) {
+        if (update && !update->mask.empty()) sensed_size_ = update->mask.size();
+        if (!samples.empty() && !sensed_size_.empty()) {
             const warp::Rect t = server_.table_box();
-            const double sx = t.width() / update->mask.cols, sy = t.height() / update->mask.rows;
+            const double sx = t.width() / sensed_size_.width, sy = t.height() / sensed_size_.height;
             last_lasers_.clear();
             for (const auto& d : samples.back().dots)
                 last_lasers_.push_back({t.x0 + d.x() * sx, t.y0 + d.y() * sy});

@@ -74,6 +74,7 @@ private:
     uint64_t pattern_frames_ = 0;
     uint64_t laser_samples_ = 0;
     std::vector<warp::Vec2> last_lasers_; // table coordinates
+    cv::Size sensed_size_;                // the masks' size: the picture laser dots are found in
     std::unique_ptr<CalibrationRun> calibration_;
     std::string calibration_state_;
     bool frame_asked_ = false;
