@@ -4,6 +4,7 @@ warp_test_exe = executable('warp-tests',
   'warp/test_curve_ops.cpp',
   'warp/test_field.cpp',
   'warp/test_field_lines.cpp',
+  'warp/test_fold_repair.cpp',
   dependencies : [warp_dep, gtest_dep])
 test('warp', warp_test_exe, suite : 'warp', timeout : 300)
 

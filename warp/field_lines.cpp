@@ -302,4 +302,39 @@ Vec2 FieldLineTracer::point_at(const std::vector<PathPoint>& path, double s) {
     return hermite(path[lo], path[hi], (s - path[lo].s) / len);
 }
 
+void FieldLineTracer::end_on_boundary(std::vector<PathPoint>& path, const BoundaryLocator& boundary,
+                                      double reach) {
+    if (path.empty()) return;
+    // Each step is followed on its Hermite curve in a few chords: adaptive steps can be
+    // several cells long and bend.
+    constexpr int chords = 4;
+    for (size_t k = 0; k + 1 < path.size(); ++k) {
+        const PathPoint& a = path[k];
+        const PathPoint& b = path[k + 1];
+        Vec2 c0 = a.x;
+        double s0 = a.s;
+        for (int m = 1; m <= chords; ++m) {
+            const double tau = static_cast<double>(m) / chords;
+            const Vec2 c1 = m == chords ? b.x : hermite(a, b, tau);
+            const double len = (c1 - c0).norm();
+            if (const auto t = boundary.first_crossing(c0, c1)) {
+                const Vec2 hit = c0 + *t * (c1 - c0);
+                const Vec2 dir = len > 0 ? Vec2((c1 - c0) / len) : a.direction;
+                path.resize(k + 1);
+                path.push_back({hit, dir, s0 + *t * len});
+                return;
+            }
+            c0 = c1;
+            s0 += len;
+        }
+        // Keep the recorded arc length consistent with the chords measured here.
+        path[k + 1].s = path[k].s + (s0 - a.s);
+    }
+    const PathPoint& e = path.back();
+    if (e.direction.isZero()) return;
+    const Vec2 far = e.x + reach * e.direction;
+    if (const auto t = boundary.first_crossing(e.x, far))
+        path.push_back({e.x + *t * (far - e.x), e.direction, e.s + *t * reach});
+}
+
 } // namespace bubbles::warp

@@ -9,6 +9,7 @@
 // step happened to land.
 #pragma once
 
+#include "boundary_locator.hpp"
 #include "potential_field.hpp"
 
 #include <span>
@@ -50,6 +51,13 @@ public:
 
     // A point of a recorded path at arc length s (clamped to the path).
     static Vec2 point_at(const std::vector<PathPoint>& path, double s);
+    // Ends a path of to_focus() on S's outline itself: cut where it first meets the
+    // boundary, or, where it stops short of it, continued along its last direction for up
+    // to `reach`. The interpolated field reaches V_S only within about a quarter of a cell
+    // of ∂S, differently on neighbouring lines; lengths measured to the outline do not
+    // carry that error.
+    static void end_on_boundary(std::vector<PathPoint>& path, const BoundaryLocator& boundary,
+                                double reach);
 
 private:
     Vec2 direction(const Vec2& x, const FieldSample& sample) const {

@@ -1,8 +1,11 @@
 # warp/: pure geometry, Eigen only. No wlroots header may appear here.
 warp_sources = files(
+  'boundary_locator.cpp',
+  'bucket_grid.cpp',
   'curve_ops.cpp',
   'field_lines.cpp',
   'field_system.cpp',
+  'fold_repair.cpp',
   'geometry.cpp',
   'multigrid_solver.cpp',
   'potential_field.cpp',

@@ -1,6 +1,7 @@
 #include "warp.hpp"
 
 #include "context_projection.hpp"
+#include "fold_repair.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -25,7 +26,8 @@ constexpr int max_grid_vertices = 1024;
 // The paper's special case for convex S: move P along the ray from the centre of mass c,
 // measuring its distance to ∂S along that ray. For shapes that are not star-shaped around c
 // the outermost crossing is used, so the result stays continuous.
-Vec2 convex_warp(const Shape& S, const Vec2& c, const Vec2& P, double D_delta) {
+Vec2 convex_warp(const Shape& S, const Vec2& c, const Vec2& P, double D_delta, double& depth) {
+    depth = 0;
     const Polygon& pts = S.points();
     const Vec2 d = P - c;
     double t_best = -1;
@@ -42,7 +44,8 @@ Vec2 convex_warp(const Shape& S, const Vec2& c, const Vec2& P, double D_delta) {
     const Vec2 B = c + t_best * d;
     const double D_PS = (P - B).norm();
     if (!(D_PS > 0)) return P;
-    return B + (P - B) * (project_distance(D_PS, D_delta) / D_PS);
+    depth = project_distance(D_PS, D_delta);
+    return B + (P - B) * (depth / D_PS);
 }
 
 } // namespace
@@ -179,9 +182,16 @@ Result<Warp> Warper::compute(const Shape& S, const Rect& R, const WarpParams& pa
     t0 = Clock::now();
     const std::vector<uint8_t> inside = vertices_inside(S, R, W, H);
     std::vector<Vec2> warped(static_cast<size_t>(W) * H);
+    // Distance and convex modes: each vertex's distance from S along its line (equation 4).
+    std::vector<double>& ring_depth = ring_depth_;
+    ring_depth.assign(warped.size(), 0.0);
     const Vec2 centre = S.centroid();
     std::optional<FieldLineTracer> tracer;
     if (use_field) tracer.emplace(*out.field, params.trace);
+    std::optional<BoundaryLocator> boundary; // distance mode ends its lines on ∂S itself
+    if (params.mode == ContextMode::distance) boundary.emplace(S.points());
+    const double reach =
+        3 * std::max(R.width() / (params.field_M - 1), R.height() / (params.field_N - 1));
     std::vector<PathPoint>& path = path_;
     // Potential mode traces every line in one batch (see FieldLineTracer); these collect it.
     std::vector<size_t>& batch_vertex = batch_vertex_;
@@ -210,13 +220,15 @@ Result<Warp> Warper::compute(const Shape& S, const Rect& R, const WarpParams& pa
                 }
                 case ContextMode::distance: {
                     tracer->to_focus(P, path);
+                    FieldLineTracer::end_on_boundary(path, *boundary, reach);
                     const double D_PS = path.back().s;
                     const double D_M = project_distance(D_PS, params.D_delta);
                     Q = FieldLineTracer::point_at(path, D_PS - D_M);
+                    ring_depth[k] = D_M;
                     break;
                 }
                 case ContextMode::convex:
-                    Q = convex_warp(S, centre, P, params.D_delta);
+                    Q = convex_warp(S, centre, P, params.D_delta, ring_depth[k]);
                     break;
                 }
             }
@@ -231,6 +243,31 @@ Result<Warp> Warper::compute(const Shape& S, const Rect& R, const WarpParams& pa
             if (is_finite(Q)) warped[batch_vertex[b]] = R.clamp(Q);
         }
     }
+    // Vertices slide along their field lines (in convex mode, their rays), a tenth of a
+    // grid cell at most, never into S nor beyond the ring's outer limit; those in S stay.
+    const double max_move = 0.1 * std::min(R.width() / (W - 1), R.height() / (H - 1));
+    out.stats.folds = settle_folds(W, H, R, warped, [&](size_t k) {
+        Slide s;
+        if (inside[k]) return s;
+        const Vec2& Q = warped[k];
+        s.inwards = std::min(max_move, 0.5 * distance_to_boundary(S.points(), Q));
+        if (!use_field) {
+            s.towards_focus = centre - Q;
+            s.outwards = std::min(max_move, params.D_delta - ring_depth[k]);
+            return s;
+        }
+        const FieldSample f = out.field->sample(Q);
+        s.towards_focus = f.gradient;
+        if (params.mode == ContextMode::distance) {
+            s.outwards = std::min(max_move, params.D_delta - ring_depth[k]);
+        } else {
+            // Equation 3 keeps every point above V_S − V_Δ.
+            const double slope = f.gradient.norm();
+            const double room = f.V - (V_S - params.V_delta);
+            s.outwards = slope > 0 ? std::min(max_move, room / slope) : 0.0;
+        }
+        return s;
+    });
     out.mesh = WarpMesh(W, H, R, std::move(warped));
     out.stats.trace_ms = ms_since(t0);
     return out;

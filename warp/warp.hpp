@@ -7,6 +7,7 @@
 
 #include "error.hpp"
 #include "field_lines.hpp"
+#include "fold_repair.hpp"
 #include "potential_field.hpp"
 #include "potential_solver.hpp"
 #include "shape.hpp"
@@ -51,6 +52,7 @@ struct WarpStats {
     int iterations = 0;
     double relative_residual = 0;
     bool warm = false; // started from the previous field
+    FoldRepair folds;  // the mesh's folds before and after settle_folds
 };
 
 struct Warp {
@@ -84,6 +86,7 @@ private:
     std::vector<size_t> batch_vertex_;
     std::vector<Vec2> batch_start_, batch_end_;
     std::vector<double> batch_target_;
+    std::vector<double> ring_depth_;
 };
 
 // Marks which vertices of a W×H grid over R lie inside S, row by row.

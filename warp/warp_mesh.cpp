@@ -78,44 +78,23 @@ InverseLookup::InverseLookup(const WarpMesh& mesh)
     : mesh_(&mesh) {
     const auto& w = mesh.warped();
     if (w.empty()) return;
-    bounds_ = bounding_box(w);
-    const size_t tri = mesh.triangles().size();
-    const int side = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(tri) / 2)));
-    bx_ = side;
-    by_ = side;
-    sx_ = bx_ / std::max(bounds_.width(), 1e-9);
-    sy_ = by_ / std::max(bounds_.height(), 1e-9);
-    std::vector<int> count(static_cast<size_t>(bx_ * by_) + 1, 0);
-    auto for_buckets = [&](const Triangle& t, auto&& fn) {
-        const Rect b = bounding_box({w[t[0]], w[t[1]], w[t[2]]});
-        const int i0 = std::clamp(static_cast<int>((b.x0 - bounds_.x0) * sx_), 0, bx_ - 1);
-        const int i1 = std::clamp(static_cast<int>((b.x1 - bounds_.x0) * sx_), 0, bx_ - 1);
-        const int j0 = std::clamp(static_cast<int>((b.y0 - bounds_.y0) * sy_), 0, by_ - 1);
-        const int j1 = std::clamp(static_cast<int>((b.y1 - bounds_.y0) * sy_), 0, by_ - 1);
-        for (int j = j0; j <= j1; ++j)
-            for (int i = i0; i <= i1; ++i) fn(j * bx_ + i);
-    };
-    for (const Triangle& t : mesh.triangles()) for_buckets(t, [&](int b) { ++count[b + 1]; });
-    for (size_t k = 1; k < count.size(); ++k) count[k] += count[k - 1];
-    start_ = count;
-    entries_.resize(static_cast<size_t>(count.back()));
-    std::vector<int> fill(count.begin(), count.end() - 1);
-    for (size_t k = 0; k < tri; ++k)
-        for_buckets(mesh.triangles()[k], [&](int b) { entries_[fill[b]++] = static_cast<int>(k); });
+    const auto& tris = mesh.triangles();
+    std::vector<Rect> boxes(tris.size());
+    for (size_t k = 0; k < tris.size(); ++k)
+        boxes[k] = bounding_box({w[tris[k][0]], w[tris[k][1]], w[tris[k][2]]});
+    // About two triangles to a bucket.
+    const int side = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(tris.size()) / 2)));
+    triangles_ = BucketGrid(bounding_box(w), side, side, boxes);
 }
 
 std::optional<Vec2> InverseLookup::content_at(const Vec2& uv) const {
-    if (!is_finite(uv) || entries_.empty() || !bounds_.contains(uv, 1e-9)) return std::nullopt;
-    const int i = std::clamp(static_cast<int>((uv.x() - bounds_.x0) * sx_), 0, bx_ - 1);
-    const int j = std::clamp(static_cast<int>((uv.y() - bounds_.y0) * sy_), 0, by_ - 1);
-    const int b = j * bx_ + i;
     const auto& w = mesh_->warped();
     const auto& tris = mesh_->triangles();
     const int W = mesh_->width();
     std::optional<Vec2> best;
     double best_margin = -1e-9;
-    for (int e = start_[b]; e < start_[b + 1]; ++e) {
-        const Triangle& t = tris[entries_[e]];
+    for (const int k : triangles_.at(uv)) {
+        const Triangle& t = tris[static_cast<size_t>(k)];
         const Vec2 &p0 = w[t[0]], &p1 = w[t[1]], &p2 = w[t[2]];
         const double area = cross(p1 - p0, p2 - p0);
         if (std::abs(area) < 1e-12) continue; // squeezed to nothing: draws nothing

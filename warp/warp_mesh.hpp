@@ -3,6 +3,7 @@
 // is mapped back on the same piecewise-linear mesh, so a click lands on what is drawn.
 #pragma once
 
+#include "bucket_grid.hpp"
 #include "geometry.hpp"
 
 #include <array>
@@ -54,11 +55,7 @@ public:
 
 private:
     const WarpMesh* mesh_;
-    Rect bounds_;
-    int bx_ = 1, by_ = 1;
-    double sx_ = 1, sy_ = 1;
-    std::vector<int> start_; // bucket → first entry in entries_ (CSR)
-    std::vector<int> entries_;
+    BucketGrid triangles_;
 };
 
 } // namespace bubbles::warp

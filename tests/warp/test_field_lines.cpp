@@ -79,3 +79,50 @@ TEST(FieldLines, DistanceModeEndsOnTheRecordedLine) {
     for (size_t k = 1; k < path.size(); ++k) chord += (path[k].x - path[k - 1].x).norm();
     EXPECT_NEAR(chord, end, 0.5);
 }
+
+TEST(FieldLines, EndOnBoundaryPutsTheEndOnSsOutline) {
+    // The field reaches V_S only within a fraction of a cell of ∂S; ended on the outline,
+    // every line from a ring of starting points stops on the polygon itself, and its length
+    // is the distance along the line to it.
+    for (const char* name : {"blob", "kidney", "star"}) {
+        const Shape S = demo_shape(name, test_rect);
+        const Warp w = compute_or_fail(S, fast_params());
+        const FieldLineTracer tracer(*w.field, pipeline_defaults(SolverKind::fast).trace);
+        const BoundaryLocator boundary(S.points());
+        const double cell = test_rect.width() / (fast_params().field_M - 1);
+        std::vector<PathPoint> path;
+        double field_off = 0;
+        int traced = 0;
+        for (int k = 0; k < 72; ++k) {
+            const double t = 2 * std::numbers::pi * k / 72;
+            const Vec2 p =
+                test_rect.clamp(test_rect.center() + Vec2(390 * std::cos(t), 290 * std::sin(t)));
+            tracer.to_focus(p, path);
+            field_off = std::max(field_off, distance_to_boundary(S.points(), path.back().x));
+            FieldLineTracer::end_on_boundary(path, boundary, 3 * cell);
+            ++traced;
+            EXPECT_LT(distance_to_boundary(S.points(), path.back().x), 1e-6) << name << " " << k;
+            for (size_t j = 1; j < path.size(); ++j) {
+                EXPECT_GE(path[j].s, path[j - 1].s) << name;
+                if (j + 1 < path.size()) {
+                    EXPECT_FALSE(S.contains(path[j].x)) << name;
+                }
+            }
+        }
+        EXPECT_EQ(traced, 72);
+        // Without it the ends would lie off the outline by about this much.
+        EXPECT_GT(field_off, 0.05) << name;
+    }
+}
+
+TEST(FieldLines, BoundaryLocatorFindsTheFirstCrossing) {
+    const Shape square = *Shape::make({{0, 0}, {10, 0}, {10, 10}, {0, 10}});
+    const BoundaryLocator b(square.points());
+    EXPECT_NEAR(b.first_crossing({-5, 5}, {15, 5}).value(), 0.25, 1e-12);
+    EXPECT_NEAR(b.first_crossing({15, 5}, {5, 5}).value(), 0.5, 1e-12);
+    EXPECT_FALSE(b.first_crossing({2, 2}, {8, 8}).has_value()); // inside throughout
+    EXPECT_FALSE(b.first_crossing({-5, -5}, {-1, 20}).has_value());
+    EXPECT_NEAR(b.first_crossing({5, -1}, {5, 0}).value(), 1.0, 1e-12); // touching
+    EXPECT_TRUE(b.contains({5, 5}));
+    EXPECT_FALSE(b.contains({11, 5}));
+}

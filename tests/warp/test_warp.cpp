@@ -89,13 +89,15 @@ TEST(Warp, NoFoldsAtTheDefaultOnEveryBenchmarkGrid) {
     }
 }
 
-TEST(Warp, NoInvertedTrianglesInDistanceModeWithAWideRing) {
-    // Narrower rings fold where neighbouring field lines have very different lengths: near
-    // R's corners, and on the star where one line runs deep into a bay while its neighbour
-    // ends at an arm's tip. The reference warp folds at the same triangles, so that is the
-    // mapping (equation 4 on a piecewise-linear mesh), not the numerics (docs/warp.md).
+TEST(Warp, NoInvertedTrianglesInDistanceMode) {
+    // Lines end on ∂S itself, and vertices of the narrowest rings' folded sliver triangles
+    // slide along their lines (settle_folds). The star still folds below about 640 px: at
+    // the mouth of each bay a thin bundle of lines runs deep into it while its neighbours end
+    // on the arms, and a 40×30 mesh has no vertex inside that bundle (docs/warp.md).
     const std::pair<const char*, std::vector<double>> cases[] = {
-        {"blob", {80, 160, 320, 640}}, {"kidney", {80, 160, 320, 640}}, {"star", {640, 1280}}};
+        {"blob", {20, 40, 80, 160, 320, 640}},
+        {"kidney", {40, 80, 160, 320, 640}},
+        {"star", {640, 1280}}};
     for (const auto& [name, widths] : cases) {
         const Shape S = demo_shape(name, test_rect);
         for (double d : widths) {
