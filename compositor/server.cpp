@@ -179,6 +179,7 @@ bool Server::start(std::string& error) {
     table_layout = std::make_unique<TableLayout>(*this);
     sensing = std::make_unique<SensingFeed>(*this);
     sensing->configure(config.sensing);
+    restore_lights();
     return true;
 }
 
@@ -194,10 +195,12 @@ void Server::save_layout_soon() {
 void Server::save_layout() {
     std::vector<SavedBubble> out;
     const auto keep = [&](const Bubble& b, bool in_cut_buffer) {
-        // Lights have no app that comes back; they are not saved (yet).
-        if (!b.has_warp() || !b.content().keeps_without_bubble()) return;
+        // A light is saved with its colour: it is lit again at the next start.
+        const auto* light = dynamic_cast<const Light*>(&b.content());
+        if (!b.has_warp() || (!light && !b.content().keeps_without_bubble())) return;
         const warp::BubbleGeometry& g = b.geometry();
         SavedBubble s;
+        if (light) s.light = SavedBubble::Light{light->rgb(), light->intensity()};
         s.app_id = b.content().app_id();
         s.title = b.content().title();
         s.content_w = g.content_w;
@@ -222,8 +225,10 @@ void Server::save_layout() {
     };
     for (const auto& b : bubbles_) keep(*b, false);
     for (const auto& b : cut_) keep(*b, true);
-    // Apps that are not on the table now keep their saved layouts for when they come back.
+    // Apps that are not on the table now keep their saved layouts for when they come back;
+    // a light that is not on the table has been put out.
     for (const auto& old : saved_) {
+        if (old.light) continue;
         const bool present = std::any_of(out.begin(), out.end(), [&](const SavedBubble& s) {
             return same_app(s.app_id, s.title, old);
         });
@@ -282,30 +287,46 @@ const SavedBubble* Server::restore(Bubble& bubble) {
                    same_app(b->content().app_id(), b->content().title(), s) &&
                    b->pose().translation == s.pose.translation;
         });
-        if (taken) continue;
-        auto S = warp::Shape::make_inside(s.shape, s.rect);
-        const auto mode = warp::parse_context_mode(s.mode);
-        if (!S || !mode) continue;
-        warp::BubbleGeometry g = bubble.geometry();
-        g.S = std::move(*S);
-        g.R = s.rect;
-        g.content_to_local = s.placement;
-        g.focus_offset = s.focus_offset;
-        warp::WarpParams p = bubble.params();
-        p.V_delta = s.V_delta;
-        p.D_delta = s.D_delta;
-        p.mode = *mode;
-        if (bubble.reshape(std::move(g), p)) continue;
-        bubble.set_pose(s.pose);
-        if (const Annotations* had = find_annotations(bubble.content());
-            !s.strokes.empty() && (!had || had->empty())) {
-            Annotations& notes = annotations_of(bubble.content());
-            for (const auto& st : s.strokes) notes.add(st.points, st.rgb, st.width);
-        }
+        if (taken || !apply_saved(bubble, s)) continue;
         wlr_log(WLR_INFO, "bubble %u: layout restored for '%s'", bubble.id(), app_id.c_str());
         return &s;
     }
     return nullptr;
+}
+
+bool Server::apply_saved(Bubble& bubble, const SavedBubble& s) {
+    if (!bubble.has_warp()) return false;
+    auto S = warp::Shape::make_inside(s.shape, s.rect);
+    const auto mode = warp::parse_context_mode(s.mode);
+    if (!S || !mode) return false;
+    warp::BubbleGeometry g = bubble.geometry();
+    g.S = std::move(*S);
+    g.R = s.rect;
+    g.content_to_local = s.placement;
+    g.focus_offset = s.focus_offset;
+    warp::WarpParams p = bubble.params();
+    p.V_delta = s.V_delta;
+    p.D_delta = s.D_delta;
+    p.mode = *mode;
+    if (bubble.reshape(std::move(g), p)) return false;
+    bubble.set_pose(s.pose);
+    if (const Annotations* had = find_annotations(bubble.content());
+        !s.strokes.empty() && (!had || had->empty())) {
+        Annotations& notes = annotations_of(bubble.content());
+        for (const auto& st : s.strokes) notes.add(st.points, st.rgb, st.width);
+    }
+    return true;
+}
+
+void Server::restore_lights() {
+    // A copy: lighting them schedules saves, which rewrite saved_.
+    std::vector<SavedBubble> lights;
+    for (const SavedBubble& s : saved_)
+        if (s.light) lights.push_back(s);
+    for (const SavedBubble& s : lights) {
+        add_light(s.light->rgb, s.light->intensity, &s);
+        wlr_log(WLR_INFO, "light #%06x at %.2f lit again", s.light->rgb, s.light->intensity);
+    }
 }
 
 void Server::reload_config() {
@@ -369,7 +390,7 @@ warp::Rect Server::table_box() const {
     return {double(box.x), double(box.y), double(box.x + box.width), double(box.y + box.height)};
 }
 
-Bubble* Server::add_bubble(Content& content, bool restore_saved) {
+Bubble* Server::add_bubble(Content& content, bool restore_saved, const SavedBubble* layout) {
     const wlr_box geo = content.geometry();
     warp::WarpParams params;
     params.V_delta = config.V_delta;
@@ -377,7 +398,9 @@ Bubble* Server::add_bubble(Content& content, bool restore_saved) {
     if (!bubble->update_size(geo.width, geo.height))
         wlr_log(WLR_INFO, "bubble %u: waits for a usable size (now %dx%d)", bubble->id(), geo.width,
                 geo.height);
-    const SavedBubble* saved = restore_saved ? restore(*bubble) : nullptr;
+    const SavedBubble* saved = layout          ? (apply_saved(*bubble, *layout) ? layout : nullptr)
+                               : restore_saved ? restore(*bubble)
+                                               : nullptr;
     if (!saved) place(*bubble);
     Bubble* b = bubble.get();
     bubbles_.push_back(std::move(bubble));
@@ -464,19 +487,21 @@ Content* Server::take_hidden_content() {
     return c;
 }
 
-Bubble* Server::add_light(uint32_t rgb, double intensity) {
+Bubble* Server::add_light(uint32_t rgb, double intensity, const SavedBubble* layout) {
     lights_.push_back(std::make_unique<Light>(*this, next_light_++, rgb, intensity));
     Light& light = *lights_.back();
-    Bubble* b = add_bubble(light, false);
-    if (!b || !b->has_warp()) {
-        remove_light(light);
-        return nullptr;
-    }
-    return b;
+    Bubble* b = add_bubble(light, false, layout);
+    if (b && b->has_warp()) return b;
+    // A saved light that was in the cut buffer went back there.
+    const bool cut = std::any_of(cut_.begin(), cut_.end(),
+                                 [&](const auto& c) { return &c->content() == &light; });
+    if (!cut) remove_light(light);
+    return nullptr;
 }
 
 void Server::remove_light(Light& light) {
     remove_bubbles_of(light);
+    save_layout_soon(); // it is put out for good
     // The light may be the caller (Light::close): nothing of it is touched after this.
     std::erase_if(lights_, [&](const auto& l) { return l.get() == &light; });
 }

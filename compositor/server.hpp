@@ -59,8 +59,9 @@ public:
 
     // Bubbles
     // A bubble for the content; null when a saved layout puts it straight into the cut
-    // buffer.
-    Bubble* add_bubble(Content& content, bool restore_saved = true);
+    // buffer. restore_saved: the app's saved layout if it has one; layout: this one.
+    Bubble* add_bubble(Content& content, bool restore_saved = true,
+                       const SavedBubble* layout = nullptr);
     void remove_bubbles_of(const Content& content);
     // A second bubble showing the same content, above the original.
     Bubble* clone_bubble(const Bubble& original);
@@ -76,7 +77,7 @@ public:
     const std::vector<std::unique_ptr<Bubble>>& cut_buffer() const { return cut_; }
     // Lights: contents of their own, owned here. A new light gets a bubble (null when the
     // bubble cannot be made); removing one takes its bubbles off the table.
-    Bubble* add_light(uint32_t rgb, double intensity);
+    Bubble* add_light(uint32_t rgb, double intensity, const SavedBubble* layout = nullptr);
     void remove_light(Light& light);
     // The annotations of a content (made on first use), or null when it has none.
     Annotations& annotations_of(const Content& content);
@@ -150,6 +151,11 @@ private:
     std::vector<SavedBubble> saved_;
     std::unique_ptr<Timer> save_timer_;
     const SavedBubble* restore(Bubble& bubble);
+    // Gives the bubble a saved geometry, parameters, pose and annotations; false (and the
+    // bubble as it was) when they do not fit it.
+    bool apply_saved(Bubble& bubble, const SavedBubble& saved);
+    // The lights of the saved layout, lit again at start.
+    void restore_lights();
     // Whether a saved layout belongs to this app (the config's restore-match).
     bool same_app(const std::string& app_id, const std::string& title,
                   const SavedBubble& saved) const;

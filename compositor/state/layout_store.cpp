@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fcntl.h>
@@ -95,6 +96,11 @@ std::vector<SavedBubble> LayoutStore::load(std::string& error) const {
             s.pinned = b.value("pinned", false);
             s.cut = b.value("cut", false);
             s.group = b.value("group", std::string());
+            if (b.contains("light")) {
+                const auto& l = b.at("light");
+                s.light = SavedBubble::Light{l.at("rgb").get<uint32_t>() & 0xffffffu,
+                                             std::clamp(l.at("intensity").get<double>(), 0.0, 1.0)};
+            }
             out.push_back(std::move(s));
         }
     } catch (const std::exception& e) {
@@ -128,6 +134,8 @@ bool LayoutStore::save(const std::vector<SavedBubble>& bubbles, std::string& err
                         {"pinned", s.pinned},
                         {"cut", s.cut},
                         {"group", s.group}});
+        if (s.light)
+            list.back()["light"] = {{"rgb", s.light->rgb}, {"intensity", s.light->intensity}};
     }
     const std::string text = json{{"version", 1}, {"bubbles", list}}.dump(1);
     std::error_code ec;

@@ -1,7 +1,8 @@
 // Layouts that survive a restart: each bubble's geometry (S, R, placement, focus offset),
-// warp parameters, pose, pin and group, saved under $XDG_STATE_HOME/bubbles/ and given back to the
-// same app (app_id and title) when it comes back. Writes are atomic (a temporary file, fsync,
-// rename), so a crash leaves the old layout or the new one, never a broken one.
+// warp parameters, pose, pin and group, and the lights themselves, saved under
+// $XDG_STATE_HOME/bubbles/ and given back to the same app (app_id and title) when it comes back.
+// Writes are atomic (a temporary file, fsync, rename), so a crash leaves the old layout or the new
+// one, never a broken one.
 #pragma once
 
 #include "warp/curve_ops.hpp"
@@ -34,6 +35,12 @@ struct SavedBubble {
     // The layout engine's group, named by its members (empty: none), so that the name is
     // the same whichever session saved it.
     std::string group;
+    // A light has no app that comes back: the compositor lights it again from this.
+    struct Light {
+        uint32_t rgb = 0xffffff;
+        double intensity = 1;
+    };
+    std::optional<Light> light;
 };
 
 class LayoutStore {

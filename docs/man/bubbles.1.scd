@@ -80,8 +80,9 @@ _$XDG_STATE_HOME/bubbles/layout.json_ (_~/.local/state/bubbles/layout.json_)
 	its group, and whether it is in the cut buffer; written atomically a moment after each
 	change (and where the layout engine brings bubbles to rest) and given back to the same
 	app (app_id and title, or app_id alone with *restore-match app-id*; same window size)
-	when it comes back, also after a crash. A corrupt file is reported, moved aside as _layout.json.corrupt_,
-	and the compositor starts with defaults.
+	when it comes back, also after a crash. Lights are saved with their colour and
+	intensity and lit again at the next start; one put out stays out. A corrupt file is
+	reported, moved aside as _layout.json.corrupt_, and the compositor starts with defaults.
 
 _share/wayland-sessions/bubbles.desktop_
 	The session entry display managers offer.

@@ -354,6 +354,13 @@ Point pose_apply(const json& pose, double x, double y) {
     return {c * x - sn * y + pose["x"].get<double>(), sn * x + c * y + pose["y"].get<double>()};
 }
 
+Point centroid_table(const json& bubble) {
+    double cx = 0, cy = 0;
+    for (const auto& p : bubble["shape"]) cx += p[0].get<double>(), cy += p[1].get<double>();
+    const double n = static_cast<double>(bubble["shape"].size());
+    return pose_apply(bubble["pose"], cx / n, cy / n);
+}
+
 std::optional<Point> eventdemo_motion(Process& demo, double x, double y, double tolerance,
                                       double seconds) {
     static const std::regex re(R"(motion time: \d+, x: ([-0-9.]+), y: ([-0-9.]+))");

@@ -118,6 +118,8 @@ bool polygon_contains(const std::vector<Point>& poly, double x, double y);
 double distance_to_polygon(const std::vector<Point>& poly, double x, double y);
 // A pose applied to a content point, as the compositor does (scale, rotation, translation).
 Point pose_apply(const json& pose, double x, double y);
+// Where the mean of a listed bubble's shape points lies on the table.
+Point centroid_table(const json& bubble);
 
 void sleep_for(double seconds);
 

@@ -22,13 +22,6 @@ json bubble(Session& s, uint32_t id) {
     return nullptr;
 }
 
-Point centroid_table(const json& b) {
-    double cx = 0, cy = 0;
-    for (const auto& p : b["shape"]) cx += p[0].get<double>(), cy += p[1].get<double>();
-    const double n = static_cast<double>(b["shape"].size());
-    return pose_apply(b["pose"], cx / n, cy / n);
-}
-
 // A foot bubble with text, its id, and its list entry.
 struct Fixture {
     Session s;

@@ -83,6 +83,67 @@ TEST(Persistence, ALayoutComesBackAfterTheCompositorIsKilled) {
     fs::remove_all(state);
 }
 
+TEST(Persistence, LightsAreLitAgainAfterARestart) {
+    // A light has no client that comes back: the compositor lights it again, with its
+    // colour, intensity and pose; one put out stays out.
+    const std::string state = temp_dir();
+    const std::string file = state + "/bubbles/layout.json";
+    const auto saved_lights = [&] {
+        const json doc = read_json(file);
+        int n = 0;
+        if (doc.is_object())
+            for (const auto& b : doc["bubbles"]) n += b.contains("light");
+        return n;
+    };
+    const auto lights = [](Session& s) {
+        std::vector<json> out;
+        for (const auto& b : s.list())
+            if (b["kind"] == "light") out.push_back(b);
+        return out;
+    };
+    json warm_pose;
+    {
+        Session s("", {}, state);
+        ASSERT_TRUE(s.started()) << s.compositor().err();
+        const CommandResult warm =
+            ctl(s, "--json light new 600 400 --colour 16764006 --intensity 0.8");
+        ASSERT_EQ(warm.status, 0) << warm.err;
+        const std::string id = id_of(json::parse(warm.out));
+        ASSERT_EQ(ctl(s, "light new 1300 700 --colour 255").status, 0);
+        ASSERT_EQ(ctl(s, "rotate " + id + " 20").status, 0);
+        for (int i = 0; i < 100 && saved_lights() < 2; ++i) sleep_for(0.05);
+        ASSERT_EQ(saved_lights(), 2);
+        for (const auto& b : lights(s))
+            if (id_of(b) == id) warm_pose = b["pose"];
+        ASSERT_FALSE(warm_pose.is_null());
+        sleep_for(0.3); // the rotation's save
+    }
+    {
+        Session s("", {}, state);
+        ASSERT_TRUE(s.started()) << s.compositor().err();
+        const std::vector<json> back = lights(s);
+        ASSERT_EQ(back.size(), 2u) << s.compositor().err();
+        const json* warm = nullptr;
+        for (const auto& b : back)
+            if (b["pose"] == warm_pose) warm = &b;
+        ASSERT_TRUE(warm) << "the turned light did not keep its pose";
+        const Point centre = centroid_table(*warm);
+        const auto shot = s.settled_screenshot("persist-light");
+        ASSERT_TRUE(shot);
+        const uint32_t got = shot->at(int(centre.first), int(centre.second));
+        EXPECT_NEAR(int((got >> 16) & 0xff), 0xcc, 2) << std::hex << got;
+        EXPECT_NEAR(int((got >> 8) & 0xff), 0xa3, 2) << std::hex << got;
+        EXPECT_NEAR(int(got & 0xff), 0x52, 2) << std::hex << got;
+        ASSERT_EQ(ctl(s, "delete " + id_of(*warm)).status, 0);
+        for (int i = 0; i < 100 && saved_lights() != 1; ++i) sleep_for(0.05);
+        EXPECT_EQ(saved_lights(), 1);
+    }
+    Session s("", {}, state);
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    EXPECT_EQ(lights(s).size(), 1u) << "the light put out came back";
+    fs::remove_all(state);
+}
+
 TEST(Persistence, GroupsAndPinsComeBackWithTheirBubbles) {
     const std::string state = temp_dir();
     const std::string file = state + "/bubbles/layout.json";
