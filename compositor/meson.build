@@ -42,6 +42,7 @@ compositor_sources = files(
   'bubble/bubble.cpp',
   'bubble/light.cpp',
   'control/control_server.cpp',
+  'control/operation_table.cpp',
   'ops/annotations.cpp',
   'ops/operations.cpp',
   'input/edge_scroll.cpp',

@@ -1,5 +1,7 @@
 #include "control_server.hpp"
 
+#include "operation_table.hpp"
+
 #include "compositor/layout/table_layout.hpp"
 
 #include "bubbles-control-unstable-v1-protocol.h"
@@ -15,12 +17,6 @@ namespace bubbles {
 namespace {
 
 using nlohmann::json;
-
-json points_json(const warp::Polygon& points) {
-    json out = json::array();
-    for (const auto& p : points) out.push_back({p.x(), p.y()});
-    return out;
-}
 
 // A Wayland message holds at most 4096 bytes; answers go out in pieces well below that.
 constexpr size_t chunk_size = 2048;
@@ -123,6 +119,12 @@ const struct zbubbles_control_v1_interface control_impl = {
 };
 
 } // namespace
+
+nlohmann::json points_json(const warp::Polygon& points) {
+    json out = json::array();
+    for (const auto& p : points) out.push_back({p.x(), p.y()});
+    return out;
+}
 
 ControlServer::ControlServer(Server& server)
     : server_(server)
@@ -276,98 +278,6 @@ void ControlServer::repaint(unsigned frames) {
     for (const auto& o : server_.outputs) o->repaint_full(frames);
 }
 
-namespace {
-
-// Arguments of an operation document, checked as they are read.
-class OpArgs {
-public:
-    explicit OpArgs(const json& doc)
-        : doc_(doc) {}
-    uint32_t id() {
-        const auto it = doc_.find("id");
-        if (it == doc_.end() || !it->is_number_unsigned() || it->get<uint64_t>() > 0xffffffffu) {
-            fail("'id' must be a bubble id");
-            return 0;
-        }
-        return it->get<uint32_t>();
-    }
-    double number(const char* key, std::optional<double> fallback = std::nullopt) {
-        const auto it = doc_.find(key);
-        if (it == doc_.end()) {
-            if (!fallback) fail(std::string("'") + key + "' is missing");
-            return fallback.value_or(0);
-        }
-        if (!it->is_number()) {
-            fail(std::string("'") + key + "' must be a number");
-            return 0;
-        }
-        return it->get<double>();
-    }
-    std::string word(const char* key) {
-        const auto it = doc_.find(key);
-        if (it == doc_.end() || !it->is_string()) {
-            fail(std::string("'") + key + "' must be a string");
-            return {};
-        }
-        return it->get<std::string>();
-    }
-    warp::Polygon points(const char* key) {
-        warp::Polygon out;
-        const auto it = doc_.find(key);
-        if (it == doc_.end() || !it->is_array()) {
-            fail(std::string("'") + key + "' must be an array of [x, y] points");
-            return out;
-        }
-        if (it->size() > max_shape_points) {
-            fail("a shape has at most " + std::to_string(max_shape_points) + " points, not " +
-                 std::to_string(it->size()));
-            return out;
-        }
-        for (const auto& p : *it) {
-            if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) {
-                fail(std::string("'") + key + "' must be an array of [x, y] points");
-                return {};
-            }
-            out.push_back({p[0].get<double>(), p[1].get<double>()});
-        }
-        return out;
-    }
-    std::vector<uint32_t> ids(const char* key) {
-        std::vector<uint32_t> out;
-        const auto it = doc_.find(key);
-        if (it == doc_.end() || !it->is_array()) {
-            fail(std::string("'") + key + "' must be an array of bubble ids");
-            return out;
-        }
-        for (const auto& v : *it) {
-            if (!v.is_number_unsigned() || v.get<uint64_t>() > 0xffffffffu) {
-                fail(std::string("'") + key + "' must be an array of bubble ids");
-                return {};
-            }
-            out.push_back(v.get<uint32_t>());
-        }
-        return out;
-    }
-    const std::string& error() const { return error_; }
-
-private:
-    void fail(std::string message) {
-        if (error_.empty()) error_ = std::move(message);
-    }
-    const json& doc_;
-    std::string error_;
-};
-
-constexpr double degrees = 3.14159265358979323846 / 180;
-
-// A colour sent as a JSON number: 0xRRGGBB.
-bool whole_colour(double c) {
-    return c >= 0 && c <= double(0xffffff) && c == std::floor(c);
-}
-constexpr const char* colour_error = "a colour is 0xRRGGBB as a whole number, at most 16777215";
-
-} // namespace
-
 bool ControlServer::run_json(const std::string& request, std::string& out, uint32_t& code) {
     code = ZBUBBLES_CONTROL_RESULT_V1_ERROR_INVALID_ARGUMENT;
     const json doc = json::parse(request, nullptr, false);
@@ -376,245 +286,24 @@ bool ControlServer::run_json(const std::string& request, std::string& out, uint3
         return false;
     }
     const std::string op = doc["op"].get<std::string>();
-    OpArgs a(doc);
-    Operations& ops = server_.operations;
-    OpError error;
-    uint32_t id = 0;
-    // Arguments are all read before the operation runs, so that a bad one changes nothing.
-    const auto run = [&](auto&& operation) {
-        if (!a.error().empty()) {
-            error = a.error();
-            return;
-        }
-        error = operation();
-    };
-    if (op == "edit") {
-        id = a.id();
-        const warp::Vec2 L0(a.number("x0"), a.number("y0")), Lt(a.number("x1"), a.number("y1"));
-        run([&] { return ops.edit(id, L0, Lt); });
-    } else if (op == "shape") {
-        id = a.id();
-        const warp::Polygon pts = a.points("points");
-        run([&] { return ops.set_shape(id, pts); });
-    } else if (op == "align") {
-        id = a.id();
-        const warp::Alignment al{a.number("dx", 0), a.number("dy", 0), a.number("zoom", 1),
-                                 a.number("angle", 0) * degrees};
-        run([&] { return ops.align(id, al); });
-    } else if (op == "focus") {
-        id = a.id();
-        const warp::Vec2 d(a.number("dx"), a.number("dy"));
-        run([&] { return ops.focus(id, d); });
-    } else if (op == "vdelta") {
-        id = a.id();
-        const double v = a.number("value");
-        run([&] { return ops.set_vdelta(id, v); });
-    } else if (op == "ddelta") {
-        id = a.id();
-        const double v = a.number("value");
-        run([&] { return ops.set_ddelta(id, v); });
-    } else if (op == "mode") {
-        id = a.id();
-        const std::string m = a.word("mode");
-        run([&] { return ops.set_mode(id, m); });
-    } else if (op == "move") {
-        id = a.id();
-        const warp::Vec2 to(a.number("x"), a.number("y"));
-        run([&] { return ops.move(id, to); });
-    } else if (op == "rotate") {
-        id = a.id();
-        const double deg = a.number("degrees");
-        run([&] { return ops.rotate(id, deg); });
-    } else if (op == "scale") {
-        id = a.id();
-        const double f = a.number("factor");
-        run([&] { return ops.scale(id, f); });
-    } else if (op == "aspect") {
-        id = a.id();
-        const double ratio = a.number("ratio");
-        run([&] { return ops.aspect(id, ratio); });
-    } else if (op == "push") {
-        id = a.id();
-        const warp::Vec2 v(a.number("vx"), a.number("vy"));
-        run([&] { return ops.push(id, v); });
-    } else if (op == "group") {
-        const std::vector<uint32_t> members = a.ids("ids");
-        run([&] { return ops.group(members); });
-        if (!error && !members.empty()) id = members[0];
-    } else if (op == "ungroup") {
-        id = a.id();
-        run([&] { return ops.ungroup(id); });
-    } else if (op == "pin") {
-        id = a.id();
-        const std::string state = a.word("state");
-        if (a.error().empty() && state != "on" && state != "off") {
-            out = "pin wants on or off, not '" + state + "'";
-            return false;
-        }
-        run([&] { return ops.pin(id, state == "on"); });
-    } else if (op == "obstacles") {
-        const std::string what = a.word("action");
-        if (a.error().empty() && what == "load") {
-            const std::string path = a.word("path");
-            run([&] { return ops.load_obstacles(path); });
-        } else if (a.error().empty() && what == "clear") {
-            run([&] { return ops.clear_obstacles(); });
-        } else if (a.error().empty()) {
-            out = "obstacles wants load or clear, not '" + what + "'";
-            return false;
-        } else {
-            out = a.error();
-            return false;
-        }
-        if (!error) {
-            const auto& mask = server_.table_layout->obstacles();
-            out = json{{"obstacles", !mask.empty()},
-                       {"width", mask.pixels.cols},
-                       {"height", mask.pixels.rows}}
-                      .dump();
-            return true;
-        }
-    } else if (op == "light new") {
-        std::optional<warp::Vec2> at;
-        if (doc.contains("x") || doc.contains("y")) at = warp::Vec2(a.number("x"), a.number("y"));
-        const double colour = a.number("colour", double(0xffffff));
-        const double intensity = a.number("intensity", 1.0);
-        if (a.error().empty() && !whole_colour(colour)) {
-            out = colour_error;
-            return false;
-        }
-        uint32_t made = 0;
-        run([&] { return ops.light_new(static_cast<uint32_t>(colour), intensity, at, made); });
-        if (!error) id = made;
-    } else if (op == "light set") {
-        id = a.id();
-        std::optional<uint32_t> rgb;
-        std::optional<double> intensity;
-        if (doc.contains("colour")) {
-            const double colour = a.number("colour");
-            if (a.error().empty() && !whole_colour(colour)) {
-                out = colour_error;
-                return false;
-            }
-            rgb = static_cast<uint32_t>(colour);
-        }
-        if (doc.contains("intensity")) intensity = a.number("intensity");
-        run([&] { return ops.light_set(id, rgb, intensity); });
-    } else if (op == "vnc connect") {
-        const std::string address = a.word("address");
-        const std::string password_file =
-            doc.contains("password_file") ? a.word("password_file") : "";
-        run([&] { return ops.vnc_connect(address, password_file); });
-        if (!error) {
-            out = json{{"vnc", address}, {"started", true}}.dump();
-            return true;
-        }
-    } else if (op == "sensing calibrate") {
-        const std::string path = doc.contains("path") ? a.word("path") : "";
-        run([&] { return ops.sensing_calibrate(path); });
-        if (!error) {
-            out = server_.sensing->status().dump();
-            return true;
-        }
-    } else if (op == "sensing status") {
-        out = server_.sensing ? server_.sensing->status().dump() : json{{"enabled", false}}.dump();
-        return true;
-    } else if (op == "raise") {
-        id = a.id();
-        run([&] { return ops.raise(id); });
-    } else if (op == "lower") {
-        id = a.id();
-        run([&] { return ops.lower(id); });
-    } else if (op == "clone") {
-        id = a.id();
-        std::optional<warp::Vec2> at;
-        if (doc.contains("x") || doc.contains("y")) at = warp::Vec2(a.number("x"), a.number("y"));
-        uint32_t copy = 0;
-        run([&] { return ops.clone(id, at, copy); });
-        if (!error) id = copy;
-    } else if (op == "annotate") {
-        id = a.id();
-        const warp::Polygon stroke = a.points("points");
-        const double width = a.number("width", 4.0);
-        const double colour = a.number("colour", double(0xff2020));
-        run([&] { return ops.annotate(id, stroke, static_cast<uint32_t>(colour), width); });
-    } else if (op == "clear-annotations") {
-        id = a.id();
-        run([&] { return ops.clear_annotations(id); });
-    } else if (op == "mesh") {
-        id = a.id();
-        if (!a.error().empty()) {
-            out = a.error();
-            return false;
-        }
-        const Bubble* b = server_.find_bubble(id);
-        if (!b || !b->has_warp()) {
-            out = "no bubble " + std::to_string(id);
-            code = ZBUBBLES_CONTROL_RESULT_V1_ERROR_UNKNOWN_BUBBLE;
-            return false;
-        }
-        // The warping grid as drawn: each vertex's content point and its place on the table.
-        const warp::WarpMesh& mesh = b->warp().mesh;
-        const warp::Similarity m = b->content_to_table();
-        warp::Polygon content = mesh.content_points(), table;
-        for (const auto& w : mesh.warped()) table.push_back(m.apply(w));
-        out = json{{"bubble", id},
-                   {"width", mesh.width()},
-                   {"height", mesh.height()},
-                   {"content", points_json(content)},
-                   {"table", points_json(table)},
-                   {"flipped_triangles", mesh.flipped_triangles()}}
-                  .dump();
-        return true;
-    } else if (op == "instantiate") {
-        const warp::Polygon curve = a.points("points");
-        uint32_t made = 0;
-        run([&] { return ops.instantiate(curve, made); });
-        if (!error) id = made;
-    } else if (op == "cycle") {
-        id = a.id();
-        run([&] { return ops.cycle(id); });
-    } else if (op == "undo") {
-        id = a.id();
-        run([&] { return ops.undo(id); });
-    } else if (op == "swap") {
-        const std::vector<uint32_t> pair = a.ids("ids");
-        if (a.error().empty() && pair.size() != 2) {
-            out = "swap wants two bubble ids";
-            return false;
-        }
-        run([&] { return ops.swap(pair[0], pair[1]); });
-        if (!error) id = pair[0];
-    } else if (op == "delete" || op == "cut") {
-        const std::vector<uint32_t> ids = a.ids("ids");
-        run([&] { return op == "cut" ? ops.cut(ids) : ops.remove(ids); });
-        if (!error) {
-            out = json{{op == "cut" ? "cut" : "deleted", ids}}.dump();
-            return true;
-        }
-    } else if (op == "paste") {
-        std::optional<warp::Vec2> at;
-        if (doc.contains("x") || doc.contains("y")) at = warp::Vec2(a.number("x"), a.number("y"));
-        std::vector<uint32_t> made;
-        run([&] { return ops.paste(at, made); });
-        if (!error) {
-            json bubbles = json::array();
-            for (uint32_t m : made)
-                if (const Bubble* b = server_.find_bubble(m)) bubbles.push_back(bubble_json(*b));
-            out = json{{"pasted", bubbles}}.dump();
-            return true;
-        }
-    } else {
+    const OpHandler handler = find_operation(op);
+    if (!handler) {
         out = "unknown operation '" + op + "'";
         return false;
     }
-    if (error) {
-        out = *error;
-        if (error->rfind("no bubble", 0) == 0)
+    OpCall call{doc, OpArgs(doc), server_, *this, {}, 0, {}, {}, false};
+    handler(call);
+    if (call.refused || call.error) {
+        out = call.refused ? *call.refused : *call.error;
+        if (call.unknown_bubble || (call.error && call.error->rfind("no bubble", 0) == 0))
             code = ZBUBBLES_CONTROL_RESULT_V1_ERROR_UNKNOWN_BUBBLE;
         return false;
     }
-    const Bubble* b = server_.find_bubble(id);
+    if (call.answer) {
+        out = std::move(*call.answer);
+        return true;
+    }
+    const Bubble* b = server_.find_bubble(call.id);
     out = b ? bubble_json(*b).dump() : "null";
     return true;
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "compositor/wlr.hpp"
+#include "warp/geometry.hpp"
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -11,6 +12,9 @@ namespace bubbles {
 
 class Server;
 class Bubble;
+
+// Points as JSON: [[x, y], ...].
+nlohmann::json points_json(const warp::Polygon& points);
 
 class ControlServer {
 public:

@@ -1,0 +1,319 @@
+#include "operation_table.hpp"
+
+#include "control_server.hpp"
+
+#include "compositor/bubble/bubble.hpp"
+#include "compositor/layout/table_layout.hpp"
+#include "compositor/sensing/sensing_feed.hpp"
+#include "compositor/server.hpp"
+
+#include <cmath>
+#include <unordered_map>
+
+namespace bubbles {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr double degrees = 3.14159265358979323846 / 180;
+
+// A colour sent as a JSON number: 0xRRGGBB.
+bool whole_colour(double c) {
+    return c >= 0 && c <= double(0xffffff) && c == std::floor(c);
+}
+constexpr const char* colour_error = "a colour is 0xRRGGBB as a whole number, at most 16777215";
+
+// "x" and "y" when the document has either (both are then needed).
+std::optional<warp::Vec2> optional_place(OpCall& c) {
+    if (!c.doc.contains("x") && !c.doc.contains("y")) return std::nullopt;
+    return warp::Vec2(c.args.number("x"), c.args.number("y"));
+}
+
+// The operations that take a bubble id and one number called "value".
+template <OpError (Operations::*set)(uint32_t, double)> void id_and_value(OpCall& c) {
+    c.id = c.args.id();
+    const double v = c.args.number("value");
+    c.run([&] { return (c.server.operations.*set)(c.id, v); });
+}
+
+// The operations that take nothing but a bubble id.
+template <OpError (Operations::*act)(uint32_t)> void id_only(OpCall& c) {
+    c.id = c.args.id();
+    c.run([&] { return (c.server.operations.*act)(c.id); });
+}
+
+void edit(OpCall& c) {
+    c.id = c.args.id();
+    const warp::Vec2 L0(c.args.number("x0"), c.args.number("y0"));
+    const warp::Vec2 Lt(c.args.number("x1"), c.args.number("y1"));
+    c.run([&] { return c.server.operations.edit(c.id, L0, Lt); });
+}
+
+void shape(OpCall& c) {
+    c.id = c.args.id();
+    const warp::Polygon pts = c.args.points("points");
+    c.run([&] { return c.server.operations.set_shape(c.id, pts); });
+}
+
+void align(OpCall& c) {
+    c.id = c.args.id();
+    const warp::Alignment al{c.args.number("dx", 0), c.args.number("dy", 0),
+                             c.args.number("zoom", 1), c.args.number("angle", 0) * degrees};
+    c.run([&] { return c.server.operations.align(c.id, al); });
+}
+
+void focus(OpCall& c) {
+    c.id = c.args.id();
+    const warp::Vec2 d(c.args.number("dx"), c.args.number("dy"));
+    c.run([&] { return c.server.operations.focus(c.id, d); });
+}
+
+void mode(OpCall& c) {
+    c.id = c.args.id();
+    const std::string m = c.args.word("mode");
+    c.run([&] { return c.server.operations.set_mode(c.id, m); });
+}
+
+void move(OpCall& c) {
+    c.id = c.args.id();
+    const warp::Vec2 to(c.args.number("x"), c.args.number("y"));
+    c.run([&] { return c.server.operations.move(c.id, to); });
+}
+
+void rotate(OpCall& c) {
+    c.id = c.args.id();
+    const double deg = c.args.number("degrees");
+    c.run([&] { return c.server.operations.rotate(c.id, deg); });
+}
+
+void scale(OpCall& c) {
+    c.id = c.args.id();
+    const double f = c.args.number("factor");
+    c.run([&] { return c.server.operations.scale(c.id, f); });
+}
+
+void aspect(OpCall& c) {
+    c.id = c.args.id();
+    const double ratio = c.args.number("ratio");
+    c.run([&] { return c.server.operations.aspect(c.id, ratio); });
+}
+
+void push(OpCall& c) {
+    c.id = c.args.id();
+    const warp::Vec2 v(c.args.number("vx"), c.args.number("vy"));
+    c.run([&] { return c.server.operations.push(c.id, v); });
+}
+
+void group(OpCall& c) {
+    const std::vector<uint32_t> members = c.args.ids("ids");
+    c.run([&] { return c.server.operations.group(members); });
+    if (!c.error && !members.empty()) c.id = members[0];
+}
+
+void pin(OpCall& c) {
+    c.id = c.args.id();
+    const std::string state = c.args.word("state");
+    if (c.args.error().empty() && state != "on" && state != "off") {
+        c.refused = "pin wants on or off, not '" + state + "'";
+        return;
+    }
+    c.run([&] { return c.server.operations.pin(c.id, state == "on"); });
+}
+
+void obstacles(OpCall& c) {
+    const std::string what = c.args.word("action");
+    if (!c.args.error().empty()) {
+        c.refused = c.args.error();
+        return;
+    }
+    if (what == "load") {
+        const std::string path = c.args.word("path");
+        c.run([&] { return c.server.operations.load_obstacles(path); });
+    } else if (what == "clear") {
+        c.run([&] { return c.server.operations.clear_obstacles(); });
+    } else {
+        c.refused = "obstacles wants load or clear, not '" + what + "'";
+        return;
+    }
+    if (c.error) return;
+    const auto& mask = c.server.table_layout->obstacles();
+    c.answer = json{{"obstacles", !mask.empty()},
+                    {"width", mask.pixels.cols},
+                    {"height", mask.pixels.rows}}
+                   .dump();
+}
+
+void light_new(OpCall& c) {
+    const std::optional<warp::Vec2> at = optional_place(c);
+    const double colour = c.args.number("colour", double(0xffffff));
+    const double intensity = c.args.number("intensity", 1.0);
+    if (c.args.error().empty() && !whole_colour(colour)) {
+        c.refused = colour_error;
+        return;
+    }
+    uint32_t made = 0;
+    c.run([&] {
+        return c.server.operations.light_new(static_cast<uint32_t>(colour), intensity, at, made);
+    });
+    if (!c.error) c.id = made;
+}
+
+void light_set(OpCall& c) {
+    c.id = c.args.id();
+    std::optional<uint32_t> rgb;
+    std::optional<double> intensity;
+    if (c.doc.contains("colour")) {
+        const double colour = c.args.number("colour");
+        if (c.args.error().empty() && !whole_colour(colour)) {
+            c.refused = colour_error;
+            return;
+        }
+        rgb = static_cast<uint32_t>(colour);
+    }
+    if (c.doc.contains("intensity")) intensity = c.args.number("intensity");
+    c.run([&] { return c.server.operations.light_set(c.id, rgb, intensity); });
+}
+
+void vnc_connect(OpCall& c) {
+    const std::string address = c.args.word("address");
+    const std::string password_file =
+        c.doc.contains("password_file") ? c.args.word("password_file") : "";
+    c.run([&] { return c.server.operations.vnc_connect(address, password_file); });
+    if (!c.error) c.answer = json{{"vnc", address}, {"started", true}}.dump();
+}
+
+void sensing_calibrate(OpCall& c) {
+    const std::string path = c.doc.contains("path") ? c.args.word("path") : "";
+    c.run([&] { return c.server.operations.sensing_calibrate(path); });
+    if (!c.error) c.answer = c.server.sensing->status().dump();
+}
+
+void sensing_status(OpCall& c) {
+    c.answer =
+        c.server.sensing ? c.server.sensing->status().dump() : json{{"enabled", false}}.dump();
+}
+
+void clone(OpCall& c) {
+    c.id = c.args.id();
+    const std::optional<warp::Vec2> at = optional_place(c);
+    uint32_t copy = 0;
+    c.run([&] { return c.server.operations.clone(c.id, at, copy); });
+    if (!c.error) c.id = copy;
+}
+
+void annotate(OpCall& c) {
+    c.id = c.args.id();
+    const warp::Polygon stroke = c.args.points("points");
+    const double width = c.args.number("width", 4.0);
+    const double colour = c.args.number("colour", double(0xff2020));
+    c.run([&] {
+        return c.server.operations.annotate(c.id, stroke, static_cast<uint32_t>(colour), width);
+    });
+}
+
+void mesh(OpCall& c) {
+    c.id = c.args.id();
+    if (!c.args.error().empty()) {
+        c.refused = c.args.error();
+        return;
+    }
+    const Bubble* b = c.server.find_bubble(c.id);
+    if (!b || !b->has_warp()) {
+        c.refused = "no bubble " + std::to_string(c.id);
+        c.unknown_bubble = true;
+        return;
+    }
+    // The warping grid as drawn: each vertex's content point and its place on the table.
+    const warp::WarpMesh& m = b->warp().mesh;
+    const warp::Similarity to_table = b->content_to_table();
+    warp::Polygon table;
+    for (const auto& w : m.warped()) table.push_back(to_table.apply(w));
+    c.answer = json{{"bubble", c.id},
+                    {"width", m.width()},
+                    {"height", m.height()},
+                    {"content", points_json(m.content_points())},
+                    {"table", points_json(table)},
+                    {"flipped_triangles", m.flipped_triangles()}}
+                   .dump();
+}
+
+void instantiate(OpCall& c) {
+    const warp::Polygon curve = c.args.points("points");
+    uint32_t made = 0;
+    c.run([&] { return c.server.operations.instantiate(curve, made); });
+    if (!c.error) c.id = made;
+}
+
+void swap(OpCall& c) {
+    const std::vector<uint32_t> pair = c.args.ids("ids");
+    if (c.args.error().empty() && pair.size() != 2) {
+        c.refused = "swap wants two bubble ids";
+        return;
+    }
+    c.run([&] { return c.server.operations.swap(pair[0], pair[1]); });
+    if (!c.error) c.id = pair[0];
+}
+
+// Delete and cut answer with the ids they took off the table.
+template <bool cut> void take_off(OpCall& c) {
+    const std::vector<uint32_t> ids = c.args.ids("ids");
+    c.run([&] { return cut ? c.server.operations.cut(ids) : c.server.operations.remove(ids); });
+    if (!c.error) c.answer = json{{cut ? "cut" : "deleted", ids}}.dump();
+}
+
+void paste(OpCall& c) {
+    const std::optional<warp::Vec2> at = optional_place(c);
+    std::vector<uint32_t> made;
+    c.run([&] { return c.server.operations.paste(at, made); });
+    if (c.error) return;
+    json bubbles = json::array();
+    for (uint32_t m : made)
+        if (const Bubble* b = c.server.find_bubble(m)) bubbles.push_back(c.control.bubble_json(*b));
+    c.answer = json{{"pasted", bubbles}}.dump();
+}
+
+} // namespace
+
+OpHandler find_operation(std::string_view name) {
+    static const std::unordered_map<std::string_view, OpHandler> table = {
+        {"edit", edit},
+        {"shape", shape},
+        {"align", align},
+        {"focus", focus},
+        {"vdelta", id_and_value<&Operations::set_vdelta>},
+        {"ddelta", id_and_value<&Operations::set_ddelta>},
+        {"mode", mode},
+        {"move", move},
+        {"rotate", rotate},
+        {"scale", scale},
+        {"aspect", aspect},
+        {"push", push},
+        {"group", group},
+        {"ungroup", id_only<&Operations::ungroup>},
+        {"pin", pin},
+        {"obstacles", obstacles},
+        {"light new", light_new},
+        {"light set", light_set},
+        {"vnc connect", vnc_connect},
+        {"sensing calibrate", sensing_calibrate},
+        {"sensing status", sensing_status},
+        {"raise", id_only<&Operations::raise>},
+        {"lower", id_only<&Operations::lower>},
+        {"clone", clone},
+        {"annotate", annotate},
+        {"clear-annotations", id_only<&Operations::clear_annotations>},
+        {"mesh", mesh},
+        {"instantiate", instantiate},
+        {"cycle", id_only<&Operations::cycle>},
+        {"undo", id_only<&Operations::undo>},
+        {"swap", swap},
+        {"delete", take_off<false>},
+        {"cut", take_off<true>},
+        {"paste", paste},
+    };
+    const auto it = table.find(name);
+    return it == table.end() ? nullptr : it->second;
+}
+
+} // namespace bubbles
