@@ -17,14 +17,15 @@ EdgeScroll::EdgeScroll(Server& server)
     : server_(server)
     , timer_(server.loop, [this] { tick(); }) {}
 
-bool EdgeScroll::in_edge(const warp::Vec2& table, const Bubble& bubble) const {
-    if (!bubble.has_warp() || bubble.hit(table).region != BubbleRegion::context) return false;
+bool EdgeScroll::in_edge(const warp::Vec2& table, const Bubble& bubble,
+                         const ContentHit& hit) const {
+    if (!bubble.has_warp() || hit.region != BubbleRegion::context) return false;
     return warp::distance_to_boundary(bubble.outline_table(), table) < edge_width;
 }
 
-void EdgeScroll::pointer_at(const warp::Vec2& table, const Bubble* bubble) {
+void EdgeScroll::pointer_at(const warp::Vec2& table, const Bubble* bubble, const ContentHit& hit) {
     pointer_ = table;
-    if (!server_.config.edge_scroll || !bubble || !in_edge(table, *bubble)) {
+    if (!server_.config.edge_scroll || !bubble || !in_edge(table, *bubble, hit)) {
         stop();
         return;
     }
@@ -41,7 +42,8 @@ void EdgeScroll::stop() {
 
 void EdgeScroll::tick() {
     const Bubble* b = target_ ? server_.find_bubble(*target_) : nullptr;
-    if (!b || !in_edge(pointer_, *b)) {
+    const ContentHit hit = b ? b->hit(pointer_) : ContentHit{};
+    if (!b || !in_edge(pointer_, *b, hit)) {
         stop();
         return;
     }
@@ -50,7 +52,6 @@ void EdgeScroll::tick() {
     last_ = now;
     if (std::chrono::duration<double>(now - since_).count() >= dwell_seconds) {
         // The content under the pointer slides towards the middle of S.
-        const ContentHit hit = b->hit(pointer_);
         const warp::Vec2 towards = b->geometry().S.centroid() - hit.content;
         const warp::Vec2 before = b->geometry().focus_offset;
         if (towards.norm() > 1e-9 &&

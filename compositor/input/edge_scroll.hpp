@@ -19,15 +19,16 @@ class EdgeScroll {
 public:
     explicit EdgeScroll(Server& server);
 
-    // Where the pointer is now, and the bubble under it (null: none).
-    void pointer_at(const warp::Vec2& table, const Bubble* bubble);
+    // Where the pointer is now, the bubble under it (null: none) and where on it.
+    void pointer_at(const warp::Vec2& table, const Bubble* bubble, const ContentHit& hit);
     void stop();
     bool scrolling() const { return target_.has_value(); }
 
 private:
     void tick();
-    // Whether the point lies in the bubble's edge band, where scrolling starts.
-    bool in_edge(const warp::Vec2& table, const Bubble& bubble) const;
+    // Whether the point (which hit the bubble there) lies in its edge band, where
+    // scrolling starts.
+    bool in_edge(const warp::Vec2& table, const Bubble& bubble, const ContentHit& hit) const;
 
     Server& server_;
     Timer timer_;

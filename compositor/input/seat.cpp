@@ -280,10 +280,9 @@ InputTarget Seat::target_at(const warp::Vec2& table) const {
     InputTarget t;
     if ((t.surface = server_.layer_shell->surface_at(table, LayerShell::Band::above, t.sx, t.sy)))
         return t;
-    ContentHit hit;
-    if (Bubble* b = server_.bubble_at(table, &hit)) {
+    if (Bubble* b = server_.bubble_at(table, &t.hit)) {
         t.bubble = b;
-        t.surface = b->content().surface_at(hit.surface.x(), hit.surface.y(), t.sx, t.sy);
+        t.surface = b->content().surface_at(t.hit.surface.x(), t.hit.surface.y(), t.sx, t.sy);
         if (t.surface) return t;
         // On the bubble but not on a surface (an input region): nothing takes the point,
         // and nothing beneath it either.
@@ -314,7 +313,7 @@ void Seat::pointer_moved(uint32_t time_msec) {
     }
     const InputTarget t = target_at({cursor->x, cursor->y});
     pointer_bubble_ = t.bubble;
-    edge_scroll_.pointer_at({cursor->x, cursor->y}, t.bubble);
+    edge_scroll_.pointer_at({cursor->x, cursor->y}, t.bubble, t.hit);
     if (!t.surface) {
         wlr_xcursor_manager_set_cursor_image(xcursor_, "left_ptr", cursor);
         wlr_seat_pointer_clear_focus(wlr);

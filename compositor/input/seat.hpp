@@ -22,6 +22,7 @@ struct InputTarget {
     Bubble* bubble = nullptr; // null for layer surfaces
     wlr_surface* surface = nullptr;
     double sx = 0, sy = 0; // surface-local
+    ContentHit hit;        // where on the bubble, when there is one
 };
 
 class Seat {
