@@ -11,17 +11,24 @@ FoldRepair settle_folds(int W, int H, const Rect& R, std::vector<Vec2>& warped,
     // The same threshold as WarpMesh::flipped_triangles: below -fold a triangle counts as
     // folded; a repaired one is brought to +fold, clear of rounding.
     const double fold = 1e-9 * R.width() / (W - 1) * R.height() / (H - 1);
-    const std::vector<Triangle> triangles = grid_triangles(W, H);
     auto twice_area = [&](const Triangle& t) {
         return cross(warped[t[1]] - warped[t[0]], warped[t[2]] - warped[t[0]]);
     };
+    // Counted quad by quad, in grid_triangles' split, so that a mesh without folds (the
+    // usual case) costs no allocation.
     auto count_folds = [&] {
         int n = 0;
-        for (const Triangle& t : triangles) n += twice_area(t) < -fold;
+        for (int j = 0; j + 1 < H; ++j)
+            for (int i = 0; i + 1 < W; ++i) {
+                const int a = j * W + i, b = a + 1, c = a + W + 1, d = a + W;
+                n += twice_area({a, b, c}) < -fold;
+                n += twice_area({a, c, d}) < -fold;
+            }
         return n;
     };
     out.folds_before = count_folds();
     if (out.folds_before == 0) return out;
+    const std::vector<Triangle> triangles = grid_triangles(W, H);
 
     const std::vector<Vec2> original = warped;
     // Each vertex's slide, asked once; the signed distance it has slid so far (positive
