@@ -182,7 +182,7 @@ Result<Warp> Warper::compute(const Shape& S, const Rect& R, const WarpParams& pa
     t0 = Clock::now();
     const std::vector<uint8_t> inside = vertices_inside(S, R, W, H);
     std::vector<Vec2> warped(static_cast<size_t>(W) * H);
-    // Distance and convex modes: each vertex's distance from S along its line (equation 4).
+    // Convex mode: each vertex's distance from S along its ray (equation 4).
     std::vector<double>& ring_depth = ring_depth_;
     ring_depth.assign(warped.size(), 0.0);
     const Vec2 centre = S.centroid();
@@ -224,7 +224,6 @@ Result<Warp> Warper::compute(const Shape& S, const Rect& R, const WarpParams& pa
                     const double D_PS = path.back().s;
                     const double D_M = project_distance(D_PS, params.D_delta);
                     Q = FieldLineTracer::point_at(path, D_PS - D_M);
-                    ring_depth[k] = D_M;
                     break;
                 }
                 case ContextMode::convex:
@@ -244,13 +243,15 @@ Result<Warp> Warper::compute(const Shape& S, const Rect& R, const WarpParams& pa
         }
     }
     // Vertices slide along their field lines (in convex mode, their rays), a tenth of a
-    // grid cell at most, never into S nor beyond the ring's outer limit; those in S stay.
+    // grid cell at most, never into S nor beyond the ring's outer limit (V_S − V_Δ, or D_Δ
+    // from S); those in S stay.
     const double max_move = 0.1 * std::min(R.width() / (W - 1), R.height() / (H - 1));
     out.stats.folds = settle_folds(W, H, R, warped, [&](size_t k) {
         Slide s;
         if (inside[k]) return s;
         const Vec2& Q = warped[k];
-        s.inwards = std::min(max_move, 0.5 * distance_to_boundary(S.points(), Q));
+        const double from_S = distance_to_boundary(S.points(), Q);
+        s.inwards = std::min(max_move, 0.5 * from_S);
         if (!use_field) {
             s.towards_focus = centre - Q;
             s.outwards = std::min(max_move, params.D_delta - ring_depth[k]);
@@ -259,7 +260,8 @@ Result<Warp> Warper::compute(const Shape& S, const Rect& R, const WarpParams& pa
         const FieldSample f = out.field->sample(Q);
         s.towards_focus = f.gradient;
         if (params.mode == ContextMode::distance) {
-            s.outwards = std::min(max_move, params.D_delta - ring_depth[k]);
+            // The ring's width as it shows: D_Δ from S.
+            s.outwards = std::clamp(params.D_delta - from_S, 0.0, max_move);
         } else {
             // Equation 3 keeps every point above V_S − V_Δ.
             const double slope = f.gradient.norm();

@@ -96,7 +96,7 @@ TEST(Warp, NoInvertedTrianglesInDistanceMode) {
     // on the arms, and a 40×30 mesh has no vertex inside that bundle (docs/warp.md).
     const std::pair<const char*, std::vector<double>> cases[] = {
         {"blob", {20, 40, 80, 160, 320, 640}},
-        {"kidney", {40, 80, 160, 320, 640}},
+        {"kidney", {20, 40, 80, 160, 320, 640}},
         {"star", {640, 1280}}};
     for (const auto& [name, widths] : cases) {
         const Shape S = demo_shape(name, test_rect);
