@@ -276,6 +276,33 @@ TEST(Persistence, ACutBubbleGoesBackIntoTheCutBufferAfterARestart) {
     fs::remove_all(state);
 }
 
+TEST(Persistence, ACutLightGoesBackIntoTheCutBufferAfterARestart) {
+    const std::string state = temp_dir();
+    const std::string file = state + "/bubbles/layout.json";
+    {
+        Session s("", {}, state);
+        ASSERT_TRUE(s.started()) << s.compositor().err();
+        const CommandResult made = ctl(s, "--json light new 600 400 --colour 65280");
+        ASSERT_EQ(made.status, 0) << made.err;
+        ASSERT_EQ(ctl(s, "cut " + id_of(json::parse(made.out))).status, 0);
+        for (int i = 0; i < 100; ++i) {
+            const json doc = read_json(file);
+            if (doc.is_object() && doc["bubbles"].size() == 1 && doc["bubbles"][0]["cut"] == true)
+                break;
+            sleep_for(0.05);
+        }
+    }
+    Session s("", {}, state);
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    EXPECT_TRUE(s.list().empty()) << "the cut light is not on the table";
+    const CommandResult pasted = ctl(s, "--json paste 900 500");
+    ASSERT_EQ(pasted.status, 0) << pasted.err;
+    const json list = s.list();
+    ASSERT_EQ(list.size(), 1u);
+    EXPECT_EQ(list[0]["kind"], "light");
+    fs::remove_all(state);
+}
+
 TEST(Persistence, AKillDuringAHundredEditsLeavesTheOldOrTheNewLayout) {
     const std::string state = temp_dir();
     const std::string file = state + "/bubbles/layout.json";
