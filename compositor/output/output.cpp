@@ -212,13 +212,15 @@ void Output::render() {
     timespec now{};
     clock_gettime(CLOCK_MONOTONIC, &now);
     // A pattern frame for the camera, on the output that shows the table's origin.
-    if (needs_frame && server_.sensing && server_.sensing->pattern_due() &&
-        &*server_.outputs.front() == this) {
+    const bool shows_patterns = server_.sensing && &*server_.outputs.front() == this;
+    if (needs_frame && shows_patterns && server_.sensing->pattern_due()) {
         pixman_region32_fini(&damage);
         render_pattern(now);
         return;
     }
-    if (!needs_frame) {
+    // While scanning, a bubble that moves must not be drawn over the stripes the camera is
+    // taking: the frame keeps them (the table is drawn whole when scanning ends).
+    if (!needs_frame || (shows_patterns && server_.sensing->holds_pattern())) {
         pixman_region32_fini(&damage);
         wlr_output_rollback(wlr);
         server_.frame_done(*this, now);

@@ -49,6 +49,9 @@ void SensingFeed::configure(const SensingSettings& settings) {
 void SensingFeed::restart(bool had_camera) {
     const SensingSettings& settings = settings_;
     problem_.clear();
+    // Whatever the output showed for the camera (scan mode keeps its stripes) gives way to
+    // the table.
+    server_.damage_whole();
     calibration_timer_->disarm();
     calibration_.reset();
     frame_asked_ = false;

@@ -42,6 +42,11 @@ public:
         return settings_.pattern != SensingSettings::Pattern::scan &&
                !(calibration_ && calibration_->pattern());
     }
+    // While the table is scanned (sensing-pattern scan) nothing but the stripes is shown:
+    // the frames between pattern frames keep them, whatever has changed on the table.
+    bool holds_pattern() const {
+        return settings_.pattern == SensingSettings::Pattern::scan && pattern_timer_ != nullptr;
+    }
 
     // Calibrates the camera (bubblectl sensing calibrate): the compositor shows the Gray-code
     // patterns, the camera's pictures are decoded, the result is written to path and used

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 namespace bubbles::test {
@@ -372,8 +373,10 @@ json sensing_status(Session& s) {
 // A cup appears under a bubble's edge in the simulated camera's view; the time from the camera
 // seeing it to the bubble being off it. config: more configuration; projector: the scene's
 // "projector" (own stripes, or the compositor's pattern frames).
+// then: what the caller checks in the same session, before the last screenshot is taken.
 void cup_appears_under_a_bubble(const std::string& config, const std::string& projector,
-                                const std::string& name) {
+                                const std::string& name,
+                                const std::function<void(Session&, uint32_t)>& then = {}) {
     // The camera's scene is written once the bubble is placed; until then the camera is
     // missing, which the sensing thread reports and retries.
     const std::string scene =
@@ -432,6 +435,7 @@ void cup_appears_under_a_bubble(const std::string& config, const std::string& pr
          at = err.find("sensing:", at + 1))
         ++reports;
     EXPECT_EQ(reports, 2u) << err;
+    if (then) then(s, id);
     s.screenshot(name);
     std::filesystem::remove(scene);
 }
@@ -454,18 +458,35 @@ namespace bubbles::test {
 
 // While the table is scanned the output shows the stripes alone, in every frame.
 TEST(Sensing, InScanModeTheOutputShowsTheStripesAndTheCameraSeesThem) {
-    cup_appears_under_a_bubble("sensing-pattern scan\nsensing-pattern-rate 30\n"
-                               "sensing-pattern-period 24\n",
-                               "compositor", "sensing-scan-mode");
+    // Along every row: bright and dark every 12 pixels, the period 24 of a cosine, and
+    // nothing else.
+    const auto stripes_alone = [](const Image& shot, const std::string& what) {
+        for (int y : {60, 300, 540, 780, 1020}) {
+            int crossings = 0;
+            for (int x = 1; x < shot.width; ++x) {
+                const bool a = (shot.at(x - 1, y) & 0xff) > 128;
+                const bool b = (shot.at(x, y) & 0xff) > 128;
+                if (a != b) ++crossings;
+            }
+            EXPECT_NEAR(crossings, 2 * shot.width / 24, 2)
+                << what << ", row " << y << ": not the stripes of period 24 alone";
+        }
+    };
+    cup_appears_under_a_bubble(
+        "sensing-pattern scan\nsensing-pattern-rate 30\nsensing-pattern-period 24\n", "compositor",
+        "sensing-scan-mode", [&](Session& s, uint32_t id) {
+            // A bubble moved while the table is scanned is not drawn over the stripes.
+            for (int k = 0; k < 4; ++k) {
+                const std::string to = std::to_string(860 + 60 * k) + " 540";
+                ASSERT_EQ(ctl(s, "move " + std::to_string(id) + " " + to).status, 0);
+                const auto shot = s.screenshot("sensing-scan-moved-" + std::to_string(k));
+                ASSERT_TRUE(shot);
+                stripes_alone(*shot, "moved to " + to);
+            }
+        });
     const auto shot = Image::load_png(artefact_dir() + "/sensing-scan-mode.png");
     ASSERT_TRUE(shot);
-    // Along a row: bright and dark every 12 pixels, the period 24 of a cosine.
-    int crossings = 0;
-    for (int x = 1; x < 480; ++x) {
-        const bool a = (shot->at(x - 1, 540) & 0xff) > 128, b = (shot->at(x, 540) & 0xff) > 128;
-        if (a != b) ++crossings;
-    }
-    EXPECT_NEAR(crossings, 40, 2) << "no stripes of period 24 in the screenshot";
+    stripes_alone(*shot, "at rest");
 }
 
 // bubblectl sensing calibrate: the compositor shows the Gray-code patterns, the simulated
