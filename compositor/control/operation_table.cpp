@@ -30,10 +30,14 @@ std::optional<warp::Vec2> optional_place(OpCall& c) {
     return warp::Vec2(c.args.number("x"), c.args.number("y"));
 }
 
-// The operations that take a bubble id and one number called "value".
-template <OpError (Operations::*set)(uint32_t, double)> void id_and_value(OpCall& c) {
+// The names of the one number some operations take besides the bubble id.
+constexpr char value[] = "value", degrees_key[] = "degrees", factor[] = "factor", ratio[] = "ratio";
+
+// The operations that take a bubble id and one number.
+template <const char* key, OpError (Operations::*set)(uint32_t, double)>
+void id_and_number(OpCall& c) {
     c.id = c.args.id();
-    const double v = c.args.number("value");
+    const double v = c.args.number(key);
     c.run([&] { return (c.server.operations.*set)(c.id, v); });
 }
 
@@ -79,24 +83,6 @@ void move(OpCall& c) {
     c.id = c.args.id();
     const warp::Vec2 to(c.args.number("x"), c.args.number("y"));
     c.run([&] { return c.server.operations.move(c.id, to); });
-}
-
-void rotate(OpCall& c) {
-    c.id = c.args.id();
-    const double deg = c.args.number("degrees");
-    c.run([&] { return c.server.operations.rotate(c.id, deg); });
-}
-
-void scale(OpCall& c) {
-    c.id = c.args.id();
-    const double f = c.args.number("factor");
-    c.run([&] { return c.server.operations.scale(c.id, f); });
-}
-
-void aspect(OpCall& c) {
-    c.id = c.args.id();
-    const double ratio = c.args.number("ratio");
-    c.run([&] { return c.server.operations.aspect(c.id, ratio); });
 }
 
 void push(OpCall& c) {
@@ -281,13 +267,13 @@ OpHandler find_operation(std::string_view name) {
         {"shape", shape},
         {"align", align},
         {"focus", focus},
-        {"vdelta", id_and_value<&Operations::set_vdelta>},
-        {"ddelta", id_and_value<&Operations::set_ddelta>},
+        {"vdelta", id_and_number<value, &Operations::set_vdelta>},
+        {"ddelta", id_and_number<value, &Operations::set_ddelta>},
         {"mode", mode},
         {"move", move},
-        {"rotate", rotate},
-        {"scale", scale},
-        {"aspect", aspect},
+        {"rotate", id_and_number<degrees_key, &Operations::rotate>},
+        {"scale", id_and_number<factor, &Operations::scale>},
+        {"aspect", id_and_number<ratio, &Operations::aspect>},
         {"push", push},
         {"group", group},
         {"ungroup", id_only<&Operations::ungroup>},
