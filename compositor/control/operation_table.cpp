@@ -41,6 +41,18 @@ void id_and_number(OpCall& c) {
     c.run([&] { return (c.server.operations.*set)(c.id, v); });
 }
 
+// The names of the two numbers some operations take as a vector besides the bubble id.
+constexpr char dx[] = "dx", dy[] = "dy", x[] = "x", y[] = "y", vx[] = "vx", vy[] = "vy";
+
+// The operations that take a bubble id and one vector.
+template <const char* x_key, const char* y_key,
+          OpError (Operations::*set)(uint32_t, const warp::Vec2&)>
+void id_and_vector(OpCall& c) {
+    c.id = c.args.id();
+    const warp::Vec2 v(c.args.number(x_key), c.args.number(y_key));
+    c.run([&] { return (c.server.operations.*set)(c.id, v); });
+}
+
 // The operations that take nothing but a bubble id.
 template <OpError (Operations::*act)(uint32_t)> void id_only(OpCall& c) {
     c.id = c.args.id();
@@ -67,28 +79,10 @@ void align(OpCall& c) {
     c.run([&] { return c.server.operations.align(c.id, al); });
 }
 
-void focus(OpCall& c) {
-    c.id = c.args.id();
-    const warp::Vec2 d(c.args.number("dx"), c.args.number("dy"));
-    c.run([&] { return c.server.operations.focus(c.id, d); });
-}
-
 void mode(OpCall& c) {
     c.id = c.args.id();
     const std::string m = c.args.word("mode");
     c.run([&] { return c.server.operations.set_mode(c.id, m); });
-}
-
-void move(OpCall& c) {
-    c.id = c.args.id();
-    const warp::Vec2 to(c.args.number("x"), c.args.number("y"));
-    c.run([&] { return c.server.operations.move(c.id, to); });
-}
-
-void push(OpCall& c) {
-    c.id = c.args.id();
-    const warp::Vec2 v(c.args.number("vx"), c.args.number("vy"));
-    c.run([&] { return c.server.operations.push(c.id, v); });
 }
 
 void group(OpCall& c) {
@@ -266,15 +260,15 @@ OpHandler find_operation(std::string_view name) {
         {"edit", edit},
         {"shape", shape},
         {"align", align},
-        {"focus", focus},
+        {"focus", id_and_vector<dx, dy, &Operations::focus>},
         {"vdelta", id_and_number<value, &Operations::set_vdelta>},
         {"ddelta", id_and_number<value, &Operations::set_ddelta>},
         {"mode", mode},
-        {"move", move},
+        {"move", id_and_vector<x, y, &Operations::move>},
         {"rotate", id_and_number<degrees_key, &Operations::rotate>},
         {"scale", id_and_number<factor, &Operations::scale>},
         {"aspect", id_and_number<ratio, &Operations::aspect>},
-        {"push", push},
+        {"push", id_and_vector<vx, vy, &Operations::push>},
         {"group", group},
         {"ungroup", id_only<&Operations::ungroup>},
         {"pin", pin},
