@@ -56,23 +56,15 @@ TEST(Warp, ContinuousAcrossTheFocusBoundary) {
     }
 }
 
-TEST(Warp, NoInvertedTrianglesInPotentialMode) {
-    for (const char* name : shape_names) {
-        const Shape S = demo_shape(name, test_rect);
-        for (double v : {0.05, 0.2, 1.0, 5.0}) {
-            const Warp pot = compute_or_fail(S, fast_params(ContextMode::potential, v));
-            EXPECT_EQ(pot.mesh.flipped_triangles(), 0) << name << " potential V_delta=" << v;
-        }
-    }
-}
+namespace {
 
-TEST(Warp, NoFoldsAtTheDefaultOnEveryBenchmarkGrid) {
-    // The paper's table-1 fields and grids, each shape as given and moved by one field cell
-    // (warp-bench's cold and warm cases).
+// The paper's table-1 fields and grids, each shape as given and moved by one field cell
+// (warp-bench's cold and warm cases): the number of folded triangles of each warp.
+void expect_no_folds_on_every_benchmark_grid(double V_delta) {
     for (auto [M, N] : {std::pair{80, 60}, {100, 75}, {120, 90}, {160, 120}}) {
         for (auto [W, H] : {std::pair{20, 15}, {40, 30}, {60, 45}}) {
             for (const char* name : shape_names) {
-                WarpParams p = fast_params();
+                WarpParams p = fast_params(ContextMode::potential, V_delta);
                 p.field_M = M;
                 p.field_N = N;
                 p.grid_W = W;
@@ -82,18 +74,30 @@ TEST(Warp, NoFoldsAtTheDefaultOnEveryBenchmarkGrid) {
                 for (const Shape* shape : {&S, &moved}) {
                     const Warp w = compute_or_fail(*shape, p);
                     EXPECT_EQ(w.mesh.flipped_triangles(), 0)
-                        << name << " field " << M << "x" << N << " grid " << W << "x" << H;
+                        << name << (shape == &moved ? " moved" : "") << " V_delta=" << V_delta
+                        << " field " << M << "x" << N << " grid " << W << "x" << H;
                 }
             }
         }
     }
 }
 
+} // namespace
+
+TEST(Warp, NoInvertedTrianglesInPotentialMode) {
+    for (double v : {0.05, 0.2, 1.0, 5.0}) expect_no_folds_on_every_benchmark_grid(v);
+}
+
+TEST(Warp, NoFoldsAtTheDefaultOnEveryBenchmarkGrid) {
+    expect_no_folds_on_every_benchmark_grid(WarpParams{}.V_delta);
+}
+
 TEST(Warp, NoInvertedTrianglesInDistanceMode) {
     // Lines end on ∂S itself, and vertices of the narrowest rings' folded sliver triangles
-    // slide along their lines (settle_folds). The star still folds below about 640 px: at
-    // the mouth of each bay a thin bundle of lines runs deep into it while its neighbours end
-    // on the arms, and a 40×30 mesh has no vertex inside that bundle (docs/warp.md).
+    // slide along their lines (settle_folds). The star still folds below about 640 px: the
+    // distance to S along the lines peaks sharply across the bundle of lines that runs into
+    // each bay, so the far context lands on curves with notches narrower than a content
+    // pixel, which no practical mesh follows (docs/warp.md, "Known limits").
     const std::pair<const char*, std::vector<double>> cases[] = {
         {"blob", {20, 40, 80, 160, 320, 640}},
         {"kidney", {20, 40, 80, 160, 320, 640}},
