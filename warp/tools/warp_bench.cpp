@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -85,7 +86,8 @@ int main(int argc, char** argv) {
               : std::vector<std::pair<int, int>>{{20, 15}, {40, 30}, {60, 45}};
     const std::vector<std::string> shapes = {"blob", "kidney", "star"};
     const Rect R = Rect::from_size(800, 600);
-    const int fast_reps = quick ? 5 : 41, paper_reps = quick ? 1 : 5;
+    // The paper's solver runs on turns 0, 8, …, 40: six repetitions to the fast one's 41.
+    const int fast_reps = quick ? 5 : 41, paper_every = quick ? fast_reps : 8;
 
     std::vector<Row> rows;
     for (const auto& [M, N] : fields) {
@@ -103,30 +105,49 @@ int main(int argc, char** argv) {
                 const Warp ref_cold = must(ref_warper.compute(S, R, reference_params(base)));
                 ref_warper.reset();
                 const Warp ref_warm = must(ref_warper.compute(moved, R, reference_params(base)));
-                for (SolverKind kind : {SolverKind::paper, SolverKind::fast}) {
-                    const WarpParams p = pipeline_defaults(kind, base);
-                    for (const char* start : {"cold", "warm"}) {
-                        const bool warm = !std::strcmp(start, "warm");
-                        std::vector<double> solve, trace, total;
-                        std::optional<Warp> last;
-                        const int reps = kind == SolverKind::fast ? fast_reps : paper_reps;
-                        Warper warper;
-                        for (int r = 0; r < reps; ++r) {
-                            warper.reset();
-                            if (warm) must(warper.compute(S, R, p));
-                            last.emplace(must(warper.compute(warm ? moved : S, R, p)));
-                            solve.push_back(last->stats.solve_ms);
-                            trace.push_back(last->stats.trace_ms);
-                            total.push_back(last->stats.solve_ms + last->stats.trace_ms);
-                        }
-                        const Warp& ref = warm ? ref_warm : ref_cold;
-                        rows.push_back({std::to_string(M) + "x" + std::to_string(N),
-                                        std::to_string(W) + "x" + std::to_string(H), name,
-                                        std::string(solver_name(kind)), start, median(solve),
-                                        median(trace), median(total),
-                                        max_error_cells(last->mesh, ref.mesh, g),
-                                        last->mesh.flipped_triangles(), last->stats.iterations});
+                // The four cases take turns, so that the machine's drift over a run
+                // (which on a shared two-core machine is larger than the margins measured
+                // here) weighs on both solvers alike; the paper's solver, being slower,
+                // runs on every paper_every-th turn.
+                struct Case {
+                    SolverKind kind;
+                    const char* start;
+                    WarpParams params;
+                    std::unique_ptr<Warper> warper; // a Warper does not move
+                    std::vector<double> solve, trace, total;
+                    std::optional<Warp> last;
+                };
+                std::vector<Case> cases;
+                for (SolverKind kind : {SolverKind::paper, SolverKind::fast})
+                    for (const char* start : {"cold", "warm"})
+                        cases.push_back({kind,
+                                         start,
+                                         pipeline_defaults(kind, base),
+                                         std::make_unique<Warper>(),
+                                         {},
+                                         {},
+                                         {},
+                                         {}});
+                for (int r = 0; r < fast_reps; ++r) {
+                    for (Case& c : cases) {
+                        if (c.kind == SolverKind::paper && r % paper_every != 0) continue;
+                        const bool warm = !std::strcmp(c.start, "warm");
+                        c.warper->reset();
+                        if (warm) must(c.warper->compute(S, R, c.params));
+                        c.last.emplace(must(c.warper->compute(warm ? moved : S, R, c.params)));
+                        c.solve.push_back(c.last->stats.solve_ms);
+                        c.trace.push_back(c.last->stats.trace_ms);
+                        c.total.push_back(c.last->stats.solve_ms + c.last->stats.trace_ms);
                     }
+                }
+                for (const Case& c : cases) {
+                    const Warp& ref = !std::strcmp(c.start, "warm") ? ref_warm : ref_cold;
+                    rows.push_back({std::to_string(M) + "x" + std::to_string(N),
+                                    std::to_string(W) + "x" + std::to_string(H), name,
+                                    std::string(solver_name(c.kind)), c.start, median(c.solve),
+                                    median(c.trace), median(c.total),
+                                    max_error_cells(c.last->mesh, ref.mesh, g),
+                                    c.last->mesh.flipped_triangles(), c.last->stats.iterations});
                 }
             }
         }
