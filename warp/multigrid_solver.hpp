@@ -41,7 +41,8 @@ public:
 private:
     void prepare(const Shape& S, const FieldSystem& fine);
     void precondition(const std::vector<double>& r, std::vector<double>& z);
-    void vcycle(size_t level);
+    // sweeps: red–black relaxation sweeps before and after the coarse correction, each level.
+    void vcycle(size_t level, int sweeps = 1);
     void restrict_residual(size_t level);
     void prolong_correction(size_t level);
     void full_multigrid(std::vector<double>& u);
