@@ -1,6 +1,7 @@
 #include "field_system.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace bubbles::warp {
 
@@ -127,26 +128,49 @@ void FieldSystem::rebuild(const Shape& S, const GridGeometry& grid) {
 }
 
 template <bool Residual>
-void FieldSystem::apply_affine(const double* u, const double* b, double* out) const {
+double FieldSystem::apply_affine(const double* u, const double* b, double* out) const {
     const int M = grid_.M, N = grid_.N;
     const double* diag = diag_.data();
     const double* unknown = unknown_.data();
+    // The squared norm of the result comes with it; two partial sums keep the loop free of
+    // one long dependency chain.
+    double sum0 = 0, sum1 = 0;
     std::fill(out, out + M, 0.0);
     for (int j = 1; j < N - 1; ++j) {
         const int row = j * M;
         out[row] = 0;
-        for (int n = row + 1; n < row + M - 1; ++n) {
-            const double Au = unknown[n] * (diag[n] * u[n] - neighbour_sum(u, n));
+        int n = row + 1;
+        const int end = row + M - 1;
+        const auto value = [&](int k) {
+            const double Au = unknown[k] * (diag[k] * u[k] - neighbour_sum(u, k));
             if constexpr (Residual)
-                out[n] = b[n] - Au;
+                return b[k] - Au;
             else
-                out[n] = Au;
+                return Au;
+        };
+        for (; n + 1 < end; n += 2) {
+            const double v0 = value(n), v1 = value(n + 1);
+            out[n] = v0;
+            out[n + 1] = v1;
+            sum0 += v0 * v0;
+            sum1 += v1 * v1;
         }
-        out[row + M - 1] = 0;
+        for (; n < end; ++n) {
+            const double v = value(n);
+            out[n] = v;
+            sum0 += v * v;
+        }
+        out[end] = 0;
     }
     std::fill(out + (N - 1) * M, out + N * M, 0.0);
     const double sign = Residual ? -1.0 : 1.0;
-    for (const Link& l : broken_) out[l.node] += sign * l.coef * u[l.neighbour];
+    double sum = sum0 + sum1;
+    for (const Link& l : broken_) {
+        const double before = out[l.node];
+        out[l.node] += sign * l.coef * u[l.neighbour];
+        sum += out[l.node] * out[l.node] - before * before;
+    }
+    return std::max(sum, 0.0);
 }
 
 void FieldSystem::apply(const double* u, double* out) const {
@@ -155,6 +179,10 @@ void FieldSystem::apply(const double* u, double* out) const {
 
 void FieldSystem::residual(const double* u, const double* b, double* r) const {
     apply_affine<true>(u, b, r);
+}
+
+double FieldSystem::residual_norm(const double* u, const double* b, double* r) const {
+    return std::sqrt(apply_affine<true>(u, b, r));
 }
 
 void FieldSystem::relax_colour(double* u, const double* b, int colour, double omega) const {

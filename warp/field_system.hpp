@@ -71,6 +71,8 @@ public:
     void apply(const double* u, double* out) const;
     // r = b − A u.
     void residual(const double* u, const double* b, double* r) const;
+    // The same, returning ‖r‖ from the same pass.
+    double residual_norm(const double* u, const double* b, double* r) const;
     // One Gauss–Seidel half-sweep over the nodes of one colour ((i + j) % 2 == colour),
     // over-relaxed by omega.
     void relax_colour(double* u, const double* b, int colour, double omega = 1.0) const;
@@ -83,8 +85,9 @@ private:
         double coef; // coupling the uniform stencil applies but the true matrix does not
     };
     // out = A u, or with Residual out = b − A u, over the whole grid in one branch-free pass
-    // (unknown_ and b are 0 off the unknowns).
-    template <bool Residual> void apply_affine(const double* u, const double* b, double* out) const;
+    // (unknown_ and b are 0 off the unknowns); returns the squared norm of out.
+    template <bool Residual>
+    double apply_affine(const double* u, const double* b, double* out) const; // ‖out‖²
     double neighbour_sum(const double* u, int n) const {
         return cx_ * (u[n + 1] + u[n - 1]) + cy_ * (u[n + grid_.M] + u[n - grid_.M]);
     }

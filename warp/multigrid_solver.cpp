@@ -258,14 +258,12 @@ SolveStats MultigridSolver::solve(const Shape& S, const FieldSystem& system, std
     const std::vector<double>& b = system.rhs();
     const double b_norm = std::max(norm2(b), 1e-300);
     SolveStats stats;
-    system.residual(u.data(), b.data(), r_.data());
-    stats.relative_residual = norm2(r_) / b_norm;
+    stats.relative_residual = system.residual_norm(u.data(), b.data(), r_.data()) / b_norm;
     // A previous field is a good start only after a small edit; after a larger one (or from
     // nothing) full multigrid gets closer, for about the cost of two V-cycles.
     if (stats.relative_residual > warm_enough) {
         full_multigrid(u);
-        system.residual(u.data(), b.data(), r_.data());
-        stats.relative_residual = norm2(r_) / b_norm;
+        stats.relative_residual = system.residual_norm(u.data(), b.data(), r_.data()) / b_norm;
     }
     // Plain V-cycles on the residual equation, while the residual is above the tolerance
     // (after full multigrid it usually is not). Should a cycle cut the residual by less than this,
@@ -275,9 +273,8 @@ SolveStats MultigridSolver::solve(const Shape& S, const FieldSystem& system, std
     while (stats.relative_residual > tolerance && stats.iterations < max_iterations) {
         precondition(r_, z_);
         for (size_t k = 0; k < u.size(); ++k) u[k] += z_[k];
-        system.residual(u.data(), b.data(), r_.data());
         const double before = stats.relative_residual;
-        stats.relative_residual = norm2(r_) / b_norm;
+        stats.relative_residual = system.residual_norm(u.data(), b.data(), r_.data()) / b_norm;
         ++stats.iterations;
         if (stats.relative_residual > stall * before) {
             conjugate_gradients(system, u, b_norm, tolerance, max_iterations, stats);
