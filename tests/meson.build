@@ -15,6 +15,7 @@ test('warp-cli', warp_cli_test_exe, suite : 'warp', timeout : 300,
     'WARP_TOOL=' + warp_tool.full_path(),
     'WARP_BENCH=' + warp_bench.full_path(),
     'WARP_VIZ=' + warp_viz.full_path(),
+    'BUBBLES_SHAPES=' + meson.project_source_root() / 'data' / 'shapes',
   ],
   depends : [warp_tool, warp_bench, warp_viz])
 

@@ -168,6 +168,27 @@ TEST_F(Cli, BenchPrintsFiguresAsJson) {
     }
 }
 
+TEST_F(Cli, TheExampleShapesMapWithoutFolds) {
+    // data/shapes holds the demo shapes as files, for warp-tool and for users to start from.
+    const char* dir = std::getenv("BUBBLES_SHAPES");
+    ASSERT_NE(dir, nullptr);
+    int shapes = 0;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        if (entry.path().extension() != ".json") continue;
+        ++shapes;
+        const std::string file = entry.path().string();
+        const Outcome summary = run("WARP_TOOL", "map --shape " + file);
+        ASSERT_EQ(summary.status, 0) << file << ": " << summary.err;
+        EXPECT_NE(summary.out.find(", 0 flipped triangles"), std::string::npos)
+            << file << ": " << summary.out;
+        const Outcome mesh = run("WARP_TOOL", "map --shape " + file + " --json");
+        ASSERT_EQ(mesh.status, 0) << file << ": " << mesh.err;
+        const auto j = nlohmann::json::parse(mesh.out);
+        EXPECT_EQ(j["warped"].size(), 40u * 30u) << file;
+    }
+    EXPECT_GE(shapes, 3);
+}
+
 TEST_F(Cli, VizWritesItsPictures) {
     const Outcome r =
         run("WARP_VIZ", "--demo star --field 60x45 --grid 20x15 --out " + (dir_ / "viz").string());
