@@ -87,7 +87,7 @@ private:
     // out = A u, or with Residual out = b − A u, over the whole grid in one branch-free pass
     // (unknown_ and b are 0 off the unknowns); returns the squared norm of out.
     template <bool Residual>
-    double apply_affine(const double* u, const double* b, double* out) const; // ‖out‖²
+    double apply_affine(const double* u, const double* b, double* out) const;
     double neighbour_sum(const double* u, int n) const {
         return cx_ * (u[n + 1] + u[n - 1]) + cy_ * (u[n + grid_.M] + u[n - grid_.M]);
     }

@@ -266,9 +266,9 @@ SolveStats MultigridSolver::solve(const Shape& S, const FieldSystem& system, std
         stats.relative_residual = system.residual_norm(u.data(), b.data(), r_.data()) / b_norm;
     }
     // Plain V-cycles on the residual equation, while the residual is above the tolerance
-    // (after full multigrid it usually is not). Should a cycle cut the residual by less than this,
-    // conjugate gradients with the same cycle as preconditioner take over (they cannot stall on a
-    // mode the cycle handles badly).
+    // (after full multigrid it usually is not). Should a cycle cut the residual by less
+    // than this, conjugate gradients with the same cycle as preconditioner take over (they
+    // cannot stall on a mode the cycle handles badly).
     constexpr double stall = 0.3;
     while (stats.relative_residual > tolerance && stats.iterations < max_iterations) {
         precondition(r_, z_);

@@ -30,8 +30,7 @@ SolveStats SorSolver::solve(const Shape&, const FieldSystem& system, std::vector
         }
         stats.iterations = it;
         if (it % check_every == 0 || it == max_iterations) {
-            system.residual(u.data(), b.data(), r.data());
-            stats.relative_residual = norm2(r) / b_norm;
+            stats.relative_residual = system.residual_norm(u.data(), b.data(), r.data()) / b_norm;
             if (stats.relative_residual <= tolerance) break;
         }
     }
