@@ -8,25 +8,13 @@ FoldRepair settle_folds(int W, int H, const Rect& R, std::vector<Vec2>& warped,
                         const std::function<Slide(size_t)>& slide) {
     FoldRepair out;
     if (W < 2 || H < 2 || warped.size() != static_cast<size_t>(W) * H) return out;
-    // The same threshold as WarpMesh::flipped_triangles: below -fold a triangle counts as
-    // folded; a repaired one is brought to +fold, clear of rounding.
-    const double fold = 1e-9 * R.width() / (W - 1) * R.height() / (H - 1);
+    // Below -fold a triangle counts as folded; a repaired one is brought to +fold, clear of
+    // rounding.
+    const double fold = fold_threshold(W, H, R);
     auto twice_area = [&](const Triangle& t) {
         return cross(warped[t[1]] - warped[t[0]], warped[t[2]] - warped[t[0]]);
     };
-    // Counted quad by quad, in grid_triangles' split, so that a mesh without folds (the
-    // usual case) costs no allocation.
-    auto count_folds = [&] {
-        int n = 0;
-        for (int j = 0; j + 1 < H; ++j)
-            for (int i = 0; i + 1 < W; ++i) {
-                const int a = j * W + i, b = a + 1, c = a + W + 1, d = a + W;
-                n += twice_area({a, b, c}) < -fold;
-                n += twice_area({a, c, d}) < -fold;
-            }
-        return n;
-    };
-    out.folds_before = count_folds();
+    out.folds_before = folded_grid_triangles(W, H, R, warped);
     if (out.folds_before == 0) return out;
     const std::vector<Triangle> triangles = grid_triangles(W, H);
 
@@ -89,7 +77,7 @@ FoldRepair settle_folds(int W, int H, const Rect& R, std::vector<Vec2>& warped,
         }
         if (!any) break;
     }
-    out.folds_after = count_folds();
+    out.folds_after = folded_grid_triangles(W, H, R, warped);
     for (size_t k = 0; k < warped.size(); ++k) {
         const double d = (warped[k] - original[k]).norm();
         if (d > 0) {

@@ -17,6 +17,27 @@ std::vector<Triangle> grid_triangles(int W, int H) {
     return t;
 }
 
+double fold_threshold(int W, int H, const Rect& R) {
+    return 1e-9 * R.width() / (W - 1) * R.height() / (H - 1);
+}
+
+int folded_grid_triangles(int W, int H, const Rect& R, const std::vector<Vec2>& warped) {
+    if (W < 2 || H < 2 || warped.size() != static_cast<size_t>(W) * H) return 0;
+    const double fold = fold_threshold(W, H, R);
+    const auto folded = [&](int a, int b, int c) {
+        return cross(warped[b] - warped[a], warped[c] - warped[a]) < -fold;
+    };
+    int n = 0;
+    for (int j = 0; j + 1 < H; ++j)
+        for (int i = 0; i + 1 < W; ++i) {
+            // The same split as grid_triangles.
+            const int a = j * W + i, b = a + 1, c = a + W + 1, d = a + W;
+            n += folded(a, b, c);
+            n += folded(a, c, d);
+        }
+    return n;
+}
+
 WarpMesh::WarpMesh(int W, int H, const Rect& R, std::vector<Vec2> warped)
     : W_(W)
     , H_(H)
@@ -47,15 +68,7 @@ Polygon WarpMesh::outline() const {
 }
 
 int WarpMesh::flipped_triangles() const {
-    // Triangles squeezed to nothing (V_Δ → 0 clips to S) are not folds; only a reversed
-    // orientation beyond rounding is.
-    const double cell_area = R_.width() / (W_ - 1) * R_.height() / (H_ - 1);
-    int flipped = 0;
-    for (const Triangle& t : triangles_) {
-        const double a = cross(warped_[t[1]] - warped_[t[0]], warped_[t[2]] - warped_[t[0]]);
-        if (a < -1e-9 * cell_area) ++flipped;
-    }
-    return flipped;
+    return folded_grid_triangles(W_, H_, R_, warped_);
 }
 
 std::optional<Vec2> WarpMesh::forward(const Vec2& xy) const {

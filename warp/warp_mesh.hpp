@@ -18,6 +18,14 @@ using Triangle = std::array<int, 3>;
 // diagonal, counter-clockwise in the content frame.
 std::vector<Triangle> grid_triangles(int W, int H);
 
+// Twice the warped area below which a triangle of a W×H grid over R counts as folded:
+// triangles squeezed to nothing (V_Δ → 0 clips to S) are not folds, only a reversed
+// orientation beyond rounding is.
+double fold_threshold(int W, int H, const Rect& R);
+// The folded triangles of grid_triangles(W, H) for the warped points (row by row), counted
+// quad by quad without allocating.
+int folded_grid_triangles(int W, int H, const Rect& R, const std::vector<Vec2>& warped);
+
 class WarpMesh {
 public:
     WarpMesh() = default;
