@@ -35,9 +35,11 @@ bench-compositor: build
 	$(BUILD)/bench/render-bench --json
 	BUILD=$(BUILD) scripts/bench-compositor --json
 
-# The surface scanner on one core, and a camera frame's way to the layout engine.
+# The surface scanner and laser tracking on one core, a camera frame's way to the layout
+# engine, and to an injected laser pointer event in the compositor.
 bench-sensing: build
-	$(BUILD)/bench/sensing-bench tests/sensing/scenes/clutter.json --json
+	$(BUILD)/bench/sensing-bench tests/sensing/scenes/clutter.json --lasers tests/sensing/scenes/laser-two.json --json
+	BUILD=$(BUILD) scripts/bench-lasers --json
 
 # A 1920x1080 remote desktop in a bubble: latency from the VNC server to the repaint.
 bench-vnc: build

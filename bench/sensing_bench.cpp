@@ -1,8 +1,13 @@
-// sensing-bench SCENE.json [--json]: the surface scanner on 640x480 frames of a simulated
-// table on one core (frames a second, with and without the phase), and the sensing thread's
-// latency from a frame's arrival to its mask being collision geometry in the layout engine
-// (the consumer waits on the thread's eventfd as the compositor's event loop does).
+// sensing-bench SCENE.json [--lasers SCENE.json] [--json]: the surface scanner on 640x480
+// frames of a simulated table on one core (frames a second, with and without the phase), the
+// sensing thread's latency from a frame's arrival to its mask being collision geometry in the
+// layout engine (the consumer waits on the thread's eventfd as the compositor's event loop
+// does), and with --lasers, laser tracking per frame (finding the dots, and the tracker) on
+// that scene's frames. The latency to an injected pointer event is the compositor's:
+// scripts/bench-lasers measures it.
 #include "compositor/layout/layout_engine.hpp"
+#include "sensing/laser_detector.hpp"
+#include "sensing/laser_tracker.hpp"
 #include "sensing/sensing_thread.hpp"
 #include "sensing/surface_scanner.hpp"
 #include "sensing/tabletop_sim.hpp"
@@ -13,6 +18,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <poll.h>
 #include <string>
 #include <vector>
@@ -43,14 +49,46 @@ std::vector<double> scan_times(const sensing::SurfaceScanner& scanner, const cv:
     return ms;
 }
 
+struct TrackingTimes {
+    std::vector<double> find_ms, track_ms, total_ms;
+    size_t frames = 0, rows = 0;
+};
+
+// Every frame of the scene's first 4.5 s, rendered first: only finding and tracking is timed.
+TrackingTimes tracking_times(const sensing::SimScene& scene) {
+    const sensing::TabletopSimulator sim(scene);
+    std::vector<cv::Mat> frames;
+    for (int f = 0; f < int(4.5 * scene.fps); ++f)
+        frames.push_back(sim.render(f / scene.fps).camera);
+    TrackingTimes out;
+    for (int pass = 0; pass < 3; ++pass) {
+        sensing::LaserTracker tracker;
+        for (size_t f = 0; f < frames.size(); ++f) {
+            const auto t0 = Clock::now();
+            const auto dots = sensing::find_laser_dots(frames[f]);
+            const auto t1 = Clock::now();
+            const auto tracks = tracker.update(dots, double(f) / scene.fps);
+            const auto t2 = Clock::now();
+            out.find_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+            out.track_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+            out.total_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t0).count());
+            ++out.frames;
+            out.rows += tracks.size();
+        }
+    }
+    return out;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
-    std::string scene_path;
+    std::string scene_path, laser_scene_path;
     bool json = false;
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--json") == 0)
             json = true;
+        else if (std::strcmp(argv[i], "--lasers") == 0 && i + 1 < argc)
+            laser_scene_path = argv[++i];
         else
             scene_path = argv[i];
     }
@@ -102,7 +140,23 @@ int main(int argc, char** argv) {
                 update->scan_ms);
         }
     }
+    std::optional<TrackingTimes> tracking;
+    if (!laser_scene_path.empty()) {
+        const auto laser_scene = sensing::load_scene(laser_scene_path, error);
+        if (!laser_scene) {
+            std::fprintf(stderr, "sensing-bench: %s\n", error.c_str());
+            return 2;
+        }
+        tracking = tracking_times(*laser_scene);
+    }
     if (json) {
+        if (tracking)
+            std::printf("{\"tracking\":{\"frames\":%zu,\"rows\":%zu,\"find_median_ms\":%.3f,"
+                        "\"track_median_ms\":%.4f,\"total_median_ms\":%.3f,"
+                        "\"total_p95_ms\":%.3f}}\n",
+                        tracking->frames, tracking->rows, median(tracking->find_ms),
+                        median(tracking->track_ms), median(tracking->total_ms),
+                        p95(tracking->total_ms));
         std::printf("{\"frame\":[%d,%d],\"scan_median_ms\":%.3f,\"scan_fps\":%.1f,"
                     "\"scan_phase_median_ms\":%.3f,\"scan_phase_fps\":%.1f,"
                     "\"frame_to_layout_median_ms\":%.3f,\"frame_to_layout_p95_ms\":%.3f,"
@@ -120,6 +174,11 @@ int main(int argc, char** argv) {
                     "(scan %.2f, hand-off %.3f, geometry %.2f ms)\n",
                     median(latency), p95(latency), median(scan_in_thread), median(handoff),
                     median(geometry));
+        if (tracking)
+            std::printf("laser tracking, one core: %.3f ms a frame (finding the dots %.3f ms, the "
+                        "tracker %.4f ms), 95th percentile %.3f ms, over %zu frames\n",
+                        median(tracking->total_ms), median(tracking->find_ms),
+                        median(tracking->track_ms), p95(tracking->total_ms), tracking->frames);
     }
     return 0;
 }

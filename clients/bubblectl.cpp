@@ -147,6 +147,22 @@ void print_sensing(const json& s) {
                 s["last_scan_ms"].get<double>(), s["last_mask_age"].get<double>());
 }
 
+void print_lasers(const json& s) {
+    std::printf("lasers (%s seats): %llu events, %llu presses, latency median %.2f ms, 95th "
+                "percentile %.2f ms over %llu frames%s\n",
+                s["seats"].get<std::string>().c_str(), s["events"].get<unsigned long long>(),
+                s["presses"].get<unsigned long long>(), s["latency_ms"]["median"].get<double>(),
+                s["latency_ms"]["p95"].get<double>(),
+                s["latency_ms"]["samples"].get<unsigned long long>(),
+                s["playing"].get<bool>() ? ", playing a script" : "");
+    for (const auto& l : s["lasers"])
+        std::printf("  laser %d (%s track %d): %s at (%.1f, %.1f), button %s\n",
+                    l["laser"].get<int>(), l["source"].get<std::string>().c_str(),
+                    l["track"].get<int>(), l["present"].get<bool>() ? "on the table" : "gone",
+                    l["x"].get<double>(), l["y"].get<double>(),
+                    l["button"].get<bool>() ? "held" : "up");
+}
+
 void print_vnc(const json& b) {
     std::printf("bubble-vnc started for %s\n", b["vnc"].get<std::string>().c_str());
 }
@@ -263,6 +279,18 @@ const std::vector<Command>& commands() {
         operation("sensing status", "sensing status",
                   "the camera, its frame rate and the age of the newest obstacle mask", {}, {},
                   print_sensing),
+        operation("laser status", "laser status",
+                  "every laser pointer: where it points, its button, and the latency from a "
+                  "camera frame to its pointer event",
+                  {}, {}, print_lasers),
+        operation("laser play", "laser play FILE.csv",
+                  "inject a scripted laser path (rows t_ms,laser,x,y,button) through the lasers' "
+                  "pointer devices, the camera bypassed",
+                  {{"path", 'P'}}, {},
+                  [](const json& b) {
+                      std::printf("playing %llu rows over %.0f ms\n",
+                                  b["rows"].get<unsigned long long>(), b["ms"].get<double>());
+                  }),
         operation("raise", "raise ID", "to the front", {{"id", 'i'}}),
         operation("lower", "lower ID", "to the back", {{"id", 'i'}}),
         operation("mesh", "mesh ID",

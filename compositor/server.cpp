@@ -5,6 +5,7 @@
 
 #include "bubble/light.hpp"
 #include "control/control_server.hpp"
+#include "input/laser_pointers.hpp"
 #include "input/seat.hpp"
 #include "output/output.hpp"
 #include "shell/layer_shell.hpp"
@@ -33,6 +34,7 @@ Server::~Server() {
     wl_display_destroy_clients(display);
     save_timer_.reset();
     sensing.reset();
+    lasers.reset();
     table_layout.reset();
     control.reset();
     xwayland.reset();
@@ -145,6 +147,7 @@ bool Server::start(std::string& error) {
                                                    WLR_SERVER_DECORATION_MANAGER_MODE_SERVER);
 
     seat = std::make_unique<Seat>(*this);
+    lasers = std::make_unique<LaserPointers>(*this);
     xdg_shell = std::make_unique<XdgShell>(*this);
     layer_shell = std::make_unique<LayerShell>(*this);
     control = std::make_unique<ControlServer>(*this);
@@ -339,6 +342,7 @@ void Server::reload_config() {
     seat->apply_keyboard_config();
     if (table_layout) table_layout->configure();
     if (sensing) sensing->configure(config.sensing);
+    lasers->configure();
     damage_whole();
     wlr_log(WLR_INFO, "configuration reloaded; %zu bubbles kept", bubbles_.size());
 }

@@ -31,6 +31,7 @@ class ControlServer;
 class TableLayout;
 class SensingFeed;
 class Light;
+class LaserPointers;
 
 class Server {
 public:
@@ -127,6 +128,8 @@ public:
     // The rigid-body layout of the bubbles on the table.
     std::unique_ptr<TableLayout> table_layout;
     std::unique_ptr<SensingFeed> sensing;
+    // Laser pointers as pointer devices, from the camera's tracks or a script.
+    std::unique_ptr<LaserPointers> lasers;
     // Every bubble operation; the control protocol and the user interfaces call these.
     Operations operations{*this};
 

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace bubbles::sensing {
@@ -259,6 +260,50 @@ cv::Mat to_table(const Calibration& c, const cv::Mat& camera_picture) {
     }
     cv::warpPerspective(camera_picture, out, cv::Mat(c.camera_to_table), c.table, cv::INTER_LINEAR,
                         cv::BORDER_REPLICATE);
+    return out;
+}
+
+namespace {
+
+// The per-pixel map at a table point, bilinear; nullopt off the map.
+std::optional<cv::Point2d> camera_point_of(const cv::Mat2f& map, const cv::Point2d& t) {
+    const int x0 = int(std::floor(t.x)), y0 = int(std::floor(t.y));
+    if (x0 < 0 || y0 < 0 || x0 + 1 >= map.cols || y0 + 1 >= map.rows) return std::nullopt;
+    const double fx = t.x - x0, fy = t.y - y0;
+    const auto at = [&](int y, int x) { return cv::Point2d(map(y, x)[0], map(y, x)[1]); };
+    return (1 - fy) * ((1 - fx) * at(y0, x0) + fx * at(y0, x0 + 1)) +
+           fy * ((1 - fx) * at(y0 + 1, x0) + fx * at(y0 + 1, x0 + 1));
+}
+
+} // namespace
+
+std::vector<cv::Point2d> map_to_table(const Calibration& c,
+                                      const std::vector<cv::Point2d>& camera_points) {
+    std::vector<cv::Point2d> out;
+    if (camera_points.empty()) return out;
+    cv::perspectiveTransform(camera_points, out, cv::Mat(c.camera_to_table));
+    if (c.table_to_camera.empty()) return out;
+    // Newton steps on map(t) = camera point, the Jacobian by central differences: the map is
+    // smooth (it is the homography plus a smoothed departure), so a few steps settle.
+    for (size_t i = 0; i < out.size(); ++i) {
+        cv::Point2d t = out[i];
+        for (int step = 0; step < 6; ++step) {
+            const auto m = camera_point_of(c.table_to_camera, t);
+            const auto mx0 = camera_point_of(c.table_to_camera, t - cv::Point2d(0.5, 0));
+            const auto mx1 = camera_point_of(c.table_to_camera, t + cv::Point2d(0.5, 0));
+            const auto my0 = camera_point_of(c.table_to_camera, t - cv::Point2d(0, 0.5));
+            const auto my1 = camera_point_of(c.table_to_camera, t + cv::Point2d(0, 0.5));
+            if (!m || !mx0 || !mx1 || !my0 || !my1) break;
+            const cv::Point2d dx = *mx1 - *mx0, dy = *my1 - *my0;
+            const double det = dx.x * dy.y - dy.x * dx.y;
+            if (std::abs(det) < 1e-9) break;
+            const cv::Point2d r = camera_points[i] - *m;
+            const cv::Point2d d((dy.y * r.x - dy.x * r.y) / det, (-dx.y * r.x + dx.x * r.y) / det);
+            t += d;
+            if (d.x * d.x + d.y * d.y < 1e-6) break;
+        }
+        out[i] = t;
+    }
     return out;
 }
 

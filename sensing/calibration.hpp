@@ -43,4 +43,9 @@ std::optional<Calibration> load_calibration(const std::string& path, std::string
 // (through the per-pixel map when there is one).
 cv::Mat to_table(const Calibration& c, const cv::Mat& camera_picture);
 
+// Camera points (laser dots) in table coordinates: through the homography, then, where there
+// is a per-pixel map, refined until the map takes them back onto the camera point.
+std::vector<cv::Point2d> map_to_table(const Calibration& c,
+                                      const std::vector<cv::Point2d>& camera_points);
+
 } // namespace bubbles::sensing

@@ -77,14 +77,15 @@ private:
 class CaptureSource : public FrameSource {
 public:
     CaptureSource(std::string spec, std::unique_ptr<cv::VideoCapture> capture, bool is_file,
-                  bool realtime)
+                  bool realtime, double rate)
         : spec_(std::move(spec))
         , capture_(std::move(capture))
         , is_file_(is_file)
         , realtime_(realtime) {
         const double fps = capture_->get(cv::CAP_PROP_FPS);
-        fps_ = fps > 0 && fps < 1000 ? fps : 30;
+        fps_ = rate > 0 ? rate : fps > 0 && fps < 1000 ? fps : 30;
     }
+    bool finite() const override { return is_file_; }
     std::optional<Frame> next(std::string& error) override {
         if (is_file_) pace(realtime_, start_, double(count_) / fps_);
         cv::Mat image;
@@ -100,8 +101,9 @@ public:
                 is_file_ ? spec_ + ": the file has ended" : spec_ + ": the camera gives no frames";
             return std::nullopt;
         }
+        const double time = is_file_ ? double(count_) / fps_ : seconds_since(start_);
         ++count_;
-        return Frame{image, seconds_since(start_), std::nullopt};
+        return Frame{image, time, std::nullopt};
     }
     std::string name() const override { return spec_; }
 
@@ -117,7 +119,8 @@ private:
 } // namespace
 
 std::unique_ptr<FrameSource> open_frame_source(const std::string& spec, bool realtime,
-                                               std::string& error, ProjectedImage projected) {
+                                               std::string& error, ProjectedImage projected,
+                                               double rate) {
     if (spec.rfind("sim:", 0) == 0) {
         const std::string path = spec.substr(4);
         auto scene = load_scene(path, error);
@@ -129,6 +132,8 @@ std::unique_ptr<FrameSource> open_frame_source(const std::string& spec, bool rea
         spec.rfind("/dev/video", 0) == 0 ||
         (!spec.empty() && spec.find_first_not_of("0123456789") == std::string::npos);
     const bool sequence = spec.find('%') != std::string::npos;
+    // An image sequence has no rate of its own (OpenCV says 25 for any): 30 unless given.
+    if (sequence && rate <= 0) rate = 30;
     std::error_code ec;
     if (!device && !sequence && !std::filesystem::exists(spec, ec)) {
         error = spec + ": no such file or device";
@@ -147,7 +152,7 @@ std::unique_ptr<FrameSource> open_frame_source(const std::string& spec, bool rea
             error = spec + ": not an image, a video or a camera that opens";
             return nullptr;
         }
-        return std::make_unique<CaptureSource>(spec, std::move(capture), !device, realtime);
+        return std::make_unique<CaptureSource>(spec, std::move(capture), !device, realtime, rate);
     } catch (const cv::Exception& e) {
         error = spec + ": " + e.what();
         return nullptr;

@@ -26,6 +26,8 @@ public:
     // source has ended or failed (a device gone, a file at its end).
     virtual std::optional<Frame> next(std::string& error) = 0;
     virtual std::string name() const = 0;
+    // A file (a video, an image sequence) plays once: its end is final, not a fault.
+    virtual bool finite() const { return false; }
 };
 
 // What the projector shows now (the compositor's output with the stripes in it, for the
@@ -34,8 +36,12 @@ using ProjectedImage = std::function<cv::Mat()>;
 
 // "sim:SCENE.json", "/dev/videoN" (or a device number), a video file, an image sequence
 // ("frame_%04d.png") or an image file; null with a one-line error when it cannot be opened.
-// realtime paces files and the simulator at their frame rate, as a camera would be.
+// realtime paces files and the simulator at their frame rate, as a camera would be; rate,
+// when above 0, is the frame rate of video files and image sequences (30 when a file does
+// not say). Frames of files and the simulator are timed by their rate, a camera's by the
+// clock.
 std::unique_ptr<FrameSource> open_frame_source(const std::string& spec, bool realtime,
-                                               std::string& error, ProjectedImage projected = {});
+                                               std::string& error, ProjectedImage projected = {},
+                                               double rate = 0);
 
 } // namespace bubbles::sensing

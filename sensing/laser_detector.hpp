@@ -1,8 +1,9 @@
-// Laser dots in a camera picture (the pointers people steer bubbles with): small spots far
-// redder than anything the projector shows. This needs a camera exposure that keeps the
-// projector's white below saturation, so that a dot's core saturates red while green and
-// blue stay well below. Their centres, in camera pixels, for the sensing thread to map onto
-// the table and queue.
+// Laser dots in a camera picture (the pointers people steer bubbles with). The camera's
+// exposure is set so that the projector's brightest white stays below saturation: then a
+// laser's core, far brighter than anything projected, is the only thing that saturates, and a
+// saturated red widget on the table is no dot. What colour a dot is (a red or a green
+// laser, or a dual pointer's second colour) is read from the halo around the core, where the
+// sensor is not saturated. Their centres, in camera pixels, for the tracker.
 #pragma once
 
 #include "warp/geometry.hpp"
@@ -14,15 +15,17 @@
 namespace bubbles::sensing {
 
 struct LaserParams {
-    int min_red = 200;     // the red channel at a dot's core, 8-bit
-    int min_excess = 50;   // red above the larger of green and blue there
-    double min_area = 3;   // pixels of core, so that sensor noise is no dot
-    double max_area = 400; // a red object is no dot
+    int saturation = 250;  // 8-bit level at which a channel counts as saturated
+    double min_area = 3;   // saturated pixels of core, so that a hot pixel is no dot
+    double max_area = 400; // a saturated patch this large is a reflection, not a dot
 };
 
+enum class LaserColour { red, green };
+
 struct LaserDot {
-    warp::Vec2 at{0, 0}; // centre, weighted by how red each pixel is
-    double area = 0;     // pixels of core
+    warp::Vec2 at{0, 0}; // centre, weighted by brightness above the surrounding level
+    double area = 0;     // saturated pixels of core
+    LaserColour colour = LaserColour::red;
 };
 
 // The dots of a BGR picture (a grey one has none).

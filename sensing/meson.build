@@ -3,9 +3,11 @@
 opencv_dep = dependency('opencv4', include_type : 'system')
 
 sensing_lib = static_library('bubbles-sensing',
+  'assignment.cpp',
   'calibration.cpp',
   'frame_source.cpp',
   'laser_detector.cpp',
+  'laser_tracker.cpp',
   'obstacle_mask.cpp',
   'sensing_thread.cpp',
   'surface_scanner.cpp',

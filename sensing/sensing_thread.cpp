@@ -19,7 +19,8 @@ SensingThread::SensingThread(SensingConfig config, Report report, ProjectedImage
     : config_(std::move(config))
     , report_(std::move(report))
     , projected_(std::move(projected))
-    , scanner_(config_.scan) {
+    , scanner_(config_.scan)
+    , tracker_(config_.tracking) {
     notify_fd_ = eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
     if (notify_fd_ < 0) throw std::runtime_error("cannot make an eventfd");
     status_.source = config_.source;
@@ -77,7 +78,8 @@ void SensingThread::run() {
     bool recovery_due = false;
     double retry = config_.first_retry;
     uint64_t frames = 0;
-    const auto trouble = [&](const std::string& why) {
+    bool had_tracks = false;
+    const auto trouble = [&](const std::string& why, bool final = false) {
         {
             std::lock_guard lock(mutex_);
             status_.running = false;
@@ -85,7 +87,7 @@ void SensingThread::run() {
             status_.fps = 0;
         }
         if (why != reported) {
-            if (report_) report_("sensing: " + why + "; trying again");
+            if (report_) report_("sensing: " + why + (final ? "" : "; trying again"));
             reported = why;
             recovery_due = true;
         }
@@ -93,7 +95,8 @@ void SensingThread::run() {
     while (!stopping_) {
         std::string error;
         if (!source) {
-            source = open_frame_source(config_.source, config_.realtime, error, projected_);
+            source = open_frame_source(config_.source, config_.realtime, error, projected_,
+                                       config_.rate);
             if (!source) {
                 trouble(error);
                 if (!wait_unless_stopped(retry)) break;
@@ -102,6 +105,13 @@ void SensingThread::run() {
             }
         }
         std::optional<Frame> frame = source->next(error);
+        if (!frame && source->finite()) {
+            // A file plays once: its end is said once, and it is not opened again.
+            trouble(error, true);
+            while (wait_unless_stopped(1)) {
+            }
+            break;
+        }
         if (!frame) {
             source.reset();
             trouble(error);
@@ -119,9 +129,45 @@ void SensingThread::run() {
             recovery_due = false;
         }
         retry = config_.first_retry;
+        // The lasers first: a pointer's latency is what a person feels, and finding and
+        // tracking dots takes a fraction of what a scan does.
+        if (config_.find_lasers) {
+            const auto started = steady::now();
+            std::vector<LaserDot> dots = find_laser_dots(frame->image, config_.lasers);
+            if (config_.calibration && !dots.empty()) {
+                std::vector<cv::Point2d> points, mapped;
+                for (const LaserDot& d : dots) points.emplace_back(d.at.x(), d.at.y());
+                mapped = map_to_table(*config_.calibration, points);
+                for (size_t i = 0; i < dots.size(); ++i) dots[i].at = {mapped[i].x, mapped[i].y};
+            }
+            std::vector<LaserTrack> tracks = tracker_.update(dots, frame->time);
+            // The frame after the last track went is a sample too: it says they are gone.
+            const bool had = had_tracks;
+            had_tracks = !tracks.empty();
+            if (!dots.empty() || !tracks.empty() || had) {
+                LaserSample laser{frames + 1, frame->time, arrived, {}, std::move(tracks), {}, 0};
+                for (const LaserDot& d : dots) laser.dots.push_back(d.at);
+                laser.picture =
+                    config_.calibration ? config_.calibration->table : frame->image.size();
+                laser.tracking_ms =
+                    std::chrono::duration<double, std::milli>(steady::now() - started).count();
+                {
+                    std::lock_guard lock(mutex_);
+                    lasers_.push_back(std::move(laser));
+                    ++status_.laser_samples;
+                    if (lasers_.size() > max_queued_lasers) {
+                        lasers_.pop_front();
+                        ++status_.laser_samples_dropped;
+                    }
+                }
+                const uint64_t one = 1;
+                (void)!write(notify_fd_, &one, sizeof one);
+            }
+        }
         MaskUpdate update;
-        update.mask = scanner_.scan(
-            config_.calibration ? to_table(*config_.calibration, frame->image) : frame->image);
+        if (config_.scan_surface)
+            update.mask = scanner_.scan(
+                config_.calibration ? to_table(*config_.calibration, frame->image) : frame->image);
         update.frame = ++frames;
         update.frame_time = frame->time;
         update.arrived = arrived;
@@ -143,38 +189,13 @@ void SensingThread::run() {
                 fps_window_start_ = now;
                 fps_window_frames_ = 0;
             }
-            published_ = now;
-            newest_ = std::move(update);
-        }
-        const uint64_t one = 1;
-        (void)!write(notify_fd_, &one, sizeof one);
-        // The laser dots after the mask is out, so that looking for them adds nothing to the
-        // mask's way to the layout engine; their sample follows behind the same eventfd.
-        std::optional<LaserSample> laser;
-        if (config_.find_lasers) {
-            const std::vector<LaserDot> dots = find_laser_dots(frame->image, config_.lasers);
-            if (!dots.empty()) {
-                laser = LaserSample{frames, frame->time, arrived, {}};
-                std::vector<cv::Point2d> points, mapped;
-                for (const LaserDot& d : dots) points.emplace_back(d.at.x(), d.at.y());
-                if (config_.calibration)
-                    cv::perspectiveTransform(points, mapped,
-                                             cv::Mat(config_.calibration->camera_to_table));
-                else
-                    mapped = points;
-                for (const auto& p : mapped) laser->dots.push_back({p.x, p.y});
+            if (config_.scan_surface) {
+                published_ = now;
+                newest_ = std::move(update);
             }
         }
-        if (laser) {
-            {
-                std::lock_guard lock(mutex_);
-                lasers_.push_back(std::move(*laser));
-                ++status_.laser_samples;
-                if (lasers_.size() > max_queued_lasers) {
-                    lasers_.pop_front();
-                    ++status_.laser_samples_dropped;
-                }
-            }
+        if (config_.scan_surface) {
+            const uint64_t one = 1;
             (void)!write(notify_fd_, &one, sizeof one);
         }
     }

@@ -8,6 +8,7 @@
 #include "sensing/calibration.hpp"
 #include "sensing/frame_source.hpp"
 #include "sensing/laser_detector.hpp"
+#include "sensing/laser_tracker.hpp"
 #include "sensing/surface_scanner.hpp"
 
 #include <atomic>
@@ -27,10 +28,13 @@ struct SensingConfig {
     // Frames are warped to the table before the scan; without one the camera's picture is
     // taken as the table.
     std::optional<Calibration> calibration;
-    bool realtime = true;                     // files and the simulator paced at their frame rate
+    bool realtime = true; // files and the simulator paced at their frame rate
+    double rate = 0; // frames a second of video files and image sequences (0: the file's, or 30)
     double first_retry = 0.5, last_retry = 5; // seconds
     bool find_lasers = true;
     LaserParams lasers;
+    TrackerParams tracking;
+    bool scan_surface = true; // off: the camera serves the lasers alone, and no mask comes
 };
 
 struct MaskUpdate {
@@ -41,12 +45,17 @@ struct MaskUpdate {
     double scan_ms = 0;
 };
 
-// The laser dots of one frame, in table coordinates (the camera's, without a calibration).
+// The laser dots of one frame and the tracks after it, in table coordinates (the camera's,
+// without a calibration). A frame gives a sample when it has a dot or a live track, and so
+// does the first frame after the last track went.
 struct LaserSample {
     uint64_t frame = 0;
     double frame_time = 0;
     std::chrono::steady_clock::time_point arrived;
     std::vector<warp::Vec2> dots;
+    std::vector<LaserTrack> tracks;
+    cv::Size picture;       // the size of the picture the coordinates are in
+    double tracking_ms = 0; // finding the dots and tracking them
 };
 
 struct SensingStatus {
@@ -92,6 +101,7 @@ private:
     Report report_;
     ProjectedImage projected_;
     SurfaceScanner scanner_;
+    LaserTracker tracker_;
     int notify_fd_ = -1;
     std::atomic<bool> stopping_{false};
     std::atomic<bool> frame_requested_{false};

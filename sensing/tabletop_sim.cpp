@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -38,6 +39,46 @@ public:
             return fallback;
         }
         return {v[0].get<double>(), v[1].get<double>()};
+    }
+    // [x, y, width, height] with a positive size: the corner and the size.
+    std::optional<std::pair<warp::Vec2, warp::Vec2>> box(const json& b, const std::string& where) {
+        if (!b.is_array() || b.size() != 4 || !b[0].is_number() || !b[1].is_number() ||
+            !b[2].is_number() || !b[3].is_number() || b[2].get<double>() <= 0 ||
+            b[3].get<double>() <= 0) {
+            fail(where + " must be [x, y, width, height] with a positive size");
+            return std::nullopt;
+        }
+        return std::pair{warp::Vec2(b[0].get<double>(), b[1].get<double>()),
+                         warp::Vec2(b[2].get<double>(), b[3].get<double>())};
+    }
+    // [[t, x, y], ...] with t rising; empty on any fault.
+    std::vector<std::pair<double, warp::Vec2>> timed_points(const json& v,
+                                                            const std::string& where) {
+        std::vector<std::pair<double, warp::Vec2>> out;
+        if (!v.is_array()) return out;
+        for (const json& p : v) {
+            if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
+                !p[2].is_number() || (!out.empty() && p[0].get<double>() <= out.back().first)) {
+                fail(where + " must be [[t, x, y], ...] in time order");
+                return {};
+            }
+            out.push_back({p[0].get<double>(), {p[1].get<double>(), p[2].get<double>()}});
+        }
+        return out;
+    }
+    // [[from, to], ...] seconds, each from < to.
+    std::vector<std::pair<double, double>> spans(const json& v, const std::string& where) {
+        std::vector<std::pair<double, double>> out;
+        for (const json& p : v.is_array() ? v : json::array()) {
+            if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number() ||
+                p[0].get<double>() >= p[1].get<double>()) {
+                fail(where + " must be [[from, to], ...] seconds with from < to");
+                return {};
+            }
+            out.push_back({p[0].get<double>(), p[1].get<double>()});
+        }
+        if (!v.is_array()) fail(where + " must be [[from, to], ...] seconds with from < to");
+        return out;
     }
     void fail(std::string message) {
         if (error.empty()) error = std::move(message);
@@ -88,6 +129,25 @@ cv::Mat1b footprint(const SimObject& o, const warp::Vec2& offset, cv::Size size)
 
 bool present(double appears, double vanishes, double t) {
     return t >= appears && t < vanishes;
+}
+
+const std::pair<double, double>* span_at(const std::vector<std::pair<double, double>>& spans,
+                                         double t) {
+    for (const auto& s : spans)
+        if (t >= s.first && t < s.second) return &s;
+    return nullptr;
+}
+
+warp::Vec2 laser_position(const SimLaser& l, double t) {
+    if (l.path.empty()) return l.at + l.velocity * (t - l.appears);
+    if (t <= l.path.front().first) return l.path.front().second;
+    for (size_t i = 1; i < l.path.size(); ++i)
+        if (t < l.path[i].first) {
+            const auto& [t0, p0] = l.path[i - 1];
+            const auto& [t1, p1] = l.path[i];
+            return p0 + (p1 - p0) * ((t - t0) / (t1 - t0));
+        }
+    return l.path.back().second;
 }
 
 } // namespace
@@ -156,16 +216,10 @@ std::optional<SimScene> parse_scene(const std::string& text, std::string& error)
             SimObject obj;
             obj.name = o.value("name", where);
             if (o.contains("box")) {
-                const json& b = o["box"];
-                if (!b.is_array() || b.size() != 4 || !b[0].is_number() || !b[1].is_number() ||
-                    !b[2].is_number() || !b[3].is_number() || b[2].get<double>() <= 0 ||
-                    b[3].get<double>() <= 0) {
-                    r.fail(where + ".box must be [x, y, width, height] with a positive size");
-                    continue;
-                }
+                const auto box = r.box(o["box"], where + ".box");
+                if (!box) continue;
                 obj.shape = SimObject::Shape::box;
-                obj.points = {{b[0].get<double>(), b[1].get<double>()},
-                              {b[2].get<double>(), b[3].get<double>()}};
+                obj.points = {box->first, box->second};
             } else if (o.contains("disc")) {
                 const json& d = o["disc"];
                 if (!d.is_array() || d.size() != 3 || !d[0].is_number() || !d[1].is_number() ||
@@ -200,6 +254,7 @@ std::optional<SimScene> parse_scene(const std::string& text, std::string& error)
         }
     }
     if (doc.contains("lasers")) {
+        if (!doc["lasers"].is_array()) r.fail("scene.lasers must be an array");
         int i = 0;
         for (const json& l : doc["lasers"].is_array() ? doc["lasers"] : json::array()) {
             const std::string where = "scene.lasers[" + std::to_string(i++) + "]";
@@ -208,7 +263,47 @@ std::optional<SimScene> parse_scene(const std::string& text, std::string& error)
             laser.velocity = r.pair(l, "velocity", {0, 0}, where);
             laser.appears = r.number(l, "appears", 0, where, 0, 1e9);
             laser.vanishes = r.number(l, "vanishes", 1e300, where, 0, 1e300);
-            s.lasers.push_back(laser);
+            if (l.contains("path")) {
+                laser.path = r.timed_points(l["path"], where + ".path");
+                if (laser.path.empty())
+                    r.fail(where + ".path must be [[t, x, y], ...] in time order");
+            }
+            if (l.contains("trigger")) {
+                if (l["trigger"] == "blink")
+                    laser.trigger = SimLaser::Trigger::blink;
+                else if (l["trigger"] == "colour")
+                    laser.trigger = SimLaser::Trigger::colour;
+                else
+                    r.fail(where + ".trigger must be \"blink\" or \"colour\"");
+            }
+            laser.blink_off = int(r.number(l, "blink_off", 3, where, 1, 100));
+            laser.blink_on = int(r.number(l, "blink_on", 3, where, 1, 100));
+            if (l.contains("presses")) laser.presses = r.spans(l["presses"], where + ".presses");
+            if (l.contains("dropouts"))
+                laser.dropouts = r.spans(l["dropouts"], where + ".dropouts");
+            s.lasers.push_back(std::move(laser));
+        }
+    }
+    if (doc.contains("content")) {
+        if (!doc["content"].is_array()) r.fail("scene.content must be an array");
+        int i = 0;
+        for (const json& c : doc["content"].is_array() ? doc["content"] : json::array()) {
+            const std::string where = "scene.content[" + std::to_string(i++) + "]";
+            const auto box = r.box(c.contains("box") ? c["box"] : json(), where + ".box");
+            if (!box) continue;
+            SimContent content;
+            content.corner = box->first;
+            content.size = box->second;
+            if (c.contains("colour")) {
+                const json& k = c["colour"];
+                bool ok = k.is_array() && k.size() == 3;
+                for (size_t ch = 0; ok && ch < 3; ++ch) {
+                    ok = k[ch].is_number() && k[ch].get<double>() >= 0 && k[ch].get<double>() <= 1;
+                    if (ok) content.colour[int(ch)] = k[ch].get<float>();
+                }
+                if (!ok) r.fail(where + ".colour must be [r, g, b], each from 0 to 1");
+            }
+            s.content.push_back(content);
         }
     }
     if (!r.error.empty()) {
@@ -261,6 +356,27 @@ cv::Mat1b TabletopSimulator::stripes() const {
     return out;
 }
 
+std::vector<SimPointer> TabletopSimulator::pointers_at(double t) const {
+    std::vector<SimPointer> out;
+    for (size_t i = 0; i < scene_.lasers.size(); ++i) {
+        const SimLaser& l = scene_.lasers[i];
+        if (!present(l.appears, l.vanishes, t)) continue;
+        SimPointer p;
+        p.laser = int(i);
+        p.at = laser_position(l, t);
+        const auto* press = span_at(l.presses, t);
+        p.button = press != nullptr;
+        p.visible = span_at(l.dropouts, t) == nullptr;
+        if (press && l.trigger == SimLaser::Trigger::blink) {
+            // The pointer's own rhythm, in frames from the press: off first, then on.
+            const long n = std::lround((t - press->first) * scene_.fps);
+            if (n % (l.blink_off + l.blink_on) < l.blink_off) p.visible = false;
+        }
+        out.push_back(p);
+    }
+    return out;
+}
+
 SimFrame TabletopSimulator::render(double t, const cv::Mat& projected) const {
     const cv::Size table(scene_.table_width, scene_.table_height);
     cv::Mat1f light_source;
@@ -276,8 +392,16 @@ SimFrame TabletopSimulator::render(double t, const cv::Mat& projected) const {
         cv::resize(grey, resized, table, 0, 0, cv::INTER_AREA);
         resized.convertTo(light_source, CV_32F, 1.0 / 255);
     }
-    // The surface: height and albedo of the topmost object at each table pixel.
-    cv::Mat1f height(table, 0.f), albedo(table, float(scene_.table_albedo));
+    // The surface: height and albedo of the topmost object at each table pixel. The frame's
+    // big images live in scratch_ from one frame to the next: fresh ones every frame cost
+    // more in page faults than the rendering itself.
+    Scratch& k = scratch_;
+    k.height.create(table);
+    k.height.setTo(0.f);
+    k.albedo.create(table);
+    k.albedo.setTo(float(scene_.table_albedo));
+    cv::Mat1f &height = k.height, &albedo = k.albedo;
+    bool raised_any = false;
     cv::Mat1b truth(table, uchar(0)), shadow(table, uchar(0));
     std::vector<size_t> order;
     for (size_t i = 0; i < scene_.objects.size(); ++i)
@@ -289,8 +413,9 @@ SimFrame TabletopSimulator::render(double t, const cv::Mat& projected) const {
         const SimObject& o = scene_.objects[i];
         const warp::Vec2 offset = o.velocity * (t - o.appears);
         const cv::Mat1b mask = footprint(o, offset, table);
-        cv::Mat1f raised = roughness_[i] + float(o.height);
-        raised.copyTo(height, mask);
+        cv::add(roughness_[i], cv::Scalar(o.height), k.raised);
+        k.raised.copyTo(height, mask);
+        raised_any = raised_any || o.height > 0 || o.unevenness > 0;
         albedo.setTo(float(o.albedo), mask);
         if (o.obstacle) truth |= mask;
         if (o.height > 0) {
@@ -306,54 +431,94 @@ SimFrame TabletopSimulator::render(double t, const cv::Mat& projected) const {
     truth |= shadow;
     // The light each surface point takes: what the projector meant for a point displaced by
     // the height along the parallax direction.
-    cv::Mat1f map_x(table), map_y(table);
-    for (int y = 0; y < table.height; ++y)
-        for (int x = 0; x < table.width; ++x) {
-            map_x(y, x) = float(x - scene_.parallax.x() * double(height(y, x)));
-            map_y(y, x) = float(y - scene_.parallax.y() * double(height(y, x)));
-        }
     cv::Mat1f light;
-    cv::remap(light_source, light, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_REFLECT);
-    cv::Mat1f seen(table);
-    for (int y = 0; y < table.height; ++y)
+    if (raised_any) {
+        k.map_x.create(table);
+        k.map_y.create(table);
+        for (int y = 0; y < table.height; ++y)
+            for (int x = 0; x < table.width; ++x) {
+                k.map_x(y, x) = float(x - scene_.parallax.x() * double(height(y, x)));
+                k.map_y(y, x) = float(y - scene_.parallax.y() * double(height(y, x)));
+            }
+        cv::remap(light_source, k.light, k.map_x, k.map_y, cv::INTER_LINEAR, cv::BORDER_REFLECT);
+        light = k.light;
+    } else if (!scene_.content.empty() && !scene_.projected_only) {
+        light_source.copyTo(k.light); // the content is drawn into it
+        light = k.light;
+    } else {
+        light = light_source; // a flat table takes the light as it is meant
+    }
+    // Projected content tints the light it falls in (in table coordinates, like the light).
+    const bool tinted = !scene_.content.empty();
+    if (tinted) {
+        k.tint.create(table);
+        k.tint.setTo(cv::Vec3f(1, 1, 1));
+    }
+    cv::Mat3f& tint = k.tint;
+    for (const SimContent& c : scene_.content) {
+        const cv::Rect box =
+            cv::Rect(int(std::lround(c.corner.x())), int(std::lround(c.corner.y())),
+                     int(std::lround(c.size.x())), int(std::lround(c.size.y()))) &
+            cv::Rect(0, 0, table.width, table.height);
+        // BGR, as the camera's picture.
+        tint(box).setTo(cv::Vec3f(c.colour[2], c.colour[1], c.colour[0]));
+        if (!scene_.projected_only) light(box).setTo(1.f);
+    }
+    k.seen.create(table);
+    const float amb = float(scene_.ambient);
+    for (int y = 0; y < table.height; ++y) {
+        cv::Vec3f* row = k.seen.ptr<cv::Vec3f>(y);
+        const cv::Vec3f* tint_row = tinted ? tint.ptr<cv::Vec3f>(y) : nullptr;
         for (int x = 0; x < table.width; ++x) {
             const float direct = shadow(y, x) ? 0.f : light(y, x);
-            seen(y, x) =
-                albedo(y, x) * float(scene_.ambient + (1 - scene_.ambient) * double(direct));
+            const float a = albedo(y, x);
+            if (tint_row) {
+                const cv::Vec3f& c = tint_row[x];
+                row[x] = cv::Vec3f(a * (amb + (1 - amb) * direct * c[0]),
+                                   a * (amb + (1 - amb) * direct * c[1]),
+                                   a * (amb + (1 - amb) * direct * c[2]));
+            } else {
+                const float v = a * (amb + (1 - amb) * direct);
+                row[x] = cv::Vec3f(v, v, v);
+            }
         }
+    }
     // The camera: its homography, its lens, its sensor.
-    cv::Mat1f through;
-    cv::warpPerspective(seen, through, cv::Mat(scene_.table_to_camera),
-                        cv::Size(scene_.camera_width, scene_.camera_height), cv::INTER_LINEAR,
-                        cv::BORDER_CONSTANT, 0);
-    if (scene_.blur > 0) cv::GaussianBlur(through, through, cv::Size(), scene_.blur);
-    cv::Mat1f grey = through * float(255 * scene_.gain);
-    cv::Mat3f colour;
-    cv::merge(std::vector<cv::Mat1f>{grey, grey, grey}, colour);
+    const cv::Size camera(scene_.camera_width, scene_.camera_height);
+    const bool straight = scene_.table_to_camera == cv::Matx33d::eye() && camera == table;
+    if (!straight)
+        cv::warpPerspective(k.seen, k.through, cv::Mat(scene_.table_to_camera), camera,
+                            cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
+    cv::Mat3f& through = straight ? k.seen : k.through;
+    if (scene_.blur > 0) cv::GaussianBlur(through, k.blurred, cv::Size(), scene_.blur);
+    (scene_.blur > 0 ? k.blurred : through).convertTo(k.colour, CV_32FC3, 255 * scene_.gain);
+    cv::Mat3f& colour = k.colour;
     SimFrame frame;
     frame.time = t;
-    for (const SimLaser& l : scene_.lasers) {
-        if (!present(l.appears, l.vanishes, t)) continue;
-        const warp::Vec2 at = l.at + l.velocity * (t - l.appears);
+    frame.pointers = pointers_at(t);
+    for (const SimPointer& p : frame.pointers) {
+        if (!p.visible) continue;
+        const SimLaser& l = scene_.lasers[size_t(p.laser)];
+        const bool green = p.button && l.trigger == SimLaser::Trigger::colour;
+        const warp::Vec2 at = p.at;
         frame.lasers.push_back(at);
-        const cv::Vec3d p = scene_.table_to_camera * cv::Vec3d(at.x(), at.y(), 1);
-        const cv::Point2d c(p[0] / p[2], p[1] / p[2]);
-        // A laser dot: a small bright red spot, its core saturating the sensor.
+        const cv::Vec3d h = scene_.table_to_camera * cv::Vec3d(at.x(), at.y(), 1);
+        const cv::Point2d c(h[0] / h[2], h[1] / h[2]);
+        // A laser dot: a small bright spot, its core saturating the sensor, its halo the
+        // laser's colour.
+        const cv::Vec3f glow = green ? cv::Vec3f(60, 400, 60) : cv::Vec3f(60, 60, 400);
         for (int y = int(c.y) - 6; y <= int(c.y) + 6; ++y)
             for (int x = int(c.x) - 6; x <= int(c.x) + 6; ++x) {
                 if (x < 0 || y < 0 || x >= colour.cols || y >= colour.rows) continue;
                 const double d2 = (x - c.x) * (x - c.x) + (y - c.y) * (y - c.y);
                 const float w = float(std::exp(-d2 / (2 * 2.0 * 2.0)));
-                cv::Vec3f& px = colour(y, x);
-                px[2] += 400 * w;
-                px[1] += 60 * w;
-                px[0] += 60 * w;
+                colour(y, x) += glow * w;
             }
     }
-    cv::Mat3f noise(colour.size());
+    k.noise.create(colour.size());
     cv::RNG rng(uint64_t(scene_.seed) * 7919 + uint64_t(std::llround(t * 1000)));
-    rng.fill(noise, cv::RNG::NORMAL, 0, scene_.noise);
-    colour += noise;
+    rng.fill(k.noise, cv::RNG::NORMAL, 0, scene_.noise);
+    colour += k.noise;
     colour.convertTo(frame.camera, CV_8UC3);
     frame.truth = truth;
     return frame;

@@ -35,9 +35,24 @@ struct SimObject {
     std::string name;
 };
 
+// A scripted laser pointer: where it points (a straight run, or a path of timed way
+// points followed piecewise linearly), when its trigger is held and how that shows (its dot
+// blinking, or turning green), and dropouts, when the camera loses its dot.
 struct SimLaser {
     warp::Vec2 at{0, 0}, velocity{0, 0};
+    std::vector<std::pair<double, warp::Vec2>> path; // (seconds, table point), in time order
     double appears = 0, vanishes = 1e300;
+    enum class Trigger { blink, colour } trigger = Trigger::blink;
+    int blink_off = 3, blink_on = 3;                 // frames at the scene's rate
+    std::vector<std::pair<double, double>> presses;  // [from, to) seconds: trigger held
+    std::vector<std::pair<double, double>> dropouts; // [from, to) seconds: no dot seen
+};
+
+// Projected content: the projector shows this colour (0 to 1 a channel, RGB) on a box of
+// the table, in place of the stripes (a saturated red widget, a white window).
+struct SimContent {
+    warp::Vec2 corner{0, 0}, size{0, 0};
+    cv::Vec3f colour{1, 1, 1};
 };
 
 struct SimScene {
@@ -58,19 +73,30 @@ struct SimScene {
     unsigned seed = 1;
     std::vector<SimObject> objects;
     std::vector<SimLaser> lasers;
+    std::vector<SimContent> content;
 };
 
 // Reads a scene; nullopt with a one-line error (naming the JSON path of the bad value).
 std::optional<SimScene> load_scene(const std::string& path, std::string& error);
 std::optional<SimScene> parse_scene(const std::string& json_text, std::string& error);
 
+// Where a laser pointer is in one frame, whether its dot shows there, and its trigger.
+struct SimPointer {
+    int laser = 0;       // index in the scene's lasers
+    warp::Vec2 at{0, 0}; // table coordinates
+    bool visible = true; // its dot is in the picture (not blinked off, not dropped out)
+    bool button = false; // its trigger is held
+};
+
 struct SimFrame {
-    cv::Mat3b camera;               // what the camera sees (BGR)
-    cv::Mat1b truth;                // table coordinates: 255 where not admissible
-    std::vector<warp::Vec2> lasers; // laser dots, table coordinates
+    cv::Mat3b camera;                 // what the camera sees (BGR)
+    cv::Mat1b truth;                  // table coordinates: 255 where not admissible
+    std::vector<warp::Vec2> lasers;   // the dots in the picture, table coordinates
+    std::vector<SimPointer> pointers; // every pointer present, seen or not
     double time = 0;
 };
 
+// One simulator renders on one thread at a time (its frames share scratch images).
 class TabletopSimulator {
 public:
     explicit TabletopSimulator(SimScene scene);
@@ -80,11 +106,18 @@ public:
     SimFrame render(double t, const cv::Mat& projected = {}) const;
     // The stripe pattern the projector shows, table size, 8-bit grey.
     cv::Mat1b stripes() const;
+    // The pointers present at time t (what render puts in SimFrame::pointers).
+    std::vector<SimPointer> pointers_at(double t) const;
 
 private:
     SimScene scene_;
     std::vector<cv::Mat1f> roughness_; // per object: its height noise over the table
     cv::Mat1f stripe_light_;           // the stripe pattern as light, 0 to 1
+    struct Scratch {
+        cv::Mat1f height, albedo, raised, map_x, map_y, light;
+        cv::Mat3f tint, seen, through, blurred, colour, noise;
+    };
+    mutable Scratch scratch_;
 };
 
 } // namespace bubbles::sensing

@@ -34,11 +34,11 @@ test('layout', layout_test_exe, suite : 'layout', timeout : 300)
 # The surface scanner on camera images made with known clutter and shadows.
 sensing_test_exe = executable('sensing-tests', 'sensing/test_surface_scanner.cpp',
   'sensing/test_tabletop.cpp', 'sensing/test_sensing_thread.cpp', 'sensing/test_calibration.cpp',
-  'sensing/test_lasers.cpp',
+  'sensing/test_lasers.cpp', 'sensing/test_laser_tracking.cpp',
   cpp_args : ['-DBUBBLES_SCENES="' + meson.current_source_dir() / 'sensing/scenes' + '"',
               '-DBUBBLES_ARTEFACTS="' + meson.current_build_dir() / 'artefacts' + '"'],
   dependencies : [sensing_dep, gtest_dep])
-test('sensing', sensing_test_exe, suite : 'sensing',
+test('sensing', sensing_test_exe, suite : 'sensing', timeout : 300,
   env : ['BUBBLES_SENSE=' + bubbles_sense.full_path()], depends : [bubbles_sense])
 
 # The widgets' own logic: reading agendas.
@@ -70,7 +70,7 @@ compositor_test_exe = executable('compositor-tests',
   'compositor/test_clients.cpp', 'compositor/test_input.cpp', 'compositor/test_robustness.cpp',
   'compositor/test_protocols.cpp', 'compositor/test_session.cpp', 'compositor/test_operations.cpp',
   'compositor/test_persistence.cpp', 'compositor/test_layout.cpp', 'compositor/test_vnc.cpp',
-  'compositor/test_widgets.cpp',
+  'compositor/test_widgets.cpp', 'compositor/test_laser_pointers.cpp',
   cpp_args : ['-DBUBBLES_SCENES="' + meson.current_source_dir() / 'sensing/scenes' + '"'],
   dependencies : [gtest_dep, json_dep, cairo_dep])
 test('compositor', compositor_test_exe, suite : 'compositor', timeout : 600, is_parallel : false,

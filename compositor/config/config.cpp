@@ -108,6 +108,23 @@ Directive either(std::function<bool&(Config&)> field, std::string yes, std::stri
     };
 }
 
+// A setting that is one of a few words, each standing for a value of an enum.
+template <typename Enum>
+Directive one_of(Enum SensingSettings::*field, std::vector<std::pair<std::string, Enum>> words) {
+    return [=](Config& c, const Words& w, const std::string&) {
+        if (auto e = want_args(w, 1); !e.empty()) return e;
+        for (const auto& [word, value] : words)
+            if (w[1] == word) {
+                c.sensing.*field = value;
+                return std::string();
+            }
+        std::string choices;
+        for (size_t i = 0; i < words.size(); ++i)
+            choices += (i == 0 ? "" : i + 1 == words.size() ? " or " : ", ") + words[i].first;
+        return "'" + w[0] + "' wants " + choices + ", not '" + w[1] + "'";
+    };
+}
+
 Directive on_off(bool Config::*field) {
     return either([field](Config& c) -> bool& { return c.*field; }, "on", "off");
 }
@@ -226,24 +243,55 @@ const std::map<std::string, Directive>& directives() {
              return std::string();
          }},
         {"sensing-pattern",
-         [](Config& c, const Words& w, const std::string&) {
-             if (auto e = want_args(w, 1); !e.empty()) return e;
-             using P = SensingSettings::Pattern;
-             const std::map<std::string, P> modes = {
-                 {"external", P::external}, {"interleaved", P::interleaved}, {"scan", P::scan}};
-             const auto it = modes.find(w[1]);
-             if (it == modes.end())
-                 return "'sensing-pattern' wants external, interleaved or scan, not '" + w[1] + "'";
-             c.sensing.pattern = it->second;
-             return std::string();
-         }},
-
+         one_of(&SensingSettings::pattern, {{"external", SensingSettings::Pattern::external},
+                                            {"interleaved", SensingSettings::Pattern::interleaved},
+                                            {"scan", SensingSettings::Pattern::scan}})},
         {"sensing-pattern-period", number_in(&SensingSettings::pattern_period, 2, 1000)},
         {"sensing-pattern-rate", number_in(&SensingSettings::pattern_rate, 1, 60)},
         {"sensing-stripe-period", number_in(&SensingSettings::stripe_period, 2, 1000)},
         {"sensing-stripe-orientation", number_in(&SensingSettings::stripe_orientation, -360, 360)},
         {"sensing-phase", number_in(&SensingSettings::phase, 0, 3.1416)},
         {"sensing-threshold", number_in(&SensingSettings::threshold, 0.01, 1)},
+        {"sensing-camera-rate", number_in(&SensingSettings::camera_rate, 1, 1000)},
+        {"sensing-scan", either([](Config& c) -> bool& { return c.sensing.scan; }, "on", "off")},
+        {"laser-seats",
+         either([](Config& c) -> bool& { return c.laser_own_seats; }, "own", "shared")},
+        {"laser-trigger",
+         one_of(&SensingSettings::laser_trigger, {{"blink", SensingSettings::Trigger::blink},
+                                                  {"colour", SensingSettings::Trigger::colour},
+                                                  {"both", SensingSettings::Trigger::both}})},
+        {"laser-blink",
+         [](Config& c, const Words& w, const std::string&) {
+             if (auto e = want_args(w, 2); !e.empty()) return e;
+             const auto off = parse_number<int>(w[1]), on = parse_number<int>(w[2]);
+             if (!off || !on || *off < 2 || *off > 30 || *on < 1 || *on > 30)
+                 return "'laser-blink' wants OFF ON frames (OFF 2 to 30, ON 1 to 30), not '" +
+                        w[1] + " " + w[2] + "'";
+             c.sensing.laser_blink_off = *off;
+             c.sensing.laser_blink_on = *on;
+             return std::string();
+         }},
+        {"laser-lost-frames",
+         [](Config& c, const Words& w, const std::string&) {
+             return int_in(w, 1, 1000, c.sensing.laser_lost_frames);
+         }},
+        {"laser-smoothing",
+         [](Config& c, const Words& w, const std::string&) {
+             if (w.size() == 2 && (w[1] == "off" || w[1] == "on")) {
+                 c.sensing.laser_smoothing = w[1] == "on";
+                 return std::string();
+             }
+             const auto cutoff = w.size() == 4 ? parse_number<double>(w[2]) : std::nullopt;
+             const auto beta = w.size() == 4 ? parse_number<double>(w[3]) : std::nullopt;
+             if (w.size() != 4 || w[1] != "on" || !cutoff || !beta || *cutoff <= 0 ||
+                 *cutoff > 100 || *beta < 0 || *beta > 10)
+                 return std::string("'laser-smoothing' wants off, on, or on MIN-CUTOFF BETA "
+                                    "(Hz above 0 to 100, 0 to 10)");
+             c.sensing.laser_smoothing = true;
+             c.sensing.laser_min_cutoff = *cutoff;
+             c.sensing.laser_beta = *beta;
+             return std::string();
+         }},
         {"restore-match", either([](Config& c) -> bool& { return c.restore_by_title; },
                                  "app-id-and-title", "app-id")},
         {"exec",

@@ -41,6 +41,15 @@ struct SensingSettings {
     // second, pattern_period output pixels).
     enum class Pattern { external, interleaved, scan } pattern = Pattern::external;
     double pattern_period = 24, pattern_rate = 15;
+    double camera_rate = 30; // frames a second of video files and image sequences
+    bool scan = true;        // off: the camera serves the lasers alone, no obstacle mask
+    // Laser pointers (see bubbles(5)): how the second button shows, how many frames a track
+    // may miss, and the optional One Euro smoothing.
+    enum class Trigger { blink, colour, both } laser_trigger = Trigger::both;
+    int laser_blink_off = 3, laser_blink_on = 3; // frames at the camera's rate
+    int laser_lost_frames = 10;
+    bool laser_smoothing = false;
+    double laser_min_cutoff = 1.0, laser_beta = 0.007;
     bool operator==(const SensingSettings&) const = default;
 };
 
@@ -61,6 +70,9 @@ struct Config {
     bool edge_scroll = true;
     LayoutConfig layout;
     SensingSettings sensing;
+    // Each laser a pointer of the one seat, or a wl_seat of its own (several people clicking
+    // into several apps at once).
+    bool laser_own_seats = false;
     std::vector<std::string> autostart;
 
     struct Problem {

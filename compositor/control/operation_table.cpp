@@ -3,6 +3,7 @@
 #include "control_server.hpp"
 
 #include "compositor/bubble/bubble.hpp"
+#include "compositor/input/laser_pointers.hpp"
 #include "compositor/layout/table_layout.hpp"
 #include "compositor/sensing/sensing_feed.hpp"
 #include "compositor/server.hpp"
@@ -174,6 +175,22 @@ void sensing_status(OpCall& c) {
         c.server.sensing ? c.server.sensing->status().dump() : json{{"enabled", false}}.dump();
 }
 
+void laser_status(OpCall& c) {
+    c.answer = c.server.lasers->status().dump();
+}
+
+void laser_play(OpCall& c) {
+    const std::string path = c.doc.contains("path") ? c.args.word("path") : "";
+    c.run([&]() -> OpError {
+        if (path.empty()) return "laser play wants a FILE.csv of rows t_ms,laser,x,y,button";
+        if (std::string e = c.server.lasers->play(path); !e.empty()) return e;
+        return std::nullopt;
+    });
+    if (c.error) return;
+    const nlohmann::json s = c.server.lasers->status();
+    c.answer = json{{"playing", path}, {"rows", s["script_rows"]}, {"ms", s["script_ms"]}}.dump();
+}
+
 void clone(OpCall& c) {
     c.id = c.args.id();
     const std::optional<warp::Vec2> at = optional_place(c);
@@ -278,6 +295,8 @@ OpHandler find_operation(std::string_view name) {
         {"vnc connect", vnc_connect},
         {"sensing calibrate", sensing_calibrate},
         {"sensing status", sensing_status},
+        {"laser status", laser_status},
+        {"laser play", laser_play},
         {"raise", id_only<&Operations::raise>},
         {"lower", id_only<&Operations::lower>},
         {"clone", clone},

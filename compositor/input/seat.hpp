@@ -38,13 +38,15 @@ public:
     void apply_keyboard_config();
 
     InputTarget target_at(const warp::Vec2& table) const;
+    // A device of the seat's: from the backend, a virtual-pointer client, or the compositor's
+    // own making (a laser).
+    void add_input(wlr_input_device* device);
 
     wlr_seat* const wlr;
     wlr_cursor* const cursor;
 
 private:
     struct Keyboard;
-    void add_input(wlr_input_device* device);
     void add_keyboard(wlr_input_device* device, bool virtual_device);
     void pointer_moved(uint32_t time_msec);
     void update_capabilities();

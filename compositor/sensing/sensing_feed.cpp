@@ -1,5 +1,6 @@
 #include "sensing_feed.hpp"
 
+#include "compositor/input/laser_pointers.hpp"
 #include "compositor/layout/table_layout.hpp"
 #include "compositor/server.hpp"
 #include "compositor/wlr.hpp"
@@ -87,6 +88,20 @@ void SensingFeed::restart(bool had_camera) {
     config.scan.orientation = settings.stripe_orientation;
     config.scan.phase_threshold = settings.phase;
     config.scan.threshold = settings.threshold;
+    config.rate = settings.camera_rate;
+    config.scan_surface = settings.scan;
+    using Trigger = SensingSettings::Trigger;
+    config.tracking.trigger =
+        settings.laser_trigger == Trigger::blink    ? sensing::LaserTrigger::blink
+        : settings.laser_trigger == Trigger::colour ? sensing::LaserTrigger::colour
+                                                    : sensing::LaserTrigger::both;
+    config.tracking.blink_off = settings.laser_blink_off;
+    config.tracking.blink_on = settings.laser_blink_on;
+    config.tracking.max_missed = std::max(settings.laser_lost_frames, settings.laser_blink_off + 1);
+    config.tracking.rate = settings.camera_rate;
+    config.tracking.smoothing = settings.laser_smoothing;
+    config.tracking.one_euro.min_cutoff = settings.laser_min_cutoff;
+    config.tracking.one_euro.beta = settings.laser_beta;
     // The projector's picture goes to the frame source whenever the compositor draws one:
     // pattern frames, and the patterns of a calibration.
     sensing::ProjectedImage projected = [this] { return projected_picture(); };
@@ -109,16 +124,25 @@ void SensingFeed::restart(bool had_camera) {
 void SensingFeed::take() {
     std::optional<sensing::MaskUpdate> update = thread_ ? thread_->take_mask() : std::nullopt;
     if (thread_) {
-        // Laser dots, on the table: the sensing picture stretched over it, as the masks are.
+        // Laser dots and tracks, on the table: the sensing picture (the camera's, or the
+        // calibrated table's) stretched over it, as the masks are.
         const auto samples = thread_->take_laser_samples();
         laser_samples_ += samples.size();
         if (update && !update->mask.empty()) sensed_size_ = update->mask.size();
-        if (!samples.empty() && !sensed_size_.empty()) {
-            const warp::Rect t = server_.table_box();
-            const double sx = t.width() / sensed_size_.width, sy = t.height() / sensed_size_.height;
+        const warp::Rect t = server_.table_box();
+        for (const auto& sample : samples) {
+            if (sample.picture.empty()) continue;
+            const double sx = t.width() / sample.picture.width,
+                         sy = t.height() / sample.picture.height;
             last_lasers_.clear();
-            for (const auto& d : samples.back().dots)
+            for (const auto& d : sample.dots)
                 last_lasers_.push_back({t.x0 + d.x() * sx, t.y0 + d.y() * sy});
+            std::vector<LaserPoint> points;
+            for (const auto& k : sample.tracks)
+                points.push_back({k.id, {t.x0 + k.at.x() * sx, t.y0 + k.at.y() * sy}, k.button});
+            if (server_.lasers)
+                server_.lasers->apply(LaserPointers::Source::camera, points, sample.arrived);
+            last_tracking_ms_ = sample.tracking_ms;
         }
     }
     if (!update || !server_.table_layout) return;
@@ -264,6 +288,8 @@ nlohmann::json SensingFeed::status() const {
                                                                                   : "external";
     out["pattern_frames"] = pattern_frames_;
     out["laser_samples"] = laser_samples_;
+    out["last_tracking_ms"] = last_tracking_ms_;
+    out["scan"] = settings_.scan;
     if (!calibration_state_.empty()) out["calibration"] = calibration_state_;
     nlohmann::json dots = nlohmann::json::array();
     for (const auto& d : last_lasers_) dots.push_back({d.x(), d.y()});

@@ -78,6 +78,7 @@ private:
     int pattern_width_ = 0, pattern_height_ = 0;
     uint64_t pattern_frames_ = 0;
     uint64_t laser_samples_ = 0;
+    double last_tracking_ms_ = 0;
     std::vector<warp::Vec2> last_lasers_; // table coordinates
     cv::Size sensed_size_;                // the masks' size: the picture laser dots are found in
     std::unique_ptr<CalibrationRun> calibration_;

@@ -136,6 +136,19 @@ shape that would intersect itself or leave R) changes nothing.
 	rate, the last scan's time, the newest mask's age, how many masks reached the layout
 	engine, and the latency from a frame's arrival to the engine having its obstacles.
 
+*laser status*
+	Every laser pointer: its number, whether it comes from the camera or a script, where it
+	points on the table, its button, and the latency from a camera frame's arrival to the
+	pointer events injected for it (median, 95th percentile, over the last 1024 frames).
+
+*laser play* _file.csv_
+	Plays a scripted laser path through the lasers' pointer devices, the camera bypassed
+	(for tests and demos): rows *t_ms,laser,x,y,button* (milliseconds from now, a laser
+	number from 1, table coordinates, 0 or 1), in time order, an optional header line.
+	Rows of the same time are one frame; each laser stays where its last row put it until
+	the script ends, when the script's lasers go. A bad row is refused with its line
+	number, and nothing plays.
+
 *vnc connect* _host_[:_port_] [_password-file_]
 	Starts *bubble-vnc*(1) for the VNC server at _host_ (a _port_ below 100 is a display
 	number, 5900 + _port_; _host_::_port_ is a port as written). The remote desktop comes as

@@ -14,6 +14,8 @@ bubbles-sense - the table's sensing, offline: scan, simulate, calibrate
 
 *bubbles-sense calibrate* *--input* sim:_scene.json_|_dir_ *--table* _w_x_h_ *--out* _calibration.json_
 
+*bubbles-sense track* *--input* _source_ [*--calibration* _file_] [*--rate* _fps_] [*--frames* _n_] *--out* _track.csv_
+
 # DESCRIPTION
 
 The sensing library of *bubbles*(1) as a command, for offline work and debugging.
@@ -39,6 +41,15 @@ the projector's (the table's) size; *calibrate* decodes the camera's pictures of
 homography, written as JSON for *sensing-calibration* in *bubbles*(5); where the table is
 not a plane, a per-pixel map goes beside it as _calibration.json_.map.
 
+*track* follows the laser pointers in _source_ (an image sequence such as
+_dir/f%04d.png_, a video file, a camera device, or *sim:*_scene.json_) as the compositor
+does: dots found where the sensor saturates, mapped to the table through *--calibration*,
+tracked with a Kalman filter per pointer, their triggers decoded (blink or colour, see
+*bubbles*(5)). It writes one row per live track per frame, under the header
+*frame,track,x,y,button* (x and y in table pixels, the camera's without a calibration;
+button 0 or 1). Files play at *--rate* frames a second (30 unless the file says); a
+simulated scene or a camera for *--frames* frames (300 by default).
+
 # SCENES
 
 A scene is a JSON object: *table* [_w_, _h_]; *stripes* {*period*, *orientation*,
@@ -47,8 +58,13 @@ of height, [_x_, _y_]); *camera* {*size*, *homography* (table to camera, 3 rows 
 *blur*, *noise*, *gain*}; *fps*; *seed*; *objects*, each a *box* [_x_, _y_, _w_, _h_],
 *disc* [_x_, _y_, _r_] or *polygon* [[_x_, _y_], ...] with *albedo*, *height*,
 *unevenness*, *appears*, *vanishes* (seconds), *velocity* [_x_, _y_] and *obstacle*
-(false for what the truth leaves out); *lasers*, each with *at*, *velocity*, *appears*,
-*vanishes*.
+(false for what the truth leaves out); *content*, boxes the projector shows in a colour of
+their own, each a *box* [_x_, _y_, _w_, _h_] and a *colour* [_r_, _g_, _b_] from 0 to 1 (a
+saturated red widget, a white window); *lasers*, each with *at* and *velocity*, or a *path*
+of timed way points [[_t_, _x_, _y_], ...] followed piecewise linearly, *appears*,
+*vanishes*, a *trigger* (*blink* or *colour*), *blink_off* and *blink_on* (frames),
+*presses* [[_from_, _to_], ...] (seconds the trigger is held) and *dropouts* (seconds the
+camera loses the dot).
 
 # EXIT STATUS
 

@@ -55,6 +55,11 @@ it: it follows the pointer, other bubbles give way, and when let go it glides on
 drag's speed (with the layout engine on; see *layout* in *bubbles*(5)). Resting the pointer
 at a bubble's outer edge scrolls its content into the focus (*edge-scroll*).
 
+Laser pointers seen by the camera (*sensing-camera* in *bubbles*(5)) are pointers too: the
+dot moves the pointer, the laser's trigger (its dot blinking, or turning green) is the left
+button, and each laser's spot is drawn on the table in its own colour. Several lasers work
+at once, sharing the seat or each with a seat of its own (*laser-seats*).
+
 # SIGNALS
 
 *SIGHUP* re-reads the configuration; every bubble stays. *SIGINT* and *SIGTERM* end the

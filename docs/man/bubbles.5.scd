@@ -98,7 +98,10 @@ starting. *SIGHUP* reloads the file and keeps every bubble.
 	place of any mask loaded with *bubblectl obstacles load*. Without
 	*sensing-calibration* the camera's picture is taken as the whole table. The stripes are projected from outside the
 	compositor for now. A camera that is missing or stops is reported once and opened again
-	with back-off; the compositor never waits for it. Default: off.
+	with back-off; the compositor never waits for it. A video file or an image sequence
+	plays once, at *sensing-camera-rate*, and its end is reported once. Without a
+	calibration, a picture of another size than the table is stretched over the whole
+	table. Laser dots in its frames become pointers (see LASER POINTERS). Default: off.
 
 *sensing-calibration* _file_|*none*
 	The camera→table calibration written by *bubbles-sense calibrate*: frames are warped
@@ -138,6 +141,60 @@ starting. *SIGHUP* reloads the file and keeps every bubble.
 *sensing-threshold* _fraction_
 	Surface answering the stripe filter less than this fraction of free surface's is an
 	obstacle (0.01 to 1). Default: 0.4.
+
+*sensing-camera-rate* _per-second_
+	The frame rate at which video files and image sequences play (1 to 1000); a camera
+	gives its own. The blink trigger's rhythm is counted in these frames. Default: 30.
+
+*sensing-scan* *on*|*off*
+	With *off* the camera serves the laser pointers alone: no obstacle mask comes from it
+	and nothing is scanned. Default: on.
+
+# LASER POINTERS
+
+Every laser dot the camera sees is tracked (a Kalman filter per track, dots assigned to
+tracks optimally, a track born after 2 frames, coasting through lost frames) and becomes a
+pointer device of the compositor: it moves the pointer, its trigger is the left button, and
+apps get its events through the bubble's inverse warp like a mouse's. Each laser's spot is
+drawn on the table in a colour of its own; *bubblectl laser status* lists them.
+
+The camera: set its exposure so that the projector's brightest white stays below
+saturation. Then a laser's core is the only thing in the picture that saturates, and a
+saturated red widget on the table is never taken for a dot. Red and green lasers both work;
+the dot's colour is read from its halo.
+
+The trigger: a dual-mode pointer's second button shows in one of two ways. *Blink*: while
+it is held the dot goes off and on at a steady rhythm (*laser-blink*, 3 frames off and 3 on
+by default, at the camera's rate); the first gap shaped like a blink presses the button,
+and the dot staying on (or away) for longer than a phase releases it. A single lost frame is
+never a press. *Colour*: a green dot means the button is held.
+
+Calibration: with *sensing-calibration* dots are mapped onto the table through the
+homography, and through the per-pixel map where the table is not planar (*bubblectl
+sensing calibrate* makes one).
+
+*laser-trigger* *blink*|*colour*|*both*
+	How the trigger shows. Default: both.
+
+*laser-blink* _off_ _on_
+	The blink rhythm in camera frames: _off_ 2 to 30, _on_ 1 to 30. Default: 3 3.
+
+*laser-lost-frames* _n_
+	A track that misses this many frames in a row ends (1 to 1000; never fewer than a
+	blink's off phase and one). A laser whose track is gone lets go of its button.
+	Default: 10.
+
+*laser-smoothing* *off*|*on* [_min-cutoff_ _beta_]
+	A One Euro filter (Casiez et al. 2012) on the laser cursors, on top of the Kalman
+	filter: a resting cursor trembles less, a moving one does not lag. _min-cutoff_ in Hz
+	(above 0 to 100, default 1), _beta_ 0 to 10 (default 0.007). Default: off.
+
+*laser-seats* *shared*|*own*
+	With *shared* every laser is a pointer of the one seat, as a second mouse would be. With
+	*own* each laser has a _wl\_seat_ of its own (named laser-_n_) with its own pointer
+	focus, so that two people click into two apps in the same frames. Apps that act on one
+	seat only see lasers on their own seats as nothing: GTK 3 binds every seat but acts on
+	the buttons of the first one alone, so use *shared* for GTK apps. Default: shared.
 
 *exec* _command_
 	Runs _command_ with _/bin/sh_ when the compositor starts (not on reload). May be given

@@ -4,6 +4,8 @@
 //                      --out MASK.png [--phase RAD] [--debug-dir DIR]
 //   bubbles-sense simulate --scene SCENE.json --out DIR [--frames N]
 //   bubbles-sense patterns --table WxH --out DIR
+//   bubbles-sense track --input DIR/f%04d.png|VIDEO|DEVICE|sim:SCENE.json
+//                       [--calibration FILE] [--rate FPS] [--frames N] --out TRACK.csv
 //   bubbles-sense calibrate --input sim:SCENE.json|DIR --table WxH --out CALIB.json
 // Without a calibration the camera image is taken as table space; the stripes' period and
 // orientation are in camera pixels and degrees (0: the intensity varies along x). The mask
@@ -11,6 +13,8 @@
 // shifted by more than RAD (a flat raised object). Bad input: one line on stderr, exit 2.
 #include "sensing/calibration.hpp"
 #include "sensing/frame_source.hpp"
+#include "sensing/laser_detector.hpp"
+#include "sensing/laser_tracker.hpp"
 #include "sensing/surface_scanner.hpp"
 #include "sensing/tabletop_sim.hpp"
 
@@ -22,6 +26,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 #include <optional>
+#include <set>
 #include <string>
 
 namespace {
@@ -246,6 +251,66 @@ int scan(const std::map<std::string, std::string>& options) {
     return 0;
 }
 
+// track --input ... --out TRACK.csv: the laser tracks of every frame, one row per live track
+// (frame,track,x,y,button), in table pixels (the camera's without a calibration). Files play
+// at --rate frames a second (30 unless the file says); the simulator for --frames frames.
+int track(const std::map<std::string, std::string>& options) {
+    for (const auto& [key, value] : options)
+        if (key != "--input" && key != "--calibration" && key != "--rate" && key != "--out" &&
+            key != "--frames")
+            return fail("track does not know " + key);
+    for (const char* required : {"--input", "--out"})
+        if (!options.count(required)) return fail(std::string("track needs ") + required);
+    double rate = 0, frames = 300;
+    if (options.count("--rate") && (!number(options.at("--rate"), rate) || rate < 1 || rate > 1000))
+        return fail("--rate wants frames a second from 1 to 1000, not '" + options.at("--rate") +
+                    "'");
+    if (options.count("--frames") && (!number(options.at("--frames"), frames) || frames < 1 ||
+                                      frames > 1e6 || frames != std::floor(frames)))
+        return fail("--frames wants a whole number from 1 to 1000000, not '" +
+                    options.at("--frames") + "'");
+    std::string error;
+    std::optional<bubbles::sensing::Calibration> calibration;
+    if (options.count("--calibration")) {
+        calibration = bubbles::sensing::load_calibration(options.at("--calibration"), error);
+        if (!calibration) return fail(error);
+    }
+    const std::string input = options.at("--input");
+    auto source = bubbles::sensing::open_frame_source(input, false, error, {}, rate);
+    if (!source) return fail(error);
+    FILE* out = std::fopen(options.at("--out").c_str(), "w");
+    if (!out) return fail(options.at("--out") + ": cannot be written");
+    std::fprintf(out, "frame,track,x,y,button\n");
+    bubbles::sensing::TrackerParams params;
+    if (rate > 0) params.rate = rate;
+    bubbles::sensing::LaserTracker tracker(params);
+    long frame = 0, rows = 0;
+    std::set<int> ids;
+    for (; frame < long(frames); ++frame) {
+        auto f = source->next(error);
+        if (!f) break;
+        auto dots = bubbles::sensing::find_laser_dots(f->image);
+        if (calibration && !dots.empty()) {
+            std::vector<cv::Point2d> points;
+            for (const auto& d : dots) points.emplace_back(d.at.x(), d.at.y());
+            const auto mapped = bubbles::sensing::map_to_table(*calibration, points);
+            for (size_t i = 0; i < dots.size(); ++i) dots[i].at = {mapped[i].x, mapped[i].y};
+        }
+        for (const auto& t : tracker.update(dots, f->time)) {
+            std::fprintf(out, "%ld,%d,%.3f,%.3f,%d\n", frame, t.id, t.at.x(), t.at.y(),
+                         t.button ? 1 : 0);
+            ++rows;
+            ids.insert(t.id);
+        }
+    }
+    if (std::fclose(out) != 0) return fail(options.at("--out") + ": cannot be written");
+    if (frame == 0)
+        return fail(input + ": gives no frame" + (error.empty() ? "" : " (" + error + ")"));
+    std::printf("%s: %ld frames, %zu tracks, %ld rows\n", options.at("--out").c_str(), frame,
+                ids.size(), rows);
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -255,7 +320,8 @@ int main(int argc, char** argv) {
         "bubbles-sense "
         "simulate --scene SCENE.json --out DIR [--frames N] | bubbles-sense calibrate --input "
         "sim:SCENE.json|DIR --table WxH --out CALIB.json | bubbles-sense patterns --table WxH "
-        "--out DIR";
+        "--out DIR | bubbles-sense track --input DIR/f%04d.png|VIDEO|DEVICE|sim:SCENE.json "
+        "[--calibration FILE] [--rate FPS] [--frames N] --out TRACK.csv";
     if (argc < 2) return fail(usage);
     const std::string command = argv[1];
     if (command == "--help" || command == "-h") {
@@ -272,5 +338,6 @@ int main(int argc, char** argv) {
     if (command == "simulate") return simulate(options);
     if (command == "calibrate") return calibrate_command(options);
     if (command == "patterns") return patterns_command(options);
+    if (command == "track") return track(options);
     return fail("unknown command '" + command + "' (" + usage + ")");
 }

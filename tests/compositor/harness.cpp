@@ -26,6 +26,15 @@ void sleep_for(double seconds) {
     std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
 }
 
+bool wait_until(const std::function<bool()>& pred, double seconds) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (!pred()) {
+        if (std::chrono::steady_clock::now() > end) return false;
+        sleep_for(0.02);
+    }
+    return true;
+}
+
 std::string tool(const char* env_name, const char* fallback) {
     const char* v = std::getenv(env_name);
     return v && *v ? v : fallback;
@@ -104,6 +113,10 @@ void Process::signal(int sig) const {
     kill(-pid_, sig);
 }
 
+void Process::signal_process(int sig) const {
+    kill(pid_, sig);
+}
+
 std::optional<int> Process::wait(double seconds) {
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     while (alive()) {
@@ -146,7 +159,9 @@ Session::Session(const std::string& config_text, const std::vector<std::string>&
     runtime_dir = mkdtemp(tmpl);
     chmod(runtime_dir.c_str(), 0700);
     state_home = state_dir.empty() ? runtime_dir + "/state" : state_dir;
-    std::string command = tool("BUBBLES", "bubbles");
+    // exec: the process is the compositor itself, not a shell that waits for it, so that a
+    // signal reaches it alone and its end is the compositor's.
+    std::string command = "exec " + tool("BUBBLES", "bubbles");
     if (!config_text.empty()) {
         config_path = runtime_dir + "/config";
         std::ofstream(config_path) << config_text;
@@ -361,15 +376,34 @@ Point centroid_table(const json& bubble) {
     return pose_apply(bubble["pose"], cx / n, cy / n);
 }
 
+std::optional<Point> last_eventdemo_motion(const std::string& log) {
+    static const std::regex re(R"(motion time: \d+, x: ([-0-9.]+), y: ([-0-9.]+))");
+    std::optional<Point> last;
+    for (std::sregex_iterator it(log.begin(), log.end(), re), stop; it != stop; ++it)
+        last = Point{std::stod((*it)[1]), std::stod((*it)[2])};
+    return last;
+}
+
+std::map<std::string, GtkButtonBox> gtk_buttons_of(const std::string& out) {
+    std::map<std::string, GtkButtonBox> buttons;
+    std::istringstream in(out);
+    std::string word;
+    while (in >> word) {
+        if (word != "button") continue;
+        std::string name;
+        GtkButtonBox b;
+        in >> name >> b.x >> b.y >> b.w >> b.h;
+        buttons[name] = b;
+    }
+    return buttons;
+}
+
 std::optional<Point> eventdemo_motion(Process& demo, double x, double y, double tolerance,
                                       double seconds) {
-    static const std::regex re(R"(motion time: \d+, x: ([-0-9.]+), y: ([-0-9.]+))");
     std::optional<Point> last;
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     do {
-        const std::string log = demo.out();
-        for (std::sregex_iterator it(log.begin(), log.end(), re), stop; it != stop; ++it)
-            last = Point{std::stod((*it)[1]), std::stod((*it)[2])};
+        last = last_eventdemo_motion(demo.out());
         if (last && std::abs(last->first - x) <= tolerance &&
             std::abs(last->second - y) <= tolerance)
             break;

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -33,7 +34,9 @@ public:
 
     pid_t pid() const { return pid_; }
     bool alive();
+    // To the process's whole group (what it started too), or to the process alone.
     void signal(int sig) const;
+    void signal_process(int sig) const;
     // Waits for the process to end; its exit status, or nullopt after the timeout.
     std::optional<int> wait(double seconds);
     std::string out() const;
@@ -122,6 +125,18 @@ Point pose_apply(const json& pose, double x, double y);
 Point centroid_table(const json& bubble);
 
 void sleep_for(double seconds);
+// Polls pred every 20 ms until it holds (true) or the time is up (false).
+bool wait_until(const std::function<bool()>& pred, double seconds);
+
+// The last pointer motion weston-eventdemo (--log-motion) printed in the log as it is.
+std::optional<Point> last_eventdemo_motion(const std::string& log);
+
+// The buttons tests/clients/gtk_buttons.c reported ("button NAME X Y W H": the centre and
+// size of each in window coordinates), by name.
+struct GtkButtonBox {
+    double x = 0, y = 0, w = 0, h = 0;
+};
+std::map<std::string, GtkButtonBox> gtk_buttons_of(const std::string& out);
 
 // The last pointer motion weston-eventdemo (--log-motion) printed, waiting until it is near
 // (x, y) or the time is up.

@@ -13,19 +13,6 @@
 namespace bubbles::test {
 namespace {
 
-struct Motion {
-    double x, y;
-};
-
-// The last "motion ... x: X, y: Y" line weston-eventdemo printed.
-std::optional<Motion> last_motion(const std::string& log) {
-    static const std::regex re(R"(motion time: \d+, x: ([-0-9.]+), y: ([-0-9.]+))");
-    std::optional<Motion> last;
-    for (std::sregex_iterator it(log.begin(), log.end(), re), end; it != end; ++it)
-        last = Motion{std::stod((*it)[1]), std::stod((*it)[2])};
-    return last;
-}
-
 // Table points on a bubble, sorted by the region bubblectl says they fall in.
 std::map<std::string, std::vector<Point>> sample_regions(Session& s, const json& b, int nx,
                                                          int ny) {
@@ -68,24 +55,24 @@ TEST(Input, PointerReachesTheSurfacePointThatBubblectlPredicts) {
             std::ostringstream steps;
             steps << "move " << x + 1 << " " << y << " move " << x << " " << y;
             ASSERT_EQ(s.pointer(steps.str()).status, 0);
-            std::optional<Motion> got;
+            std::optional<Point> got;
             for (int tries = 0; tries < 50; ++tries) {
-                got = last_motion(demo.out());
-                if (got && std::abs(got->x - (*predicted)["x"].get<double>()) < 1e-6 + 0.05 &&
-                    std::abs(got->y - (*predicted)["y"].get<double>()) < 0.05)
+                got = last_eventdemo_motion(demo.out());
+                if (got && std::abs(got->first - (*predicted)["x"].get<double>()) < 1e-6 + 0.05 &&
+                    std::abs(got->second - (*predicted)["y"].get<double>()) < 0.05)
                     break;
                 sleep_for(0.05);
             }
             ASSERT_TRUE(got) << "no motion reached weston-eventdemo";
             // The compositor hands the client the point of the same mesh that bubblectl
             // maps with; wl_fixed_t has 1/256 px resolution.
-            EXPECT_NEAR(got->x, (*predicted)["x"].get<double>(), 0.01)
+            EXPECT_NEAR(got->first, (*predicted)["x"].get<double>(), 0.01)
                 << region << " at " << x << "," << y;
-            EXPECT_NEAR(got->y, (*predicted)["y"].get<double>(), 0.01)
+            EXPECT_NEAR(got->second, (*predicted)["y"].get<double>(), 0.01)
                 << region << " at " << x << "," << y;
             // And the point maps forward onto where the pointer is: within 1 px in S (the
             // identity there) and within a fraction of a pixel in C.
-            const json back = s.map_surface(id, got->x, got->y).value_or(nullptr);
+            const json back = s.map_surface(id, got->first, got->second).value_or(nullptr);
             ASSERT_TRUE(back.is_object());
             EXPECT_EQ(back["region"], region);
             EXPECT_NEAR(back["x"].get<double>(), x, region == "S" ? 0.02 : 0.5);
@@ -113,24 +100,6 @@ TEST(Input, PointerReachesTheSurfacePointThatBubblectlPredicts) {
         << "no scroll arrived";
 }
 
-struct GtkButton {
-    double x, y, w, h;
-};
-
-std::map<std::string, GtkButton> gtk_layout(const std::string& out) {
-    std::map<std::string, GtkButton> buttons;
-    std::istringstream in(out);
-    std::string word;
-    while (in >> word) {
-        if (word != "button") continue;
-        std::string name;
-        GtkButton b{};
-        in >> name >> b.x >> b.y >> b.w >> b.h;
-        buttons[name] = b;
-    }
-    return buttons;
-}
-
 TEST(Input, AClickPressesTheGtkButtonUnderTheWarpedPointer) {
     Session s;
     ASSERT_TRUE(s.started()) << s.compositor().err();
@@ -138,13 +107,13 @@ TEST(Input, AClickPressesTheGtkButtonUnderTheWarpedPointer) {
     const auto b = s.wait_bubble("gtk-buttons", 30);
     ASSERT_TRUE(b) << s.compositor().err() << app.err();
     for (int i = 0; i < 100 && app.out().find("ready") == std::string::npos; ++i) sleep_for(0.05);
-    const auto buttons = gtk_layout(app.out());
+    const auto buttons = gtk_buttons_of(app.out());
     ASSERT_EQ(buttons.size(), 13u) << app.out();
     const uint32_t id = (*b)["id"].get<uint32_t>();
 
     std::map<std::string, int> regions_clicked;
     for (const std::string name : {"b5", "b6", "b0", "b11"}) {
-        const GtkButton& g = buttons.at(name);
+        const GtkButtonBox& g = buttons.at(name);
         const json where = s.map_surface(id, g.x, g.y).value_or(nullptr);
         ASSERT_TRUE(where.is_object()) << name << " is not on the bubble";
         ASSERT_EQ(s.click_at(where["x"].get<double>(), where["y"].get<double>()).status, 0);
@@ -168,7 +137,7 @@ TEST(Input, APopupMenuOpensInsideTheBubbleAndTakesInputThere) {
     const auto b = s.wait_bubble("gtk-buttons", 30);
     ASSERT_TRUE(b) << s.compositor().err() << app.err();
     for (int i = 0; i < 100 && app.out().find("ready") == std::string::npos; ++i) sleep_for(0.05);
-    const auto buttons = gtk_layout(app.out());
+    const auto buttons = gtk_buttons_of(app.out());
     ASSERT_TRUE(buttons.count("menu")) << app.out();
     const uint32_t id = (*b)["id"].get<uint32_t>();
     const auto click_surface_point = [&](double sx, double sy) {

@@ -545,8 +545,8 @@ TEST(Sensing, TheCompositorCalibratesTheCameraByShowingThePatterns) {
     std::filesystem::remove(file + ".map");
 }
 
-// A camera that is a short image sequence: it ends, is reported once, is played again, and
-// the compositor draws on and answers meanwhile.
+// A camera that is a short image sequence: it plays once, its end is reported once, and the
+// compositor draws on and answers meanwhile.
 TEST(Sensing, ACameraThatEndsIsReportedOnceAndTheCompositorKeepsDrawing) {
     const std::string dir = artefact_dir() + "/sensing-short-" + std::to_string(getpid());
     std::filesystem::create_directories(dir);
@@ -562,7 +562,11 @@ TEST(Sensing, ACameraThatEndsIsReportedOnceAndTheCompositorKeepsDrawing) {
     Session s("layout off\nsensing-camera " + dir + "/frame_%02d.png\n");
     const uint32_t id = start_foot(s, "watched");
     ASSERT_NE(id, 0u) << s.compositor().err();
-    sleep_for(2.5);
+    ASSERT_TRUE(
+        wait_until([&] { return s.compositor().err().find("has ended") != std::string::npos; }, 20))
+        << "the end was never reported: " << s.compositor().err();
+    // As long again as the three frames took: it is not played again.
+    sleep_for(0.5);
     const std::string err = s.compositor().err();
     const auto count = [&](const std::string& what) {
         size_t n = 0;
@@ -570,8 +574,8 @@ TEST(Sensing, ACameraThatEndsIsReportedOnceAndTheCompositorKeepsDrawing) {
         return n;
     };
     EXPECT_EQ(count("has ended"), 1u) << err;
-    EXPECT_EQ(count("gives frames again"), 1u) << err;
-    EXPECT_GT(sensing_status(s).value("frames", 0), 3) << "not played again";
+    EXPECT_EQ(count("gives frames again"), 0u) << err;
+    EXPECT_EQ(sensing_status(s).value("frames", 0), 3) << "not played exactly once";
     EXPECT_EQ(ctl(s, "move " + std::to_string(id) + " 700 500").status, 0);
     EXPECT_TRUE(s.screenshot("sensing-camera-ended"));
     EXPECT_TRUE(s.compositor().alive());

@@ -120,7 +120,7 @@ TEST(Robustness, SighupReloadsTheConfigAndKeepsEveryBubble) {
     const auto before = s.wait_bubble("kept");
     ASSERT_TRUE(before);
     std::ofstream(s.config_path) << "background #00ff00\n";
-    s.compositor().signal(SIGHUP);
+    s.compositor().signal_process(SIGHUP);
     bool green = false;
     for (int i = 0; i < 50 && !green; ++i) {
         const auto img = s.screenshot("config-reloaded");

@@ -104,3 +104,56 @@ TEST(Config, AnUnreadableFileIsAProblemNotACrash) {
 
 } // namespace
 } // namespace bubbles
+
+namespace bubbles {
+namespace {
+
+TEST(Config, TheLaserAndCameraDirectivesApply) {
+    const Config defaults = Config::parse("", "empty");
+    EXPECT_FALSE(defaults.laser_own_seats);
+    EXPECT_TRUE(defaults.sensing.scan);
+    EXPECT_EQ(defaults.sensing.camera_rate, 30);
+    EXPECT_EQ(defaults.sensing.laser_trigger, SensingSettings::Trigger::both);
+    EXPECT_FALSE(defaults.sensing.laser_smoothing);
+    const Config c = Config::parse("sensing-camera-rate 60\n"
+                                   "sensing-scan off\n"
+                                   "laser-seats own\n"
+                                   "laser-trigger colour\n"
+                                   "laser-blink 4 2\n"
+                                   "laser-lost-frames 20\n"
+                                   "laser-smoothing on 0.5 0.01\n",
+                                   "cfg");
+    EXPECT_TRUE(c.problems.empty()) << c.problems[0].text();
+    EXPECT_EQ(c.sensing.camera_rate, 60);
+    EXPECT_FALSE(c.sensing.scan);
+    EXPECT_TRUE(c.laser_own_seats);
+    EXPECT_EQ(c.sensing.laser_trigger, SensingSettings::Trigger::colour);
+    EXPECT_EQ(c.sensing.laser_blink_off, 4);
+    EXPECT_EQ(c.sensing.laser_blink_on, 2);
+    EXPECT_EQ(c.sensing.laser_lost_frames, 20);
+    EXPECT_TRUE(c.sensing.laser_smoothing);
+    EXPECT_DOUBLE_EQ(c.sensing.laser_min_cutoff, 0.5);
+    EXPECT_DOUBLE_EQ(c.sensing.laser_beta, 0.01);
+}
+
+TEST(Config, BadLaserLinesAreReportedWithTheirLineAndTheRestApplies) {
+    const Config c = Config::parse("laser-seats many\n"
+                                   "laser-trigger wink\n"
+                                   "laser-blink 1 3\n"
+                                   "laser-smoothing on fast\n"
+                                   "sensing-scan maybe\n"
+                                   "laser-trigger blink\n",
+                                   "cfg");
+    ASSERT_EQ(c.problems.size(), 5u);
+    for (int i = 0; i < 5; ++i) {
+        EXPECT_EQ(c.problems[size_t(i)].line, i + 1);
+        EXPECT_EQ(c.problems[size_t(i)].file, "cfg");
+    }
+    EXPECT_NE(c.problems[1].message.find("blink, colour or both"), std::string::npos);
+    EXPECT_FALSE(c.laser_own_seats);
+    EXPECT_EQ(c.sensing.laser_blink_off, 3);
+    EXPECT_EQ(c.sensing.laser_trigger, SensingSettings::Trigger::blink);
+}
+
+} // namespace
+} // namespace bubbles

@@ -3,6 +3,7 @@
 #include "sensing/sensing_thread.hpp"
 #include "sensing/tabletop_sim.hpp"
 
+#include "scene_support.hpp"
 #include <gtest/gtest.h>
 
 #include <poll.h>
@@ -13,12 +14,7 @@
 namespace bubbles::sensing {
 namespace {
 
-SimScene scene(const char* name) {
-    std::string error;
-    auto s = load_scene(std::string(BUBBLES_SCENES) + "/" + name, error);
-    EXPECT_TRUE(s) << error;
-    return s ? *s : SimScene{};
-}
+using test::scene;
 
 // Each true dot has a found one within a pixel, and nothing else was found.
 void expect_found(const std::vector<LaserDot>& found, const std::vector<warp::Vec2>& truth) {

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include <opencv2/imgcodecs.hpp>
 
 #include <chrono>
@@ -57,7 +59,7 @@ TEST(SensingThread, PublishesMasksOfTheSimulatedTableBehindAnEventfd) {
     EXPECT_TRUE(reports.copy().empty());
 }
 
-TEST(SensingThread, AFileThatEndsIsReportedOnceAndPlayedAgain) {
+TEST(SensingThread, AFileThatEndsIsReportedOnceAndNotPlayedAgain) {
     const std::string dir = std::string(BUBBLES_ARTEFACTS) + "/sensing-sequence";
     std::filesystem::create_directories(dir);
     for (int i = 0; i < 3; ++i)
@@ -68,17 +70,33 @@ TEST(SensingThread, AFileThatEndsIsReportedOnceAndPlayedAgain) {
     config.source = dir + "/frame_%02d.png";
     config.first_retry = config.last_retry = 0.05;
     uint64_t masks = 0;
+    std::vector<double> times;
     {
         SensingThread thread(config, reports.sink());
-        const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(1500);
-        while (std::chrono::steady_clock::now() < end)
-            if (readable(thread.notify_fd(), 50) && thread.take_mask()) ++masks;
+        // Until the end is reported, and as long again after it: nothing more comes.
+        const auto limit = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+        std::optional<std::chrono::steady_clock::time_point> ended;
+        while (std::chrono::steady_clock::now() < limit &&
+               (!ended ||
+                std::chrono::steady_clock::now() < *ended + std::chrono::milliseconds(500))) {
+            if (readable(thread.notify_fd(), 50))
+                if (auto m = thread.take_mask()) {
+                    ++masks;
+                    times.push_back(m->frame_time);
+                }
+            if (!ended && !reports.copy().empty()) ended = std::chrono::steady_clock::now();
+        }
+        ASSERT_TRUE(ended) << "the end of the sequence was never reported";
+        EXPECT_NE(thread.status().problem.find("has ended"), std::string::npos);
     }
     const auto lines = reports.copy();
-    EXPECT_GT(masks, 3u) << "the sequence was not played again";
-    ASSERT_EQ(lines.size(), 2u);
+    EXPECT_EQ(masks, 3u) << "the sequence was not played exactly once";
+    ASSERT_EQ(lines.size(), 1u);
     EXPECT_NE(lines[0].find("has ended"), std::string::npos) << lines[0];
-    EXPECT_NE(lines[1].find("gives frames again"), std::string::npos) << lines[1];
+    EXPECT_EQ(lines[0].find("trying again"), std::string::npos) << lines[0];
+    // Timed by the sequence's rate (30 frames a second), not by when they were read.
+    ASSERT_EQ(times.size(), 3u);
+    EXPECT_NEAR(times[2] - times[0], 2.0 / 30, 1e-9);
 }
 
 TEST(SensingThread, AMissingCameraIsReportedOnceAndNothingBlocks) {

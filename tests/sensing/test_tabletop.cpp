@@ -2,6 +2,7 @@
 #include "sensing/surface_scanner.hpp"
 #include "sensing/tabletop_sim.hpp"
 
+#include "scene_support.hpp"
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
@@ -11,16 +12,8 @@
 namespace bubbles::sensing {
 namespace {
 
-std::string scene_path(const char* name) {
-    return std::string(BUBBLES_SCENES) + "/" + name;
-}
-
-SimScene scene(const char* name) {
-    std::string error;
-    auto s = load_scene(scene_path(name), error);
-    EXPECT_TRUE(s) << error;
-    return s ? *s : SimScene{};
-}
+using test::scene;
+using test::scene_path;
 
 double iou(const cv::Mat1b& a, const cv::Mat1b& b) {
     cv::Mat1b both = (a > 0) & (b > 0), either = (a > 0) | (b > 0);

@@ -1,0 +1,286 @@
+#include "laser_pointers.hpp"
+
+#include "compositor/input/seat.hpp"
+#include "compositor/output/output.hpp"
+#include "compositor/server.hpp"
+
+#include <cairo.h>
+#include <drm_fourcc.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace bubbles {
+
+namespace {
+
+using steady = std::chrono::steady_clock;
+
+constexpr int spot_size = 28; // output pixels
+constexpr size_t kept_latencies = 1024;
+
+// Each laser's colour, so that people tell their spots apart (RGB).
+constexpr uint32_t spot_colours[] = {0xff3030, 0x30e040, 0x3080ff, 0xffd020, 0xe040e0, 0x20e0e0};
+
+uint32_t now_msec() {
+    timespec t{};
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return uint32_t(uint64_t(t.tv_sec) * 1000 + uint64_t(t.tv_nsec) / 1000000);
+}
+
+// A ring in the laser's colour with a dark rim, so that it shows on light and dark content.
+wlr_texture* make_spot(wlr_renderer* renderer, uint32_t rgb) {
+    cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, spot_size, spot_size);
+    cairo_t* cr = cairo_create(s);
+    const double c = spot_size / 2.0;
+    cairo_set_line_width(cr, 5);
+    cairo_set_source_rgba(cr, 0, 0, 0, 0.6);
+    cairo_arc(cr, c, c, c - 4, 0, 2 * M_PI);
+    cairo_stroke(cr);
+    cairo_set_line_width(cr, 3);
+    cairo_set_source_rgb(cr, ((rgb >> 16) & 0xff) / 255.0, ((rgb >> 8) & 0xff) / 255.0,
+                         (rgb & 0xff) / 255.0);
+    cairo_arc(cr, c, c, c - 4, 0, 2 * M_PI);
+    cairo_stroke(cr);
+    cairo_arc(cr, c, c, 2.5, 0, 2 * M_PI);
+    cairo_fill(cr);
+    cairo_destroy(cr);
+    cairo_surface_flush(s);
+    wlr_texture* t = wlr_texture_from_pixels(renderer, DRM_FORMAT_ARGB8888,
+                                             uint32_t(cairo_image_surface_get_stride(s)), spot_size,
+                                             spot_size, cairo_image_surface_get_data(s));
+    cairo_surface_destroy(s);
+    return t;
+}
+
+double percentile(std::vector<double> v, double p) {
+    if (v.empty()) return 0;
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, size_t(std::floor(p * double(v.size() - 1) + 0.5)))];
+}
+
+} // namespace
+
+LaserPointers::LaserPointers(Server& server)
+    : server_(server)
+    , own_seats_(server.config.laser_own_seats)
+    , script_timer_(std::make_unique<Timer>(server.loop, [this] { step_script(); })) {}
+
+LaserPointers::~LaserPointers() {
+    script_timer_.reset();
+    lasers_.clear();
+    for (wlr_texture* t : spots_)
+        if (t) wlr_texture_destroy(t);
+}
+
+void LaserPointers::configure() {
+    if (server_.config.laser_own_seats == own_seats_) return;
+    own_seats_ = server_.config.laser_own_seats;
+    // Devices and seats anew: the next frame's tracks make them again in the new way.
+    for (const auto& l : lasers_) damage_spot(l->at);
+    lasers_.clear();
+}
+
+LaserPointers::Laser& LaserPointers::laser_for(Source source, int track) {
+    for (auto& l : lasers_)
+        if (l->source == source && l->track == track) return *l;
+    // A laser whose track has gone takes the new one; else a new laser.
+    for (auto& l : lasers_)
+        if (!l->present && l->source == source) {
+            l->track = track;
+            return *l;
+        }
+    auto l = std::make_unique<Laser>();
+    l->number = int(lasers_.size()) + 1;
+    l->source = source;
+    l->track = track;
+    const std::string name = "laser-" + std::to_string(l->number);
+    l->device = std::make_unique<LaserDevice>(name);
+    if (own_seats_)
+        l->seat = std::make_unique<LaserSeat>(server_, name, l->device->device());
+    else
+        server_.seat->add_input(l->device->device());
+    lasers_.push_back(std::move(l));
+    return *lasers_.back();
+}
+
+void LaserPointers::damage_spot(const warp::Vec2& at) {
+    const double r = spot_size;
+    server_.damage_table({at.x() - r, at.y() - r, at.x() + r, at.y() + r});
+}
+
+void LaserPointers::apply(Source source, const std::vector<LaserPoint>& points,
+                          std::optional<steady::time_point> arrived) {
+    const warp::Rect table = server_.table_box();
+    const uint32_t time = now_msec();
+    std::vector<Laser*> seen;
+    for (const LaserPoint& p : points) {
+        Laser& l = laser_for(source, p.track);
+        seen.push_back(&l);
+        damage_spot(l.at);
+        l.present = true;
+        l.at = p.at;
+        damage_spot(l.at);
+        l.device->move_to((p.at.x() - table.x0) / table.width(),
+                          (p.at.y() - table.y0) / table.height(), time);
+        if (p.button != l.button) {
+            l.button = p.button;
+            l.device->button(p.button, time);
+            if (p.button) ++clicks_;
+        }
+        l.device->frame();
+        ++events_;
+    }
+    // Lasers of this source that are not in the frame are gone: their button is let go.
+    for (auto& l : lasers_) {
+        if (l->source != source || !l->present ||
+            std::find(seen.begin(), seen.end(), l.get()) != seen.end())
+            continue;
+        l->present = false;
+        damage_spot(l->at);
+        if (l->button) {
+            l->button = false;
+            l->device->button(false, time);
+            l->device->frame();
+        }
+    }
+    if (arrived && !points.empty()) {
+        latencies_ms_.push_back(
+            std::chrono::duration<double, std::milli>(steady::now() - *arrived).count());
+        if (latencies_ms_.size() > kept_latencies) latencies_ms_.pop_front();
+    }
+}
+
+std::string LaserPointers::play(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) return path + ": cannot be read";
+    std::vector<Row> rows;
+    std::string line;
+    int number = 0;
+    while (std::getline(in, line)) {
+        ++number;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (line.empty() || line[0] == '#' || (number == 1 && line.rfind("t_ms", 0) == 0)) continue;
+        std::istringstream fields(line);
+        std::vector<std::string> f;
+        for (std::string v; std::getline(fields, v, ',');) f.push_back(v);
+        const auto where = path + ":" + std::to_string(number) + ": ";
+        if (f.size() != 5) return where + "a row is t_ms,laser,x,y,button";
+        double v[5];
+        for (size_t i = 0; i < 5; ++i) {
+            char* end = nullptr;
+            v[i] = std::strtod(f[i].c_str(), &end);
+            if (f[i].empty() || *end != '\0' || !std::isfinite(v[i]))
+                return where + "'" + f[i] + "' is not a number";
+        }
+        if (v[0] < 0 || v[0] > 3.6e6 || (!rows.empty() && v[0] < rows.back().t_ms))
+            return where + "t_ms must be 0 to 3600000 and never go back";
+        if (v[1] < 1 || v[1] > 64 || v[1] != std::floor(v[1]))
+            return where + "laser must be a whole number from 1 to 64";
+        if (v[4] != 0 && v[4] != 1) return where + "button must be 0 or 1";
+        rows.push_back({v[0], int(v[1]), {v[2], v[3]}, v[4] == 1});
+    }
+    if (rows.empty()) return path + ": has no rows";
+    // A script that is playing stops; its lasers go.
+    apply(Source::script, {});
+    script_ = std::move(rows);
+    script_next_ = 0;
+    script_path_ = path;
+    script_start_ = steady::now();
+    step_script();
+    return "";
+}
+
+void LaserPointers::step_script() {
+    // Every row that is due; each laser keeps its last row until the script ends.
+    const double elapsed =
+        std::chrono::duration<double, std::milli>(steady::now() - script_start_).count();
+    while (script_next_ < script_.size() && script_[script_next_].t_ms <= elapsed + 0.5) {
+        // Rows of the same time are one frame.
+        const double t = script_[script_next_].t_ms;
+        std::vector<LaserPoint> frame;
+        for (const auto& l : lasers_)
+            if (l->source == Source::script && l->present)
+                frame.push_back({l->track, l->at, l->button});
+        for (; script_next_ < script_.size() && script_[script_next_].t_ms == t; ++script_next_) {
+            const Row& r = script_[script_next_];
+            const auto it = std::find_if(frame.begin(), frame.end(),
+                                         [&](const LaserPoint& p) { return p.track == r.laser; });
+            if (it != frame.end())
+                *it = {r.laser, r.at, r.button};
+            else
+                frame.push_back({r.laser, r.at, r.button});
+        }
+        apply(Source::script, frame);
+    }
+    if (script_next_ >= script_.size()) {
+        if (!script_.empty()) apply(Source::script, {});
+        script_.clear();
+        script_next_ = 0;
+        return;
+    }
+    const double wait = script_[script_next_].t_ms - elapsed;
+    script_timer_->arm(std::max(1, int(std::ceil(wait))));
+}
+
+nlohmann::json LaserPointers::status() const {
+    nlohmann::json lasers = nlohmann::json::array();
+    for (const auto& l : lasers_)
+        lasers.push_back({{"laser", l->number},
+                          {"source", l->source == Source::camera ? "camera" : "script"},
+                          {"track", l->track},
+                          {"present", l->present},
+                          {"x", l->at.x()},
+                          {"y", l->at.y()},
+                          {"button", l->button}});
+    const std::vector<double> lat(latencies_ms_.begin(), latencies_ms_.end());
+    return {{"seats", own_seats_ ? "own" : "shared"},
+            {"lasers", lasers},
+            {"events", events_},
+            {"presses", clicks_},
+            {"playing", !script_.empty()},
+            {"script", script_path_},
+            {"script_rows", script_.size()},
+            {"script_ms", script_.empty() ? 0.0 : script_.back().t_ms},
+            {"latency_ms",
+             {{"samples", lat.size()},
+              {"median", percentile(lat, 0.5)},
+              {"p95", percentile(lat, 0.95)},
+              {"max", lat.empty() ? 0 : *std::max_element(lat.begin(), lat.end())}}}};
+}
+
+void LaserPointers::prepare() {
+    // Textures are made outside a frame's rendering: wlroots does not allow it inside.
+    if (!spots_.empty() || lasers_.empty()) return;
+    for (uint32_t rgb : spot_colours) spots_.push_back(make_spot(server_.renderer, rgb));
+}
+
+void LaserPointers::render(Output& output, const pixman_region32_t& damage) {
+    wlr_renderer* r = server_.renderer;
+    const warp::Similarity to_output = output.table_to_output();
+    int n = 0;
+    const pixman_box32_t* rects =
+        pixman_region32_rectangles(const_cast<pixman_region32_t*>(&damage), &n);
+    for (const auto& l : lasers_) {
+        if (!l->present) continue;
+        const size_t colour = size_t(l->number - 1) % std::size(spot_colours);
+        if (colour >= spots_.size() || !spots_[colour]) continue;
+        const warp::Vec2 c = to_output.apply(l->at);
+        const wlr_box box{int(std::lround(c.x() - spot_size / 2.0)),
+                          int(std::lround(c.y() - spot_size / 2.0)), spot_size, spot_size};
+        float matrix[9];
+        wlr_matrix_project_box(matrix, &box, WL_OUTPUT_TRANSFORM_NORMAL, 0,
+                               output.wlr->transform_matrix);
+        for (int i = 0; i < n; ++i) {
+            wlr_box clip{rects[i].x1, rects[i].y1, rects[i].x2 - rects[i].x1,
+                         rects[i].y2 - rects[i].y1};
+            wlr_renderer_scissor(r, &clip);
+            wlr_render_texture_with_matrix(r, spots_[colour], matrix, 1.0f);
+        }
+    }
+    wlr_renderer_scissor(r, nullptr);
+}
+
+} // namespace bubbles
