@@ -119,13 +119,19 @@ void LaserPointers::apply(Source source, const std::vector<LaserPoint>& points,
     for (const LaserPoint& p : points) {
         Laser& l = laser_for(source, p.track);
         seen.push_back(&l);
+        // A laser that has not moved sends no motion: with lasers sharing the seat's cursor,
+        // a resting one would pull it back from a moving one every frame.
+        const bool moved = !l.present || (p.at - l.at).norm() > 1e-3;
+        const bool pressed = p.button != l.button;
+        if (!moved && !pressed) continue;
         damage_spot(l.at);
         l.present = true;
         l.at = p.at;
         damage_spot(l.at);
-        l.device->move_to((p.at.x() - table.x0) / table.width(),
-                          (p.at.y() - table.y0) / table.height(), time);
-        if (p.button != l.button) {
+        if (moved)
+            l.device->move_to((p.at.x() - table.x0) / table.width(),
+                              (p.at.y() - table.y0) / table.height(), time);
+        if (pressed) {
             l.button = p.button;
             l.device->button(p.button, time);
             if (p.button) ++clicks_;

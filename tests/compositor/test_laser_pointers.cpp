@@ -243,16 +243,18 @@ TEST(LaserPointers, AScriptPlaysThroughTheSameDevicesAndItsSpotShows) {
     EXPECT_NE(refused.status, 0);
     EXPECT_NE(refused.err.find("bad.csv:3"), std::string::npos) << refused.err;
     EXPECT_EQ(laser_status(s)["lasers"].size(), 0u);
-    // A path onto the bubble's centre, a press and a release there, held a while.
+    // Laser 1 rests off the bubble; laser 2 (a green spot: the demo's own content is red)
+    // comes onto the bubble's centre, presses and releases there, and rests a while.
     const std::string script = s.runtime_dir + "/path.csv";
     {
         std::ofstream out(script);
-        out << "t_ms,laser,x,y,button\n";
+        out << "t_ms,laser,x,y,button\n0,1,100,100,0\n";
         for (int i = 0; i <= 10; ++i)
-            out << i * 20 << ",1," << centre.first - 50 + 5 * i << "," << centre.second << ",0\n";
-        out << 260 << ",1," << centre.first << "," << centre.second << ",1\n";
-        out << 320 << ",1," << centre.first << "," << centre.second << ",0\n";
-        out << 3000 << ",1," << centre.first << "," << centre.second << ",0\n";
+            out << 20 + i * 20 << ",2," << centre.first - 50 + 5 * i << "," << centre.second
+                << ",0\n";
+        out << 260 << ",2," << centre.first << "," << centre.second << ",1\n";
+        out << 320 << ",2," << centre.first << "," << centre.second << ",0\n";
+        out << 3000 << ",2," << centre.first << "," << centre.second << ",0\n";
     }
     const CommandResult played = s.run(ctl + " laser play " + script);
     ASSERT_EQ(played.status, 0) << played.err;
@@ -265,26 +267,35 @@ TEST(LaserPointers, AScriptPlaysThroughTheSameDevicesAndItsSpotShows) {
     ASSERT_TRUE(predicted && predicted->is_object() && got);
     EXPECT_NEAR(got->first, (*predicted)["x"].get<double>(), 0.01);
     EXPECT_NEAR(got->second, (*predicted)["y"].get<double>(), 0.01);
-    // While it rests there, its red spot is drawn around the point (a ring of 28 px).
+    // While it rests there, its green spot is drawn around the point (a ring of 28 px), and
+    // laser 1's red one off the bubble.
     const json st = laser_status(s);
-    ASSERT_EQ(st["lasers"].size(), 1u);
-    EXPECT_EQ(st["lasers"][0]["source"], "script");
+    ASSERT_EQ(st["lasers"].size(), 2u);
+    EXPECT_EQ(st["lasers"][1]["source"], "script");
     EXPECT_TRUE(st["playing"]);
-    const auto shot = s.screenshot("laser-spot");
+    const auto spot_pixels = [&](const Image& shot, Point at, bool green) {
+        int n = 0;
+        for (int dy = -14; dy <= 14; ++dy)
+            for (int dx = -14; dx <= 14; ++dx) {
+                const int x = int(at.first) + dx, y = int(at.second) + dy;
+                if (!shot.contains(x, y)) continue;
+                const uint32_t p = shot.at(x, y);
+                const int r = (p >> 16) & 0xff, g = (p >> 8) & 0xff, bl = p & 0xff;
+                if (green ? (g > 180 && r < 120 && bl < 120) : (r > 200 && g < 90 && bl < 90)) ++n;
+            }
+        return n;
+    };
+    const auto shot = s.screenshot("laser-spots");
     ASSERT_TRUE(shot);
-    int red = 0;
-    for (int dy = -14; dy <= 14; ++dy)
-        for (int dx = -14; dx <= 14; ++dx) {
-            const int x = int(centre.first) + dx, y = int(centre.second) + dy;
-            if (!shot->contains(x, y)) continue;
-            const uint32_t p = shot->at(x, y);
-            const int r = (p >> 16) & 0xff, g = (p >> 8) & 0xff, bl = p & 0xff;
-            if (r > 200 && g < 90 && bl < 90) ++red;
-        }
-    EXPECT_GT(red, 40) << "no laser spot drawn at the point";
-    // When the script ends, the laser goes, and so does its spot.
+    EXPECT_GT(spot_pixels(*shot, centre, true), 30) << "no green spot at laser 2";
+    EXPECT_GT(spot_pixels(*shot, {100, 100}, false), 30) << "no red spot at laser 1";
+    // When the script ends, the lasers go, and so do their spots.
     ASSERT_TRUE(wait_until([&] { return !laser_status(s)["playing"].get<bool>(); }, 10));
-    EXPECT_FALSE(laser_status(s)["lasers"][0]["present"].get<bool>());
+    EXPECT_FALSE(laser_status(s)["lasers"][1]["present"].get<bool>());
+    const auto after = s.screenshot("laser-spots-gone");
+    ASSERT_TRUE(after);
+    EXPECT_EQ(spot_pixels(*after, centre, true), 0);
+    EXPECT_EQ(spot_pixels(*after, {100, 100}, false), 0);
     EXPECT_TRUE(s.compositor().alive());
 }
 
