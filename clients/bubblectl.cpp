@@ -279,6 +279,20 @@ const std::vector<Command>& commands() {
         operation("sensing status", "sensing status",
                   "the camera, its frame rate and the age of the newest obstacle mask", {}, {},
                   print_sensing),
+        operation("interaction status", "interaction status",
+                  "every pointer's interaction mode, and its pie menu when one is open", {}, {},
+                  [](const json& s) {
+                      for (const auto& p : s["pointers"]) {
+                          std::printf("%s: %s", p["pointer"].get<std::string>().c_str(),
+                                      p["mode"].get<std::string>().c_str());
+                          if (p.contains("menu"))
+                              std::printf(", menu %s at (%.0f, %.0f)",
+                                          p["menu"]["shown"].get<bool>() ? "shown" : "pending",
+                                          p["menu"]["x"].get<double>(),
+                                          p["menu"]["y"].get<double>());
+                          std::printf("\n");
+                      }
+                  }),
         operation("laser status", "laser status",
                   "every laser pointer: where it points, its button, and the latency from a "
                   "camera frame to its pointer event",

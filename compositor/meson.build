@@ -6,6 +6,7 @@ gles2_dep = dependency('glesv2', include_type : 'system')
 egl_dep = dependency('egl', include_type : 'system')
 libinput_dep = dependency('libinput', include_type : 'system')
 xcb_dep = dependency('xcb', include_type : 'system')
+pangocairo_compositor_dep = dependency('pangocairo', include_type : 'system')
 
 embed_text = find_program(meson.project_source_root() / 'scripts/embed-text')
 shader_headers = []
@@ -50,6 +51,9 @@ compositor_sources = files(
   'input/laser_pointers.cpp',
   'input/laser_seat.cpp',
   'input/seat.cpp',
+  'interact/interaction.cpp',
+  'interact/mode.cpp',
+  'interact/pie_menu.cpp',
   'layout/table_layout.cpp',
   'main.cpp',
   'output/output.cpp',
@@ -72,6 +76,7 @@ bubbles_exe = executable('bubbles',
   cpp_args : ['-DBUBBLES_VERSION="' + meson.project_version() + '"', '-DWLR_USE_UNSTABLE'],
   dependencies : [wlroots_dep, wayland_server_dep, xkbcommon_dep, pixman_dep, gles2_dep, egl_dep,
                   libinput_dep, xcb_dep, json_dep, render_core_dep, config_dep, warp_dep, cairo_dep,
+                  pangocairo_compositor_dep,
                   layout_dep],
   install : true)
 

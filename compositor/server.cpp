@@ -7,6 +7,7 @@
 #include "control/control_server.hpp"
 #include "input/laser_pointers.hpp"
 #include "input/seat.hpp"
+#include "interact/interaction.hpp"
 #include "output/output.hpp"
 #include "shell/layer_shell.hpp"
 #include "shell/xdg_shell.hpp"
@@ -35,6 +36,7 @@ Server::~Server() {
     save_timer_.reset();
     sensing.reset();
     lasers.reset();
+    interaction.reset();
     table_layout.reset();
     control.reset();
     xwayland.reset();
@@ -147,6 +149,7 @@ bool Server::start(std::string& error) {
                                                    WLR_SERVER_DECORATION_MANAGER_MODE_SERVER);
 
     seat = std::make_unique<Seat>(*this);
+    interaction = std::make_unique<Interaction>(*this);
     lasers = std::make_unique<LaserPointers>(*this);
     xdg_shell = std::make_unique<XdgShell>(*this);
     layer_shell = std::make_unique<LayerShell>(*this);

@@ -32,6 +32,7 @@ class TableLayout;
 class SensingFeed;
 class Light;
 class LaserPointers;
+class Interaction;
 
 class Server {
 public:
@@ -130,6 +131,8 @@ public:
     std::unique_ptr<SensingFeed> sensing;
     // Laser pointers as pointer devices, from the camera's tracks or a script.
     std::unique_ptr<LaserPointers> lasers;
+    // Every pointer's interaction mode and pie menu.
+    std::unique_ptr<Interaction> interaction;
     // Every bubble operation; the control protocol and the user interfaces call these.
     Operations operations{*this};
 

@@ -71,6 +71,7 @@ compositor_test_exe = executable('compositor-tests',
   'compositor/test_protocols.cpp', 'compositor/test_session.cpp', 'compositor/test_operations.cpp',
   'compositor/test_persistence.cpp', 'compositor/test_layout.cpp', 'compositor/test_vnc.cpp',
   'compositor/test_widgets.cpp', 'compositor/test_laser_pointers.cpp',
+  'compositor/test_interaction.cpp',
   cpp_args : ['-DBUBBLES_SCENES="' + meson.current_source_dir() / 'sensing/scenes' + '"'],
   dependencies : [gtest_dep, json_dep, cairo_dep])
 test('compositor', compositor_test_exe, suite : 'compositor', timeout : 600, is_parallel : false,

@@ -4,6 +4,7 @@
 
 #include "compositor/bubble/bubble.hpp"
 #include "compositor/input/laser_pointers.hpp"
+#include "compositor/interact/interaction.hpp"
 #include "compositor/layout/table_layout.hpp"
 #include "compositor/sensing/sensing_feed.hpp"
 #include "compositor/server.hpp"
@@ -175,6 +176,10 @@ void sensing_status(OpCall& c) {
         c.server.sensing ? c.server.sensing->status().dump() : json{{"enabled", false}}.dump();
 }
 
+void interaction_status(OpCall& c) {
+    c.answer = c.server.interaction->status().dump();
+}
+
 void laser_status(OpCall& c) {
     c.answer = c.server.lasers->status().dump();
 }
@@ -296,6 +301,7 @@ OpHandler find_operation(std::string_view name) {
         {"sensing calibrate", sensing_calibrate},
         {"sensing status", sensing_status},
         {"laser status", laser_status},
+        {"interaction status", interaction_status},
         {"laser play", laser_play},
         {"raise", id_only<&Operations::raise>},
         {"lower", id_only<&Operations::lower>},

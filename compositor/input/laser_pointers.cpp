@@ -1,6 +1,7 @@
 #include "laser_pointers.hpp"
 
 #include "compositor/input/seat.hpp"
+#include "compositor/interact/interaction.hpp"
 #include "compositor/output/output.hpp"
 #include "compositor/server.hpp"
 
@@ -70,6 +71,8 @@ LaserPointers::LaserPointers(Server& server)
 
 LaserPointers::~LaserPointers() {
     script_timer_.reset();
+    for (const auto& l : lasers_)
+        if (server_.interaction) server_.interaction->device_going(l->device->device());
     lasers_.clear();
     for (wlr_texture* t : spots_)
         if (t) wlr_texture_destroy(t);
@@ -79,8 +82,17 @@ void LaserPointers::configure() {
     if (server_.config.laser_own_seats == own_seats_) return;
     own_seats_ = server_.config.laser_own_seats;
     // Devices and seats anew: the next frame's tracks make them again in the new way.
-    for (const auto& l : lasers_) damage_spot(l->at);
+    for (const auto& l : lasers_) {
+        damage_spot(l->at);
+        if (server_.interaction) server_.interaction->device_going(l->device->device());
+    }
     lasers_.clear();
+}
+
+bool LaserPointers::owns(const wlr_input_device* device) const {
+    for (const auto& l : lasers_)
+        if (l->device->device() == device) return true;
+    return false;
 }
 
 LaserPointers::Laser& LaserPointers::laser_for(Source source, int track) {

@@ -50,6 +50,8 @@ public:
     // error (file and line) with nothing played.
     std::string play(const std::string& path);
     nlohmann::json status() const;
+    // Whether the device is one of the lasers'.
+    bool owns(const wlr_input_device* device) const;
     // Before an output's frame is rendered: the spots' textures.
     void prepare();
     // The lasers' spots, where the damage is.

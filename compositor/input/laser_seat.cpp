@@ -1,6 +1,7 @@
 #include "laser_seat.hpp"
 
 #include "compositor/input/seat.hpp"
+#include "compositor/interact/interaction.hpp"
 #include "compositor/server.hpp"
 
 namespace bubbles {
@@ -17,11 +18,16 @@ LaserSeat::LaserSeat(Server& server, const std::string& name, wlr_input_device* 
         double lx = 0, ly = 0;
         wlr_cursor_absolute_to_layout_coords(cursor_, ev->device, ev->x, ev->y, &lx, &ly);
         wlr_cursor_warp_closest(cursor_, ev->device, lx, ly);
+        if (server_.interaction->motion(ev->device, {cursor_->x, cursor_->y}, ev->time_msec))
+            return;
         moved(ev->time_msec);
     });
     button_.connect(&cursor_->events.button, [this](void* data) {
         auto* ev = static_cast<wlr_event_pointer_button*>(data);
         wlr_idle_notify_activity(server_.idle, seat_);
+        if (server_.interaction->button(ev->device, {cursor_->x, cursor_->y}, ev->button,
+                                        ev->state == WLR_BUTTON_PRESSED, ev->time_msec))
+            return;
         if (ev->state == WLR_BUTTON_PRESSED) {
             const InputTarget t = server_.seat->target_at({cursor_->x, cursor_->y});
             if (t.bubble) {

@@ -1,5 +1,6 @@
 #include "seat.hpp"
 
+#include "compositor/interact/interaction.hpp"
 #include "compositor/server.hpp"
 #include "compositor/shell/layer_shell.hpp"
 
@@ -88,7 +89,7 @@ Seat::Seat(Server& server)
                 return;
         }
         wlr_cursor_move(cursor, ev->device, ev->delta_x, ev->delta_y);
-        pointer_moved(ev->time_msec);
+        pointer_moved(ev->device, ev->time_msec);
     });
     motion_absolute_.connect(&cursor->events.motion_absolute, [this](void* data) {
         auto* ev = static_cast<wlr_event_pointer_motion_absolute*>(data);
@@ -98,7 +99,7 @@ Seat::Seat(Server& server)
             relative_, wlr, uint64_t(ev->time_msec) * 1000, lx - cursor->x, ly - cursor->y,
             lx - cursor->x, ly - cursor->y);
         wlr_cursor_warp_closest(cursor, ev->device, lx, ly);
-        pointer_moved(ev->time_msec);
+        pointer_moved(ev->device, ev->time_msec);
     });
     button_.connect(&cursor->events.button, [this](void* data) {
         auto* ev = static_cast<wlr_event_pointer_button*>(data);
@@ -107,6 +108,10 @@ Seat::Seat(Server& server)
             move_grab_.reset();
             return;
         }
+        // The pointer's mode, a gesture or a pie menu may take the button.
+        if (server_.interaction->button(ev->device, {cursor->x, cursor->y}, ev->button,
+                                        ev->state == WLR_BUTTON_PRESSED, ev->time_msec))
+            return;
         if (ev->state == WLR_BUTTON_PRESSED) {
             // Focus follows click, and the clicked bubble comes to the front.
             const InputTarget t = target_at({cursor->x, cursor->y});
@@ -304,13 +309,14 @@ bool Seat::start_move(const InputTarget& t, uint32_t button) {
     return true;
 }
 
-void Seat::pointer_moved(uint32_t time_msec) {
+void Seat::pointer_moved(wlr_input_device* device, uint32_t time_msec) {
     wlr_idle_notify_activity(server_.idle, wlr);
     if (move_grab_) {
         const warp::Vec2 to = warp::Vec2(cursor->x, cursor->y) + move_grab_->offset;
         if (server_.operations.drag(move_grab_->bubble, to)) move_grab_.reset();
         return;
     }
+    if (server_.interaction->motion(device, {cursor->x, cursor->y}, time_msec)) return;
     const InputTarget t = target_at({cursor->x, cursor->y});
     pointer_bubble_ = t.bubble;
     edge_scroll_.pointer_at({cursor->x, cursor->y}, t.bubble, t.hit);
@@ -387,6 +393,11 @@ bool Seat::handle_binding(xkb_keysym_t sym, uint32_t modifiers) {
             return true;
         }
         return false;
+    }
+    // Super+m: the pie menu at the pointer.
+    if ((modifiers & WLR_MODIFIER_LOGO) && (sym == XKB_KEY_m || sym == XKB_KEY_M)) {
+        server_.interaction->open_menu(nullptr, {cursor->x, cursor->y});
+        return true;
     }
     const uint32_t ctrl_alt = WLR_MODIFIER_CTRL | WLR_MODIFIER_ALT;
     if ((modifiers & ctrl_alt) == ctrl_alt && sym == XKB_KEY_BackSpace) {

@@ -48,7 +48,7 @@ public:
 private:
     struct Keyboard;
     void add_keyboard(wlr_input_device* device, bool virtual_device);
-    void pointer_moved(uint32_t time_msec);
+    void pointer_moved(wlr_input_device* device, uint32_t time_msec);
     void update_capabilities();
     bool handle_binding(xkb_keysym_t sym, uint32_t modifiers);
     void activate_constraint();

@@ -1,6 +1,7 @@
 #include "output.hpp"
 
 #include "compositor/input/laser_pointers.hpp"
+#include "compositor/interact/interaction.hpp"
 #include "compositor/render/occlusion.hpp"
 #include "compositor/sensing/sensing_feed.hpp"
 #include "compositor/server.hpp"
@@ -230,6 +231,7 @@ void Output::render() {
     // Annotation layers and contents' own pixels are (re)made before rendering starts.
     for (const auto& bubble : server_.bubbles()) bubble->content().prepare(server_.renderer);
     server_.lasers->prepare();
+    server_.interaction->prepare();
     for (const auto& bubble : server_.bubbles())
         if (Annotations* notes = server_.find_annotations(bubble->content());
             notes && bubble->has_warp())
@@ -257,6 +259,7 @@ void Output::render() {
     draw_bubbles(damage);
 
     server_.layer_shell->render(*this, LayerShell::Band::above, damage);
+    server_.interaction->render(*this, damage);
     server_.lasers->render(*this, damage);
     wlr_output_render_software_cursors(wlr, &damage);
     server_.painter->end_frame();

@@ -136,6 +136,11 @@ shape that would intersect itself or leave R) changes nothing.
 	rate, the last scan's time, the newest mask's age, how many masks reached the layout
 	engine, and the latency from a frame's arrival to the engine having its obstacles.
 
+*interaction status*
+	Every pointer's interaction mode (see *bubbles*(1)), where it is, whether a gesture is
+	under way, and its pie menu when one is open (centre, facing, items, whether drawn);
+	how many menus were opened and drawn and how many marking gestures chose an item.
+
 *laser status*
 	Every laser pointer: its number, whether it comes from the camera or a script, where it
 	points on the table, its button, and the latency from a camera frame's arrival to the

@@ -60,6 +60,47 @@ dot moves the pointer, the laser's trigger (its dot blinking, or turning green) 
 button, and each laser's spot is drawn on the table in its own colour. Several lasers work
 at once, sharing the seat or each with a seat of its own (*laser-seats*).
 
+# MODES AND THE PIE MENU
+
+Every pointer (the mouse, each laser) has an interaction mode of its own, chosen in the pie
+menu. The menu opens at empty table: a right click (mouse), the trigger (laser), or
+*Super+m* at the pointer. It faces the table edge nearest to where it opens, so its labels
+are upright for the person standing there. Point at an item and click to choose it; an
+item marked ▸ opens its submenu in place; a click on the centre or anywhere outside closes
+the menu and does nothing else. A marking gesture is quicker: press at empty table, move
+in the direction of an item and release at once; the menu is not even drawn. The current
+mode shows in a small badge beside the pointer (none in *navigate*).
+
+*Navigate*
+	Input goes to the app under the pointer, through the inverse warp (the default).
+
+*Transform ▸ Move*
+	Drag a bubble; others give way, and let go it glides on with the layout engine.
+
+*Transform ▸ Rotate*
+	Drag about a bubble: it turns about its centre by the angle the drag sweeps.
+
+*Transform ▸ Scale*
+	Drag away from a bubble's centre to enlarge it, towards it to shrink it.
+
+*Transform ▸ Push*
+	Flick a bubble: it flies off with the flick's velocity.
+
+*Delete*
+	Click a bubble to delete it.
+
+*Clone*
+	Drag from a bubble: a copy appears where you let go.
+
+*View ▸ Focus*
+	Drag a bubble's content under its focus (focus change).
+
+*View ▸ Potential*
+	Drag down on a bubble to widen its context ring (lower V_Δ), up to narrow it.
+
+The remaining operations (freeform editing, alignment, grouping, cut and paste, content
+cycling, instantiation by tracing, annotation) are reached through *bubblectl*(1) for now.
+
 # SIGNALS
 
 *SIGHUP* re-reads the configuration; every bubble stays. *SIGINT* and *SIGTERM* end the

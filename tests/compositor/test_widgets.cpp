@@ -37,11 +37,16 @@ TEST(Widgets, TheClockTicksInItsBubble) {
     ASSERT_TRUE(second);
     EXPECT_GT(differing_pixels(*first, *second, polygon_of((*b)["outline"])), 20)
         << "the clock did not move in a second";
-    // The face is white at the centre, between the hands' pivot and the "3".
-    const auto face = colour_at(s, *second, (*b)["id"].get<uint32_t>(), 120 + 45, 94 + 20);
-    ASSERT_TRUE(face);
-    EXPECT_GE(*face & 0xff, 0xe0u);
-    EXPECT_GE((*face >> 16) & 0xff, 0xe0u);
+    // The face is white around the hands' pivot: between it and the "3", the "6" and the
+    // "9". A hand may lie over one of the three (the second hand passes each once a minute),
+    // so two of them must be white.
+    int white = 0;
+    for (const auto& [dx, dy] : {std::pair{45, 0}, std::pair{0, 45}, std::pair{-45, 0}}) {
+        const auto face = colour_at(s, *second, (*b)["id"].get<uint32_t>(), 120 + dx, 105 + dy);
+        ASSERT_TRUE(face);
+        if ((*face & 0xff) >= 0xe0u && ((*face >> 16) & 0xff) >= 0xe0u) ++white;
+    }
+    EXPECT_GE(white, 2) << "the clock's face is not white around its centre";
 }
 
 TEST(Widgets, TheAgendaShowsWhatIsComingFollowsItsFileAndReportsBadLines) {

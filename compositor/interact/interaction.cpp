@@ -1,0 +1,399 @@
+#include "interaction.hpp"
+
+#include "compositor/bubble/bubble.hpp"
+#include "compositor/input/laser_pointers.hpp"
+#include "compositor/input/seat.hpp"
+#include "compositor/output/output.hpp"
+#include "compositor/server.hpp"
+
+#include <cairo.h>
+#include <drm_fourcc.h>
+#include <linux/input-event-codes.h>
+#include <pango/pangocairo.h>
+
+#include <cmath>
+
+namespace bubbles {
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+constexpr int show_after_ms = 300;   // a press held this long shows the menu
+constexpr double flick_window = 0.1; // seconds of motion a push's velocity is taken over
+constexpr double max_flick = 4000;   // table pixels a second
+constexpr int badge_height = 22;
+
+// The mode's name in a small dark box, beside the pointer.
+wlr_texture* make_badge(wlr_renderer* renderer, const char* text) {
+    cairo_surface_t* probe = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+    cairo_t* pcr = cairo_create(probe);
+    PangoLayout* layout = pango_cairo_create_layout(pcr);
+    PangoFontDescription* font = pango_font_description_from_string("DejaVu Sans Bold 11");
+    pango_layout_set_font_description(layout, font);
+    pango_layout_set_text(layout, text, -1);
+    int tw = 0, th = 0;
+    pango_layout_get_pixel_size(layout, &tw, &th);
+    const int w = tw + 14, h = badge_height;
+    cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+    cairo_t* cr = cairo_create(s);
+    cairo_set_source_rgba(cr, 0.08, 0.3, 0.6, 0.92);
+    cairo_new_path(cr);
+    cairo_arc(cr, h / 2.0, h / 2.0, h / 2.0, pi / 2, 3 * pi / 2);
+    cairo_arc(cr, w - h / 2.0, h / 2.0, h / 2.0, -pi / 2, pi / 2);
+    cairo_close_path(cr);
+    cairo_fill(cr);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_move_to(cr, 7, (h - th) / 2.0);
+    pango_cairo_update_layout(cr, layout);
+    pango_cairo_show_layout(cr, layout);
+    cairo_surface_flush(s);
+    wlr_texture* t = wlr_texture_from_pixels(
+        renderer, DRM_FORMAT_ARGB8888, uint32_t(cairo_image_surface_get_stride(s)), uint32_t(w),
+        uint32_t(h), cairo_image_surface_get_data(s));
+    cairo_destroy(cr);
+    cairo_surface_destroy(s);
+    pango_font_description_free(font);
+    g_object_unref(layout);
+    cairo_destroy(pcr);
+    cairo_surface_destroy(probe);
+    return t;
+}
+
+// A texture drawn at a table point (its top-left corner), clipped to the damage.
+void draw_texture(wlr_renderer* r, Output& output, wlr_texture* texture, const warp::Vec2& corner,
+                  const pixman_region32_t& damage) {
+    const warp::Similarity to_output = output.table_to_output();
+    const warp::Vec2 c = to_output.apply(corner);
+    const wlr_box box{int(std::lround(c.x())), int(std::lround(c.y())),
+                      int(std::lround(texture->width * to_output.scale)),
+                      int(std::lround(texture->height * to_output.scale))};
+    float matrix[9];
+    wlr_matrix_project_box(matrix, &box, WL_OUTPUT_TRANSFORM_NORMAL, 0,
+                           output.wlr->transform_matrix);
+    int n = 0;
+    const pixman_box32_t* rects =
+        pixman_region32_rectangles(const_cast<pixman_region32_t*>(&damage), &n);
+    for (int i = 0; i < n; ++i) {
+        wlr_box clip{rects[i].x1, rects[i].y1, rects[i].x2 - rects[i].x1,
+                     rects[i].y2 - rects[i].y1};
+        wlr_renderer_scissor(r, &clip);
+        wlr_render_texture_with_matrix(r, texture, matrix, 1.0f);
+    }
+    wlr_renderer_scissor(r, nullptr);
+}
+
+} // namespace
+
+Interaction::Interaction(Server& server)
+    : server_(server) {}
+
+Interaction::~Interaction() {
+    pointers_.clear();
+    for (auto& [mode, t] : badges_)
+        if (t) wlr_texture_destroy(t);
+}
+
+const void* Interaction::key_of(wlr_input_device* device) const {
+    if (device && server_.lasers && server_.lasers->owns(device)) return device;
+    return &server_; // the mouse: every other device that moves the main seat's cursor
+}
+
+Interaction::Pointer& Interaction::pointer(wlr_input_device* device) {
+    const void* key = key_of(device);
+    auto [it, fresh] = pointers_.try_emplace(key);
+    if (fresh) it->second.label = key == &server_ ? "mouse" : device->name;
+    return it->second;
+}
+
+bool Interaction::opens_menu(wlr_input_device* device, uint32_t button) const {
+    // A laser has one button, its trigger; a mouse opens the menu with the right one.
+    const bool laser = key_of(device) != &server_;
+    return laser ? button == BTN_LEFT : button == BTN_RIGHT;
+}
+
+double Interaction::up_at(const warp::Vec2& at) const {
+    const warp::Rect t = server_.table_box();
+    const double left = at.x() - t.x0, right = t.x1 - at.x(), top = at.y() - t.y0,
+                 bottom = t.y1 - at.y();
+    const double nearest = std::min({left, right, top, bottom});
+    // Up points away from the person, who stands at that edge.
+    if (nearest == bottom) return -pi / 2;
+    if (nearest == top) return pi / 2;
+    if (nearest == left) return 0;
+    return pi;
+}
+
+void Interaction::open(Pointer& p, const warp::Vec2& at, std::optional<uint32_t> held) {
+    if (p.menu) server_.damage_table(p.menu->bounds());
+    p.menu = std::make_unique<PieMenu>(at, up_at(at));
+    p.menu_button = held;
+    ++menus_opened_;
+    p.menu_shown = !held;
+    if (p.menu_shown) {
+        ++menus_drawn_;
+        server_.damage_table(p.menu->bounds());
+        return;
+    }
+    // A marking gesture is quicker than this: the menu shows only for a press held still.
+    Pointer* self = &p;
+    p.show_timer = std::make_unique<Timer>(server_.loop, [this, self] {
+        if (!self->menu || self->menu_shown) return;
+        self->menu_shown = true;
+        ++menus_drawn_;
+        server_.damage_table(self->menu->bounds());
+    });
+    p.show_timer->arm(show_after_ms);
+}
+
+void Interaction::close(Pointer& p) {
+    if (p.menu) server_.damage_table(p.menu->bounds());
+    p.menu.reset();
+    p.menu_shown = false;
+    p.menu_button.reset();
+    p.show_timer.reset();
+}
+
+void Interaction::choose(Pointer& p, int item) {
+    if (!p.menu || item < 0 || item >= int(p.menu->items().size())) return close(p);
+    const PieItem& chosen = p.menu->items()[size_t(item)];
+    if (chosen.mode) {
+        damage_badge(p);
+        p.mode = *chosen.mode;
+        close(p);
+        damage_badge(p);
+        return;
+    }
+    // A submenu opens in place, shown, for the next choice.
+    server_.damage_table(p.menu->bounds());
+    p.menu->enter(item);
+    if (!p.menu_shown) ++menus_drawn_;
+    p.menu_shown = true;
+    p.menu_button.reset();
+    p.show_timer.reset();
+    server_.damage_table(p.menu->bounds());
+}
+
+void Interaction::open_menu(wlr_input_device* device, const warp::Vec2& at) {
+    Pointer& p = pointer(device);
+    p.at = at;
+    open(p, at, std::nullopt);
+}
+
+bool Interaction::button(wlr_input_device* device, const warp::Vec2& at, uint32_t button,
+                         bool pressed, uint32_t time_msec) {
+    Pointer& p = pointer(device);
+    p.at = at;
+    const double t = time_msec / 1000.0;
+    if (!pressed) {
+        if (!p.swallowed.erase(button)) return false;
+        if (p.menu && p.menu_button == button) {
+            p.menu_button.reset();
+            p.show_timer.reset();
+            // Released away from the centre: a marking gesture chooses that direction.
+            const int item = p.menu->item_toward(at);
+            if (item >= 0) {
+                ++marks_;
+                choose(p, item);
+            } else if (!p.menu_shown) {
+                // A click: the menu stays, drawn, to be pointed at.
+                p.menu_shown = true;
+                ++menus_drawn_;
+                server_.damage_table(p.menu->bounds());
+            }
+        } else if (p.gesture) {
+            end_gesture(p, at, t);
+        }
+        return true;
+    }
+    if (p.menu) {
+        // An open menu takes the next press: an item is chosen, the centre or anywhere
+        // else closes it, and nothing else happens.
+        p.swallowed.insert(button);
+        const int item = p.menu->contains(at) ? p.menu->item_toward(at) : -1;
+        if (item >= 0)
+            choose(p, item);
+        else
+            close(p);
+        return true;
+    }
+    const InputTarget target = server_.seat->target_at(at);
+    const bool empty = !target.bubble && !target.surface;
+    if (empty && opens_menu(device, button)) {
+        p.swallowed.insert(button);
+        open(p, at, button);
+        return true;
+    }
+    if (p.mode == Mode::navigate || button != BTN_LEFT || !target.bubble) return false;
+    p.swallowed.insert(button);
+    p.gesture = Gesture{};
+    p.gesture->bubble = target.bubble->id();
+    if (!start_gesture(p, at, t)) p.gesture.reset();
+    return true;
+}
+
+bool Interaction::motion(wlr_input_device* device, const warp::Vec2& at, uint32_t time_msec) {
+    Pointer& p = pointer(device);
+    if (p.mode != Mode::navigate) damage_badge(p);
+    p.at = at;
+    if (p.mode != Mode::navigate) damage_badge(p);
+    if (p.menu) {
+        if (p.menu_shown && p.menu->highlight(p.menu->contains(at) ? p.menu->item_toward(at) : -1))
+            server_.damage_table(p.menu->bounds());
+        return p.menu_button.has_value();
+    }
+    if (!p.gesture) return false;
+    continue_gesture(p, at, time_msec / 1000.0);
+    return true;
+}
+
+bool Interaction::start_gesture(Pointer& p, const warp::Vec2& at, double t) {
+    Gesture& g = *p.gesture;
+    Bubble* b = server_.find_bubble(g.bubble);
+    if (!b) return false;
+    g.start = g.last = at;
+    g.centre = b->content_to_table().apply(b->geometry().S.centroid());
+    g.start_translation = b->pose().translation;
+    g.start_vdelta = b->params().V_delta;
+    g.trail.push_back({t, at});
+    Operations& ops = server_.operations;
+    switch (p.mode) {
+    case Mode::remove:
+        ops.remove({g.bubble});
+        return false;
+    case Mode::move:
+        ops.raise(g.bubble);
+        return true;
+    default:
+        return true;
+    }
+}
+
+void Interaction::continue_gesture(Pointer& p, const warp::Vec2& at, double t) {
+    Gesture& g = *p.gesture;
+    Operations& ops = server_.operations;
+    const warp::Vec2 from = g.last;
+    g.last = at;
+    g.trail.push_back({t, at});
+    while (g.trail.size() > 2 && t - g.trail.front().first > flick_window) g.trail.pop_front();
+    switch (p.mode) {
+    case Mode::move:
+        ops.drag(g.bubble, g.start_translation + (at - g.start));
+        break;
+    case Mode::rotate: {
+        const warp::Vec2 a = from - g.centre, b = at - g.centre;
+        if (a.norm() < 4 || b.norm() < 4) break;
+        const double turn = std::atan2(warp::cross(a, b), a.dot(b));
+        ops.rotate(g.bubble, turn * 180 / pi);
+        break;
+    }
+    case Mode::scale: {
+        const double a = (from - g.centre).norm(), b = (at - g.centre).norm();
+        if (a < 8 || b < 8) break;
+        ops.scale(g.bubble, b / a);
+        break;
+    }
+    case Mode::focus:
+        ops.focus(g.bubble, at - from);
+        break;
+    case Mode::potential:
+        // Down lowers V_delta (a wider ring), up raises it: a factor of e per 150 px.
+        ops.set_vdelta(g.bubble, g.start_vdelta * std::exp(-(at.y() - g.start.y()) / 150));
+        break;
+    default:
+        break;
+    }
+}
+
+void Interaction::end_gesture(Pointer& p, const warp::Vec2& at, double t) {
+    Gesture g = *p.gesture;
+    p.gesture.reset();
+    Operations& ops = server_.operations;
+    switch (p.mode) {
+    case Mode::move:
+        ops.drop(g.bubble);
+        break;
+    case Mode::push: {
+        // The flick's velocity over its last tenth of a second; events closer together than
+        // a frame are taken as a frame apart, and no flick is faster than max_flick.
+        const auto& [t0, p0] = g.trail.front();
+        warp::Vec2 v = (at - p0) / std::max(t - t0, 1.0 / 60);
+        if (v.norm() > max_flick) v *= max_flick / v.norm();
+        if (v.norm() > 1) ops.push(g.bubble, v);
+        break;
+    }
+    case Mode::clone: {
+        uint32_t copy = 0;
+        if ((at - g.start).norm() > 10) ops.clone(g.bubble, at, copy);
+        break;
+    }
+    default:
+        break;
+    }
+}
+
+void Interaction::damage_badge(const Pointer& p) {
+    server_.damage_table({p.at.x(), p.at.y(), p.at.x() + 200, p.at.y() + 24 + badge_height});
+}
+
+Mode Interaction::mode_of(wlr_input_device* device) const {
+    const auto it = pointers_.find(key_of(device));
+    return it == pointers_.end() ? Mode::navigate : it->second.mode;
+}
+
+void Interaction::device_going(wlr_input_device* device) {
+    const auto it = pointers_.find(device);
+    if (it == pointers_.end()) return;
+    close(it->second);
+    damage_badge(it->second);
+    pointers_.erase(it);
+}
+
+nlohmann::json Interaction::status() const {
+    nlohmann::json pointers = nlohmann::json::array();
+    for (const auto& [key, p] : pointers_) {
+        nlohmann::json entry = {{"pointer", p.label},
+                                {"mode", mode_name(p.mode)},
+                                {"x", p.at.x()},
+                                {"y", p.at.y()},
+                                {"gesture", p.gesture.has_value()}};
+        if (p.menu)
+            entry["menu"] = {{"x", p.menu->centre().x()},
+                             {"y", p.menu->centre().y()},
+                             {"up", p.menu->up()},
+                             {"shown", p.menu_shown},
+                             {"path", p.menu->path()},
+                             {"items", [&] {
+                                  nlohmann::json items = nlohmann::json::array();
+                                  for (const auto& i : p.menu->items()) items.push_back(i.label);
+                                  return items;
+                              }()}};
+        pointers.push_back(entry);
+    }
+    return {{"pointers", pointers},
+            {"menus_opened", menus_opened_},
+            {"menus_drawn", menus_drawn_},
+            {"marks", marks_}};
+}
+
+void Interaction::prepare() {
+    for (auto& [key, p] : pointers_) {
+        if (p.menu && p.menu_shown) p.menu->prepare(server_.renderer);
+        if (p.mode != Mode::navigate && !badges_.count(p.mode))
+            badges_[p.mode] = make_badge(server_.renderer, mode_name(p.mode));
+    }
+}
+
+void Interaction::render(Output& output, const pixman_region32_t& damage) {
+    wlr_renderer* r = server_.renderer;
+    for (const auto& [key, p] : pointers_) {
+        if (p.menu && p.menu_shown && p.menu->texture()) {
+            const warp::Rect box = p.menu->bounds();
+            draw_texture(r, output, p.menu->texture(), {box.x0, box.y0}, damage);
+        }
+        const auto badge = badges_.find(p.mode);
+        if (p.mode != Mode::navigate && badge != badges_.end() && badge->second)
+            draw_texture(r, output, badge->second, p.at + warp::Vec2(16, 22), damage);
+    }
+}
+
+} // namespace bubbles

@@ -1,0 +1,101 @@
+// The interaction layer (paper 6): every pointer (the mouse, whatever moves the main seat's
+// cursor; each laser) has a mode of its own and a pie menu of its own, so two people in two
+// modes never share state. A mode turns one pointer's press, motion and release into calls
+// of existing operations (Operations); in navigate mode, and outside gestures and menus,
+// input goes to the apps as before. Policy only: it reaches the rest of the compositor
+// through Operations and the seat.
+//
+// The menu opens at empty table: a right click (mouse), the trigger (laser), Super+m. A
+// press moved beyond the inner ring and released chooses the item in that direction (a
+// marking gesture; the menu is drawn only if the press is held for a moment); a click opens
+// it for pointing; a click outside it or on its centre closes it and does nothing else.
+#pragma once
+
+#include "compositor/interact/mode.hpp"
+#include "compositor/interact/pie_menu.hpp"
+#include "compositor/util/timer.hpp"
+#include "warp/geometry.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+
+struct wlr_input_device;
+struct wlr_texture;
+typedef struct pixman_region32 pixman_region32_t;
+
+namespace bubbles {
+
+class Server;
+class Output;
+class Bubble;
+
+class Interaction {
+public:
+    explicit Interaction(Server& server);
+    ~Interaction();
+    Interaction(const Interaction&) = delete;
+    Interaction& operator=(const Interaction&) = delete;
+
+    // A button of a pointer device at table point `at`: true when the interaction took it
+    // (the apps get nothing of it, nor of its release).
+    bool button(wlr_input_device* device, const warp::Vec2& at, uint32_t button, bool pressed,
+                uint32_t time_msec);
+    // The pointer moved to `at`: true while a gesture or a menu has it (the apps get nothing).
+    bool motion(wlr_input_device* device, const warp::Vec2& at, uint32_t time_msec);
+    // Super+m: the menu at the pointer, open for pointing.
+    void open_menu(wlr_input_device* device, const warp::Vec2& at);
+    // The mode of the pointer that device belongs to.
+    Mode mode_of(wlr_input_device* device) const;
+    nlohmann::json status() const;
+    // Before a frame is rendered: the textures of open menus and badges.
+    void prepare();
+    void render(Output& output, const pixman_region32_t& damage);
+    void device_going(wlr_input_device* device);
+
+private:
+    struct Gesture {
+        uint32_t bubble = 0;
+        warp::Vec2 start{0, 0}, last{0, 0}, centre{0, 0}, start_translation{0, 0};
+        double start_vdelta = 0;
+        std::deque<std::pair<double, warp::Vec2>> trail; // seconds, point: for a flick
+    };
+    struct Pointer {
+        Mode mode = Mode::navigate;
+        warp::Vec2 at{0, 0};
+        std::unique_ptr<PieMenu> menu;
+        bool menu_shown = false;             // drawn (marking gestures need not be)
+        std::optional<uint32_t> menu_button; // the press that opened it is still held
+        std::unique_ptr<Timer> show_timer;   // a held press shows the menu
+        std::optional<Gesture> gesture;
+        std::set<uint32_t> swallowed; // buttons whose release is not the apps'
+        std::string label;            // who, for the status
+    };
+    // The mouse is one pointer whatever device moves the cursor; each laser is one.
+    const void* key_of(wlr_input_device* device) const;
+    Pointer& pointer(wlr_input_device* device);
+    bool opens_menu(wlr_input_device* device, uint32_t button) const;
+    void open(Pointer& p, const warp::Vec2& at, std::optional<uint32_t> held);
+    void close(Pointer& p);
+    // The item chosen: a mode, or a submenu opened in place.
+    void choose(Pointer& p, int item);
+    bool start_gesture(Pointer& p, const warp::Vec2& at, double t);
+    void continue_gesture(Pointer& p, const warp::Vec2& at, double t);
+    void end_gesture(Pointer& p, const warp::Vec2& at, double t);
+    void damage_badge(const Pointer& p);
+    // The direction that is up for someone at the table's edge nearest `at`.
+    double up_at(const warp::Vec2& at) const;
+
+    Server& server_;
+    std::map<const void*, Pointer> pointers_;
+    std::map<Mode, wlr_texture*> badges_;
+    uint64_t menus_opened_ = 0, menus_drawn_ = 0, marks_ = 0;
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+} // namespace bubbles

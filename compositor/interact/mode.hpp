@@ -1,0 +1,25 @@
+// The interaction modes (paper 6): what a pointer's press, motion and release do. Every
+// pointer (the mouse, each laser, each touch point) has one of its own.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace bubbles {
+
+enum class Mode {
+    navigate,  // input goes to the app under the pointer (mouse navigation, paper 6.4)
+    move,      // drag a bubble (6.2)
+    rotate,    // turn it about its centre by the angle the drag sweeps
+    scale,     // scale it by how much nearer or farther from its centre the drag goes
+    push,      // a flick gives it a velocity proportional to the gesture
+    focus,     // drag the content under S (focus change, 6.1)
+    potential, // a vertical drag varies V_delta (6.1)
+    clone,     // drag a copy out of a bubble (6.3)
+    remove,    // a click deletes the bubble (6.3)
+};
+
+const char* mode_name(Mode mode);
+std::optional<Mode> mode_named(const std::string& name);
+
+} // namespace bubbles

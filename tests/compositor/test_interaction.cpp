@@ -1,0 +1,408 @@
+// The interaction layer: the pie menu opened at empty table, modes reached by its paths and
+// by marking gestures, and modes doing what they name, checked on screen as well as in the
+// state, with the mouse (a virtual pointer) and a laser (a played script).
+#include "harness.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace bubbles::test {
+namespace {
+
+json interaction(Session& s) {
+    const CommandResult r = s.run(tool("BUBBLECTL", "bubblectl") + " --json interaction status");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(s.compositor().alive()) << "the compositor died";
+    return r.status == 0 ? json::parse(r.out) : json::object();
+}
+
+// The status of the pointer called `who` ("mouse", "laser-1"), or null.
+json pointer_state(Session& s, const std::string& who) {
+    const json st = interaction(s);
+    for (const auto& p : st.value("pointers", json::array()))
+        if (p["pointer"] == who) return p;
+    return nullptr;
+}
+
+std::string mode_of(Session& s, const std::string& who) {
+    const json p = pointer_state(s, who);
+    return p.is_object() ? p["mode"].get<std::string>() : "none";
+}
+
+// Where the menu's item `label` is: halfway out along its sector's middle.
+std::optional<Point> item_point(const json& menu, const std::string& label, double radius = 100) {
+    const auto& items = menu["items"];
+    for (size_t k = 0; k < items.size(); ++k)
+        if (items[k] == label) {
+            const double a = menu["up"].get<double>() + double(k) * 2 * M_PI / double(items.size());
+            return Point{menu["x"].get<double>() + radius * std::cos(a),
+                         menu["y"].get<double>() + radius * std::sin(a)};
+        }
+    return std::nullopt;
+}
+
+std::string at(Point p) {
+    std::ostringstream o;
+    o << p.first << " " << p.second;
+    return o.str();
+}
+
+// How many pixels within `radius` of `centre` differ between two pictures.
+int differing(const Image& a, const Image& b, Point centre, double radius) {
+    int n = 0;
+    for (int y = int(centre.second - radius); y <= int(centre.second + radius); ++y)
+        for (int x = int(centre.first - radius); x <= int(centre.first + radius); ++x) {
+            if (!a.contains(x, y) || std::hypot(x - centre.first, y - centre.second) > radius)
+                continue;
+            if (a.at(x, y) != b.at(x, y)) ++n;
+        }
+    return n;
+}
+
+struct Table {
+    explicit Table(const std::string& config = "layout off\nedge-scroll off\n")
+        : s(config) {}
+    Session s;
+    uint32_t id = 0;
+    json bubble;
+    const Point empty{400, 700}; // off the bubble, nearest the bottom edge
+};
+
+void start_foot(Table& t) {
+    ASSERT_TRUE(t.s.started()) << t.s.compositor().err();
+    t.s.spawn("foot");
+    const auto b = t.s.wait_bubble("foot", 30);
+    ASSERT_TRUE(b) << t.s.compositor().err();
+    t.bubble = *b;
+    t.id = (*b)["id"].get<uint32_t>();
+    const auto m = t.s.map(t.id, t.empty.first, t.empty.second);
+    ASSERT_TRUE(m && m->is_null()) << "the empty point is on the bubble";
+}
+
+// A right click at empty table: the menu opens, drawn, to be pointed at.
+json open_menu(Table& t) {
+    EXPECT_EQ(t.s.pointer("move " + at(t.empty) + " press 273 release 273").status, 0);
+    json menu;
+    EXPECT_TRUE(wait_until(
+        [&] {
+            const json p = pointer_state(t.s, "mouse");
+            if (!p.is_object() || !p.contains("menu") || !p["menu"]["shown"]) return false;
+            menu = p["menu"];
+            return true;
+        },
+        10));
+    return menu;
+}
+
+void choose(Table& t, const json& menu, const std::string& label) {
+    const auto p = item_point(menu, label);
+    ASSERT_TRUE(p) << label << " is not in " << menu.dump();
+    ASSERT_EQ(t.s.pointer("move " + at(*p) + " press 272 release 272").status, 0);
+}
+
+TEST(PieMenu, ARightClickAtEmptyTableDrawsItAndAClickFarOutsideRemovesItChangingNothing) {
+    Table t;
+    start_foot(t);
+    const auto before = t.s.settled_screenshot("menu-before");
+    ASSERT_TRUE(before);
+    const json list_before = t.s.list();
+    const json menu = open_menu(t);
+    ASSERT_TRUE(menu.is_object());
+    EXPECT_EQ(menu["items"].size(), 5u);
+    // Facing the bottom edge, the nearest to where it was opened.
+    EXPECT_NEAR(menu["up"].get<double>(), -M_PI / 2, 1e-9);
+    const auto shown = t.s.screenshot("menu-top-level");
+    ASSERT_TRUE(shown);
+    const Point centre{menu["x"].get<double>(), menu["y"].get<double>()};
+    const double disc = M_PI * 150 * 150;
+    EXPECT_GT(differing(*before, *shown, centre, 150), int(0.6 * disc)) << "no menu drawn";
+    // A click far outside: the menu goes, and nothing else changes (no focus, no click in
+    // foot, no bubble moved).
+    ASSERT_EQ(t.s.pointer("move 1750 980 press 272 release 272").status, 0);
+    ASSERT_TRUE(wait_until([&] { return !pointer_state(t.s, "mouse").contains("menu"); }, 10));
+    const auto after = t.s.settled_screenshot("menu-dismissed");
+    ASSERT_TRUE(after);
+    EXPECT_LT(differing(*before, *after, centre, 150), int(0.01 * disc)) << "the menu stayed";
+    EXPECT_EQ(mode_of(t.s, "mouse"), "navigate");
+    const json list_after = t.s.list();
+    ASSERT_EQ(list_after.size(), list_before.size());
+    EXPECT_EQ(list_after[0]["pose"], list_before[0]["pose"]);
+}
+
+TEST(PieMenu, DeleteIsReachedByItsPathAndByItsMarkAndDeletesTheClickedBubble) {
+    Table t;
+    start_foot(t);
+    // By the menu path: open, point at Delete.
+    choose(t, open_menu(t), "Delete");
+    ASSERT_TRUE(wait_until([&] { return mode_of(t.s, "mouse") == "delete"; }, 10));
+    // Back to navigate, and then by a mark: press, move towards Delete, release at once.
+    choose(t, open_menu(t), "Navigate");
+    ASSERT_TRUE(wait_until([&] { return mode_of(t.s, "mouse") == "navigate"; }, 10));
+    const json before_mark = interaction(t.s);
+    const Point toward{t.empty.first + 80 * std::cos(0.3 * M_PI),
+                       t.empty.second + 80 * std::sin(0.3 * M_PI)};
+    ASSERT_EQ(t.s.pointer("move " + at(t.empty) + " press 273 move " + at(toward) + " release 273")
+                  .status,
+              0);
+    ASSERT_TRUE(wait_until([&] { return mode_of(t.s, "mouse") == "delete"; }, 10));
+    const json after_mark = interaction(t.s);
+    EXPECT_EQ(after_mark["marks"], before_mark["marks"].get<int>() + 1);
+    EXPECT_EQ(after_mark["menus_drawn"], before_mark["menus_drawn"]) << "a mark drew the menu";
+    // In delete mode a click on the bubble deletes it: it is gone from the list and the
+    // table shows the background where it was.
+    const Point centre = centroid_table(t.bubble);
+    const auto shown = t.s.settled_screenshot("delete-before");
+    ASSERT_TRUE(shown);
+    ASSERT_EQ(t.s.pointer("move " + at(centre) + " press 272 release 272").status, 0);
+    ASSERT_TRUE(t.s.wait_list([](const json& l) { return l.empty(); }, 10)) << t.s.list().dump();
+    const auto gone = t.s.settled_screenshot("delete-after");
+    ASSERT_TRUE(gone);
+    // Looked at left of and above the pointer, whose cursor and badge hang below right.
+    const int x = int(centre.first) - 60, y = int(centre.second) - 40;
+    EXPECT_NE(shown->at(x, y), 0x202830u);
+    EXPECT_EQ(gone->at(x, y), 0x202830u);
+}
+
+TEST(PieMenu, ASubmenuOpensInPlaceAndMoveDragsTheBubbleOnScreen) {
+    Table t;
+    start_foot(t);
+    const json top = open_menu(t);
+    choose(t, top, "Transform");
+    json sub;
+    ASSERT_TRUE(wait_until(
+        [&] {
+            const json p = pointer_state(t.s, "mouse");
+            if (!p.is_object() || !p.contains("menu") || p["menu"]["path"] != "Transform")
+                return false;
+            sub = p["menu"];
+            return true;
+        },
+        10));
+    EXPECT_EQ(sub["items"], json({"Move", "Rotate", "Scale", "Push"}));
+    EXPECT_EQ(sub["x"], top["x"]);
+    t.s.screenshot("menu-transform");
+    choose(t, sub, "Move");
+    ASSERT_TRUE(wait_until([&] { return mode_of(t.s, "mouse") == "move"; }, 10));
+    // Drag the bubble 300 px right: its pose follows, and its pixels with it.
+    const Point from = centroid_table(t.bubble);
+    const auto before = t.s.settled_screenshot("move-before");
+    ASSERT_TRUE(before);
+    std::ostringstream drag;
+    drag << "move " << at(from) << " press 272";
+    for (int i = 1; i <= 10; ++i) drag << " move " << from.first + 30 * i << " " << from.second;
+    drag << " release 272";
+    ASSERT_EQ(t.s.pointer(drag.str()).status, 0);
+    const auto moved = t.s.wait_list(
+        [&](const json& l) {
+            return l.size() == 1 && std::abs(l[0]["pose"]["x"].get<double>() -
+                                             t.bubble["pose"]["x"].get<double>() - 300) < 1;
+        },
+        10);
+    ASSERT_TRUE(moved) << t.s.list().dump();
+    EXPECT_NEAR((*moved)[0]["pose"]["y"].get<double>(), t.bubble["pose"]["y"].get<double>(), 1);
+    const auto after = t.s.settled_screenshot("move-after");
+    ASSERT_TRUE(after);
+    // Where the bubble's left part was is background now; where its right edge goes, content.
+    const json& b = t.bubble["bounds"];
+    const int left = int(b["x"].get<double>() + 40), y = int(from.second);
+    EXPECT_NE(before->at(left, y), 0x202830u);
+    EXPECT_EQ(after->at(left, y), 0x202830u);
+    const int right = int(b["x"].get<double>() + b["width"].get<double>() + 200);
+    EXPECT_EQ(before->at(right, y), 0x202830u);
+    EXPECT_NE(after->at(right, y), 0x202830u);
+}
+
+TEST(PieMenu, ALaserHasAMenuAndAModeOfItsOwnBesideTheMouse) {
+    Table t;
+    start_foot(t);
+    // The mouse goes into move mode.
+    choose(t, open_menu(t), "Transform");
+    ASSERT_TRUE(
+        wait_until([&] { return pointer_state(t.s, "mouse")["menu"]["path"] == "Transform"; }, 10));
+    choose(t, pointer_state(t.s, "mouse")["menu"], "Move");
+    ASSERT_TRUE(wait_until([&] { return mode_of(t.s, "mouse") == "move"; }, 10));
+    // A laser triggers at empty table near the top edge and marks towards Delete there: its
+    // menu faces the top edge, so Delete lies the other way round.
+    const Point e{1500, 120};
+    const double up = M_PI / 2, a = up + 2 * 2 * M_PI / 5;
+    const Point toward{e.first + 80 * std::cos(a), e.second + 80 * std::sin(a)};
+    const std::string script = t.s.runtime_dir + "/mark.csv";
+    std::ofstream(script) << "t_ms,laser,x,y,button\n0,1," << e.first << "," << e.second
+                          << ",0\n40,1," << e.first << "," << e.second << ",1\n80,1,"
+                          << toward.first << "," << toward.second << ",1\n120,1," << toward.first
+                          << "," << toward.second << ",0\n2000,1," << toward.first << ","
+                          << toward.second << ",0\n";
+    const CommandResult played = t.s.run(tool("BUBBLECTL", "bubblectl") + " laser play " + script);
+    ASSERT_EQ(played.status, 0) << played.err;
+    ASSERT_TRUE(wait_until([&] { return mode_of(t.s, "laser-1") == "delete"; }, 10))
+        << interaction(t.s).dump();
+    EXPECT_EQ(mode_of(t.s, "mouse"), "move");
+    EXPECT_EQ(t.s.list().size(), 1u) << "the laser's trigger deleted something";
+}
+
+// A gtk-buttons bubble (content with detail everywhere, so that what a mode does shows).
+void start_gtk(Table& t) {
+    ASSERT_TRUE(t.s.started()) << t.s.compositor().err();
+    Process& app = t.s.spawn(tool("GTK_BUTTONS", "gtk-buttons"));
+    const auto b = t.s.wait_bubble("gtk-buttons", 30);
+    ASSERT_TRUE(b) << t.s.compositor().err();
+    ASSERT_TRUE(wait_until([&] { return app.out().find("ready") != std::string::npos; }, 15));
+    t.bubble = *b;
+    t.id = (*b)["id"].get<uint32_t>();
+    const auto m = t.s.map(t.id, t.empty.first, t.empty.second);
+    ASSERT_TRUE(m && m->is_null()) << "the empty point is on the bubble";
+}
+
+// The mode by its menu path ("Transform/Rotate", "Clone").
+void set_mode(Table& t, const std::string& path, const std::string& mode) {
+    json menu = open_menu(t);
+    std::string rest = path;
+    for (size_t slash; (slash = rest.find('/')) != std::string::npos;) {
+        const std::string level = rest.substr(0, slash);
+        choose(t, menu, level);
+        ASSERT_TRUE(wait_until(
+            [&] {
+                const json p = pointer_state(t.s, "mouse");
+                if (!p.contains("menu") || p["menu"]["path"] != level) return false;
+                menu = p["menu"];
+                return true;
+            },
+            10));
+        rest = rest.substr(slash + 1);
+    }
+    choose(t, menu, rest);
+    ASSERT_TRUE(wait_until([&] { return mode_of(t.s, "mouse") == mode; }, 10))
+        << interaction(t.s).dump();
+}
+
+// A drag through the points, pressed from the first to the last.
+void drag(Table& t, const std::vector<Point>& points) {
+    std::ostringstream steps;
+    steps << "move " << at(points.front()) << " press 272";
+    for (size_t i = 1; i < points.size(); ++i) steps << " move " << at(points[i]);
+    steps << " release 272";
+    ASSERT_EQ(t.s.pointer(steps.str()).status, 0);
+}
+
+// How much of the bubble's box looks different (a share of its pixels).
+double changed_share(const Image& a, const Image& b, const json& bubble) {
+    const json& box = bubble["bounds"];
+    const double r = std::max(box["width"].get<double>(), box["height"].get<double>()) / 2;
+    const Point c{box["x"].get<double>() + box["width"].get<double>() / 2,
+                  box["y"].get<double>() + box["height"].get<double>() / 2};
+    return differing(a, b, c, r) / (M_PI * r * r);
+}
+
+TEST(Modes, RotateTurnsTheBubbleByTheAngleTheDragSweeps) {
+    Table t;
+    start_gtk(t);
+    set_mode(t, "Transform/Rotate", "rotate");
+    const Point c = centroid_table(t.bubble);
+    const auto before = t.s.settled_screenshot("rotate-before");
+    std::vector<Point> arc;
+    for (int i = 0; i <= 12; ++i)
+        arc.push_back(
+            {c.first + 150 * std::cos(i * M_PI / 24), c.second + 150 * std::sin(i * M_PI / 24)});
+    drag(t, arc); // a quarter turn, clockwise on screen
+    const auto turned = t.s.wait_list(
+        [&](const json& l) {
+            return l.size() == 1 &&
+                   std::abs(l[0]["pose"]["rotation"].get<double>() - M_PI / 2) < 0.1;
+        },
+        10);
+    ASSERT_TRUE(turned) << t.s.list().dump();
+    const auto after = t.s.settled_screenshot("rotate-after");
+    ASSERT_TRUE(before && after);
+    EXPECT_GT(changed_share(*before, *after, t.bubble), 0.3);
+}
+
+TEST(Modes, ScaleGrowsTheBubbleAsTheDragLeavesItsCentre) {
+    Table t;
+    start_gtk(t);
+    set_mode(t, "Transform/Scale", "scale");
+    const Point c = centroid_table(t.bubble);
+    const auto before = t.s.settled_screenshot("scale-before");
+    std::vector<Point> out;
+    for (int i = 0; i <= 10; ++i) out.push_back({c.first + 100 + 5 * i, c.second});
+    drag(t, out);
+    const auto grown = t.s.wait_list(
+        [&](const json& l) {
+            return l.size() == 1 && std::abs(l[0]["pose"]["scale"].get<double>() - 1.5) < 0.05;
+        },
+        10);
+    ASSERT_TRUE(grown) << t.s.list().dump();
+    const auto after = t.s.settled_screenshot("scale-after");
+    ASSERT_TRUE(before && after);
+    EXPECT_GT(changed_share(*before, *after, (*grown)[0]), 0.3);
+}
+
+TEST(Modes, CloneDragsACopyOutWhereTheDragEnds) {
+    Table t;
+    start_gtk(t);
+    set_mode(t, "Clone", "clone");
+    const Point c = centroid_table(t.bubble);
+    const Point to{c.first, c.second + 330};
+    const auto before = t.s.settled_screenshot("clone-before");
+    drag(t, {c, {c.first, c.second + 100}, {c.first, c.second + 200}, to});
+    const auto two = t.s.wait_list([](const json& l) { return l.size() == 2; }, 10);
+    ASSERT_TRUE(two) << t.s.list().dump();
+    const Point copy = centroid_table((*two)[1]);
+    EXPECT_NEAR(copy.first, to.first, 10);
+    EXPECT_NEAR(copy.second, to.second, 10);
+    const auto after = t.s.settled_screenshot("clone-after");
+    ASSERT_TRUE(before && after);
+    // The copy's content shows where the table was bare.
+    EXPECT_GT(differing(*before, *after, {to.first - 60, to.second - 40}, 30), 1500);
+}
+
+TEST(Modes, FocusAndPotentialChangeTheWarpOnScreen) {
+    Table t;
+    start_gtk(t);
+    const Point c = centroid_table(t.bubble);
+    set_mode(t, "View/Focus", "focus");
+    auto before = t.s.settled_screenshot("focus-before");
+    drag(t, {c, {c.first - 40, c.second}, {c.first - 80, c.second}});
+    const auto slid = t.s.wait_list(
+        [&](const json& l) {
+            return l.size() == 1 && std::abs(l[0]["focus"][0].get<double>() -
+                                             t.bubble["focus"][0].get<double>() + 80) < 2;
+        },
+        10);
+    ASSERT_TRUE(slid) << t.s.list().dump();
+    auto after = t.s.settled_screenshot("focus-after");
+    ASSERT_TRUE(before && after);
+    EXPECT_GT(changed_share(*before, *after, t.bubble), 0.05);
+    set_mode(t, "View/Potential", "potential");
+    before = after;
+    const double v0 = (*slid)[0]["vdelta"].get<double>();
+    drag(t, {c, {c.first, c.second + 50}, {c.first, c.second + 100}});
+    const auto varied = t.s.wait_list(
+        [&](const json& l) {
+            return l.size() == 1 &&
+                   std::abs(l[0]["vdelta"].get<double>() - v0 * std::exp(-100.0 / 150)) < 0.01 * v0;
+        },
+        10);
+    ASSERT_TRUE(varied) << t.s.list().dump() << " from " << v0;
+    after = t.s.settled_screenshot("potential-after");
+    ASSERT_TRUE(after);
+    EXPECT_GT(changed_share(*before, *after, t.bubble), 0.02);
+}
+
+TEST(Modes, APushedBubbleFliesOffWithTheFlick) {
+    Table t("edge-scroll off\n"); // the layout engine on: it carries the flick on
+    start_gtk(t);
+    set_mode(t, "Transform/Push", "push");
+    const Point c = centroid_table(t.bubble);
+    const double x0 = t.bubble["pose"]["x"].get<double>();
+    drag(t, {c, {c.first + 30, c.second}, {c.first + 60, c.second}, {c.first + 90, c.second}});
+    const auto flown = t.s.wait_list(
+        [&](const json& l) { return l.size() == 1 && l[0]["pose"]["x"].get<double>() > x0 + 60; },
+        10);
+    ASSERT_TRUE(flown) << t.s.list().dump();
+}
+
+} // namespace
+} // namespace bubbles::test
