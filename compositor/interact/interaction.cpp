@@ -200,6 +200,18 @@ bool Interaction::button(wlr_input_device* device, const warp::Vec2& at, uint32_
                 ++menus_drawn_;
                 server_.damage_table(p.menu->bounds());
             }
+        } else if (p.trace) {
+            // The curve closes on itself; a scribble too small to be a shape is dropped.
+            std::vector<warp::Vec2> curve = std::move(*p.trace);
+            p.trace.reset();
+            damage_trace(curve, 0);
+            warp::Rect box{curve[0].x(), curve[0].y(), curve[0].x(), curve[0].y()};
+            for (const auto& q : curve)
+                box = {std::min(box.x0, q.x()), std::min(box.y0, q.y()), std::max(box.x1, q.x()),
+                       std::max(box.y1, q.y())};
+            uint32_t made = 0;
+            if (curve.size() >= 8 && box.width() > 40 && box.height() > 40)
+                server_.operations.instantiate(curve, made);
         } else if (p.gesture) {
             end_gesture(p, at, t);
         }
@@ -223,7 +235,17 @@ bool Interaction::button(wlr_input_device* device, const warp::Vec2& at, uint32_
         open(p, at, button);
         return true;
     }
-    if (p.mode == Mode::navigate || button != BTN_LEFT || !target.bubble) return false;
+    // Tracing on empty table: in trace mode, and for the mouse whenever the table is bare
+    // (there is nothing else a click there could do).
+    if (button == BTN_LEFT && empty &&
+        (p.mode == Mode::trace ||
+         (p.mode == Mode::navigate && server_.bubbles().empty() && key_of(device) == &server_))) {
+        p.swallowed.insert(button);
+        p.trace = std::vector<warp::Vec2>{at};
+        return true;
+    }
+    if (p.mode == Mode::navigate || p.mode == Mode::trace || button != BTN_LEFT || !target.bubble)
+        return false;
     p.swallowed.insert(button);
     p.gesture = Gesture{};
     p.gesture->bubble = target.bubble->id();
@@ -240,6 +262,13 @@ bool Interaction::motion(wlr_input_device* device, const warp::Vec2& at, uint32_
         if (p.menu_shown && p.menu->highlight(p.menu->contains(at) ? p.menu->item_toward(at) : -1))
             server_.damage_table(p.menu->bounds());
         return p.menu_button.has_value();
+    }
+    if (p.trace) {
+        if ((at - p.trace->back()).norm() >= 3) {
+            p.trace->push_back(at);
+            damage_trace(*p.trace, p.trace->size() - 2);
+        }
+        return true;
     }
     if (!p.gesture) return false;
     continue_gesture(p, at, time_msec / 1000.0);
@@ -326,8 +355,24 @@ void Interaction::end_gesture(Pointer& p, const warp::Vec2& at, double t) {
         if ((at - g.start).norm() > 10) ops.clone(g.bubble, at, copy);
         break;
     }
+    case Mode::freeform:
+        // One drag of S's outline from where it was taken to where it was let go; a result
+        // that would cross itself is refused and the old curve stays.
+        if ((at - g.start).norm() > 3) ops.edit(g.bubble, g.start, at);
+        break;
     default:
         break;
+    }
+}
+
+void Interaction::damage_trace(const std::vector<warp::Vec2>& points, size_t from) {
+    for (size_t i = from; i < points.size(); ++i)
+        server_.damage_table(
+            {points[i].x() - 4, points[i].y() - 4, points[i].x() + 4, points[i].y() + 4});
+    for (size_t i = std::max<size_t>(from, 1); i < points.size(); ++i) {
+        const warp::Vec2 &a = points[i - 1], &b = points[i];
+        server_.damage_table({std::min(a.x(), b.x()) - 4, std::min(a.y(), b.y()) - 4,
+                              std::max(a.x(), b.x()) + 4, std::max(a.y(), b.y()) + 4});
     }
 }
 
@@ -389,6 +434,25 @@ void Interaction::render(Output& output, const pixman_region32_t& damage) {
         if (p.menu && p.menu_shown && p.menu->texture()) {
             const warp::Rect box = p.menu->bounds();
             draw_texture(r, output, p.menu->texture(), {box.x0, box.y0}, damage);
+        }
+        if (p.trace) {
+            // The curve as it is traced: dots along it, every few pixels.
+            const warp::Similarity to_output = output.table_to_output();
+            const float colour[4] = {0.3f, 0.8f, 1.0f, 1.0f};
+            int n = 0;
+            const pixman_box32_t* rects =
+                pixman_region32_rectangles(const_cast<pixman_region32_t*>(&damage), &n);
+            for (const warp::Vec2& q : *p.trace) {
+                const warp::Vec2 o = to_output.apply(q);
+                const wlr_box dot{int(o.x()) - 2, int(o.y()) - 2, 5, 5};
+                for (int i = 0; i < n; ++i) {
+                    wlr_box clip{rects[i].x1, rects[i].y1, rects[i].x2 - rects[i].x1,
+                                 rects[i].y2 - rects[i].y1};
+                    wlr_renderer_scissor(r, &clip);
+                    wlr_render_rect(r, &dot, colour, output.wlr->transform_matrix);
+                }
+            }
+            wlr_renderer_scissor(r, nullptr);
         }
         const auto badge = badges_.find(p.mode);
         if (p.mode != Mode::navigate && badge != badges_.end() && badge->second)

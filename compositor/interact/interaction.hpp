@@ -24,6 +24,7 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <vector>
 
 struct wlr_input_device;
 struct wlr_texture;
@@ -73,8 +74,9 @@ private:
         std::optional<uint32_t> menu_button; // the press that opened it is still held
         std::unique_ptr<Timer> show_timer;   // a held press shows the menu
         std::optional<Gesture> gesture;
-        std::set<uint32_t> swallowed; // buttons whose release is not the apps'
-        std::string label;            // who, for the status
+        std::optional<std::vector<warp::Vec2>> trace; // the curve being traced
+        std::set<uint32_t> swallowed;                 // buttons whose release is not the apps'
+        std::string label;                            // who, for the status
     };
     // The mouse is one pointer whatever device moves the cursor; each laser is one.
     const void* key_of(wlr_input_device* device) const;
@@ -88,6 +90,7 @@ private:
     void continue_gesture(Pointer& p, const warp::Vec2& at, double t);
     void end_gesture(Pointer& p, const warp::Vec2& at, double t);
     void damage_badge(const Pointer& p);
+    void damage_trace(const std::vector<warp::Vec2>& points, size_t from);
     // The direction that is up for someone at the table's edge nearest `at`.
     double up_at(const warp::Vec2& at) const;
 

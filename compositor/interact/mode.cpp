@@ -7,7 +7,7 @@ namespace bubbles {
 
 namespace {
 
-constexpr std::array<std::pair<Mode, const char*>, 9> names = {{
+constexpr std::array<std::pair<Mode, const char*>, 11> names = {{
     {Mode::navigate, "navigate"},
     {Mode::move, "move"},
     {Mode::rotate, "rotate"},
@@ -17,6 +17,8 @@ constexpr std::array<std::pair<Mode, const char*>, 9> names = {{
     {Mode::potential, "potential"},
     {Mode::clone, "clone"},
     {Mode::remove, "delete"},
+    {Mode::trace, "trace"},
+    {Mode::freeform, "freeform"},
 }};
 
 } // namespace

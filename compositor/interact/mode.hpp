@@ -17,6 +17,8 @@ enum class Mode {
     potential, // a vertical drag varies V_delta (6.1)
     clone,     // drag a copy out of a bubble (6.3)
     remove,    // a click deletes the bubble (6.3)
+    trace,     // a closed curve drawn on empty table becomes a bubble (instantiation, 6.3)
+    freeform,  // a drag of S's outline reshapes it (freeform editing, equation 5)
 };
 
 const char* mode_name(Mode mode);

@@ -29,6 +29,7 @@ const std::vector<PieItem>& PieMenu::modes_menu() {
         {"Delete", Mode::remove, {}},
         {"Clone", Mode::clone, {}},
         {"View", std::nullopt, {{"Focus", Mode::focus, {}}, {"Potential", Mode::potential, {}}}},
+        {"Shape", std::nullopt, {{"Trace", Mode::trace, {}}, {"Freeform", Mode::freeform, {}}}},
     };
     return menu;
 }

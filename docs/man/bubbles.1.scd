@@ -98,8 +98,17 @@ mode shows in a small badge beside the pointer (none in *navigate*).
 *View ▸ Potential*
 	Drag down on a bubble to widen its context ring (lower V_Δ), up to narrow it.
 
-The remaining operations (freeform editing, alignment, grouping, cut and paste, content
-cycling, instantiation by tracing, annotation) are reached through *bubblectl*(1) for now.
+*Shape ▸ Trace*
+	Draw a closed curve on empty table: it becomes a new bubble with that focus shape,
+	showing content that waits for a bubble, or a light. On a table with no bubble at all
+	the mouse traces in any mode.
+
+*Shape ▸ Freeform*
+	Drag a point of a bubble's focus outline: the outline follows (the paper's equation 5);
+	an outline that would cross itself is refused and the old one stays.
+
+The remaining operations (alignment, grouping, cut and paste, content cycling, annotation)
+are reached through *bubblectl*(1) for now.
 
 # SIGNALS
 

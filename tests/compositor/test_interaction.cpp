@@ -111,7 +111,7 @@ TEST(PieMenu, ARightClickAtEmptyTableDrawsItAndAClickFarOutsideRemovesItChanging
     const json list_before = t.s.list();
     const json menu = open_menu(t);
     ASSERT_TRUE(menu.is_object());
-    EXPECT_EQ(menu["items"].size(), 5u);
+    EXPECT_EQ(menu["items"].size(), 6u);
     // Facing the bottom edge, the nearest to where it was opened.
     EXPECT_NEAR(menu["up"].get<double>(), -M_PI / 2, 1e-9);
     const auto shown = t.s.screenshot("menu-top-level");
@@ -227,7 +227,7 @@ TEST(PieMenu, ALaserHasAMenuAndAModeOfItsOwnBesideTheMouse) {
     // A laser triggers at empty table near the top edge and marks towards Delete there: its
     // menu faces the top edge, so Delete lies the other way round.
     const Point e{1500, 120};
-    const double up = M_PI / 2, a = up + 2 * 2 * M_PI / 5;
+    const double up = M_PI / 2, a = up + 2 * 2 * M_PI / 6; // Delete, the third of six
     const Point toward{e.first + 80 * std::cos(a), e.second + 80 * std::sin(a)};
     const std::string script = t.s.runtime_dir + "/mark.csv";
     std::ofstream(script) << "t_ms,laser,x,y,button\n0,1," << e.first << "," << e.second
@@ -402,6 +402,77 @@ TEST(Modes, APushedBubbleFliesOffWithTheFlick) {
         [&](const json& l) { return l.size() == 1 && l[0]["pose"]["x"].get<double>() > x0 + 60; },
         10);
     ASSERT_TRUE(flown) << t.s.list().dump();
+}
+
+double polygon_area(const json& points) {
+    double a = 0;
+    for (size_t i = 0, n = points.size(); i < n; ++i) {
+        const auto &p = points[i], &q = points[(i + 1) % n];
+        a += p[0].get<double>() * q[1].get<double>() - q[0].get<double>() * p[1].get<double>();
+    }
+    return std::abs(a) / 2;
+}
+
+TEST(Modes, AClosedCurveTracedOnABareTableBecomesABubbleOfThatArea) {
+    Table t;
+    ASSERT_TRUE(t.s.started()) << t.s.compositor().err();
+    const auto before = t.s.settled_screenshot("trace-before");
+    // On a bare table a drag of the mouse traces: a circle of radius 150 about the centre.
+    std::vector<Point> circle;
+    for (int i = 0; i <= 72; ++i)
+        circle.push_back(
+            {960 + 150 * std::cos(i * M_PI / 36), 540 + 150 * std::sin(i * M_PI / 36)});
+    drag(t, circle);
+    const auto made = t.s.wait_list([](const json& l) { return l.size() == 1; }, 10);
+    ASSERT_TRUE(made) << t.s.compositor().err();
+    const double area = polygon_area((*made)[0]["shape_table"]);
+    EXPECT_NEAR(area / (M_PI * 150 * 150), 1.0, 0.05);
+    // With no content waiting for a bubble, the new one is a light: white where the table was.
+    const auto after = t.s.settled_screenshot("trace-after");
+    ASSERT_TRUE(before && after);
+    EXPECT_EQ(before->at(900, 500), 0x202830u);
+    EXPECT_GT(after->at(900, 500) & 0xff, 0xe0u);
+    EXPECT_EQ(mode_of(t.s, "mouse"), "navigate");
+}
+
+TEST(Modes, AFreeformDragCommitsWhatBubblectlEditDoesWithTheSamePoints) {
+    Table t;
+    start_gtk(t);
+    set_mode(t, "Shape/Freeform", "freeform");
+    // Take S's outline at its rightmost point and pull it 40 px further right.
+    const json& outline = t.bubble["shape_table"];
+    size_t right = 0;
+    for (size_t i = 0; i < outline.size(); ++i)
+        if (outline[i][0].get<double>() > outline[right][0].get<double>()) right = i;
+    // Whole pixels: the virtual pointer carries whole table pixels, bubblectl any number.
+    const Point l0{std::round(outline[right][0].get<double>()) - 2,
+                   std::round(outline[right][1].get<double>())};
+    const Point lt{l0.first + 40, l0.second};
+    const auto before = t.s.settled_screenshot("freeform-before");
+    drag(t, {l0,
+             {l0.first + 10, l0.second},
+             {l0.first + 20, l0.second},
+             {l0.first + 30, l0.second},
+             lt});
+    const auto edited = t.s.wait_list(
+        [&](const json& l) { return l.size() == 1 && l[0]["shape"] != t.bubble["shape"]; }, 10);
+    ASSERT_TRUE(edited) << t.s.list().dump();
+    const auto after = t.s.settled_screenshot("freeform-after");
+    ASSERT_TRUE(before && after);
+    EXPECT_GT(changed_share(*before, *after, t.bubble), 0.01);
+    // Undone, and done again by bubblectl with the same two points: the same shape.
+    const std::string ctl = tool("BUBBLECTL", "bubblectl"), id = std::to_string(t.id);
+    ASSERT_EQ(t.s.run(ctl + " undo " + id).status, 0);
+    ASSERT_TRUE(
+        t.s.wait_list([&](const json& l) { return l[0]["shape"] == t.bubble["shape"]; }, 10));
+    const CommandResult edit = t.s.run(ctl + " edit " + id + " " + at(l0) + " " + at(lt));
+    ASSERT_EQ(edit.status, 0) << edit.err;
+    const json again = t.s.list();
+    ASSERT_EQ(again[0]["shape"].size(), (*edited)[0]["shape"].size());
+    for (size_t i = 0; i < again[0]["shape"].size(); ++i)
+        for (int k = 0; k < 2; ++k)
+            EXPECT_NEAR(again[0]["shape"][i][k].get<double>(),
+                        (*edited)[0]["shape"][i][k].get<double>(), 1e-6);
 }
 
 } // namespace
