@@ -101,7 +101,7 @@ mode shows in a small badge beside the pointer (none in *navigate*).
 *Shape ▸ Trace*
 	Draw a closed curve on empty table: it becomes a new bubble with that focus shape,
 	showing content that waits for a bubble, or a light. On a table with no bubble at all
-	the mouse traces in any mode.
+	the mouse traces without the menu, in navigate mode.
 
 *Shape ▸ Freeform*
 	Drag a point of a bubble's focus outline: the outline follows (the paper's equation 5);

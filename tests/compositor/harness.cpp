@@ -1,5 +1,7 @@
 #include "harness.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cstdio>
 
 #include <cairo.h>
@@ -231,9 +233,18 @@ CommandResult Session::run(const std::string& command, double timeout_seconds) {
 
 json Session::list() {
     const CommandResult r = run(tool("BUBBLECTL", "bubblectl") + " list --json", 10);
-    if (r.status != 0) return json::array();
+    // A compositor that cannot answer fails the test here: its silence is no empty table.
+    if (r.status != 0) {
+        ADD_FAILURE() << "bubblectl list failed (" << r.status << "): " << r.err
+                      << (compositor_->alive() ? "" : "; the compositor is gone");
+        return json::array();
+    }
     const json doc = json::parse(r.out, nullptr, false);
-    return doc.is_discarded() ? json::array() : doc;
+    if (doc.is_discarded() || !doc.is_array()) {
+        ADD_FAILURE() << "bubblectl list answered what is no list: " << r.out;
+        return json::array();
+    }
+    return doc;
 }
 
 std::optional<json> Session::wait_list(const std::function<bool(const json&)>& pred,
