@@ -404,6 +404,55 @@ TEST(Modes, APushedBubbleFliesOffWithTheFlick) {
     ASSERT_TRUE(flown) << t.s.list().dump();
 }
 
+TEST(Modes, TwoPointersInTwoModesWorkOnTwoBubblesAtOnce) {
+    Table t;
+    start_foot(t);
+    Process& app = t.s.spawn(tool("GTK_BUTTONS", "gtk-buttons"));
+    const auto two = t.s.wait_list(
+        [](const json& l) {
+            return l.size() == 2 && l[0]["outline"].is_array() && l[1]["outline"].is_array();
+        },
+        30);
+    ASSERT_TRUE(two) << t.s.compositor().err() << app.err();
+    const json foot = (*two)[0]["app_id"] == "foot" ? (*two)[0] : (*two)[1];
+    const json gtk = (*two)[0]["app_id"] == "foot" ? (*two)[1] : (*two)[0];
+    set_mode(t, "Transform/Move", "move");
+    // The mouse takes foot's bubble and holds it, half way through a drag...
+    const Point f = centroid_table(foot);
+    ASSERT_EQ(
+        t.s.pointer("move " + at(f) + " press 272 move " + at({f.first, f.second - 60})).status, 0);
+    // ...while a laser, in delete mode by its own mark, deletes the GTK bubble.
+    const Point e{1500, 120}, g = centroid_table(gtk);
+    const double a = M_PI / 2 + 2 * 2 * M_PI / 6;
+    const Point toward{e.first + 80 * std::cos(a), e.second + 80 * std::sin(a)};
+    const std::string script = t.s.runtime_dir + "/delete.csv";
+    std::ofstream(script) << "t_ms,laser,x,y,button\n0,1," << e.first << "," << e.second
+                          << ",0\n40,1," << e.first << "," << e.second << ",1\n80,1,"
+                          << toward.first << "," << toward.second << ",1\n120,1," << toward.first
+                          << "," << toward.second << ",0\n200,1," << g.first << "," << g.second
+                          << ",0\n240,1," << g.first << "," << g.second << ",1\n280,1," << g.first
+                          << "," << g.second << ",0\n";
+    ASSERT_EQ(t.s.run(tool("BUBBLECTL", "bubblectl") + " laser play " + script).status, 0);
+    ASSERT_TRUE(t.s.wait_list([](const json& l) { return l.size() == 1; }, 10))
+        << t.s.list().dump() << interaction(t.s).dump();
+    EXPECT_EQ(mode_of(t.s, "laser-1"), "delete");
+    EXPECT_TRUE(pointer_state(t.s, "mouse")["gesture"]) << "the mouse's drag was lost";
+    // The mouse lets go where it is: foot's bubble moved up by 60 px, and is still there.
+    ASSERT_EQ(t.s.pointer("move " + at({f.first, f.second - 60}) + " release 272").status, 0);
+    const auto moved = t.s.wait_list(
+        [&](const json& l) {
+            return l.size() == 1 && l[0]["app_id"] == "foot" &&
+                   std::abs(l[0]["pose"]["y"].get<double>() - foot["pose"]["y"].get<double>() +
+                            60) < 1;
+        },
+        10);
+    ASSERT_TRUE(moved) << t.s.list().dump();
+    const auto shot = t.s.settled_screenshot("two-pointers");
+    ASSERT_TRUE(shot);
+    // Where the GTK bubble was, the table is bare.
+    EXPECT_EQ(shot->at(int(g.first) - 60, int(g.second) - 40), 0x202830u);
+}
+
 double polygon_area(const json& points) {
     double a = 0;
     for (size_t i = 0, n = points.size(); i < n; ++i) {
