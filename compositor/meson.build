@@ -58,6 +58,7 @@ compositor_sources = files(
   'main.cpp',
   'output/output.cpp',
   'render/gles2_painter.cpp',
+  'render/overlay.cpp',
   'render/painter.cpp',
   'render/pixman_painter.cpp',
   'sensing/calibration_run.cpp',

@@ -3,10 +3,10 @@
 #include "compositor/input/seat.hpp"
 #include "compositor/interact/interaction.hpp"
 #include "compositor/output/output.hpp"
+#include "compositor/render/overlay.hpp"
 #include "compositor/server.hpp"
 
 #include <cairo.h>
-#include <drm_fourcc.h>
 
 #include <algorithm>
 #include <cmath>
@@ -48,10 +48,7 @@ wlr_texture* make_spot(wlr_renderer* renderer, uint32_t rgb) {
     cairo_arc(cr, c, c, 2.5, 0, 2 * M_PI);
     cairo_fill(cr);
     cairo_destroy(cr);
-    cairo_surface_flush(s);
-    wlr_texture* t = wlr_texture_from_pixels(renderer, DRM_FORMAT_ARGB8888,
-                                             uint32_t(cairo_image_surface_get_stride(s)), spot_size,
-                                             spot_size, cairo_image_surface_get_data(s));
+    wlr_texture* t = render::texture_from_cairo(renderer, s);
     cairo_surface_destroy(s);
     return t;
 }
@@ -276,29 +273,15 @@ void LaserPointers::prepare() {
 }
 
 void LaserPointers::render(Output& output, const pixman_region32_t& damage) {
-    wlr_renderer* r = server_.renderer;
     const warp::Similarity to_output = output.table_to_output();
-    int n = 0;
-    const pixman_box32_t* rects =
-        pixman_region32_rectangles(const_cast<pixman_region32_t*>(&damage), &n);
+    const warp::Vec2 half(spot_size / 2.0, spot_size / 2.0);
     for (const auto& l : lasers_) {
         if (!l->present) continue;
         const size_t colour = size_t(l->number - 1) % std::size(spot_colours);
         if (colour >= spots_.size() || !spots_[colour]) continue;
-        const warp::Vec2 c = to_output.apply(l->at);
-        const wlr_box box{int(std::lround(c.x() - spot_size / 2.0)),
-                          int(std::lround(c.y() - spot_size / 2.0)), spot_size, spot_size};
-        float matrix[9];
-        wlr_matrix_project_box(matrix, &box, WL_OUTPUT_TRANSFORM_NORMAL, 0,
-                               output.wlr->transform_matrix);
-        for (int i = 0; i < n; ++i) {
-            wlr_box clip{rects[i].x1, rects[i].y1, rects[i].x2 - rects[i].x1,
-                         rects[i].y2 - rects[i].y1};
-            wlr_renderer_scissor(r, &clip);
-            wlr_render_texture_with_matrix(r, spots_[colour], matrix, 1.0f);
-        }
+        render::draw_overlay(server_.renderer, output.wlr, to_output, spots_[colour],
+                             l->at - half / to_output.scale, damage);
     }
-    wlr_renderer_scissor(r, nullptr);
 }
 
 } // namespace bubbles

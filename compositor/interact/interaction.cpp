@@ -4,10 +4,10 @@
 #include "compositor/input/laser_pointers.hpp"
 #include "compositor/input/seat.hpp"
 #include "compositor/output/output.hpp"
+#include "compositor/render/overlay.hpp"
 #include "compositor/server.hpp"
 
 #include <cairo.h>
-#include <drm_fourcc.h>
 #include <linux/input-event-codes.h>
 #include <pango/pangocairo.h>
 
@@ -46,10 +46,7 @@ wlr_texture* make_badge(wlr_renderer* renderer, const char* text) {
     cairo_move_to(cr, 7, (h - th) / 2.0);
     pango_cairo_update_layout(cr, layout);
     pango_cairo_show_layout(cr, layout);
-    cairo_surface_flush(s);
-    wlr_texture* t = wlr_texture_from_pixels(
-        renderer, DRM_FORMAT_ARGB8888, uint32_t(cairo_image_surface_get_stride(s)), uint32_t(w),
-        uint32_t(h), cairo_image_surface_get_data(s));
+    wlr_texture* t = render::texture_from_cairo(renderer, s);
     cairo_destroy(cr);
     cairo_surface_destroy(s);
     pango_font_description_free(font);
@@ -57,29 +54,6 @@ wlr_texture* make_badge(wlr_renderer* renderer, const char* text) {
     cairo_destroy(pcr);
     cairo_surface_destroy(probe);
     return t;
-}
-
-// A texture drawn at a table point (its top-left corner), clipped to the damage.
-void draw_texture(wlr_renderer* r, Output& output, wlr_texture* texture, const warp::Vec2& corner,
-                  const pixman_region32_t& damage) {
-    const warp::Similarity to_output = output.table_to_output();
-    const warp::Vec2 c = to_output.apply(corner);
-    const wlr_box box{int(std::lround(c.x())), int(std::lround(c.y())),
-                      int(std::lround(texture->width * to_output.scale)),
-                      int(std::lround(texture->height * to_output.scale))};
-    float matrix[9];
-    wlr_matrix_project_box(matrix, &box, WL_OUTPUT_TRANSFORM_NORMAL, 0,
-                           output.wlr->transform_matrix);
-    int n = 0;
-    const pixman_box32_t* rects =
-        pixman_region32_rectangles(const_cast<pixman_region32_t*>(&damage), &n);
-    for (int i = 0; i < n; ++i) {
-        wlr_box clip{rects[i].x1, rects[i].y1, rects[i].x2 - rects[i].x1,
-                     rects[i].y2 - rects[i].y1};
-        wlr_renderer_scissor(r, &clip);
-        wlr_render_texture_with_matrix(r, texture, matrix, 1.0f);
-    }
-    wlr_renderer_scissor(r, nullptr);
 }
 
 } // namespace
@@ -430,14 +404,15 @@ void Interaction::prepare() {
 
 void Interaction::render(Output& output, const pixman_region32_t& damage) {
     wlr_renderer* r = server_.renderer;
+    const warp::Similarity to_output = output.table_to_output();
     for (const auto& [key, p] : pointers_) {
         if (p.menu && p.menu_shown && p.menu->texture()) {
             const warp::Rect box = p.menu->bounds();
-            draw_texture(r, output, p.menu->texture(), {box.x0, box.y0}, damage);
+            render::draw_overlay(r, output.wlr, to_output, p.menu->texture(), {box.x0, box.y0},
+                                 damage);
         }
         if (p.trace) {
             // The curve as it is traced: dots along it, every few pixels.
-            const warp::Similarity to_output = output.table_to_output();
             const float colour[4] = {0.3f, 0.8f, 1.0f, 1.0f};
             int n = 0;
             const pixman_box32_t* rects =
@@ -456,7 +431,8 @@ void Interaction::render(Output& output, const pixman_region32_t& damage) {
         }
         const auto badge = badges_.find(p.mode);
         if (p.mode != Mode::navigate && badge != badges_.end() && badge->second)
-            draw_texture(r, output, badge->second, p.at + warp::Vec2(16, 22), damage);
+            render::draw_overlay(r, output.wlr, to_output, badge->second, p.at + warp::Vec2(16, 22),
+                                 damage);
     }
 }
 

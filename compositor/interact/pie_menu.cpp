@@ -1,9 +1,8 @@
 #include "pie_menu.hpp"
 
-#include "compositor/wlr.hpp"
+#include "compositor/render/overlay.hpp"
 
 #include <cairo.h>
-#include <drm_fourcc.h>
 #include <pango/pangocairo.h>
 
 #include <cmath>
@@ -134,11 +133,8 @@ void PieMenu::prepare(wlr_renderer* renderer) {
     pango_font_description_free(font);
     g_object_unref(layout);
     cairo_destroy(cr);
-    cairo_surface_flush(surface);
     if (texture_) wlr_texture_destroy(texture_);
-    texture_ = wlr_texture_from_pixels(
-        renderer, DRM_FORMAT_ARGB8888, uint32_t(cairo_image_surface_get_stride(surface)),
-        uint32_t(size), uint32_t(size), cairo_image_surface_get_data(surface));
+    texture_ = render::texture_from_cairo(renderer, surface);
     cairo_surface_destroy(surface);
 }
 

@@ -103,6 +103,22 @@ void choose(Table& t, const json& menu, const std::string& label) {
     ASSERT_EQ(t.s.pointer("move " + at(*p) + " press 272 release 272").status, 0);
 }
 
+// The mouse's open menu once it shows the level at `path` ("" the top, "Transform"); null
+// (and a failure) when it never does.
+json wait_menu_at(Table& t, const std::string& path) {
+    json menu;
+    const bool there = wait_until(
+        [&] {
+            const json p = pointer_state(t.s, "mouse");
+            if (!p.is_object() || !p.contains("menu") || p["menu"]["path"] != path) return false;
+            menu = p["menu"];
+            return true;
+        },
+        10);
+    EXPECT_TRUE(there) << "no menu at '" << path << "': " << interaction(t.s).dump();
+    return menu;
+}
+
 TEST(PieMenu, ARightClickAtEmptyTableDrawsItAndAClickFarOutsideRemovesItChangingNothing) {
     Table t;
     start_foot(t);
@@ -171,16 +187,8 @@ TEST(PieMenu, ASubmenuOpensInPlaceAndMoveDragsTheBubbleOnScreen) {
     start_foot(t);
     const json top = open_menu(t);
     choose(t, top, "Transform");
-    json sub;
-    ASSERT_TRUE(wait_until(
-        [&] {
-            const json p = pointer_state(t.s, "mouse");
-            if (!p.is_object() || !p.contains("menu") || p["menu"]["path"] != "Transform")
-                return false;
-            sub = p["menu"];
-            return true;
-        },
-        10));
+    const json sub = wait_menu_at(t, "Transform");
+    ASSERT_TRUE(sub.is_object());
     EXPECT_EQ(sub["items"], json({"Move", "Rotate", "Scale", "Push"}));
     EXPECT_EQ(sub["x"], top["x"]);
     t.s.screenshot("menu-transform");
@@ -220,9 +228,9 @@ TEST(PieMenu, ALaserHasAMenuAndAModeOfItsOwnBesideTheMouse) {
     start_foot(t);
     // The mouse goes into move mode.
     choose(t, open_menu(t), "Transform");
-    ASSERT_TRUE(
-        wait_until([&] { return pointer_state(t.s, "mouse")["menu"]["path"] == "Transform"; }, 10));
-    choose(t, pointer_state(t.s, "mouse")["menu"], "Move");
+    const json transform = wait_menu_at(t, "Transform");
+    ASSERT_TRUE(transform.is_object());
+    choose(t, transform, "Move");
     ASSERT_TRUE(wait_until([&] { return mode_of(t.s, "mouse") == "move"; }, 10));
     // A laser triggers at empty table near the top edge and marks towards Delete there: its
     // menu faces the top edge, so Delete lies the other way round.
@@ -263,14 +271,8 @@ void set_mode(Table& t, const std::string& path, const std::string& mode) {
     for (size_t slash; (slash = rest.find('/')) != std::string::npos;) {
         const std::string level = rest.substr(0, slash);
         choose(t, menu, level);
-        ASSERT_TRUE(wait_until(
-            [&] {
-                const json p = pointer_state(t.s, "mouse");
-                if (!p.contains("menu") || p["menu"]["path"] != level) return false;
-                menu = p["menu"];
-                return true;
-            },
-            10));
+        menu = wait_menu_at(t, level);
+        ASSERT_TRUE(menu.is_object());
         rest = rest.substr(slash + 1);
     }
     choose(t, menu, rest);

@@ -136,13 +136,31 @@ TEST(LaserPointers, ATriggerSeenByTheCameraClicksTheGtkButtonOnce) {
     EXPECT_TRUE(s.compositor().alive());
 }
 
+// A frameless weston-eventdemo (every point of its surface its own widget) logging motion
+// and buttons, and its bubble once it has a warp.
+struct Eventdemo {
+    Process* process = nullptr;
+    json bubble;
+};
+
+Eventdemo start_eventdemo(Session& s) {
+    Eventdemo demo;
+    demo.process = &s.spawn("stdbuf -oL weston-eventdemo --no-border --log-motion --log-button");
+    // Without its frame the demo sets no app_id.
+    const auto b = s.wait_bubble("", 30);
+    EXPECT_TRUE(b) << s.compositor().err();
+    if (b) demo.bubble = *b;
+    return demo;
+}
+
 TEST(LaserPointers, ALaserHeldOverEventdemoMovesItToTheInverseMappedPoint) {
     // Without edge scrolling: a laser resting in the ring would slide the content under it.
     Session s("layout off\nedge-scroll off\n");
     ASSERT_TRUE(s.started()) << s.compositor().err();
-    Process& demo = s.spawn("stdbuf -oL weston-eventdemo --no-border --log-motion --log-button");
-    const auto b = s.wait_bubble("", 30);
-    ASSERT_TRUE(b) << s.compositor().err();
+    const Eventdemo started = start_eventdemo(s);
+    ASSERT_TRUE(started.bubble.is_object());
+    Process& demo = *started.process;
+    const json* b = &started.bubble;
     const uint32_t id = (*b)["id"].get<uint32_t>();
     // A point of the context ring, where the warp is far from the identity, with ring all
     // round it (the dot is found within a pixel or so of where it is aimed).
@@ -230,9 +248,10 @@ TEST(LaserPointers, WithSeatsOfTheirOwnTwoLasersClickTwoAppsInTheSameSecond) {
 TEST(LaserPointers, AScriptPlaysThroughTheSameDevicesAndItsSpotShows) {
     Session s("layout off\n");
     ASSERT_TRUE(s.started()) << s.compositor().err();
-    Process& demo = s.spawn("stdbuf -oL weston-eventdemo --no-border --log-motion --log-button");
-    const auto b = s.wait_bubble("", 30);
-    ASSERT_TRUE(b) << s.compositor().err();
+    const Eventdemo started = start_eventdemo(s);
+    ASSERT_TRUE(started.bubble.is_object());
+    Process& demo = *started.process;
+    const json* b = &started.bubble;
     const uint32_t id = (*b)["id"].get<uint32_t>();
     const Point centre = centroid_table(*b);
     const std::string ctl = tool("BUBBLECTL", "bubblectl");

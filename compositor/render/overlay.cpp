@@ -1,0 +1,37 @@
+#include "overlay.hpp"
+
+#include <drm_fourcc.h>
+
+#include <cmath>
+
+namespace bubbles::render {
+
+wlr_texture* texture_from_cairo(wlr_renderer* renderer, cairo_surface_t* picture) {
+    cairo_surface_flush(picture);
+    return wlr_texture_from_pixels(
+        renderer, DRM_FORMAT_ARGB8888, uint32_t(cairo_image_surface_get_stride(picture)),
+        uint32_t(cairo_image_surface_get_width(picture)),
+        uint32_t(cairo_image_surface_get_height(picture)), cairo_image_surface_get_data(picture));
+}
+
+void draw_overlay(wlr_renderer* renderer, wlr_output* output, const warp::Similarity& to_output,
+                  wlr_texture* texture, const warp::Vec2& corner, const pixman_region32_t& damage) {
+    const warp::Vec2 c = to_output.apply(corner);
+    const wlr_box box{int(std::lround(c.x())), int(std::lround(c.y())),
+                      int(std::lround(texture->width * to_output.scale)),
+                      int(std::lround(texture->height * to_output.scale))};
+    float matrix[9];
+    wlr_matrix_project_box(matrix, &box, WL_OUTPUT_TRANSFORM_NORMAL, 0, output->transform_matrix);
+    int n = 0;
+    const pixman_box32_t* rects =
+        pixman_region32_rectangles(const_cast<pixman_region32_t*>(&damage), &n);
+    for (int i = 0; i < n; ++i) {
+        wlr_box clip{rects[i].x1, rects[i].y1, rects[i].x2 - rects[i].x1,
+                     rects[i].y2 - rects[i].y1};
+        wlr_renderer_scissor(renderer, &clip);
+        wlr_render_texture_with_matrix(renderer, texture, matrix, 1.0f);
+    }
+    wlr_renderer_scissor(renderer, nullptr);
+}
+
+} // namespace bubbles::render

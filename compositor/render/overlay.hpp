@@ -1,0 +1,20 @@
+// What the compositor draws over the table itself (laser spots, pie menus, mode badges):
+// cairo pictures made into textures, and those drawn at a table point, clipped to the
+// output's damage. Textures are made outside a frame's rendering (wlroots refuses inside).
+#pragma once
+
+#include "compositor/wlr.hpp"
+#include "warp/geometry.hpp"
+
+#include <cairo.h>
+
+namespace bubbles::render {
+
+// The picture as an ARGB texture (null when the renderer cannot make one).
+wlr_texture* texture_from_cairo(wlr_renderer* renderer, cairo_surface_t* picture);
+
+// The texture with its top-left corner at a table point, at the output's scale.
+void draw_overlay(wlr_renderer* renderer, wlr_output* output, const warp::Similarity& to_output,
+                  wlr_texture* texture, const warp::Vec2& corner, const pixman_region32_t& damage);
+
+} // namespace bubbles::render
