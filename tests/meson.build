@@ -66,12 +66,12 @@ bad_client = executable('bad-client', 'clients/bad_client.c', 'clients/client_ut
   dependencies : [wayland_client_dep])
 
 compositor_test_exe = executable('compositor-tests',
-  'compositor/harness.cpp', 'compositor/picture_checks.cpp',
+  'compositor/harness.cpp', 'compositor/picture_checks.cpp', 'compositor/interaction_helpers.cpp',
   'compositor/test_clients.cpp', 'compositor/test_input.cpp', 'compositor/test_robustness.cpp',
   'compositor/test_protocols.cpp', 'compositor/test_session.cpp', 'compositor/test_operations.cpp',
   'compositor/test_persistence.cpp', 'compositor/test_layout.cpp', 'compositor/test_vnc.cpp',
   'compositor/test_widgets.cpp', 'compositor/test_laser_pointers.cpp',
-  'compositor/test_interaction.cpp',
+  'compositor/test_interaction.cpp', 'compositor/test_content_modes.cpp',
   cpp_args : ['-DBUBBLES_SCENES="' + meson.current_source_dir() / 'sensing/scenes' + '"'],
   dependencies : [gtest_dep, json_dep, cairo_dep])
 test('compositor', compositor_test_exe, suite : 'compositor', timeout : 600, is_parallel : false,

@@ -71,15 +71,17 @@ std::optional<warp::Error> Bubble::reshape(warp::BubbleGeometry geometry, warp::
     if (auto err = params.check()) return err;
     // The warp depends on S, R and the parameters only: a new focus offset or placement (a
     // focus change, an edge scroll) keeps it, and costs no solve.
-    if (warp_ && geometry_ && params == params_ && geometry.R.x0 == geometry_->R.x0 &&
-        geometry.R.y0 == geometry_->R.y0 && geometry.R.x1 == geometry_->R.x1 &&
-        geometry.R.y1 == geometry_->R.y1 && geometry.S.points() == geometry_->S.points()) {
+    if (warp_ && geometry_ && !previewing_ && params == params_ &&
+        geometry.R.x0 == geometry_->R.x0 && geometry.R.y0 == geometry_->R.y0 &&
+        geometry.R.x1 == geometry_->R.x1 && geometry.R.y1 == geometry_->R.y1 &&
+        geometry.S.points() == geometry_->S.points()) {
         geometry_.emplace(std::move(geometry));
         ++generation_;
         return std::nullopt;
     }
     auto w = warper_.compute(geometry.S, geometry.R, params);
     if (!w) return w.error();
+    previewing_ = false;
     if (geometry_ && !(geometry.S.points() == geometry_->S.points())) shaped_by_user_ = true;
     geometry_.emplace(std::move(geometry));
     params_ = params;
@@ -87,6 +89,24 @@ std::optional<warp::Error> Bubble::reshape(warp::BubbleGeometry geometry, warp::
     inverse_ = std::make_unique<warp::InverseLookup>(warp_->mesh);
     ++generation_;
     return std::nullopt;
+}
+
+std::optional<warp::Error> Bubble::preview(const warp::Shape& S, const warp::WarpParams& params) {
+    if (!geometry_) return warp::Error{warp::ErrorCode::bad_parameter, "no content yet"};
+    if (auto err = params.check()) return err;
+    auto w = warper_.compute(S, geometry_->R, params);
+    if (!w) return w.error();
+    warp_ = std::move(*w);
+    inverse_ = std::make_unique<warp::InverseLookup>(warp_->mesh);
+    previewing_ = true;
+    ++generation_;
+    return std::nullopt;
+}
+
+void Bubble::end_preview() {
+    if (!previewing_) return;
+    previewing_ = false;
+    recompute();
 }
 
 void Bubble::adopt(const Bubble& other) {
@@ -135,6 +155,7 @@ void Bubble::recompute() {
     }
     warp_ = std::move(*w);
     inverse_ = std::make_unique<warp::InverseLookup>(warp_->mesh);
+    previewing_ = false;
     ++generation_;
 }
 

@@ -35,6 +35,13 @@ public:
     // Gives the bubble new geometry (S, R, placement, focus offset) and warp parameters. The
     // warp is computed first; when that fails nothing changes and the error says why.
     std::optional<warp::Error> reshape(warp::BubbleGeometry geometry, warp::WarpParams params);
+    // Shows S warped with `params` (the paper's reduced grid while a freeform drag goes on)
+    // until end_preview or the next reshape. The geometry and parameters (what is saved, and
+    // what a commit starts from) stay as they were.
+    std::optional<warp::Error> preview(const warp::Shape& S, const warp::WarpParams& params);
+    // Back to the warp of the geometry (nothing when no preview shows).
+    void end_preview();
+    bool previewing() const { return previewing_; }
     // Takes over another bubble's geometry, parameters and pose (a clone starts so).
     void adopt(const Bubble& other);
     // Shows another content; the geometry is fitted to its size (a user's shape scaled).
@@ -97,6 +104,7 @@ private:
     std::unique_ptr<warp::InverseLookup> inverse_;
     uint64_t generation_ = 0;
     std::optional<State> undo_;
+    bool previewing_ = false;
     mutable warp::Polygon outline_;
     mutable std::optional<uint64_t> outline_generation_;
 };

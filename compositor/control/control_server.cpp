@@ -188,6 +188,9 @@ json ControlServer::bubble_json(const Bubble& b) const {
         entry["vdelta"] = b.params().V_delta;
         entry["ddelta"] = b.params().D_delta;
         entry["mode"] = warp::context_mode_name(b.params().mode);
+        // The warping grid shown: a freeform drag's preview uses a reduced one.
+        entry["grid"] = {b.warp().mesh.width(), b.warp().mesh.height()};
+        entry["previewing"] = b.previewing();
         entry["outline"] = points_json(b.outline_table());
         const Annotations* notes = server_.find_annotations(b.content());
         entry["annotations"] = notes ? notes->size() : 0;

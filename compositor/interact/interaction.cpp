@@ -3,6 +3,7 @@
 #include "compositor/bubble/bubble.hpp"
 #include "compositor/input/laser_pointers.hpp"
 #include "compositor/input/seat.hpp"
+#include "compositor/layout/table_layout.hpp"
 #include "compositor/output/output.hpp"
 #include "compositor/render/overlay.hpp"
 #include "compositor/server.hpp"
@@ -11,6 +12,7 @@
 #include <linux/input-event-codes.h>
 #include <pango/pangocairo.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace bubbles {
@@ -19,9 +21,12 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 constexpr int show_after_ms = 300;   // a press held this long shows the menu
+constexpr double mark_segment = 80;  // a mark this long toward a submenu goes into it
 constexpr double flick_window = 0.1; // seconds of motion a push's velocity is taken over
 constexpr double max_flick = 4000;   // table pixels a second
 constexpr int badge_height = 22;
+constexpr uint32_t annotation_rgb = 0xffb000;
+constexpr double annotation_width = 4; // content pixels
 
 // The mode's name in a small dark box, beside the pointer.
 wlr_texture* make_badge(wlr_renderer* renderer, const char* text) {
@@ -108,6 +113,10 @@ void Interaction::open(Pointer& p, const warp::Vec2& at, std::optional<uint32_t>
         server_.damage_table(p.menu->bounds());
         return;
     }
+    arm_show(p);
+}
+
+void Interaction::arm_show(Pointer& p) {
     // A marking gesture is quicker than this: the menu shows only for a press held still.
     Pointer* self = &p;
     p.show_timer = std::make_unique<Timer>(server_.loop, [this, self] {
@@ -131,10 +140,8 @@ void Interaction::choose(Pointer& p, int item) {
     if (!p.menu || item < 0 || item >= int(p.menu->items().size())) return close(p);
     const PieItem& chosen = p.menu->items()[size_t(item)];
     if (chosen.mode) {
-        damage_badge(p);
-        p.mode = *chosen.mode;
+        set_mode(p, *chosen.mode);
         close(p);
-        damage_badge(p);
         return;
     }
     // A submenu opens in place, shown, for the next choice.
@@ -174,18 +181,8 @@ bool Interaction::button(wlr_input_device* device, const warp::Vec2& at, uint32_
                 ++menus_drawn_;
                 server_.damage_table(p.menu->bounds());
             }
-        } else if (p.trace) {
-            // The curve closes on itself; a scribble too small to be a shape is dropped.
-            std::vector<warp::Vec2> curve = std::move(*p.trace);
-            p.trace.reset();
-            damage_trace(curve, 0);
-            warp::Rect box{curve[0].x(), curve[0].y(), curve[0].x(), curve[0].y()};
-            for (const auto& q : curve)
-                box = {std::min(box.x0, q.x()), std::min(box.y0, q.y()), std::max(box.x1, q.x()),
-                       std::max(box.y1, q.y())};
-            uint32_t made = 0;
-            if (curve.size() >= 8 && box.width() > 40 && box.height() > 40)
-                server_.operations.instantiate(curve, made);
+        } else if (p.stroke) {
+            end_stroke(p);
         } else if (p.gesture) {
             end_gesture(p, at, t);
         }
@@ -204,27 +201,119 @@ bool Interaction::button(wlr_input_device* device, const warp::Vec2& at, uint32_
     }
     const InputTarget target = server_.seat->target_at(at);
     const bool empty = !target.bubble && !target.surface;
+    // A press at empty table ends the group being made (the bonds stay).
+    if (empty && !p.marked.empty()) clear_marks(p);
     if (empty && opens_menu(device, button)) {
         p.swallowed.insert(button);
         open(p, at, button);
         return true;
     }
+    if (button != BTN_LEFT) return false;
     // Tracing on empty table: in trace mode, and for the mouse whenever the table is bare
     // (there is nothing else a click there could do).
-    if (button == BTN_LEFT && empty &&
-        (p.mode == Mode::trace ||
-         (p.mode == Mode::navigate && server_.bubbles().empty() && key_of(device) == &server_))) {
+    if (empty && (p.mode == Mode::trace || (p.mode == Mode::navigate && server_.bubbles().empty() &&
+                                            key_of(device) == &server_))) {
         p.swallowed.insert(button);
-        p.trace = std::vector<warp::Vec2>{at};
+        p.stroke = std::vector<warp::Vec2>{at};
+        p.stroke_on = 0;
         return true;
     }
-    if (p.mode == Mode::navigate || p.mode == Mode::trace || button != BTN_LEFT || !target.bubble)
-        return false;
+    if (p.mode == Mode::paste) {
+        p.swallowed.insert(button);
+        std::vector<uint32_t> pasted;
+        server_.operations.paste(at, pasted);
+        return true;
+    }
+    if (p.mode == Mode::navigate || p.mode == Mode::trace || !target.bubble) return false;
     p.swallowed.insert(button);
+    const uint32_t id = target.bubble->id();
+    switch (p.mode) {
+    case Mode::group:
+        toggle_mark(p, id);
+        return true;
+    case Mode::cut:
+        server_.operations.cut({id});
+        return true;
+    case Mode::cycle:
+        server_.operations.cycle(id);
+        return true;
+    case Mode::annotate:
+        p.stroke = std::vector<warp::Vec2>{at};
+        p.stroke_on = id;
+        return true;
+    default:
+        break;
+    }
     p.gesture = Gesture{};
-    p.gesture->bubble = target.bubble->id();
+    p.gesture->bubble = id;
+    p.gesture->about_centre = target.hit.region != BubbleRegion::focus;
     if (!start_gesture(p, at, t)) p.gesture.reset();
     return true;
+}
+
+void Interaction::end_stroke(Pointer& p) {
+    std::vector<warp::Vec2> curve = std::move(*p.stroke);
+    p.stroke.reset();
+    damage_trace(curve, 0);
+    if (p.stroke_on) {
+        // Drawn on a bubble: kept on its content (a dot is a stroke too).
+        if (curve.size() == 1) curve.push_back(curve[0] + warp::Vec2(1, 0));
+        server_.operations.annotate(p.stroke_on, curve, annotation_rgb, annotation_width);
+        return;
+    }
+    // A traced curve closes on itself; a scribble too small to be a shape is dropped.
+    warp::Rect box{curve[0].x(), curve[0].y(), curve[0].x(), curve[0].y()};
+    for (const auto& q : curve)
+        box = {std::min(box.x0, q.x()), std::min(box.y0, q.y()), std::max(box.x1, q.x()),
+               std::max(box.y1, q.y())};
+    uint32_t made = 0;
+    if (curve.size() >= 8 && box.width() > 40 && box.height() > 40)
+        server_.operations.instantiate(curve, made);
+}
+
+void Interaction::toggle_mark(Pointer& p, uint32_t bubble) {
+    Operations& ops = server_.operations;
+    damage_marks(p);
+    // Bubbles gone since they were marked are marked no more.
+    std::erase_if(p.marked, [&](uint32_t id) { return !server_.find_bubble(id); });
+    const auto it = std::find(p.marked.begin(), p.marked.end(), bubble);
+    if (it != p.marked.end()) {
+        p.marked.erase(it);
+        ops.ungroup(bubble);
+    } else {
+        // The first mark takes the group the bubble is in, to be grown or thinned.
+        if (p.marked.empty() && server_.table_layout)
+            for (uint32_t id : server_.table_layout->group_of(bubble))
+                if (id != bubble) p.marked.push_back(id);
+        p.marked.push_back(bubble);
+    }
+    if (p.marked.size() >= 2)
+        ops.group(p.marked);
+    else if (p.marked.size() == 1 && server_.table_layout &&
+             !server_.table_layout->group_of(p.marked[0]).empty())
+        ops.ungroup(p.marked[0]);
+    damage_marks(p);
+}
+
+void Interaction::damage_marks(const Pointer& p) {
+    // The dots lie on the outline, half of each outside it.
+    for (uint32_t id : p.marked)
+        if (const Bubble* b = server_.find_bubble(id)) {
+            const warp::Rect box = b->table_bounds();
+            server_.damage_table({box.x0 - 4, box.y0 - 4, box.x1 + 4, box.y1 + 4});
+        }
+}
+
+void Interaction::clear_marks(Pointer& p) {
+    damage_marks(p);
+    p.marked.clear();
+}
+
+void Interaction::set_mode(Pointer& p, Mode mode) {
+    damage_badge(p);
+    if (mode != p.mode) clear_marks(p);
+    p.mode = mode;
+    damage_badge(p);
 }
 
 bool Interaction::motion(wlr_input_device* device, const warp::Vec2& at, uint32_t time_msec) {
@@ -232,15 +321,25 @@ bool Interaction::motion(wlr_input_device* device, const warp::Vec2& at, uint32_
     if (p.mode != Mode::navigate) damage_badge(p);
     p.at = at;
     if (p.mode != Mode::navigate) damage_badge(p);
+    if (p.menu && p.menu_button && !p.menu_shown &&
+        (at - p.menu->centre()).norm() >= mark_segment) {
+        // A compound mark (Kurtenbach and Buxton): a stroke toward a submenu goes into it,
+        // and the mark goes on from here in the direction of the submenu's item. Held
+        // still here, the submenu shows.
+        const int item = p.menu->item_toward(at);
+        if (item >= 0 && p.menu->enter(item, at)) {
+            arm_show(p);
+        }
+    }
     if (p.menu) {
         if (p.menu_shown && p.menu->highlight(p.menu->contains(at) ? p.menu->item_toward(at) : -1))
             server_.damage_table(p.menu->bounds());
         return p.menu_button.has_value();
     }
-    if (p.trace) {
-        if ((at - p.trace->back()).norm() >= 3) {
-            p.trace->push_back(at);
-            damage_trace(*p.trace, p.trace->size() - 2);
+    if (p.stroke) {
+        if ((at - p.stroke->back()).norm() >= 3) {
+            p.stroke->push_back(at);
+            damage_trace(*p.stroke, p.stroke->size() - 2);
         }
         return true;
     }
@@ -298,6 +397,31 @@ void Interaction::continue_gesture(Pointer& p, const warp::Vec2& at, double t) {
     case Mode::focus:
         ops.focus(g.bubble, at - from);
         break;
+    case Mode::align: {
+        Bubble* b = server_.find_bubble(g.bubble);
+        if (!b) break;
+        warp::Alignment a;
+        if (g.about_centre) {
+            // The point taken in the ring stays under the pointer: R turns by the angle the
+            // drag sweeps about S's centre and zooms by how much nearer or farther it goes.
+            const warp::Vec2 u = from - g.centre, v = at - g.centre;
+            if (u.norm() < 8 || v.norm() < 8) break;
+            a.angle = std::atan2(warp::cross(u, v), u.dot(v));
+            a.zoom = v.norm() / u.norm();
+        } else {
+            // Taken inside S: R moves with the pointer (in the bubble's frame) under S.
+            const warp::Similarity to_local{1 / b->pose().scale, -b->pose().angle,
+                                            warp::Vec2::Zero()};
+            const warp::Vec2 d = to_local.apply(at - from);
+            a.dx = d.x();
+            a.dy = d.y();
+        }
+        ops.align(g.bubble, a);
+        break;
+    }
+    case Mode::freeform:
+        if ((at - g.start).norm() > 3) ops.edit_preview(g.bubble, g.start, at);
+        break;
     case Mode::potential:
         // Down lowers V_delta (a wider ring), up raises it: a factor of e per 150 px.
         ops.set_vdelta(g.bubble, g.start_vdelta * std::exp(-(at.y() - g.start.y()) / 150));
@@ -333,6 +457,7 @@ void Interaction::end_gesture(Pointer& p, const warp::Vec2& at, double t) {
         // One drag of S's outline from where it was taken to where it was let go; a result
         // that would cross itself is refused and the old curve stays.
         if ((at - g.start).norm() > 3) ops.edit(g.bubble, g.start, at);
+        ops.end_preview(g.bubble); // when the edit was refused, the old shape shows again
         break;
     default:
         break;
@@ -374,7 +499,9 @@ nlohmann::json Interaction::status() const {
                                 {"mode", mode_name(p.mode)},
                                 {"x", p.at.x()},
                                 {"y", p.at.y()},
-                                {"gesture", p.gesture.has_value()}};
+                                {"gesture", p.gesture.has_value()},
+                                {"marked", p.marked},
+                                {"stroke", p.stroke ? p.stroke->size() : 0}};
         if (p.menu)
             entry["menu"] = {{"x", p.menu->centre().x()},
                              {"y", p.menu->centre().y()},
@@ -411,23 +538,39 @@ void Interaction::render(Output& output, const pixman_region32_t& damage) {
             render::draw_overlay(r, output.wlr, to_output, p.menu->texture(), {box.x0, box.y0},
                                  damage);
         }
-        if (p.trace) {
-            // The curve as it is traced: dots along it, every few pixels.
-            const float colour[4] = {0.3f, 0.8f, 1.0f, 1.0f};
-            int n = 0;
-            const pixman_box32_t* rects =
-                pixman_region32_rectangles(const_cast<pixman_region32_t*>(&damage), &n);
-            for (const warp::Vec2& q : *p.trace) {
-                const warp::Vec2 o = to_output.apply(q);
-                const wlr_box dot{int(o.x()) - 2, int(o.y()) - 2, 5, 5};
-                for (int i = 0; i < n; ++i) {
-                    wlr_box clip{rects[i].x1, rects[i].y1, rects[i].x2 - rects[i].x1,
-                                 rects[i].y2 - rects[i].y1};
-                    wlr_renderer_scissor(r, &clip);
-                    wlr_render_rect(r, &dot, colour, output.wlr->transform_matrix);
-                }
+        if (p.stroke) {
+            // The curve as it is traced or drawn: dots along it, every few pixels.
+            const float traced[4] = {0.3f, 0.8f, 1.0f, 1.0f};
+            const float drawn[4] = {((annotation_rgb >> 16) & 0xff) / 255.0f,
+                                    ((annotation_rgb >> 8) & 0xff) / 255.0f,
+                                    (annotation_rgb & 0xff) / 255.0f, 1.0f};
+            render::draw_dots(r, output.wlr, to_output, *p.stroke, p.stroke_on ? drawn : traced,
+                              damage);
+        }
+        if (p.gesture && p.mode == Mode::freeform) {
+            // The shape the drag gives so far, over its reduced-grid preview.
+            const Bubble* b = server_.find_bubble(p.gesture->bubble);
+            if (b && b->previewing()) {
+                std::vector<warp::Vec2> dots;
+                const warp::Similarity m = b->content_to_table();
+                for (const warp::Vec2& q : b->warp().S.points()) dots.push_back(m.apply(q));
+                const float colour[4] = {0.3f, 0.8f, 1.0f, 1.0f};
+                render::draw_dots(r, output.wlr, to_output, dots, colour, damage);
             }
-            wlr_renderer_scissor(r, nullptr);
+        }
+        for (uint32_t id : p.marked) {
+            // A marked bubble: dots along its outline, every 12 pixels or so.
+            const Bubble* b = server_.find_bubble(id);
+            if (!b || !b->has_warp()) continue;
+            const warp::Polygon& outline = b->outline_table();
+            std::vector<warp::Vec2> dots;
+            for (size_t i = 0; i < outline.size(); ++i) {
+                const warp::Vec2 &a = outline[i], &c = outline[(i + 1) % outline.size()];
+                const int steps = std::max(1, int((c - a).norm() / 12));
+                for (int k = 0; k < steps; ++k) dots.push_back(a + (c - a) * (double(k) / steps));
+            }
+            const float colour[4] = {1.0f, 0.55f, 0.1f, 1.0f};
+            render::draw_dots(r, output.wlr, to_output, dots, colour, damage);
         }
         const auto badge = badges_.find(p.mode);
         if (p.mode != Mode::navigate && badge != badges_.end() && badge->second)

@@ -64,6 +64,7 @@ private:
         uint32_t bubble = 0;
         warp::Vec2 start{0, 0}, last{0, 0}, centre{0, 0}, start_translation{0, 0};
         double start_vdelta = 0;
+        bool about_centre = false; // align: taken in the ring, R turns and zooms about S
         std::deque<std::pair<double, warp::Vec2>> trail; // seconds, point: for a flick
     };
     struct Pointer {
@@ -74,9 +75,11 @@ private:
         std::optional<uint32_t> menu_button; // the press that opened it is still held
         std::unique_ptr<Timer> show_timer;   // a held press shows the menu
         std::optional<Gesture> gesture;
-        std::optional<std::vector<warp::Vec2>> trace; // the curve being traced
-        std::set<uint32_t> swallowed;                 // buttons whose release is not the apps'
-        std::string label;                            // who, for the status
+        std::optional<std::vector<warp::Vec2>> stroke; // the curve being traced or drawn
+        uint32_t stroke_on = 0;       // the bubble an annotation is drawn on; 0: a traced curve
+        std::vector<uint32_t> marked; // group mode: the bubbles of the group being made
+        std::set<uint32_t> swallowed; // buttons whose release is not the apps'
+        std::string label;            // who, for the status
     };
     // The mouse is one pointer whatever device moves the cursor; each laser is one.
     const void* key_of(wlr_input_device* device) const;
@@ -84,6 +87,8 @@ private:
     bool opens_menu(wlr_input_device* device, uint32_t button) const;
     void open(Pointer& p, const warp::Vec2& at, std::optional<uint32_t> held);
     void close(Pointer& p);
+    // Shows the menu if the press that opened it is still held a moment from now.
+    void arm_show(Pointer& p);
     // The item chosen: a mode, or a submenu opened in place.
     void choose(Pointer& p, int item);
     bool start_gesture(Pointer& p, const warp::Vec2& at, double t);
@@ -91,6 +96,13 @@ private:
     void end_gesture(Pointer& p, const warp::Vec2& at, double t);
     void damage_badge(const Pointer& p);
     void damage_trace(const std::vector<warp::Vec2>& points, size_t from);
+    // Group mode: a click on a bubble marks it (with the group it is in, when nothing is
+    // marked yet) or unmarks it; the marked bubbles are bonded at once.
+    void toggle_mark(Pointer& p, uint32_t bubble);
+    void clear_marks(Pointer& p);
+    void damage_marks(const Pointer& p);
+    void end_stroke(Pointer& p);
+    void set_mode(Pointer& p, Mode mode);
     // The direction that is up for someone at the table's edge nearest `at`.
     double up_at(const warp::Vec2& at) const;
 

@@ -7,7 +7,7 @@ namespace bubbles {
 
 namespace {
 
-constexpr std::array<std::pair<Mode, const char*>, 11> names = {{
+constexpr std::array<std::pair<Mode, const char*>, 17> names = {{
     {Mode::navigate, "navigate"},
     {Mode::move, "move"},
     {Mode::rotate, "rotate"},
@@ -19,6 +19,12 @@ constexpr std::array<std::pair<Mode, const char*>, 11> names = {{
     {Mode::remove, "delete"},
     {Mode::trace, "trace"},
     {Mode::freeform, "freeform"},
+    {Mode::align, "align"},
+    {Mode::group, "group"},
+    {Mode::cut, "cut"},
+    {Mode::paste, "paste"},
+    {Mode::cycle, "cycle"},
+    {Mode::annotate, "annotate"},
 }};
 
 } // namespace

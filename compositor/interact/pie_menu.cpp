@@ -17,6 +17,8 @@ constexpr int margin = 4; // pixels of texture around the outer ring
 } // namespace
 
 const std::vector<PieItem>& PieMenu::modes_menu() {
+    // Eight sectors at most on a level (45°, wide enough to mark without looking); the
+    // first four keep the places they had before the menu grew.
     static const std::vector<PieItem> menu = {
         {"Navigate", Mode::navigate, {}},
         {"Transform",
@@ -27,8 +29,19 @@ const std::vector<PieItem>& PieMenu::modes_menu() {
           {"Push", Mode::push, {}}}},
         {"Delete", Mode::remove, {}},
         {"Clone", Mode::clone, {}},
-        {"View", std::nullopt, {{"Focus", Mode::focus, {}}, {"Potential", Mode::potential, {}}}},
+        {"View",
+         std::nullopt,
+         {{"Focus", Mode::focus, {}},
+          {"Potential", Mode::potential, {}},
+          {"Align", Mode::align, {}}}},
         {"Shape", std::nullopt, {{"Trace", Mode::trace, {}}, {"Freeform", Mode::freeform, {}}}},
+        {"Group", Mode::group, {}},
+        {"Content",
+         std::nullopt,
+         {{"Cut", Mode::cut, {}},
+          {"Paste", Mode::paste, {}},
+          {"Cycle", Mode::cycle, {}},
+          {"Annotate", Mode::annotate, {}}}},
     };
     return menu;
 }
@@ -67,6 +80,12 @@ bool PieMenu::enter(int item) {
     return true;
 }
 
+bool PieMenu::enter(int item, const warp::Vec2& centre) {
+    if (!enter(item)) return false;
+    centre_ = centre;
+    return true;
+}
+
 bool PieMenu::highlight(int item) {
     if (item == highlighted_) return false;
     highlighted_ = item;
@@ -92,7 +111,8 @@ void PieMenu::prepare(wlr_renderer* renderer) {
     const int n = int(level_->size());
     const double step = 2 * pi / n;
     PangoLayout* layout = pango_cairo_create_layout(cr);
-    PangoFontDescription* font = pango_font_description_from_string("DejaVu Sans Bold 13");
+    // 12 pt: the longest label fits its 45° sector, upright, even on the diagonals.
+    PangoFontDescription* font = pango_font_description_from_string("DejaVu Sans Bold 12");
     pango_layout_set_font_description(layout, font);
     for (int k = 0; k < n; ++k) {
         const double a = -pi / 2 + k * step;
@@ -109,14 +129,24 @@ void PieMenu::prepare(wlr_renderer* renderer) {
         cairo_set_line_width(cr, 2);
         cairo_stroke(cr);
         const PieItem& item = (*level_)[size_t(k)];
-        const std::string text = item.label + (item.submenu.empty() ? "" : " \u25b8");
-        pango_layout_set_text(layout, text.c_str(), -1);
+        pango_layout_set_text(layout, item.label.c_str(), -1);
         int tw = 0, th = 0;
         pango_layout_get_pixel_size(layout, &tw, &th);
         const double r = (inner_radius + outer_radius) / 2 + 6;
         cairo_move_to(cr, r * std::cos(a) - tw / 2.0, r * std::sin(a) - th / 2.0);
         cairo_set_source_rgb(cr, 1, 1, 1);
         pango_cairo_show_layout(cr, layout);
+        if (!item.submenu.empty()) {
+            // A submenu: a small arrowhead at the rim, pointing on outward.
+            const double tip = outer_radius - 8, base = outer_radius - 20, half = 0.06;
+            cairo_new_path(cr);
+            cairo_move_to(cr, tip * std::cos(a), tip * std::sin(a));
+            cairo_line_to(cr, base * std::cos(a - half), base * std::sin(a - half));
+            cairo_line_to(cr, base * std::cos(a + half), base * std::sin(a + half));
+            cairo_close_path(cr);
+            cairo_set_source_rgba(cr, 0.85, 0.88, 0.92, 0.9);
+            cairo_fill(cr);
+        }
     }
     // The centre: the level's path, or a cross that dismisses.
     cairo_new_path(cr);

@@ -46,8 +46,10 @@ public:
     // Whether `at` is on the drawn menu.
     bool contains(const warp::Vec2& at) const;
     const std::vector<PieItem>& items() const { return *level_; }
-    // Goes into the item's submenu; false when it has none.
+    // Goes into the item's submenu; false when it has none. A compound marking gesture
+    // goes on from the point where it turned: the submenu is centred there.
     bool enter(int item);
+    bool enter(int item, const warp::Vec2& centre);
     const std::string& path() const { return path_; }
     // The table box it covers.
     warp::Rect bounds() const;

@@ -82,6 +82,37 @@ OpError Operations::edit(uint32_t id, const warp::Vec2& L0, const warp::Vec2& Lt
     });
 }
 
+OpError Operations::edit_preview(uint32_t id, const warp::Vec2& L0, const warp::Vec2& Lt) {
+    return on(id, [&](Bubble& b) -> OpError {
+        if (!finite(L0) || !finite(Lt)) return "the drag's points must be finite numbers";
+        const warp::Similarity to_content = b.content_to_table().inverse();
+        const warp::BubbleGeometry& g = b.geometry();
+        auto S = warp::Shape::make_inside(
+            warp::freeform_preview(g.S, to_content.apply(L0), to_content.apply(Lt)), g.R);
+        if (!S) return "the previewed shape is refused: " + S.error().message;
+        // Half the nodes both ways: a quarter of the solve, quick enough for every motion.
+        warp::WarpParams reduced = b.params();
+        reduced.field_M = std::max(reduced.field_M / 2, 20);
+        reduced.field_N = std::max(reduced.field_N / 2, 15);
+        reduced.grid_W = std::max(reduced.grid_W / 2, 8);
+        reduced.grid_H = std::max(reduced.grid_H / 2, 6);
+        const warp::Rect before = b.table_bounds();
+        if (auto err = b.preview(*S, reduced)) return err->message;
+        server_.damage_table(before);
+        server_.damage_bubble(b);
+        return std::nullopt;
+    });
+}
+
+void Operations::end_preview(uint32_t id) {
+    Bubble* b = server_.find_bubble(id);
+    if (!b || !b->previewing()) return;
+    const warp::Rect before = b->table_bounds();
+    b->end_preview();
+    server_.damage_table(before);
+    server_.damage_bubble(*b);
+}
+
 OpError Operations::set_shape(uint32_t id, const warp::Polygon& points) {
     return on(id, [&](Bubble& b) -> OpError {
         if (points.size() > max_shape_points)

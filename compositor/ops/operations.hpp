@@ -28,6 +28,12 @@ public:
     // 6.1 warping
     // One freeform drag of S from L0 to Lt (table coordinates), committed (equation 5).
     OpError edit(uint32_t id, const warp::Vec2& L0, const warp::Vec2& Lt);
+    // The same drag while it goes on: the bubble shows the shape equation 5 gives so far,
+    // warped on a reduced grid as the paper does; nothing is committed, remembered or saved.
+    // A drag whose shape would be invalid keeps the last preview. edit() commits from the
+    // shape before the preview; end_preview() shows it again.
+    OpError edit_preview(uint32_t id, const warp::Vec2& L0, const warp::Vec2& Lt);
+    void end_preview(uint32_t id);
     // A new focus shape, in content coordinates.
     OpError set_shape(uint32_t id, const warp::Polygon& points);
     // Rectangle alignment: R moved, zoomed and turned around S (local frame, radians).

@@ -6,6 +6,25 @@
 
 namespace bubbles::render {
 
+namespace {
+
+// Draws once per rectangle of the damage, scissored to it.
+template <typename Draw>
+void in_damage(wlr_renderer* renderer, const pixman_region32_t& damage, Draw&& draw) {
+    int n = 0;
+    const pixman_box32_t* rects =
+        pixman_region32_rectangles(const_cast<pixman_region32_t*>(&damage), &n);
+    for (int i = 0; i < n; ++i) {
+        wlr_box clip{rects[i].x1, rects[i].y1, rects[i].x2 - rects[i].x1,
+                     rects[i].y2 - rects[i].y1};
+        wlr_renderer_scissor(renderer, &clip);
+        draw(clip);
+    }
+    wlr_renderer_scissor(renderer, nullptr);
+}
+
+} // namespace
+
 wlr_texture* texture_from_cairo(wlr_renderer* renderer, cairo_surface_t* picture) {
     cairo_surface_flush(picture);
     return wlr_texture_from_pixels(
@@ -22,16 +41,24 @@ void draw_overlay(wlr_renderer* renderer, wlr_output* output, const warp::Simila
                       int(std::lround(texture->height * to_output.scale))};
     float matrix[9];
     wlr_matrix_project_box(matrix, &box, WL_OUTPUT_TRANSFORM_NORMAL, 0, output->transform_matrix);
-    int n = 0;
-    const pixman_box32_t* rects =
-        pixman_region32_rectangles(const_cast<pixman_region32_t*>(&damage), &n);
-    for (int i = 0; i < n; ++i) {
-        wlr_box clip{rects[i].x1, rects[i].y1, rects[i].x2 - rects[i].x1,
-                     rects[i].y2 - rects[i].y1};
-        wlr_renderer_scissor(renderer, &clip);
+    in_damage(renderer, damage, [&](const wlr_box&) {
         wlr_render_texture_with_matrix(renderer, texture, matrix, 1.0f);
-    }
-    wlr_renderer_scissor(renderer, nullptr);
+    });
+}
+
+void draw_dots(wlr_renderer* renderer, wlr_output* output, const warp::Similarity& to_output,
+               const std::vector<warp::Vec2>& points, const float colour[4],
+               const pixman_region32_t& damage) {
+    in_damage(renderer, damage, [&](const wlr_box& clip) {
+        for (const warp::Vec2& q : points) {
+            const warp::Vec2 o = to_output.apply(q);
+            const wlr_box dot{int(o.x()) - 2, int(o.y()) - 2, 5, 5};
+            if (dot.x + dot.width < clip.x || dot.x > clip.x + clip.width ||
+                dot.y + dot.height < clip.y || dot.y > clip.y + clip.height)
+                continue;
+            wlr_render_rect(renderer, &dot, colour, output->transform_matrix);
+        }
+    });
 }
 
 } // namespace bubbles::render

@@ -25,8 +25,9 @@ short text, or with *--json* the JSON document the compositor sent.
 	*height*), *rect* (R in content coordinates), *shape* (the focus shape's points in
 	content coordinates), *focus* (the focus change's offset of the content, in content
 	pixels), *vdelta*, *ddelta*, *mode*, *pinned*, *group* (the ids of the
-	other bubbles in its group), *outline* (the warped border ∂C₂ in table coordinates)
-	and *bounds* (its bounding box).
+	other bubbles in its group), *outline* (the warped border ∂C₂ in table coordinates),
+	*bounds* (its bounding box), *grid* (the warping grid shown, columns and rows) and
+	*previewing* (true while a freeform drag shows its preview on a reduced grid).
 
 *map* _id_ _x_ _y_
 	The client surface point under table point (_x_, _y_) of bubble _id_: an object with
@@ -138,8 +139,9 @@ shape that would intersect itself or leave R) changes nothing.
 
 *interaction status*
 	Every pointer's interaction mode (see *bubbles*(1)), where it is, whether a gesture is
-	under way, and its pie menu when one is open (centre, facing, items, whether drawn);
-	how many menus were opened and drawn and how many marking gestures chose an item.
+	under way, the bubbles it has marked in group mode, the points of a stroke being drawn,
+	and its pie menu when one is open (centre, facing, path, items, whether drawn); how many
+	menus were opened and drawn and how many marking gestures chose an item.
 
 *laser status*
 	Every laser pointer: its number, whether it comes from the camera or a script, where it

@@ -66,10 +66,13 @@ Every pointer (the mouse, each laser) has an interaction mode of its own, chosen
 menu. The menu opens at empty table: a right click (mouse), the trigger (laser), or
 *Super+m* at the pointer. It faces the table edge nearest to where it opens, so its labels
 are upright for the person standing there. Point at an item and click to choose it; an
-item marked ▸ opens its submenu in place; a click on the centre or anywhere outside closes
-the menu and does nothing else. A marking gesture is quicker: press at empty table, move
-in the direction of an item and release at once; the menu is not even drawn. The current
-mode shows in a small badge beside the pointer (none in *navigate*).
+item with an arrowhead at the rim opens its submenu in place; a click on the centre or
+anywhere outside closes the menu and does nothing else. A marking gesture is quicker:
+press at empty table, move in the direction of an item and release at once; the menu is
+not even drawn. For an item of a submenu, stroke toward the submenu (80 pixels or more),
+then on toward the item, and release: a compound mark. Held still for a moment during a
+press, the menu (or the submenu the mark has reached) shows. The current mode shows in a
+small badge beside the pointer (none in *navigate*).
 
 *Navigate*
 	Input goes to the app under the pointer, through the inverse warp (the default).
@@ -98,17 +101,39 @@ mode shows in a small badge beside the pointer (none in *navigate*).
 *View ▸ Potential*
 	Drag down on a bubble to widen its context ring (lower V_Δ), up to narrow it.
 
+*View ▸ Align*
+	Drag the rectangle R of a bubble about its focus: taken inside the focus, the content
+	moves under it; taken in the context ring, it turns and zooms about the focus's centre,
+	the point taken staying under the pointer (rectangle alignment).
+
 *Shape ▸ Trace*
 	Draw a closed curve on empty table: it becomes a new bubble with that focus shape,
 	showing content that waits for a bubble, or a light. On a table with no bubble at all
 	the mouse traces without the menu, in navigate mode.
 
 *Shape ▸ Freeform*
-	Drag a point of a bubble's focus outline: the outline follows (the paper's equation 5);
-	an outline that would cross itself is refused and the old one stays.
+	Drag a point of a bubble's focus outline: the outline follows (the paper's equation 5),
+	drawn as dots, and the bubble is warped through it on a coarser grid while you drag;
+	let go, the full warp is computed. An outline that would cross itself is refused and
+	the old one stays.
 
-The remaining operations (alignment, grouping, cut and paste, content cycling, annotation)
-are reached through *bubblectl*(1) for now.
+*Group*
+	Click bubbles to mark them (ringed with orange dots): the marked bubbles are bonded
+	into a group at once, and drift together. The first click on a bubble that is in a
+	group marks the whole group, to add to it or take from it; click a marked bubble again
+	to take it out. A press at empty table ends the marking.
+
+*Content ▸ Cut*
+	Click a bubble to take it off the table into the cut buffer; its app keeps running.
+
+*Content ▸ Paste*
+	Click anywhere: what was cut last is put there, as often as you click.
+
+*Content ▸ Cycle*
+	Click a bubble: it shows the next content on the table instead of its own.
+
+*Content ▸ Annotate*
+	Draw on a bubble: the stroke stays on its content and shows on every bubble of it.
 
 # SIGNALS
 

@@ -1,7 +1,7 @@
 // The interaction layer: the pie menu opened at empty table, modes reached by its paths and
 // by marking gestures, and modes doing what they name, checked on screen as well as in the
 // state, with the mouse (a virtual pointer) and a laser (a played script).
-#include "harness.hpp"
+#include "interaction_helpers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,113 +12,6 @@
 namespace bubbles::test {
 namespace {
 
-json interaction(Session& s) {
-    const CommandResult r = s.run(tool("BUBBLECTL", "bubblectl") + " --json interaction status");
-    EXPECT_EQ(r.status, 0) << r.err;
-    EXPECT_TRUE(s.compositor().alive()) << "the compositor died";
-    return r.status == 0 ? json::parse(r.out) : json::object();
-}
-
-// The status of the pointer called `who` ("mouse", "laser-1"), or null.
-json pointer_state(Session& s, const std::string& who) {
-    const json st = interaction(s);
-    for (const auto& p : st.value("pointers", json::array()))
-        if (p["pointer"] == who) return p;
-    return nullptr;
-}
-
-std::string mode_of(Session& s, const std::string& who) {
-    const json p = pointer_state(s, who);
-    return p.is_object() ? p["mode"].get<std::string>() : "none";
-}
-
-// Where the menu's item `label` is: halfway out along its sector's middle.
-std::optional<Point> item_point(const json& menu, const std::string& label, double radius = 100) {
-    const auto& items = menu["items"];
-    for (size_t k = 0; k < items.size(); ++k)
-        if (items[k] == label) {
-            const double a = menu["up"].get<double>() + double(k) * 2 * M_PI / double(items.size());
-            return Point{menu["x"].get<double>() + radius * std::cos(a),
-                         menu["y"].get<double>() + radius * std::sin(a)};
-        }
-    return std::nullopt;
-}
-
-std::string at(Point p) {
-    std::ostringstream o;
-    o << p.first << " " << p.second;
-    return o.str();
-}
-
-// How many pixels within `radius` of `centre` differ between two pictures.
-int differing(const Image& a, const Image& b, Point centre, double radius) {
-    int n = 0;
-    for (int y = int(centre.second - radius); y <= int(centre.second + radius); ++y)
-        for (int x = int(centre.first - radius); x <= int(centre.first + radius); ++x) {
-            if (!a.contains(x, y) || std::hypot(x - centre.first, y - centre.second) > radius)
-                continue;
-            if (a.at(x, y) != b.at(x, y)) ++n;
-        }
-    return n;
-}
-
-struct Table {
-    explicit Table(const std::string& config = "layout off\nedge-scroll off\n")
-        : s(config) {}
-    Session s;
-    uint32_t id = 0;
-    json bubble;
-    const Point empty{400, 700}; // off the bubble, nearest the bottom edge
-};
-
-void start_foot(Table& t) {
-    ASSERT_TRUE(t.s.started()) << t.s.compositor().err();
-    t.s.spawn("foot");
-    const auto b = t.s.wait_bubble("foot", 30);
-    ASSERT_TRUE(b) << t.s.compositor().err();
-    t.bubble = *b;
-    t.id = (*b)["id"].get<uint32_t>();
-    const auto m = t.s.map(t.id, t.empty.first, t.empty.second);
-    ASSERT_TRUE(m && m->is_null()) << "the empty point is on the bubble";
-}
-
-// A right click at empty table: the menu opens, drawn, to be pointed at.
-json open_menu(Table& t) {
-    EXPECT_EQ(t.s.pointer("move " + at(t.empty) + " press 273 release 273").status, 0);
-    json menu;
-    EXPECT_TRUE(wait_until(
-        [&] {
-            const json p = pointer_state(t.s, "mouse");
-            if (!p.is_object() || !p.contains("menu") || !p["menu"]["shown"]) return false;
-            menu = p["menu"];
-            return true;
-        },
-        10));
-    return menu;
-}
-
-void choose(Table& t, const json& menu, const std::string& label) {
-    const auto p = item_point(menu, label);
-    ASSERT_TRUE(p) << label << " is not in " << menu.dump();
-    ASSERT_EQ(t.s.pointer("move " + at(*p) + " press 272 release 272").status, 0);
-}
-
-// The mouse's open menu once it shows the level at `path` ("" the top, "Transform"); null
-// (and a failure) when it never does.
-json wait_menu_at(Table& t, const std::string& path) {
-    json menu;
-    const bool there = wait_until(
-        [&] {
-            const json p = pointer_state(t.s, "mouse");
-            if (!p.is_object() || !p.contains("menu") || p["menu"]["path"] != path) return false;
-            menu = p["menu"];
-            return true;
-        },
-        10);
-    EXPECT_TRUE(there) << "no menu at '" << path << "': " << interaction(t.s).dump();
-    return menu;
-}
-
 TEST(PieMenu, ARightClickAtEmptyTableDrawsItAndAClickFarOutsideRemovesItChangingNothing) {
     Table t;
     start_foot(t);
@@ -127,7 +20,7 @@ TEST(PieMenu, ARightClickAtEmptyTableDrawsItAndAClickFarOutsideRemovesItChanging
     const json list_before = t.s.list();
     const json menu = open_menu(t);
     ASSERT_TRUE(menu.is_object());
-    EXPECT_EQ(menu["items"].size(), 6u);
+    EXPECT_EQ(menu["items"].size(), 8u);
     // Facing the bottom edge, the nearest to where it was opened.
     EXPECT_NEAR(menu["up"].get<double>(), -M_PI / 2, 1e-9);
     const auto shown = t.s.screenshot("menu-top-level");
@@ -158,8 +51,8 @@ TEST(PieMenu, DeleteIsReachedByItsPathAndByItsMarkAndDeletesTheClickedBubble) {
     choose(t, open_menu(t), "Navigate");
     ASSERT_TRUE(wait_until([&] { return mode_of(t.s, "mouse") == "navigate"; }, 10));
     const json before_mark = interaction(t.s);
-    const Point toward{t.empty.first + 80 * std::cos(0.3 * M_PI),
-                       t.empty.second + 80 * std::sin(0.3 * M_PI)};
+    // Delete is the third of eight items from the one straight up: to the right.
+    const Point toward{t.empty.first + 80, t.empty.second};
     ASSERT_EQ(t.s.pointer("move " + at(t.empty) + " press 273 move " + at(toward) + " release 273")
                   .status,
               0);
@@ -235,7 +128,7 @@ TEST(PieMenu, ALaserHasAMenuAndAModeOfItsOwnBesideTheMouse) {
     // A laser triggers at empty table near the top edge and marks towards Delete there: its
     // menu faces the top edge, so Delete lies the other way round.
     const Point e{1500, 120};
-    const double up = M_PI / 2, a = up + 2 * 2 * M_PI / 6; // Delete, the third of six
+    const double up = M_PI / 2, a = up + 2 * 2 * M_PI / 8; // Delete, the third of eight
     const Point toward{e.first + 80 * std::cos(a), e.second + 80 * std::sin(a)};
     const std::string script = t.s.runtime_dir + "/mark.csv";
     std::ofstream(script) << "t_ms,laser,x,y,button\n0,1," << e.first << "," << e.second
@@ -249,53 +142,6 @@ TEST(PieMenu, ALaserHasAMenuAndAModeOfItsOwnBesideTheMouse) {
         << interaction(t.s).dump();
     EXPECT_EQ(mode_of(t.s, "mouse"), "move");
     EXPECT_EQ(t.s.list().size(), 1u) << "the laser's trigger deleted something";
-}
-
-// A gtk-buttons bubble (content with detail everywhere, so that what a mode does shows).
-void start_gtk(Table& t) {
-    ASSERT_TRUE(t.s.started()) << t.s.compositor().err();
-    Process& app = t.s.spawn(tool("GTK_BUTTONS", "gtk-buttons"));
-    const auto b = t.s.wait_bubble("gtk-buttons", 30);
-    ASSERT_TRUE(b) << t.s.compositor().err();
-    ASSERT_TRUE(wait_until([&] { return app.out().find("ready") != std::string::npos; }, 15));
-    t.bubble = *b;
-    t.id = (*b)["id"].get<uint32_t>();
-    const auto m = t.s.map(t.id, t.empty.first, t.empty.second);
-    ASSERT_TRUE(m && m->is_null()) << "the empty point is on the bubble";
-}
-
-// The mode by its menu path ("Transform/Rotate", "Clone").
-void set_mode(Table& t, const std::string& path, const std::string& mode) {
-    json menu = open_menu(t);
-    std::string rest = path;
-    for (size_t slash; (slash = rest.find('/')) != std::string::npos;) {
-        const std::string level = rest.substr(0, slash);
-        choose(t, menu, level);
-        menu = wait_menu_at(t, level);
-        ASSERT_TRUE(menu.is_object());
-        rest = rest.substr(slash + 1);
-    }
-    choose(t, menu, rest);
-    ASSERT_TRUE(wait_until([&] { return mode_of(t.s, "mouse") == mode; }, 10))
-        << interaction(t.s).dump();
-}
-
-// A drag through the points, pressed from the first to the last.
-void drag(Table& t, const std::vector<Point>& points) {
-    std::ostringstream steps;
-    steps << "move " << at(points.front()) << " press 272";
-    for (size_t i = 1; i < points.size(); ++i) steps << " move " << at(points[i]);
-    steps << " release 272";
-    ASSERT_EQ(t.s.pointer(steps.str()).status, 0);
-}
-
-// How much of the bubble's box looks different (a share of its pixels).
-double changed_share(const Image& a, const Image& b, const json& bubble) {
-    const json& box = bubble["bounds"];
-    const double r = std::max(box["width"].get<double>(), box["height"].get<double>()) / 2;
-    const Point c{box["x"].get<double>() + box["width"].get<double>() / 2,
-                  box["y"].get<double>() + box["height"].get<double>() / 2};
-    return differing(a, b, c, r) / (M_PI * r * r);
 }
 
 TEST(Modes, RotateTurnsTheBubbleByTheAngleTheDragSweeps) {
@@ -425,7 +271,7 @@ TEST(Modes, TwoPointersInTwoModesWorkOnTwoBubblesAtOnce) {
         t.s.pointer("move " + at(f) + " press 272 move " + at({f.first, f.second - 60})).status, 0);
     // ...while a laser, in delete mode by its own mark, deletes the GTK bubble.
     const Point e{1500, 120}, g = centroid_table(gtk);
-    const double a = M_PI / 2 + 2 * 2 * M_PI / 6;
+    const double a = M_PI / 2 + 2 * 2 * M_PI / 8;
     const Point toward{e.first + 80 * std::cos(a), e.second + 80 * std::sin(a)};
     const std::string script = t.s.runtime_dir + "/delete.csv";
     std::ofstream(script) << "t_ms,laser,x,y,button\n0,1," << e.first << "," << e.second
@@ -491,13 +337,7 @@ TEST(Modes, AFreeformDragCommitsWhatBubblectlEditDoesWithTheSamePoints) {
     start_gtk(t);
     set_mode(t, "Shape/Freeform", "freeform");
     // Take S's outline at its rightmost point and pull it 40 px further right.
-    const json& outline = t.bubble["shape_table"];
-    size_t right = 0;
-    for (size_t i = 0; i < outline.size(); ++i)
-        if (outline[i][0].get<double>() > outline[right][0].get<double>()) right = i;
-    // Whole pixels: the virtual pointer carries whole table pixels, bubblectl any number.
-    const Point l0{std::round(outline[right][0].get<double>()) - 2,
-                   std::round(outline[right][1].get<double>())};
+    const Point l0 = right_of_shape(t.bubble);
     const Point lt{l0.first + 40, l0.second};
     const auto before = t.s.settled_screenshot("freeform-before");
     drag(t, {l0,
