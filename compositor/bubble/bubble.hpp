@@ -55,7 +55,17 @@ public:
         bool shaped_by_user;
     };
     State state() const { return {geometry_, params_, pose_, shaped_by_user_}; }
-    void remember(State before) { undo_ = std::move(before); }
+    void remember(State before) {
+        if (undo_held_ && undo_taken_) return;
+        undo_ = std::move(before);
+        undo_taken_ = true;
+    }
+    // While a gesture holds the undo, only its first change is remembered: undo goes back to
+    // before the whole drag, not just its last motion.
+    void hold_undo(bool held) {
+        undo_held_ = held;
+        undo_taken_ = false;
+    }
     // Restores the state before the last operation; false when there is none.
     bool undo();
     const warp::Warp& warp() const { return *warp_; }
@@ -105,6 +115,7 @@ private:
     uint64_t generation_ = 0;
     std::optional<State> undo_;
     bool previewing_ = false;
+    bool undo_held_ = false, undo_taken_ = false;
     mutable warp::Polygon outline_;
     mutable std::optional<uint64_t> outline_generation_;
 };

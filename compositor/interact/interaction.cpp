@@ -358,10 +358,12 @@ bool Interaction::start_gesture(Pointer& p, const warp::Vec2& at, double t) {
     g.start_vdelta = b->params().V_delta;
     g.trail.push_back({t, at});
     Operations& ops = server_.operations;
-    switch (p.mode) {
-    case Mode::remove:
+    if (p.mode == Mode::remove) {
         ops.remove({g.bubble});
         return false;
+    }
+    ops.hold_undo(g.bubble, true);
+    switch (p.mode) {
     case Mode::move:
         ops.raise(g.bubble);
         return true;
@@ -435,6 +437,7 @@ void Interaction::end_gesture(Pointer& p, const warp::Vec2& at, double t) {
     Gesture g = *p.gesture;
     p.gesture.reset();
     Operations& ops = server_.operations;
+    ops.hold_undo(g.bubble, false);
     switch (p.mode) {
     case Mode::move:
         ops.drop(g.bubble);
@@ -487,6 +490,7 @@ Mode Interaction::mode_of(wlr_input_device* device) const {
 void Interaction::device_going(wlr_input_device* device) {
     const auto it = pointers_.find(device);
     if (it == pointers_.end()) return;
+    if (it->second.gesture) server_.operations.hold_undo(it->second.gesture->bubble, false);
     close(it->second);
     damage_badge(it->second);
     pointers_.erase(it);

@@ -483,6 +483,10 @@ OpError Operations::undo(uint32_t id) {
     });
 }
 
+void Operations::hold_undo(uint32_t id, bool held) {
+    if (Bubble* b = server_.find_bubble(id)) b->hold_undo(held);
+}
+
 OpError Operations::annotate(uint32_t id, const warp::Polygon& stroke, uint32_t rgb, double width) {
     return on(id, [&](Bubble& b) -> OpError {
         if (stroke.size() > max_shape_points)

@@ -118,6 +118,9 @@ public:
 
     // The bubble's shape, warp and pose as they were before its last operation.
     OpError undo(uint32_t id);
+    // A pointer's gesture (a drag that rotates, scales, aligns...) applies many small
+    // operations; held, undo takes back the whole gesture.
+    void hold_undo(uint32_t id, bool held);
 
 private:
     // The bubble, or the error for an unknown id.

@@ -165,6 +165,16 @@ TEST(Modes, RotateTurnsTheBubbleByTheAngleTheDragSweeps) {
     const auto after = t.s.settled_screenshot("rotate-after");
     ASSERT_TRUE(before && after);
     EXPECT_GT(changed_share(*before, *after, t.bubble), 0.3);
+    // Undo takes back the whole drag, not just its last motion.
+    const CommandResult undone =
+        t.s.run(tool("BUBBLECTL", "bubblectl") + " undo " + std::to_string(t.id));
+    ASSERT_EQ(undone.status, 0) << undone.err;
+    const auto back = t.s.wait_list(
+        [&](const json& l) {
+            return l.size() == 1 && std::abs(l[0]["pose"]["rotation"].get<double>()) < 1e-9;
+        },
+        10);
+    EXPECT_TRUE(back) << t.s.list()[0]["pose"].dump();
 }
 
 TEST(Modes, ScaleGrowsTheBubbleAsTheDragLeavesItsCentre) {
@@ -250,6 +260,16 @@ TEST(Modes, APushedBubbleFliesOffWithTheFlick) {
         [&](const json& l) { return l.size() == 1 && l[0]["pose"]["x"].get<double>() > x0 + 60; },
         10);
     ASSERT_TRUE(flown) << t.s.list().dump();
+    // On screen: where the bubble's left part was is bare table once it has come to rest.
+    const json& box = t.bubble["bounds"];
+    const int x = int(box["x"].get<double>()) + 30, y = int(c.second);
+    const auto rest = t.s.wait_list(
+        [&](const json& l) { return l.size() == 1 && l[0]["bounds"]["x"].get<double>() > x + 5; },
+        10);
+    ASSERT_TRUE(rest) << t.s.list()[0]["bounds"].dump();
+    const auto after = t.s.settled_screenshot("push-after");
+    ASSERT_TRUE(after);
+    EXPECT_EQ(after->at(x, y), 0x202830u);
 }
 
 TEST(Modes, TwoPointersInTwoModesWorkOnTwoBubblesAtOnce) {
