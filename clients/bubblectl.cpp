@@ -335,6 +335,30 @@ const std::vector<Command>& commands() {
                   {{"id", 'i'}, {"points", 'f'}}, {"width", "colour"}),
         operation("clear-annotations", "clear-annotations ID",
                   "remove the strokes of the bubble's content", {{"id", 'i'}}),
+        operation("plain", "plain ID",
+                  "the bubble as its whole window, unwarped, on top; again to warp it back",
+                  {{"id", 'i'}}),
+        operation("exec", "exec COMMAND...", "start a program in the session (through /bin/sh)",
+                  {{"command", 'R'}}, {},
+                  [](const json& d) {
+                      std::printf("started %s\n", d["exec"].get<std::string>().c_str());
+                  }),
+        operation("keyboard-focus", "focus next|prev|ID",
+                  "the keyboard to the next or previous bubble, or to bubble ID (it comes to "
+                  "the front)",
+                  {{"target", 'w'}}),
+        operation("close", "close [ID]", "ask the window of bubble ID (the focused one) to close",
+                  {{"id", 'j'}}, {},
+                  [](const json& d) {
+                      std::printf("asked bubble %u to close\n", d["closing"].get<uint32_t>());
+                  }),
+        operation("reload", "reload", "read the configuration again (as SIGHUP does)", {}, {},
+                  [](const json& d) {
+                      std::printf("read %s\n", d["config"].get<std::string>().c_str());
+                      for (const auto& p : d["problems"])
+                          std::printf("  %s (line skipped)\n", p.get<std::string>().c_str());
+                  }),
+        operation("exit", "exit", "end the session", {}, {}, [](const json&) {}),
     };
     return table;
 }
@@ -381,7 +405,7 @@ bool parse_args(const Command& c, const std::vector<std::string>& words, Args& a
         size_t next = 1;
         for (const auto& [key, kind] : c.positional) {
             // Optional from here on; --named options may follow instead.
-            if ((kind == 'N' || kind == 'P') &&
+            if ((kind == 'N' || kind == 'P' || kind == 'j') &&
                 (next >= words.size() || words[next].rfind("--", 0) == 0))
                 break;
             if (next >= words.size())
@@ -397,8 +421,14 @@ bool parse_args(const Command& c, const std::vector<std::string>& words, Args& a
                 doc[key] = ids;
                 break;
             }
+            if (kind == 'R') { // the rest of the words, as one command line
+                std::string rest;
+                for (; next < words.size(); ++next) rest += (rest.empty() ? "" : " ") + words[next];
+                doc[key] = rest;
+                break;
+            }
             const std::string& w = words[next++];
-            if (kind == 'i') {
+            if (kind == 'i' || kind == 'j') {
                 uint32_t id = 0;
                 if (!parse_uint(w, 0xffffffffUL, id))
                     return error = "'" + w + "' is not a bubble id", false;
@@ -491,6 +521,8 @@ int main(int argc, char** argv) {
         usage(stderr);
         return 1;
     }
+    // focus ID DX DY slides the content; focus next|prev|ID moves the keyboard.
+    if (words.size() == 2 && words[0] == "focus") words[0] = "keyboard-focus";
     const Command* command = nullptr;
     for (const auto& c : commands())
         if (words[0] == c.name) command = &c;

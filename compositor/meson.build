@@ -26,8 +26,21 @@ render_core = static_library('bubbles-render-core',
 render_core_dep = declare_dependency(link_with : [render_core, warp_lib],
   include_directories : project_include, dependencies : [eigen_dep])
 
-config_lib = static_library('bubbles-config', 'config/config.cpp', include_directories : project_include)
-config_dep = declare_dependency(link_with : config_lib, include_directories : project_include)
+# The configuration installed with the program is also the one built in, for a session run
+# from the build tree or with no file at all.
+default_config_header = custom_target('default_config',
+  input : meson.project_source_root() / 'data/config',
+  output : 'default_config.hpp',
+  command : [embed_text, 'default_config', '@INPUT@', '@OUTPUT@'])
+install_data(meson.project_source_root() / 'data/config',
+  install_dir : get_option('sysconfdir') / 'xdg/bubbles')
+config_lib = static_library('bubbles-config', 'config/config.cpp', 'config/binding.cpp',
+  default_config_header,
+  include_directories : project_include,
+  cpp_args : ['-DBUBBLES_SYSCONFDIR="' + (get_option('prefix') / get_option('sysconfdir')) + '"'],
+  dependencies : [xkbcommon_dep])
+config_dep = declare_dependency(link_with : config_lib, include_directories : project_include,
+  dependencies : [xkbcommon_dep])
 
 # The layout engine knows nothing of wlroots either: it is tested and measured alone.
 box2d_dep = dependency('box2d', version : '>= 2.4', include_type : 'system')
@@ -47,6 +60,7 @@ compositor_sources = files(
   'ops/annotations.cpp',
   'ops/operations.cpp',
   'input/edge_scroll.cpp',
+  'input/key_bindings.cpp',
   'input/laser_device.cpp',
   'input/laser_pointers.cpp',
   'input/laser_seat.cpp',

@@ -21,7 +21,7 @@ test('warp-cli', warp_cli_test_exe, suite : 'warp', timeout : 300,
 
 # The compositor's parts that need no wlroots: the CPU rasteriser and the config parser.
 compositor_unit_exe = executable('compositor-unit-tests',
-  'render/test_mesh_raster.cpp', 'config/test_config.cpp',
+  'render/test_mesh_raster.cpp', 'config/test_config.cpp', 'config/test_bindings.cpp',
   dependencies : [render_core_dep, config_dep, warp_dep, gtest_dep])
 test('compositor-units', compositor_unit_exe, suite : 'compositor')
 
@@ -72,7 +72,9 @@ compositor_test_exe = executable('compositor-tests',
   'compositor/test_persistence.cpp', 'compositor/test_layout.cpp', 'compositor/test_vnc.cpp',
   'compositor/test_widgets.cpp', 'compositor/test_laser_pointers.cpp',
   'compositor/test_interaction.cpp', 'compositor/test_content_modes.cpp',
-  cpp_args : ['-DBUBBLES_SCENES="' + meson.current_source_dir() / 'sensing/scenes' + '"'],
+  'compositor/test_session_keys.cpp',
+  cpp_args : ['-DBUBBLES_SCENES="' + meson.current_source_dir() / 'sensing/scenes' + '"',
+              '-DBUBBLES_DEFAULT_CONFIG="' + meson.project_source_root() / 'data/config' + '"'],
   dependencies : [gtest_dep, json_dep, cairo_dep])
 test('compositor', compositor_test_exe, suite : 'compositor', timeout : 600, is_parallel : false,
   env : [

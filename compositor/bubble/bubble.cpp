@@ -137,13 +137,18 @@ bool Bubble::undo() {
     if (!undo_ || !undo_->geometry) return false;
     State before = std::move(*undo_);
     undo_.reset();
-    geometry_ = std::move(before.geometry);
-    params_ = before.params;
-    pose_ = before.pose;
-    shaped_by_user_ = before.shaped_by_user;
+    restore(std::move(before));
+    return true;
+}
+
+void Bubble::restore(State state) {
+    if (!state.geometry) return;
+    geometry_ = std::move(state.geometry);
+    params_ = state.params;
+    pose_ = state.pose;
+    shaped_by_user_ = state.shaped_by_user;
     recompute();
     ++generation_;
-    return true;
 }
 
 void Bubble::recompute() {

@@ -68,6 +68,11 @@ public:
     }
     // Restores the state before the last operation; false when there is none.
     bool undo();
+    // Puts a state back (the one before plain view).
+    void restore(State state);
+    // Plain view (Operations::plain): the state it will go back to.
+    std::optional<State>& plain_before() { return plain_before_; }
+    bool is_plain() const { return plain_before_.has_value(); }
     const warp::Warp& warp() const { return *warp_; }
     // Valid once the bubble has a warp.
     const warp::BubbleGeometry& geometry() const { return *geometry_; }
@@ -115,6 +120,7 @@ private:
     uint64_t generation_ = 0;
     std::optional<State> undo_;
     bool previewing_ = false;
+    std::optional<State> plain_before_;
     bool undo_held_ = false, undo_taken_ = false;
     mutable warp::Polygon outline_;
     mutable std::optional<uint64_t> outline_generation_;

@@ -1,5 +1,7 @@
 #include "config.hpp"
 
+#include "default_config.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -294,6 +296,17 @@ const std::map<std::string, Directive>& directives() {
          }},
         {"restore-match", either([](Config& c) -> bool& { return c.restore_by_title; },
                                  "app-id-and-title", "app-id")},
+        {"bind",
+         [](Config& c, const Words& w, const std::string& rest) {
+             auto parsed = parse_binding(Words(w.begin() + 1, w.end()), rest);
+             if (auto* error = std::get_if<std::string>(&parsed)) return *error;
+             Binding& b = std::get<Binding>(parsed);
+             std::erase_if(c.bindings, [&](const Binding& old) {
+                 return old.modifiers == b.modifiers && old.keysym == b.keysym;
+             });
+             c.bindings.push_back(std::move(b));
+             return std::string();
+         }},
         {"exec",
          [](Config& c, const Words&, const std::string& rest) {
              if (rest.empty()) return std::string("'exec' wants a command");
@@ -335,7 +348,14 @@ std::optional<std::string> Config::find_file() {
         candidates.push_back(fs::path(xdg) / "bubbles/config");
     else if (const char* home = std::getenv("HOME"); home && *home)
         candidates.push_back(fs::path(home) / ".config/bubbles/config");
-    candidates.push_back("/etc/xdg/bubbles/config");
+    const char* dirs = std::getenv("XDG_CONFIG_DIRS");
+    std::istringstream list(dirs && *dirs ? dirs : "/etc/xdg");
+    for (std::string dir; std::getline(list, dir, ':');)
+        if (!dir.empty()) candidates.push_back(fs::path(dir) / "bubbles/config");
+#ifdef BUBBLES_SYSCONFDIR
+    // Installed under a prefix whose etc/xdg is not in XDG_CONFIG_DIRS (/usr/local).
+    candidates.push_back(fs::path(BUBBLES_SYSCONFDIR) / "xdg/bubbles/config");
+#endif
     for (const auto& p : candidates) {
         std::error_code ec;
         if (fs::is_regular_file(p, ec)) return p.string();
@@ -343,13 +363,17 @@ std::optional<std::string> Config::find_file() {
     return std::nullopt;
 }
 
+Config Config::defaults() {
+    return parse(default_config, "built-in defaults");
+}
+
 Config Config::load(const std::optional<std::string>& explicit_path) {
     const std::optional<std::string> path = explicit_path ? explicit_path : find_file();
-    if (!path) return Config{};
+    if (!path) return defaults();
     std::ifstream in(*path);
     if (!in) {
-        Config c;
-        c.problems.push_back({*path, 0, "cannot be read"});
+        Config c = defaults();
+        c.problems.push_back({*path, 0, "cannot be read; the built-in defaults apply"});
         return c;
     }
     std::stringstream text;

@@ -4,6 +4,8 @@
 // the whole file at its first error.
 #pragma once
 
+#include "compositor/config/binding.hpp"
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -74,6 +76,8 @@ struct Config {
     // into several apps at once).
     bool laser_own_seats = false;
     std::vector<std::string> autostart;
+    // Key bindings; a later `bind` of the same keys replaces an earlier one.
+    std::vector<Binding> bindings;
 
     struct Problem {
         std::string file;
@@ -86,9 +90,11 @@ struct Config {
 
     // Parses text as if it were the file `name`.
     static Config parse(const std::string& text, const std::string& name);
-    // $XDG_CONFIG_HOME/bubbles/config, else ~/.config/bubbles/config, else
-    // /etc/xdg/bubbles/config; the defaults when none exists.
+    // $XDG_CONFIG_HOME/bubbles/config (else ~/.config/bubbles/config), else bubbles/config in
+    // each of $XDG_CONFIG_DIRS (else /etc/xdg), else the one installed with the program;
+    // when none exists, the configuration that is installed, as built in.
     static Config load(const std::optional<std::string>& explicit_path);
+    static Config defaults();
     static std::optional<std::string> find_file();
 };
 

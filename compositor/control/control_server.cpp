@@ -156,6 +156,7 @@ json ControlServer::bubble_json(const Bubble& b) const {
         {"title", c.title()},
         {"focused", server_.seat->focused() == &b},
         {"pinned", server_.table_layout && server_.table_layout->pinned(b.id())},
+        {"plain", b.is_plain()},
         {"group",
          server_.table_layout ? server_.table_layout->group_of(b.id()) : std::vector<uint32_t>{}},
         {"pose",

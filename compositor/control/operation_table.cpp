@@ -3,7 +3,9 @@
 #include "control_server.hpp"
 
 #include "compositor/bubble/bubble.hpp"
+#include "compositor/input/key_bindings.hpp"
 #include "compositor/input/laser_pointers.hpp"
+#include "compositor/input/seat.hpp"
 #include "compositor/interact/interaction.hpp"
 #include "compositor/layout/table_layout.hpp"
 #include "compositor/sensing/sensing_feed.hpp"
@@ -275,6 +277,66 @@ void paste(OpCall& c) {
     c.answer = json{{"pasted", bubbles}}.dump();
 }
 
+// The session's commands (bubblectl exec, focus, close, reload, exit), which the key
+// bindings run too (input/key_bindings).
+void exec(OpCall& c) {
+    const std::string command = c.args.word("command");
+    c.run([&]() -> OpError {
+        if (command.empty()) return "exec wants a command";
+        c.server.spawn(command);
+        return std::nullopt;
+    });
+    if (!c.error) c.answer = json{{"exec", command}}.dump();
+}
+
+void keyboard_focus(OpCall& c) {
+    const std::string target = c.args.word("target");
+    c.run([&]() -> OpError {
+        if (target == "next" || target == "prev") {
+            BindingAction a;
+            a.kind = target == "next" ? BindingAction::Kind::focus_next
+                                      : BindingAction::Kind::focus_prev;
+            if (!run_binding(c.server, a)) return "there is no bubble to focus";
+        } else {
+            char* end = nullptr;
+            const unsigned long id = std::strtoul(target.c_str(), &end, 10);
+            Bubble* b =
+                end && !*end && !target.empty() ? c.server.find_bubble(uint32_t(id)) : nullptr;
+            if (!b) return "focus wants next, prev or a bubble id, not '" + target + "'";
+            c.server.raise(*b);
+            c.server.seat->focus(b);
+        }
+        return std::nullopt;
+    });
+    if (!c.error && c.server.seat->focused()) c.id = c.server.seat->focused()->id();
+}
+
+void close(OpCall& c) {
+    Bubble* b = c.doc.contains("id") ? c.server.find_bubble(c.args.id()) : c.server.seat->focused();
+    c.run([&]() -> OpError {
+        if (!b)
+            return c.doc.contains("id") ? "no bubble " + std::to_string(c.args.id())
+                                        : std::string("no bubble is focused");
+        b->content().close();
+        return std::nullopt;
+    });
+    if (!c.error) c.answer = json{{"closing", b->id()}}.dump();
+}
+
+void reload(OpCall& c) {
+    c.server.reload_config();
+    json problems = json::array();
+    for (const auto& p : c.server.config.problems) problems.push_back(p.text());
+    c.answer = json{{"config", c.server.config.source}, {"problems", problems}}.dump();
+}
+
+void exit_session(OpCall& c) {
+    // After this answer has gone out: the loop flushes clients before it runs idle work.
+    wl_event_loop_add_idle(
+        c.server.loop, [](void* server) { static_cast<Server*>(server)->terminate(); }, &c.server);
+    c.answer = json{{"exit", true}}.dump();
+}
+
 } // namespace
 
 OpHandler find_operation(std::string_view name) {
@@ -316,6 +378,12 @@ OpHandler find_operation(std::string_view name) {
         {"delete", take_off<false>},
         {"cut", take_off<true>},
         {"paste", paste},
+        {"plain", id_only<&Operations::plain>},
+        {"exec", exec},
+        {"keyboard-focus", keyboard_focus},
+        {"close", close},
+        {"reload", reload},
+        {"exit", exit_session},
     };
     const auto it = table.find(name);
     return it == table.end() ? nullptr : it->second;

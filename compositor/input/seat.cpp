@@ -1,9 +1,11 @@
 #include "seat.hpp"
 
+#include "compositor/input/key_bindings.hpp"
 #include "compositor/interact/interaction.hpp"
 #include "compositor/server.hpp"
 #include "compositor/shell/layer_shell.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <linux/input-event-codes.h>
 
@@ -18,6 +20,7 @@ struct Seat::Keyboard {
         modifiers.connect(&kb->events.modifiers, [this](void*) {
             if (!device->keyboard->keymap) return;
             wlr_seat_set_keyboard(seat.wlr, device);
+            seat.keyboard_ready();
             wlr_seat_keyboard_notify_modifiers(seat.wlr, &device->keyboard->modifiers);
         });
         key.connect(&kb->events.key,
@@ -31,11 +34,24 @@ struct Seat::Keyboard {
             const uint32_t keycode = event->keycode + 8;
             const xkb_keysym_t* syms = nullptr;
             const int n = xkb_state_key_get_syms(kb->xkb_state, keycode, &syms);
+            const xkb_keysym_t* level0 = nullptr;
+            const int n0 = xkb_keymap_key_get_syms_by_level(
+                kb->keymap, keycode, xkb_state_key_get_layout(kb->xkb_state, keycode), 0, &level0);
             const uint32_t mods = wlr_keyboard_get_modifiers(kb);
             for (int i = 0; i < n; ++i) handled = seat.handle_binding(syms[i], mods) || handled;
+            if (!handled && !seat.inhibited()) {
+                // The configuration's bindings, matched on the key's first level too, so that
+                // Shift+Tab is Tab with Shift whatever the layout makes of it.
+                if (const Binding* b = match_binding(seat.server_.config.bindings, mods, level0,
+                                                     std::max(n0, 0), syms, n)) {
+                    run_binding(seat.server_, b->action);
+                    handled = true;
+                }
+            }
         }
         if (handled) return;
         wlr_seat_set_keyboard(seat.wlr, device);
+        seat.keyboard_ready();
         wlr_seat_keyboard_notify_key(seat.wlr, event->time_msec, event->keycode, event->state);
     }
 
@@ -64,6 +80,25 @@ Seat::Seat(Server& server)
         wlr_input_device* dev = &ev->new_pointer->input_device;
         add_input(dev);
         if (ev->suggested_output) wlr_cursor_map_input_to_output(cursor, dev, ev->suggested_output);
+    });
+    // wlr-input-inhibitor (swaylock 1.7): while a client holds it, input reaches its
+    // surfaces alone and no key binding runs.
+    inhibit_ = wlr_input_inhibit_manager_create(server.display);
+    inhibit_activate_.connect(&inhibit_->events.activate, [this](void*) {
+        wlr_seat_pointer_clear_focus(wlr);
+        if (wlr->keyboard_state.focused_surface && !allowed(wlr->keyboard_state.focused_surface))
+            wlr_seat_keyboard_clear_focus(wlr);
+        move_grab_.reset();
+    });
+    inhibit_deactivate_.connect(&inhibit_->events.deactivate, [this](void*) {
+        // Unlocked. The lock screen's surface hands the keyboard back as it goes (focus_layer
+        // on its unmap); a lock that had none gives it back now.
+        if (!layer_focus_) {
+            Bubble* back = focused_;
+            focused_ = nullptr;
+            focus(back);
+        }
+        pointer_moved(nullptr, 0);
     });
     auto* vkbd = wlr_virtual_keyboard_manager_v1_create(server.display);
     new_virtual_keyboard_.connect(&vkbd->events.new_virtual_keyboard, [this](void* data) {
@@ -118,6 +153,13 @@ Seat::Seat(Server& server)
             if (t.bubble) {
                 server_.raise(*t.bubble);
                 focus(t.bubble);
+            } else if (t.surface) {
+                // A layer surface that takes the keyboard takes it on a click (on demand).
+                wlr_surface* root = wlr_surface_get_root_surface(t.surface);
+                if (wlr_surface_is_layer_surface(root) &&
+                    wlr_layer_surface_v1_from_wlr_surface(root)->current.keyboard_interactive !=
+                        ZWLR_LAYER_SURFACE_V1_KEYBOARD_INTERACTIVITY_NONE)
+                    focus_layer(root);
             }
             if (start_move(t, ev->button)) return;
         }
@@ -281,7 +323,22 @@ void Seat::update_capabilities() {
     wlr_seat_set_capabilities(wlr, caps);
 }
 
+bool Seat::inhibited() const {
+    return inhibit_->active_client != nullptr;
+}
+
+bool Seat::allowed(wlr_surface* surface) const {
+    return !inhibit_->active_client ||
+           (surface && wl_resource_get_client(surface->resource) == inhibit_->active_client);
+}
+
 InputTarget Seat::target_at(const warp::Vec2& table) const {
+    // While a client inhibits input (a lock screen), nothing else takes the pointer.
+    InputTarget t = unfiltered_target_at(table);
+    return allowed(t.surface) ? t : InputTarget{};
+}
+
+InputTarget Seat::unfiltered_target_at(const warp::Vec2& table) const {
     InputTarget t;
     if ((t.surface = server_.layer_shell->surface_at(table, LayerShell::Band::above, t.sx, t.sy)))
         return t;
@@ -349,25 +406,76 @@ void Seat::activate_constraint() {
     }
 }
 
+void Seat::keyboard_enter(wlr_surface* surface) {
+    if (surface != keyboard_target_) {
+        keyboard_target_ = surface;
+        keyboard_target_destroy_.connect(&surface->events.destroy, [this](void*) {
+            keyboard_target_ = nullptr;
+            keyboard_target_destroy_.disconnect();
+        });
+    }
+    // With no keyboard there is no keymap: an enter now would bring modifiers before any
+    // keymap, which some clients (fuzzel) do not survive. The first keyboard enters it.
+    wlr_keyboard* kb = wlr_seat_get_keyboard(wlr);
+    if (!kb || !kb->keymap) {
+        wlr_seat_keyboard_clear_focus(wlr);
+        return;
+    }
+    wlr_seat_keyboard_notify_enter(wlr, surface, kb->keycodes, kb->num_keycodes, &kb->modifiers);
+}
+
+void Seat::keyboard_ready() {
+    if (keyboard_target_ && wlr->keyboard_state.focused_surface != keyboard_target_)
+        keyboard_enter(keyboard_target_);
+}
+
 void Seat::focus(Bubble* bubble) {
-    if (bubble == focused_) return;
+    if (bubble && !allowed(bubble->content().surface())) {
+        // Locked: the bubble is focused for later, the keyboard stays with the lock.
+        if (focused_) focused_->content().set_activated(false);
+        focused_ = bubble;
+        return;
+    }
+    if (bubble == focused_ && !(bubble && layer_focus_ && !layer_exclusive())) return;
     if (focused_) focused_->content().set_activated(false);
     focused_ = bubble;
+    // An exclusive layer surface (a launcher, a lock screen) keeps the keyboard; an
+    // on-demand one gives it up to the bubble clicked.
+    if (layer_focus_ && layer_exclusive()) return;
+    layer_focus_ = nullptr;
     if (wlr_surface* exclusive = server_.layer_shell->exclusive_keyboard()) {
-        wlr_seat_keyboard_notify_enter(wlr, exclusive, nullptr, 0, nullptr);
+        keyboard_enter(exclusive);
         return;
     }
     if (!bubble || !bubble->content().surface()) {
+        keyboard_target_ = nullptr;
+        keyboard_target_destroy_.disconnect();
         wlr_seat_keyboard_clear_focus(wlr);
         return;
     }
     bubble->content().set_activated(true);
-    wlr_keyboard* kb = wlr_seat_get_keyboard(wlr);
-    if (kb)
-        wlr_seat_keyboard_notify_enter(wlr, bubble->content().surface(), kb->keycodes,
-                                       kb->num_keycodes, &kb->modifiers);
-    else
-        wlr_seat_keyboard_notify_enter(wlr, bubble->content().surface(), nullptr, 0, nullptr);
+    keyboard_enter(bubble->content().surface());
+}
+
+bool Seat::layer_exclusive() const {
+    if (!layer_focus_ || !wlr_surface_is_layer_surface(layer_focus_)) return false;
+    const wlr_layer_surface_v1* l = wlr_layer_surface_v1_from_wlr_surface(layer_focus_);
+    return l && l->current.keyboard_interactive ==
+                    ZWLR_LAYER_SURFACE_V1_KEYBOARD_INTERACTIVITY_EXCLUSIVE;
+}
+
+void Seat::focus_layer(wlr_surface* surface) {
+    if (surface && !allowed(surface)) return;
+    if (surface) {
+        layer_focus_ = surface;
+        keyboard_enter(surface);
+        return;
+    }
+    // The layer surface went: the keyboard goes back to the bubble that had it.
+    layer_focus_ = nullptr;
+    Bubble* back = focused_;
+    focused_ = nullptr;
+    focus(back);
 }
 
 void Seat::bubble_going(Bubble& bubble) {
@@ -393,11 +501,6 @@ bool Seat::handle_binding(xkb_keysym_t sym, uint32_t modifiers) {
             return true;
         }
         return false;
-    }
-    // Super+m: the pie menu at the pointer.
-    if ((modifiers & WLR_MODIFIER_LOGO) && (sym == XKB_KEY_m || sym == XKB_KEY_M)) {
-        server_.interaction->open_menu(nullptr, {cursor->x, cursor->y});
-        return true;
     }
     const uint32_t ctrl_alt = WLR_MODIFIER_CTRL | WLR_MODIFIER_ALT;
     if ((modifiers & ctrl_alt) == ctrl_alt && sym == XKB_KEY_BackSpace) {

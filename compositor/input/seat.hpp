@@ -33,11 +33,21 @@ public:
     // Keyboard focus to a bubble's content (null: nobody); focus follows click.
     void focus(Bubble* bubble);
     Bubble* focused() const { return focused_; }
+    // A layer surface takes the keyboard (a launcher mapped, a panel clicked); null: it went,
+    // and the keyboard goes back to the focused bubble.
+    void focus_layer(wlr_surface* surface);
+    wlr_surface* layer_focus() const { return layer_focus_; }
     // A bubble is about to be destroyed: forget it.
     void bubble_going(Bubble& bubble);
     void apply_keyboard_config();
 
+    // What takes input at a table point; nothing but the inhibiting client's surfaces while
+    // one inhibits input.
     InputTarget target_at(const warp::Vec2& table) const;
+    // A client holds wlr-input-inhibitor (a lock screen is up).
+    bool inhibited() const;
+    // Whether input may reach the surface now.
+    bool allowed(wlr_surface* surface) const;
     // A device of the seat's: from the backend, a virtual-pointer client, or the compositor's
     // own making (a laser).
     void add_input(wlr_input_device* device);
@@ -59,6 +69,16 @@ private:
     wlr_pointer_constraints_v1* constraints_;
     wlr_pointer_constraint_v1* active_constraint_ = nullptr;
     Bubble* focused_ = nullptr;
+    wlr_surface* layer_focus_ = nullptr;
+    bool layer_exclusive() const;
+    // Keyboard focus to a surface, once there is a keyboard with a keymap to send first.
+    void keyboard_enter(wlr_surface* surface);
+    void keyboard_ready();
+    wlr_surface* keyboard_target_ = nullptr;
+    Listener keyboard_target_destroy_;
+    InputTarget unfiltered_target_at(const warp::Vec2& table) const;
+    wlr_input_inhibit_manager* inhibit_ = nullptr;
+    Listener inhibit_activate_, inhibit_deactivate_;
     Bubble* pointer_bubble_ = nullptr;
     // Super and the left button held on a bubble: it follows the pointer.
     struct MoveGrab {

@@ -162,6 +162,7 @@ void Interaction::open_menu(wlr_input_device* device, const warp::Vec2& at) {
 
 bool Interaction::button(wlr_input_device* device, const warp::Vec2& at, uint32_t button,
                          bool pressed, uint32_t time_msec) {
+    if (server_.seat->inhibited()) return false; // a lock screen has every pointer
     Pointer& p = pointer(device);
     p.at = at;
     const double t = time_msec / 1000.0;
@@ -317,6 +318,7 @@ void Interaction::set_mode(Pointer& p, Mode mode) {
 }
 
 bool Interaction::motion(wlr_input_device* device, const warp::Vec2& at, uint32_t time_msec) {
+    if (server_.seat->inhibited()) return false;
     Pointer& p = pointer(device);
     if (p.mode != Mode::navigate) damage_badge(p);
     p.at = at;

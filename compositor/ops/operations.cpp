@@ -316,6 +316,47 @@ OpError Operations::clear_obstacles() {
     return std::nullopt;
 }
 
+OpError Operations::plain(uint32_t id) {
+    return on(id, [&](Bubble& b) -> OpError {
+        const warp::Rect before = b.table_bounds();
+        if (auto& back = b.plain_before()) {
+            Bubble::State state = std::move(*back);
+            back.reset();
+            b.restore(std::move(state));
+        } else {
+            const warp::BubbleGeometry& g = b.geometry();
+            const double w = g.content_w, h = g.content_h;
+            auto S = warp::Shape::make({{0, 0}, {w, 0}, {w, h}, {0, h}});
+            if (!S) return "the window has no area";
+            warp::BubbleGeometry plain = g;
+            plain.S = std::move(*S);
+            plain.content_to_local = warp::Similarity{};
+            plain.focus_offset = warp::Vec2::Zero();
+            // A ring one grid cell wide outside the window, where there is nothing to show:
+            // so the grid's lines fall on the window's edges and every cell of it is shown
+            // 1:1 (a cell across the edge would blend the identity with the ring).
+            const warp::WarpParams& p = b.params();
+            const double mx = w / std::max(1, p.grid_W - 3), my = h / std::max(1, p.grid_H - 3);
+            plain.R = {-mx, -my, w + mx, h + my};
+            const warp::Vec2 centre = b.content_to_table().apply(g.S.centroid());
+            Bubble::State state = b.state();
+            if (auto err = b.reshape(plain, b.params())) return err->message;
+            b.set_pose({1, 0, centre - warp::Vec2(w / 2, h / 2)});
+            b.plain_before() = std::move(state);
+        }
+        server_.raise(b);
+        server_.layout_changed();
+        server_.damage_table(before);
+        server_.damage_bubble(b);
+        return std::nullopt;
+    });
+}
+
+bool Operations::is_plain(uint32_t id) const {
+    const Bubble* b = server_.find_bubble(id);
+    return b && b->is_plain();
+}
+
 OpError Operations::raise(uint32_t id) {
     return on(id, [&](Bubble& b) -> OpError {
         server_.raise(b);

@@ -69,6 +69,12 @@ public:
     OpError raise(uint32_t id);
     OpError lower(uint32_t id);
 
+    // Plain view: the bubble shows its whole window unwarped (S its content rectangle,
+    // upright, at scale 1, centred where S was) and comes to the front; done again, the
+    // bubble goes back to its shape, warp and place.
+    OpError plain(uint32_t id);
+    bool is_plain(uint32_t id) const;
+
     // 6.3 cardinality
     // A second bubble showing the same content, its S centred at `at` (default: beside the
     // original); new_id is set to the clone's id.

@@ -1,5 +1,6 @@
 #include "layer_shell.hpp"
 
+#include "compositor/input/seat.hpp"
 #include "compositor/output/output.hpp"
 #include "compositor/server.hpp"
 
@@ -29,11 +30,26 @@ LayerShell::LayerShell(Server& server)
                                   double(l->box.x + l->box.width),
                                   double(l->box.y + l->box.height)});
         });
-        l->map.connect(&surface->events.map, [this](void*) { server_.damage_whole(); });
-        l->unmap.connect(&surface->events.unmap, [this](void*) { server_.damage_whole(); });
+        l->map.connect(&surface->events.map, [this, l](void*) {
+            l->going = false;
+            server_.damage_whole();
+            // A launcher or a lock screen asks for the keyboard: it gets it as it shows.
+            if (l->surface->current.keyboard_interactive !=
+                ZWLR_LAYER_SURFACE_V1_KEYBOARD_INTERACTIVITY_NONE)
+                server_.seat->focus_layer(l->surface->surface);
+        });
+        l->unmap.connect(&surface->events.unmap, [this, l](void*) {
+            l->going = true;
+            server_.damage_whole();
+            if (server_.seat && server_.seat->layer_focus() == l->surface->surface)
+                server_.seat->focus_layer(nullptr);
+        });
         l->destroy.connect(&surface->events.destroy, [this, l](void*) {
             // This handler lives in l, which the removal destroys: nothing captured after it.
             LayerShell* self = this;
+            l->going = true;
+            if (self->server_.seat && self->server_.seat->layer_focus() == l->surface->surface)
+                self->server_.seat->focus_layer(nullptr);
             wlr_output* out = l->surface->output;
             self->layers_.remove_if([l](const auto& x) { return x.get() == l; });
             self->server_.damage_whole();
@@ -194,7 +210,7 @@ warp::Rect LayerShell::usable_area(warp::Rect table) const {
 
 wlr_surface* LayerShell::exclusive_keyboard() const {
     for (const auto& l : layers_)
-        if (l->surface->mapped && band_of(*l) == Band::above &&
+        if (l->surface->mapped && !l->going && band_of(*l) == Band::above &&
             l->surface->current.keyboard_interactive ==
                 ZWLR_LAYER_SURFACE_V1_KEYBOARD_INTERACTIVITY_EXCLUSIVE)
             return l->surface->surface;

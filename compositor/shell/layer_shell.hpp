@@ -36,6 +36,9 @@ private:
     struct Layer {
         wlr_layer_surface_v1* surface;
         wlr_box box{}; // table coordinates
+        // wlroots still counts a surface as mapped while it tells of its unmap: this says
+        // it is going, so that it is not given the keyboard back.
+        bool going = false;
         Listener map, unmap, destroy, commit;
     };
     void arrange(wlr_output* output);

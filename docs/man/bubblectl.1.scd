@@ -137,6 +137,27 @@ shape that would intersect itself or leave R) changes nothing.
 	rate, the last scan's time, the newest mask's age, how many masks reached the layout
 	engine, and the latency from a frame's arrival to the engine having its obstacles.
 
+*plain* _id_
+	The bubble as its whole window, unwarped, on top; again, and it is warped and placed
+	as before (*bind ... plain* in *bubbles*(5) does it for the focused bubble).
+
+*exec* _command_...
+	Starts a program in the session, through _/bin/sh_, with the compositor's environment
+	(its *WAYLAND_DISPLAY*).
+
+*focus* *next*|*prev*|_id_
+	The keyboard to the next or previous bubble in stacking order, or to bubble _id_; the
+	bubble comes to the front. (*focus* with three arguments is the focus change.)
+
+*close* [_id_]
+	Asks the window of bubble _id_, or of the focused bubble, to close.
+
+*reload*
+	Reads the configuration again, as *SIGHUP* does, and prints each line it skipped.
+
+*exit*
+	Ends the session: the compositor answers, then quits.
+
 *interaction status*
 	Every pointer's interaction mode (see *bubbles*(1)), where it is, whether a gesture is
 	under way, the bubbles it has marked in group mode, the points of a stroke being drawn,

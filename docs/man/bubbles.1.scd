@@ -60,6 +60,21 @@ dot moves the pointer, the laser's trigger (its dot blinking, or turning green) 
 button, and each laser's spot is drawn on the table in its own colour. Several lasers work
 at once, sharing the seat or each with a seat of its own (*laser-seats*).
 
+# KEYS
+
+The configuration installed with *bubbles* binds the keys of a desktop session (*bind* in
+*bubbles*(5) changes them): *Super+Return* a terminal (foot), *Super+d* a launcher
+(fuzzel: type a program's name and press Return), *Super+q* closes the focused window,
+*Alt+Tab* and *Alt+Shift+Tab* go through the bubbles, *Super+f* shows the focused bubble as
+its whole window, unwarped, until pressed again, *Super+m* opens the pie menu,
+*Super+[* and *Super+]* turn the focused bubble, *Super+=* and *Super+-* scale it,
+*Super+z* undoes its last operation, *Super+Delete* deletes it, *Super+c* clones it,
+*Super+Tab* shows the next content in it, *Super+Shift+c* reads the configuration again and
+*Super+Shift+e* ends the session, *Super+l* locks it (swaylock; while it runs, input reaches
+it alone and no binding runs). A launcher or panel on the layer shell that asks for the
+keyboard gets it when it shows (or, on demand, when clicked), and the keyboard goes back to
+the focused bubble when it goes.
+
 # MODES AND THE PIE MENU
 
 Every pointer (the mouse, each laser) has an interaction mode of its own, chosen in the pie
@@ -147,13 +162,14 @@ DRM session.
 	As for every wlroots compositor: *WLR_BACKENDS=headless WLR_RENDERER=pixman* runs
 	without a display or GPU.
 
-*XDG_CONFIG_HOME*
+*XDG_CONFIG_HOME*, *XDG_CONFIG_DIRS*
 	Where the configuration is looked for (see *bubbles*(5)).
 
 # FILES
 
-_$XDG_CONFIG_HOME/bubbles/config_, _/etc/xdg/bubbles/config_
-	The configuration.
+_$XDG_CONFIG_HOME/bubbles/config_, _$XDG_CONFIG_DIRS/bubbles/config_
+	The configuration; the one installed is _$sysconfdir/xdg/bubbles/config_, and it is
+	built into the program for when there is no file at all.
 
 _$XDG_STATE_HOME/bubbles/layout.json_ (_~/.local/state/bubbles/layout.json_)
 	Every bubble's shape, warp and pose, its content's annotations, whether it is pinned,

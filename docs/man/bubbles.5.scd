@@ -6,9 +6,13 @@ bubbles - configuration of the bubbles compositor
 
 # DESCRIPTION
 
-*bubbles* reads _$XDG_CONFIG_HOME/bubbles/config_ (_~/.config/bubbles/config_ when
-*XDG_CONFIG_HOME* is unset), or else _/etc/xdg/bubbles/config_, or the file given with
-*-c*. Without a file every setting has its default.
+*bubbles* reads the file given with *-c*, or else _$XDG_CONFIG_HOME/bubbles/config_
+(_~/.config/bubbles/config_ when *XDG_CONFIG_HOME* is unset), or else _bubbles/config_ in
+each directory of *XDG_CONFIG_DIRS* (_/etc/xdg_ when unset), or else the configuration
+installed with the program (_$sysconfdir/xdg/bubbles/config_). The first file found is the
+only one read. Without any file, the installed configuration applies as it is built into
+the program: its key bindings, every other setting at its default. To make it yours, copy
+the installed file to _~/.config/bubbles/config_ and edit it.
 
 The file holds one directive a line: a name, then its arguments, separated by blanks. A line
 that starts with *#* is a comment, and so is the rest of a line from a *#* that stands alone
@@ -200,15 +204,93 @@ sensing calibrate* makes one).
 	Runs _command_ with _/bin/sh_ when the compositor starts (not on reload). May be given
 	any number of times.
 
+# KEY BINDINGS
+
+*bind* _keys_ _action_
+	_keys_ are modifiers and a key joined by *+* (*Super+Shift+e*). Pressing the key with
+	exactly those modifiers does the action, and the key goes to no app. Modifiers are *Super* (or *Logo*, *Mod4*), *Shift*, *Ctrl* (*Control*) and *Alt*
+	(*Mod1*), any number of them; the key is an xkbcommon key name
+	(*Return*, *q*, *Tab*, *F1*, *bracketleft*, *Delete*), in any case. A key matches by what
+	it gives at its first level too, so *Alt+Shift+Tab* is Tab with Shift whatever the
+	layout makes of it. Caps Lock and Num Lock change no binding. A later *bind* of the same
+	keys replaces the earlier one; *SIGHUP* or the *reload* action reads them again.
+
+	Actions:
+
+	*exec* _command_
+		Runs _command_ with _/bin/sh_.
+	*close*
+		Asks the focused window to close (as its own close button would).
+	*focus next*, *focus prev*
+		The keyboard to the next (or previous) bubble in stacking order, which comes to
+		the front; *next* again and again goes through every bubble.
+	*plain*
+		The focused bubble shows its whole window, unwarped, upright and at its size, on
+		top; again, and it is warped and placed as before.
+	*menu*
+		The pie menu at the pointer (see *bubbles*(1)).
+	*reload*, *exit*
+		Reads this file again; ends the session.
+	_operation_ [_arguments_]
+		A bubble operation on the focused bubble, with the arguments *bubblectl*(1) takes
+		after the bubble's id: *rotate* _degrees_, *scale* _factor_, *aspect* _ratio_,
+		*vdelta* _V_, *ddelta* _D_, *move* _x_ _y_, *focus* _dx_ _dy_, *push* _vx_ _vy_,
+		*align* _dx_ _dy_ _zoom_ _degrees_, *mode* _name_, *pin* *on*|*off*, *clone*,
+		*delete*, *cut*, *paste* (at the pointer), *cycle*, *undo*, *raise*, *lower*,
+		*ungroup*, *clear-annotations*.
+
+	A binding with an unknown modifier, key name or action, or the wrong arguments, is
+	reported with its file and line and skipped.
+
+The installed configuration binds:
+
+[[ *Keys*
+:- *Action*
+|  Super+Return
+:  exec foot (a terminal)
+|  Super+d
+:  exec fuzzel (a launcher: type a program's name, Return)
+|  Super+q
+:  close
+|  Alt+Tab, Alt+Shift+Tab
+:  focus next, focus prev
+|  Super+f
+:  plain
+|  Super+m
+:  menu
+|  Super+bracketleft, Super+bracketright
+:  rotate -15, rotate 15
+|  Super+equal, Super+minus
+:  scale 1.1, scale 0.9
+|  Super+z
+:  undo
+|  Super+Delete
+:  delete
+|  Super+c
+:  clone
+|  Super+Tab
+:  cycle
+|  Super+l
+:  exec swaylock -f -c 202830 (the lock screen: input reaches it alone, no binding runs)
+|  Super+Shift+c
+:  reload
+|  Super+Shift+e
+:  exit
+
+Ctrl+Alt+BackSpace always ends the compositor, and Ctrl+Alt+F1 to F12 switch virtual
+terminals on a DRM session; no binding changes them.
+
 # EXAMPLE
 
 ```
-# A German keyboard, star-shaped bubbles, a terminal at start.
+# A German keyboard, star-shaped bubbles, a terminal at start, two more keys.
 keyboard-layout de
 keyboard-options ctrl:nocaps
 focus-shape star
 vdelta 0.2
 exec foot
+bind Super+t exec weston-terminal
+bind Super+r rotate 90
 ```
 
 # SEE ALSO

@@ -206,6 +206,8 @@ std::vector<std::string> Session::env() const {
         "WLR_RENDERER=pixman",
         "WLR_LIBINPUT_NO_DEVICES=1",
         "XDG_CONFIG_HOME=" + runtime_dir + "/config-home",
+        // Nothing installed on this machine is read: no file means the built-in defaults.
+        "XDG_CONFIG_DIRS=" + runtime_dir + "/config-dirs",
         "XDG_STATE_HOME=" + state_home,
         "LIBGL_ALWAYS_SOFTWARE=1",
         "GDK_BACKEND=wayland",

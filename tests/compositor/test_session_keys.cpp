@@ -1,0 +1,267 @@
+// The everyday session with the configuration that is installed: its key bindings (sent
+// through a virtual keyboard), the launcher on layer-shell taking the keyboard, plain view,
+// bubblectl's session commands, and a bad bind line reported while the rest applies.
+#include "harness.hpp"
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <fstream>
+#include <sstream>
+
+namespace bubbles::test {
+namespace {
+
+// The installed configuration, and what a test adds after it.
+std::string shipped_config(const std::string& extra = "") {
+    std::ifstream in(BUBBLES_DEFAULT_CONFIG);
+    std::stringstream text;
+    text << in.rdbuf();
+    EXPECT_FALSE(text.str().empty()) << "cannot read " << BUBBLES_DEFAULT_CONFIG;
+    return text.str() + "\nedge-scroll off\n" + extra;
+}
+
+// Keys through wtype: modifiers held around one key.
+CommandResult keys(Session& s, const std::vector<std::string>& mods, const std::string& key) {
+    std::string cmd = "wtype";
+    for (const auto& m : mods) cmd += " -M " + m;
+    cmd += " -k " + key;
+    for (auto m = mods.rbegin(); m != mods.rend(); ++m) cmd += " -m " + *m;
+    return s.run(cmd);
+}
+
+std::optional<json> focused(Session& s) {
+    for (const auto& b : s.list())
+        if (b["focused"] == true) return b;
+    return std::nullopt;
+}
+
+TEST(SessionKeys, SuperReturnOpensATerminalAndSuperQClosesTheFocusedWindow) {
+    Session s(shipped_config());
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    ASSERT_EQ(keys(s, {"logo"}, "Return").status, 0);
+    const auto foot = s.wait_bubble("foot", 30);
+    ASSERT_TRUE(foot) << s.compositor().err();
+    ASSERT_TRUE(s.wait_list([](const json& l) { return l.size() == 1 && l[0]["focused"]; }, 10));
+    ASSERT_EQ(keys(s, {"logo"}, "q").status, 0);
+    EXPECT_TRUE(s.wait_list([](const json& l) { return l.empty(); }, 15)) << s.list().dump();
+    EXPECT_TRUE(s.compositor().alive());
+}
+
+TEST(SessionKeys, AltTabGoesThroughTheBubblesAndAltShiftTabBack) {
+    Session s(shipped_config());
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    s.spawn("foot");
+    ASSERT_TRUE(s.wait_bubble("foot", 30));
+    s.spawn(tool("GTK_BUTTONS", "gtk-buttons"));
+    ASSERT_TRUE(s.wait_bubble("gtk-buttons", 30));
+    ASSERT_TRUE(s.wait_list(
+        [](const json& l) {
+            return l.size() == 2 && (l[0]["focused"] == true || l[1]["focused"] == true);
+        },
+        10));
+    const std::string first = (*focused(s))["app_id"];
+    ASSERT_EQ(keys(s, {"alt"}, "Tab").status, 0);
+    ASSERT_TRUE(wait_until(
+        [&] {
+            const auto f = focused(s);
+            return f && (*f)["app_id"] != first;
+        },
+        10))
+        << s.list().dump();
+    ASSERT_EQ(keys(s, {"alt", "shift"}, "Tab").status, 0);
+    EXPECT_TRUE(wait_until(
+        [&] {
+            const auto f = focused(s);
+            return f && (*f)["app_id"] == first;
+        },
+        10))
+        << s.list().dump();
+}
+
+std::string read_file(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// A terminal whose keys are written to `file` (cat in foot), once it has the keyboard.
+std::optional<json> start_typist(Session& s, const std::string& file) {
+    s.spawn("foot --app-id typist sh -c 'cat > " + file + "'");
+    const auto typist = s.wait_bubble("typist", 30);
+    if (!typist || !s.wait_list([](const json& l) { return l.size() == 1 && l[0]["focused"]; }, 10))
+        return std::nullopt;
+    return typist;
+}
+
+TEST(SessionKeys, SuperDOpensTheLauncherWhichTakesTheKeyboardAndStartsWhatIsTyped) {
+    Session s(shipped_config());
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    // A terminal has the keyboard first: what reaches it is written to a file.
+    const std::string typed = s.runtime_dir + "/typed";
+    const auto typist = start_typist(s, typed);
+    ASSERT_TRUE(typist);
+    const auto before = s.settled_screenshot("launcher-before");
+    ASSERT_EQ(keys(s, {"logo"}, "d").status, 0);
+    // The launcher shows (a layer surface over the table)...
+    std::optional<Image> shown;
+    ASSERT_TRUE(wait_until(
+        [&] {
+            shown = s.screenshot("launcher-shown");
+            return shown && before && shown->pixels != before->pixels;
+        },
+        15))
+        << "fuzzel did not show";
+    // ...and what is typed goes to it: foot, Return, and foot starts.
+    ASSERT_EQ(s.run("wtype foot").status, 0);
+    ASSERT_EQ(s.run("wtype -k Return").status, 0);
+    ASSERT_TRUE(s.wait_list([](const json& l) { return l.size() == 2; }, 30)) << s.list().dump();
+    EXPECT_EQ(read_file(typed), "") << "the terminal below got the keys";
+    // The launcher gone, the keyboard goes where it is given: the same keys now reach the
+    // terminal.
+    ASSERT_EQ(s.run(tool("BUBBLECTL", "bubblectl") + " focus " +
+                    std::to_string((*typist)["id"].get<uint32_t>()))
+                  .status,
+              0);
+    ASSERT_EQ(s.run("wtype foot").status, 0);
+    ASSERT_EQ(s.run("wtype -k Return").status, 0);
+    EXPECT_TRUE(wait_until([&] { return read_file(typed) == "foot\n"; }, 10)) << read_file(typed);
+}
+
+TEST(SessionKeys, SwaylockTakesEveryInputAndCoversTheOutputUntilItGoes) {
+    Session s(shipped_config());
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    const std::string typed = s.runtime_dir + "/typed";
+    ASSERT_TRUE(start_typist(s, typed));
+    // Locked (in red, to be told from the table), the whole output is the lock screen...
+    Process& lock = s.spawn("swaylock -c ff0000");
+    std::optional<Image> shot;
+    ASSERT_TRUE(wait_until(
+        [&] {
+            shot = s.screenshot("locked");
+            return shot && shot->at(5, 5) == 0xff0000u &&
+                   shot->at(shot->width - 5, shot->height - 5) == 0xff0000u;
+        },
+        15))
+        << "swaylock does not cover the output: " << lock.err();
+    EXPECT_TRUE(lock.alive()) << lock.err();
+    // ...keys typed go to it, not to the terminal, and no binding runs (Super+Return would
+    // open a terminal), nor does a right click open the menu.
+    ASSERT_EQ(s.run("wtype foot").status, 0);
+    ASSERT_EQ(s.run("wtype -k Return").status, 0);
+    ASSERT_EQ(keys(s, {"logo"}, "Return").status, 0);
+    ASSERT_EQ(s.pointer("move 300 700 press 273 release 273").status, 0);
+    // Unlocked (the lock screen killed: no password here): input comes back to the terminal.
+    lock.signal(SIGKILL);
+    ASSERT_TRUE(wait_until([&] { return !lock.alive(); }, 10));
+    ASSERT_TRUE(wait_until(
+        [&] {
+            const auto after = s.screenshot("unlocked");
+            return after && after->at(5, 5) == 0x202830u;
+        },
+        10));
+    EXPECT_EQ(read_file(typed), "") << "the terminal got keys typed into the lock screen";
+    EXPECT_EQ(s.list().size(), 1u) << "a binding ran while locked";
+    const CommandResult status =
+        s.run(tool("BUBBLECTL", "bubblectl") + " --json interaction status");
+    ASSERT_EQ(status.status, 0);
+    EXPECT_EQ(json::parse(status.out)["menus_opened"], 0) << "the menu opened while locked";
+    ASSERT_EQ(s.run("wtype back").status, 0);
+    ASSERT_EQ(s.run("wtype -k Return").status, 0);
+    EXPECT_TRUE(wait_until([&] { return read_file(typed) == "back\n"; }, 10)) << read_file(typed);
+}
+
+TEST(SessionKeys, SuperFShowsTheFocusedBubbleAsItsWholeWindowAndAgainWarpsItBack) {
+    Session s(shipped_config());
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    Process& app = s.spawn(tool("GTK_BUTTONS", "gtk-buttons"));
+    const auto b = s.wait_bubble("gtk-buttons", 30);
+    ASSERT_TRUE(b);
+    ASSERT_TRUE(wait_until([&] { return app.out().find("ready") != std::string::npos; }, 15));
+    const double w = (*b)["content"]["width"], h = (*b)["content"]["height"];
+    const auto warped = s.settled_screenshot("plain-before");
+    ASSERT_EQ(keys(s, {"logo"}, "f").status, 0);
+    const auto plain =
+        s.wait_list([](const json& l) { return l.size() == 1 && l[0]["plain"] == true; }, 10);
+    ASSERT_TRUE(plain) << s.list().dump();
+    // The whole window, unwarped: the content's corner shows where the table is, 1:1.
+    const uint32_t id = (*b)["id"];
+    const auto corner = s.map_surface(id, 3, 3), far = s.map_surface(id, w - 3, h - 3);
+    ASSERT_TRUE(corner && far && corner->is_object() && far->is_object());
+    EXPECT_NEAR((*far)["x"].get<double>() - (*corner)["x"].get<double>(), w - 6, 1);
+    EXPECT_NEAR((*far)["y"].get<double>() - (*corner)["y"].get<double>(), h - 6, 1);
+    const auto m = s.map(id, (*corner)["x"].get<double>(), (*corner)["y"].get<double>());
+    ASSERT_TRUE(m && m->is_object());
+    EXPECT_EQ((*m)["region"], "S");
+    const auto shot = s.settled_screenshot("plain-on");
+    ASSERT_TRUE(warped && shot);
+    const int cx = int((*corner)["x"].get<double>()) + 2,
+              cy = int((*corner)["y"].get<double>()) + 2;
+    EXPECT_EQ(warped->at(cx, cy), 0x202830u) << "the warped bubble covered its corner already";
+    EXPECT_NE(shot->at(cx, cy), 0x202830u) << "the window's corner does not show";
+    // Again: warped as before.
+    ASSERT_EQ(keys(s, {"logo"}, "f").status, 0);
+    const auto back = s.wait_list(
+        [&](const json& l) {
+            return l.size() == 1 && l[0]["plain"] == false && l[0]["shape"] == (*b)["shape"];
+        },
+        10);
+    EXPECT_TRUE(back) << s.list().dump();
+}
+
+TEST(SessionKeys, BubblectlStartsFocusesClosesReloadsAndEndsTheSession) {
+    Session s(shipped_config());
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    const std::string ctl = tool("BUBBLECTL", "bubblectl");
+    ASSERT_EQ(s.run(ctl + " exec foot").status, 0);
+    ASSERT_TRUE(s.wait_bubble("foot", 30));
+    ASSERT_EQ(s.run(ctl + " exec " + tool("GTK_BUTTONS", "gtk-buttons")).status, 0);
+    ASSERT_TRUE(s.wait_bubble("gtk-buttons", 30));
+    json l;
+    ASSERT_TRUE(wait_until(
+        [&] {
+            l = s.list();
+            return l.size() == 2 && l[0]["outline"].is_array() && l[1]["outline"].is_array();
+        },
+        10));
+    const uint32_t foot = l[0]["app_id"] == "foot" ? l[0]["id"] : l[1]["id"];
+    ASSERT_EQ(s.run(ctl + " focus " + std::to_string(foot)).status, 0);
+    ASSERT_TRUE(wait_until([&] { return focused(s) && (*focused(s))["id"] == foot; }, 10));
+    EXPECT_EQ(s.run(ctl + " focus sideways").status, 1);
+    const CommandResult closed = s.run(ctl + " close");
+    ASSERT_EQ(closed.status, 0) << closed.err;
+    ASSERT_TRUE(s.wait_list([](const json& x) { return x.size() == 1; }, 15)) << s.list().dump();
+    EXPECT_EQ(s.list()[0]["app_id"], "gtk-buttons");
+    // A reload reads the file again and says what it skipped.
+    std::ofstream(s.config_path, std::ios::app) << "bind Super+nonsense close\n";
+    const CommandResult reloaded = s.run(ctl + " reload");
+    ASSERT_EQ(reloaded.status, 0) << reloaded.err;
+    EXPECT_NE(reloaded.out.find("'nonsense' is no key name"), std::string::npos) << reloaded.out;
+    EXPECT_EQ(s.list().size(), 1u);
+    // exit ends the compositor, cleanly.
+    ASSERT_EQ(s.run(ctl + " exit").status, 0);
+    EXPECT_TRUE(wait_until([&] { return !s.compositor().alive(); }, 10));
+    EXPECT_EQ(s.compositor().wait(5), 0);
+}
+
+TEST(SessionKeys, ABadBindLineIsReportedWithFileAndLineAndTheOtherBindingsWork) {
+    Session s("bind Super+Return exec foot\nbind Super+q explode\nbind Super+Hyper close\n"
+              "bind Super+w close\n");
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    ASSERT_TRUE(wait_until(
+        [&] {
+            const std::string err = s.compositor().err();
+            return err.find(s.config_path + ":2: unknown action 'explode'") != std::string::npos &&
+                   err.find(s.config_path + ":3: 'Hyper' is no key name") != std::string::npos;
+        },
+        10))
+        << s.compositor().err();
+    ASSERT_EQ(keys(s, {"logo"}, "Return").status, 0);
+    ASSERT_TRUE(s.wait_bubble("foot", 30));
+    ASSERT_EQ(keys(s, {"logo"}, "w").status, 0);
+    EXPECT_TRUE(s.wait_list([](const json& l) { return l.empty(); }, 15));
+}
+
+} // namespace
+} // namespace bubbles::test
