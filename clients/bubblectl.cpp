@@ -338,6 +338,12 @@ const std::vector<Command>& commands() {
         operation("plain", "plain ID",
                   "the bubble as its whole window, unwarped, on top; again to warp it back",
                   {{"id", 'i'}}),
+        operation("fullscreen", "fullscreen ID on|off",
+                  "the window over its whole output, unwarped (as its own request does)",
+                  {{"id", 'i'}, {"state", 'w'}}),
+        operation("maximize", "maximize ID on|off",
+                  "the window over the table less the panels, unwarped",
+                  {{"id", 'i'}, {"state", 'w'}}),
         operation("exec", "exec COMMAND...", "start a program in the session (through /bin/sh)",
                   {{"command", 'R'}}, {},
                   [](const json& d) {

@@ -60,6 +60,7 @@ compositor_sources = files(
   'ops/annotations.cpp',
   'ops/operations.cpp',
   'input/edge_scroll.cpp',
+  'input/idle_inhibitors.cpp',
   'input/key_bindings.cpp',
   'input/laser_device.cpp',
   'input/laser_pointers.cpp',

@@ -5,6 +5,7 @@
 
 #include "bubble/light.hpp"
 #include "control/control_server.hpp"
+#include "input/idle_inhibitors.hpp"
 #include "input/laser_pointers.hpp"
 #include "input/seat.hpp"
 #include "interact/interaction.hpp"
@@ -149,6 +150,7 @@ bool Server::start(std::string& error) {
                                                    WLR_SERVER_DECORATION_MANAGER_MODE_SERVER);
 
     seat = std::make_unique<Seat>(*this);
+    idle_inhibitors = std::make_unique<IdleInhibitors>(*this);
     interaction = std::make_unique<Interaction>(*this);
     lasers = std::make_unique<LaserPointers>(*this);
     xdg_shell = std::make_unique<XdgShell>(*this);
@@ -424,11 +426,24 @@ Bubble* Server::add_bubble(Content& content, bool restore_saved, const SavedBubb
     return b;
 }
 
+warp::Rect Server::output_box_at(const warp::Vec2& at) const {
+    double x = 0, y = 0;
+    wlr_output_layout_closest_point(output_layout, nullptr, at.x(), at.y(), &x, &y);
+    wlr_output* out = wlr_output_layout_output_at(output_layout, x, y);
+    const wlr_box* b = out ? wlr_output_layout_get_box(output_layout, out) : nullptr;
+    if (!b) return table_box();
+    return {double(b->x), double(b->y), double(b->x + b->width), double(b->y + b->height)};
+}
+
+warp::Rect Server::usable_box() const {
+    return layer_shell ? layer_shell->usable_area(table_box()) : table_box();
+}
+
 // New bubbles go where they have the most room (the layout engine knows the obstacles and
 // the outlines); without it, or with no room anywhere, where they overlap the others' boxes
 // least, nearest the table's centre when several spots are equally free.
 void Server::place(Bubble& bubble) {
-    const warp::Rect table = layer_shell ? layer_shell->usable_area(table_box()) : table_box();
+    const warp::Rect table = usable_box();
     // With the layout engine: the place with the most room among obstacles and bubbles.
     if (table_layout && table_layout->enabled() && bubble.has_warp()) {
         warp::Polygon outline = bubble.outline_table();

@@ -24,6 +24,7 @@ namespace bubbles {
 
 class Output;
 class Seat;
+class IdleInhibitors;
 class XdgShell;
 class XwaylandShell;
 class LayerShell;
@@ -99,6 +100,10 @@ public:
     void damage_whole();
     // The bounding box of every output, in table coordinates.
     warp::Rect table_box() const;
+    // The box of the output at a table point (the nearest one off every output).
+    warp::Rect output_box_at(const warp::Vec2& at) const;
+    // The table less what panels keep for themselves (layer-shell exclusive zones).
+    warp::Rect usable_box() const;
 
     // Presentation feedback for the surfaces an output is about to show (before its
     // commit), and frame callbacks once it has.
@@ -122,6 +127,7 @@ public:
 
     std::list<std::unique_ptr<Output>> outputs;
     std::unique_ptr<Seat> seat;
+    std::unique_ptr<IdleInhibitors> idle_inhibitors;
     std::unique_ptr<XdgShell> xdg_shell;
     std::unique_ptr<XwaylandShell> xwayland;
     std::unique_ptr<LayerShell> layer_shell;

@@ -34,35 +34,53 @@ Bubble::Bubble(uint32_t id, Content& content, std::string focus_shape, warp::War
     , focus_shape_(std::move(focus_shape))
     , params_(params) {}
 
+warp::BubbleGeometry plain_geometry(double w, double h, const warp::WarpParams& p) {
+    warp::BubbleGeometry g{w,  h,  *warp::Shape::make({{0, 0}, {w, 0}, {w, h}, {0, h}}),
+                           {}, {}, warp::Vec2::Zero()};
+    // A ring one grid cell wide outside the window, where there is nothing to show: so the
+    // grid's lines fall on the window's edges and every cell of it is shown 1:1 (a cell
+    // across the edge would blend the identity with the ring).
+    const double mx = w / std::max(1, p.grid_W - 3), my = h / std::max(1, p.grid_H - 3);
+    g.R = {-mx, -my, w + mx, h + my};
+    return g;
+}
+
 bool Bubble::update_size(int width, int height) {
     if (width < 8 || height < 8) return false;
     if (warp_ && geometry_->content_w == width && geometry_->content_h == height) return false;
-    // A shape the user made is kept, scaled to the new size; otherwise the default shape is
-    // fitted again.
-    warp::Shape S = default_focus_shape(focus_shape_, width, height);
-    if (shaped_by_user_ && geometry_) {
-        warp::Polygon pts;
-        for (const auto& p : geometry_->S.points())
-            pts.push_back(
-                {p.x() * width / geometry_->content_w, p.y() * height / geometry_->content_h});
-        if (auto scaled = warp::Shape::make(std::move(pts))) S = std::move(*scaled);
-    }
-    auto g = warp::BubbleGeometry::make(width, height, std::move(S));
-    if (!g) {
-        wlr_log(WLR_ERROR, "bubble %u: no geometry for %dx%d: %s", id_, width, height,
-                g.error().message.c_str());
-        return false;
-    }
-    geometry_.emplace(std::move(*g));
-    ++generation_; // even should the warp fail: the placement is new
     // The warping grid follows the window's size, about one vertex every 20 content pixels
     // up to the default 40×30: a small window with the full grid would spend its frame on
     // the set-up of triangles a few pixels large.
     const auto vertices = [](double extent, int lo, int hi) {
         return std::clamp(static_cast<int>(std::lround(extent / 20.0)) + 1, lo, hi);
     };
-    params_.grid_W = vertices(width, 10, 40);
-    params_.grid_H = vertices(height, 8, 30);
+    warp::WarpParams params = params_;
+    params.grid_W = vertices(width, 10, 40);
+    params.grid_H = vertices(height, 8, 30);
+    if (is_plain()) {
+        // Plain view (a fullscreen window too) stays plain at the new size.
+        geometry_.emplace(plain_geometry(width, height, params));
+    } else {
+        // A shape the user made is kept, scaled to the new size; otherwise the default shape
+        // is fitted again.
+        warp::Shape S = default_focus_shape(focus_shape_, width, height);
+        if (shaped_by_user_ && geometry_) {
+            warp::Polygon pts;
+            for (const auto& p : geometry_->S.points())
+                pts.push_back(
+                    {p.x() * width / geometry_->content_w, p.y() * height / geometry_->content_h});
+            if (auto scaled = warp::Shape::make(std::move(pts))) S = std::move(*scaled);
+        }
+        auto g = warp::BubbleGeometry::make(width, height, std::move(S));
+        if (!g) {
+            wlr_log(WLR_ERROR, "bubble %u: no geometry for %dx%d: %s", id_, width, height,
+                    g.error().message.c_str());
+            return false;
+        }
+        geometry_.emplace(std::move(*g));
+    }
+    params_ = params;
+    ++generation_; // even should the warp fail: the placement is new
     recompute();
     return warp_.has_value();
 }

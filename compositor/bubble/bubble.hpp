@@ -21,6 +21,14 @@ struct ContentHit {
     warp::Vec2 surface = warp::Vec2::Zero(); // the same less the focus offset: the client's frame
 };
 
+// How much of the table a window asked to fill (xdg-shell): none, the table less the
+// panels (maximised), or its whole output (fullscreen).
+enum class WindowFill { none, table, output };
+
+// Plain view's geometry for a window of w × h: S is the whole window, R a grid cell wider on
+// every side, so the window shows 1:1.
+warp::BubbleGeometry plain_geometry(double w, double h, const warp::WarpParams& params);
+
 class Bubble {
 public:
     Bubble(uint32_t id, Content& content, std::string focus_shape, warp::WarpParams params);
@@ -73,6 +81,14 @@ public:
     // Plain view (Operations::plain): the state it will go back to.
     std::optional<State>& plain_before() { return plain_before_; }
     bool is_plain() const { return plain_before_.has_value(); }
+    // Maximised or fullscreen: how, and the window's size before, to go back to.
+    struct Filled {
+        WindowFill fill;
+        int width, height;
+        bool was_pinned; // it is pinned while it fills its box
+    };
+    std::optional<Filled>& filled() { return filled_; }
+    WindowFill fill() const { return filled_ ? filled_->fill : WindowFill::none; }
     const warp::Warp& warp() const { return *warp_; }
     // Valid once the bubble has a warp.
     const warp::BubbleGeometry& geometry() const { return *geometry_; }
@@ -121,6 +137,7 @@ private:
     std::optional<State> undo_;
     bool previewing_ = false;
     std::optional<State> plain_before_;
+    std::optional<Filled> filled_;
     bool undo_held_ = false, undo_taken_ = false;
     mutable warp::Polygon outline_;
     mutable std::optional<uint64_t> outline_generation_;

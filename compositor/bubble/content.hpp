@@ -35,6 +35,9 @@ public:
     virtual void close() = 0;
     // Tells the client the size the bubble gives it (0 lets it choose).
     virtual void configure(int width, int height) = 0;
+    // Tells the client it is shown fullscreen or maximised (it may draw no shadows, no
+    // rounded corners); nothing for content that has no such states.
+    virtual void set_window_state(bool /*fullscreen*/, bool /*maximized*/) {}
     // Content drawn from its own pixels rather than from client surfaces (a light), made in
     // prepare(), which runs before each frame is rendered; null for clients' windows.
     virtual wlr_texture* own_texture() const { return nullptr; }

@@ -157,6 +157,9 @@ json ControlServer::bubble_json(const Bubble& b) const {
         {"focused", server_.seat->focused() == &b},
         {"pinned", server_.table_layout && server_.table_layout->pinned(b.id())},
         {"plain", b.is_plain()},
+        {"fill", b.fill() == WindowFill::output  ? "fullscreen"
+                 : b.fill() == WindowFill::table ? "maximized"
+                                                 : "none"},
         {"group",
          server_.table_layout ? server_.table_layout->group_of(b.id()) : std::vector<uint32_t>{}},
         {"pose",

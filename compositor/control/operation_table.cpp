@@ -277,6 +277,16 @@ void paste(OpCall& c) {
     c.answer = json{{"pasted", bubbles}}.dump();
 }
 
+// Fullscreen or maximised on and off, as the window's own request does.
+template <WindowFill how> void fill(OpCall& c) {
+    c.id = c.args.id();
+    const std::string state = c.args.word("state");
+    c.run([&]() -> OpError {
+        if (state != "on" && state != "off") return "the state is on or off, not '" + state + "'";
+        return c.server.operations.fill(c.id, state == "on" ? how : WindowFill::none);
+    });
+}
+
 // The session's commands (bubblectl exec, focus, close, reload, exit), which the key
 // bindings run too (input/key_bindings).
 void exec(OpCall& c) {
@@ -379,6 +389,8 @@ OpHandler find_operation(std::string_view name) {
         {"cut", take_off<true>},
         {"paste", paste},
         {"plain", id_only<&Operations::plain>},
+        {"fullscreen", fill<WindowFill::output>},
+        {"maximize", fill<WindowFill::table>},
         {"exec", exec},
         {"keyboard-focus", keyboard_focus},
         {"close", close},

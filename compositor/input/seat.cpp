@@ -30,6 +30,7 @@ struct Seat::Keyboard {
     void handle_key(wlr_event_keyboard_key* event) {
         wlr_keyboard* kb = device->keyboard;
         bool handled = false;
+        wlr_idle_notify_activity(seat.server_.idle, seat.wlr); // every key is activity
         if (event->state == WL_KEYBOARD_KEY_STATE_PRESSED && kb->xkb_state) {
             const uint32_t keycode = event->keycode + 8;
             const xkb_keysym_t* syms = nullptr;
@@ -138,6 +139,7 @@ Seat::Seat(Server& server)
     });
     button_.connect(&cursor->events.button, [this](void* data) {
         auto* ev = static_cast<wlr_event_pointer_button*>(data);
+        wlr_idle_notify_activity(server_.idle, wlr);
         if (move_grab_ && ev->button == BTN_LEFT && ev->state == WLR_BUTTON_RELEASED) {
             server_.operations.drop(move_grab_->bubble);
             move_grab_.reset();
@@ -167,6 +169,7 @@ Seat::Seat(Server& server)
     });
     axis_.connect(&cursor->events.axis, [this](void* data) {
         auto* ev = static_cast<wlr_event_pointer_axis*>(data);
+        wlr_idle_notify_activity(server_.idle, wlr);
         wlr_seat_pointer_notify_axis(wlr, ev->time_msec, ev->orientation, ev->delta,
                                      ev->delta_discrete, ev->source);
     });
@@ -176,6 +179,7 @@ Seat::Seat(Server& server)
     // went down on.
     touch_down_.connect(&cursor->events.touch_down, [this](void* data) {
         auto* ev = static_cast<wlr_event_touch_down*>(data);
+        wlr_idle_notify_activity(server_.idle, wlr);
         double lx = 0, ly = 0;
         wlr_cursor_absolute_to_layout_coords(cursor, ev->device, ev->x, ev->y, &lx, &ly);
         const InputTarget t = target_at({lx, ly});
@@ -189,6 +193,7 @@ Seat::Seat(Server& server)
     });
     touch_motion_.connect(&cursor->events.touch_motion, [this](void* data) {
         auto* ev = static_cast<wlr_event_touch_motion*>(data);
+        wlr_idle_notify_activity(server_.idle, wlr);
         double lx = 0, ly = 0;
         wlr_cursor_absolute_to_layout_coords(cursor, ev->device, ev->x, ev->y, &lx, &ly);
         const auto it = touch_bubbles_.find(ev->touch_id);

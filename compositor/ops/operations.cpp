@@ -318,6 +318,13 @@ OpError Operations::clear_obstacles() {
 
 OpError Operations::plain(uint32_t id) {
     return on(id, [&](Bubble& b) -> OpError {
+        // A fullscreen or maximised window leaves that state: its size and place again.
+        return b.filled() ? fill(id, WindowFill::none) : toggle_plain(b);
+    });
+}
+
+OpError Operations::toggle_plain(Bubble& b) {
+    {
         const warp::Rect before = b.table_bounds();
         if (auto& back = b.plain_before()) {
             Bubble::State state = std::move(*back);
@@ -326,24 +333,52 @@ OpError Operations::plain(uint32_t id) {
         } else {
             const warp::BubbleGeometry& g = b.geometry();
             const double w = g.content_w, h = g.content_h;
-            auto S = warp::Shape::make({{0, 0}, {w, 0}, {w, h}, {0, h}});
-            if (!S) return "the window has no area";
-            warp::BubbleGeometry plain = g;
-            plain.S = std::move(*S);
-            plain.content_to_local = warp::Similarity{};
-            plain.focus_offset = warp::Vec2::Zero();
-            // A ring one grid cell wide outside the window, where there is nothing to show:
-            // so the grid's lines fall on the window's edges and every cell of it is shown
-            // 1:1 (a cell across the edge would blend the identity with the ring).
-            const warp::WarpParams& p = b.params();
-            const double mx = w / std::max(1, p.grid_W - 3), my = h / std::max(1, p.grid_H - 3);
-            plain.R = {-mx, -my, w + mx, h + my};
+            const warp::BubbleGeometry plain = plain_geometry(w, h, b.params());
             const warp::Vec2 centre = b.content_to_table().apply(g.S.centroid());
             Bubble::State state = b.state();
             if (auto err = b.reshape(plain, b.params())) return err->message;
             b.set_pose({1, 0, centre - warp::Vec2(w / 2, h / 2)});
             b.plain_before() = std::move(state);
         }
+        server_.raise(b);
+        server_.layout_changed();
+        server_.damage_table(before);
+        server_.damage_bubble(b);
+        return std::nullopt;
+    }
+}
+
+OpError Operations::fill(uint32_t id, WindowFill fill) {
+    return on(id, [&](Bubble& b) -> OpError {
+        auto& filled = b.filled();
+        Content& c = b.content();
+        if (fill == WindowFill::none) {
+            c.set_window_state(false, false);
+            if (!filled) return std::nullopt;
+            const Bubble::Filled was = *filled;
+            filled.reset();
+            c.configure(was.width, was.height);
+            if (server_.table_layout && !was.was_pinned)
+                server_.table_layout->set_pinned(b, false);
+            return b.is_plain() ? toggle_plain(b) : std::nullopt;
+        }
+        const warp::Vec2 centre = b.content_to_table().apply(b.geometry().S.centroid());
+        const warp::Rect box =
+            fill == WindowFill::output ? server_.output_box_at(centre) : server_.usable_box();
+        if (!filled) {
+            const wlr_box geo = c.geometry();
+            filled = Bubble::Filled{fill, geo.width, geo.height,
+                                    server_.table_layout && server_.table_layout->pinned(b.id())};
+        }
+        filled->fill = fill;
+        if (!b.is_plain())
+            if (OpError error = toggle_plain(b)) return error;
+        const warp::Rect before = b.table_bounds();
+        b.set_pose({1, 0, {box.x0, box.y0}});
+        // The layout engine would push it back inside the table, ring and all: it stays.
+        if (server_.table_layout) server_.table_layout->set_pinned(b, true);
+        c.set_window_state(fill == WindowFill::output, fill == WindowFill::table);
+        c.configure(int(box.width()), int(box.height()));
         server_.raise(b);
         server_.layout_changed();
         server_.damage_table(before);

@@ -17,6 +17,7 @@ namespace bubbles {
 
 class Server;
 class Bubble;
+enum class WindowFill;
 
 using OpError = std::optional<std::string>; // none: done
 
@@ -74,6 +75,10 @@ public:
     // bubble goes back to its shape, warp and place.
     OpError plain(uint32_t id);
     bool is_plain(uint32_t id) const;
+    // A window asks to be fullscreen or maximised (or neither): it is told so and given the
+    // size of its output (or of the table less the panels), and shown plain, its corner at
+    // that box's corner, on top; back to none, it gets its size, shape and place again.
+    OpError fill(uint32_t id, WindowFill fill);
 
     // 6.3 cardinality
     // A second bubble showing the same content, its S centred at `at` (default: beside the
@@ -135,6 +140,8 @@ private:
     template <typename F> OpError on(uint32_t id, F&& operation);
     OpError reshape(Bubble& b, const warp::BubbleGeometry& g, const warp::WarpParams& p);
     OpError repose(Bubble& b, const warp::Similarity& pose);
+    // Plain view on or off, whatever else the bubble is.
+    OpError toggle_plain(Bubble& b);
 
     Server& server_;
 };

@@ -43,12 +43,16 @@ XdgToplevel::XdgToplevel(Server& server, wlr_xdg_surface* xdg)
     set_app_id_.connect(&xdg->toplevel->events.set_app_id, [this](void*) {
         if (handle_) wlr_foreign_toplevel_handle_v1_set_app_id(handle_, app_id().c_str());
     });
-    // A bubble is neither maximised nor fullscreen (yet), but the protocol wants an answer.
-    const auto answer = [this](void*) {
-        if (xdg_->added) wlr_xdg_surface_schedule_configure(xdg_);
+    // Fullscreen and maximised are honoured once the window is a bubble (asked before it
+    // maps, they apply as it maps); the protocol wants an answer either way.
+    const auto requested = [this](void*) {
+        if (mapped_)
+            apply_requested_state();
+        else if (xdg_->added)
+            wlr_xdg_surface_schedule_configure(xdg_);
     };
-    request_maximize_.connect(&xdg->toplevel->events.request_maximize, answer);
-    request_fullscreen_.connect(&xdg->toplevel->events.request_fullscreen, answer);
+    request_maximize_.connect(&xdg->toplevel->events.request_maximize, requested);
+    request_fullscreen_.connect(&xdg->toplevel->events.request_fullscreen, requested);
     request_minimize_.connect(&xdg->toplevel->events.request_minimize, [](void*) {});
     tracker_ = std::make_unique<SurfaceTracker>(xdg->surface, [this](wlr_surface* s) {
         if (mapped_) server_.content_committed(*this, s);
@@ -106,6 +110,25 @@ void XdgToplevel::configure(int width, int height) {
     wlr_xdg_toplevel_set_size(xdg_, width, height);
 }
 
+void XdgToplevel::set_window_state(bool fullscreen, bool maximized) {
+    wlr_xdg_toplevel_set_fullscreen(xdg_, fullscreen);
+    wlr_xdg_toplevel_set_maximized(xdg_, maximized);
+    if (handle_) {
+        wlr_foreign_toplevel_handle_v1_set_fullscreen(handle_, fullscreen);
+        wlr_foreign_toplevel_handle_v1_set_maximized(handle_, maximized);
+    }
+}
+
+void XdgToplevel::apply_requested_state() {
+    Bubble* b = server_.bubble_of(*this);
+    if (!b) return;
+    const auto& want = xdg_->toplevel->requested;
+    const WindowFill fill = want.fullscreen  ? WindowFill::output
+                            : want.maximized ? WindowFill::table
+                                             : WindowFill::none;
+    if (server_.operations.fill(b->id(), fill)) wlr_xdg_surface_schedule_configure(xdg_);
+}
+
 // new_popup hands over the wlr_xdg_popup; its base is the popup's xdg surface.
 void XdgToplevel::add_popup(wlr_xdg_popup* popup) {
     // Keep the popup inside the content rectangle, which is all the bubble shows.
@@ -128,7 +151,11 @@ void XdgToplevel::handle_map() {
         }
     });
     handle_request_close_.connect(&handle_->events.request_close, [this](void*) { close(); });
-    if (Bubble* bubble = server_.add_bubble(*this)) server_.seat->focus(bubble);
+    if (Bubble* bubble = server_.add_bubble(*this)) {
+        server_.seat->focus(bubble);
+        if (xdg_->toplevel->requested.fullscreen || xdg_->toplevel->requested.maximized)
+            apply_requested_state();
+    }
 }
 
 void XdgToplevel::handle_unmap() {

@@ -29,12 +29,15 @@ public:
     void set_activated(bool activated) override;
     void close() override;
     void configure(int width, int height) override;
+    void set_window_state(bool fullscreen, bool maximized) override;
 
 private:
     struct Popup;
     void add_popup(wlr_xdg_popup* popup);
     void handle_map();
     void handle_unmap();
+    // What the client asks for (before or after it maps): full screen, maximised, or back.
+    void apply_requested_state();
 
     Server& server_;
     wlr_xdg_surface* xdg_;

@@ -27,7 +27,8 @@ short text, or with *--json* the JSON document the compositor sent.
 	pixels), *vdelta*, *ddelta*, *mode*, *pinned*, *group* (the ids of the
 	other bubbles in its group), *outline* (the warped border ∂C₂ in table coordinates),
 	*bounds* (its bounding box), *grid* (the warping grid shown, columns and rows) and
-	*previewing* (true while a freeform drag shows its preview on a reduced grid).
+	*previewing* (true while a freeform drag shows its preview on a reduced grid), *plain*
+	and *fill* (see *plain* and *fullscreen*).
 
 *map* _id_ _x_ _y_
 	The client surface point under table point (_x_, _y_) of bubble _id_: an object with
@@ -140,6 +141,12 @@ shape that would intersect itself or leave R) changes nothing.
 *plain* _id_
 	The bubble as its whole window, unwarped, on top; again, and it is warped and placed
 	as before (*bind ... plain* in *bubbles*(5) does it for the focused bubble).
+
+*fullscreen* _id_ *on*|*off*, *maximize* _id_ *on*|*off*
+	As the window's own request: it is told it is fullscreen (or maximised), given the size
+	of its output (or of the table less the panels) and shown plain over it, held in place;
+	*off* gives it its size, shape and place again. *list* says *fill*: *fullscreen*,
+	*maximized* or *none*.
 
 *exec* _command_...
 	Starts a program in the session, through _/bin/sh_, with the compositor's environment

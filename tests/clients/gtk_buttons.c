@@ -1,6 +1,7 @@
 /* A GTK 3 window with a grid of buttons and a menu button, for the input tests: on start it
  * prints where each button is (window coordinates of its centre), each click prints the
- * button's name, and the menu's item prints when it is activated. */
+ * button's name, and the menu's item prints when it is activated. With --fullscreen it asks
+ * to be fullscreen. */
 #include <gtk/gtk.h>
 #include <stdio.h>
 
@@ -65,6 +66,9 @@ int main(int argc, char** argv) {
     gtk_menu_button_set_popup(GTK_MENU_BUTTON(menu_button), menu);
     gtk_grid_attach(GTK_GRID(grid), menu_button, 0, rows, columns, 1);
     gtk_container_add(GTK_CONTAINER(window), grid);
+    /* --fullscreen: the window asks to be fullscreen before it is first shown. */
+    if (argc > 1 && g_strcmp0(argv[1], "--fullscreen") == 0)
+        gtk_window_fullscreen(GTK_WINDOW(window));
     gtk_widget_show_all(window);
     /* The allocation is final once the first frame is drawn. */
     g_timeout_add(500, report_layout, window);

@@ -5,9 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <csignal>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 namespace bubbles::test {
 namespace {
@@ -172,6 +175,31 @@ TEST(SessionKeys, SwaylockTakesEveryInputAndCoversTheOutputUntilItGoes) {
     EXPECT_TRUE(wait_until([&] { return read_file(typed) == "back\n"; }, 10)) << read_file(typed);
 }
 
+TEST(SessionKeys, SwayidleWaitsWhileKeysAreTypedAndFiresOnceTheyStop) {
+    Session s(shipped_config());
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    const std::string typed = s.runtime_dir + "/typed", fired = s.runtime_dir + "/idle";
+    ASSERT_TRUE(start_typist(s, typed));
+    Process& idle = s.spawn("swayidle -w timeout 1 'touch " + fired + "'");
+    // Idle for a second: it fires (so its timer runs).
+    ASSERT_TRUE(wait_until([&] { return std::filesystem::exists(fired); }, 15)) << idle.err();
+    // Back from idle by a pointer's move; then a key every 300 ms for three seconds: every
+    // key is activity, so it never fires.
+    std::filesystem::remove(fired);
+    ASSERT_EQ(s.pointer("move 100 100 move 101 101").status, 0);
+    const auto typing = std::chrono::steady_clock::now();
+    while (std::chrono::steady_clock::now() - typing < std::chrono::seconds(3)) {
+        ASSERT_EQ(s.run("wtype -k a").status, 0);
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    }
+    EXPECT_FALSE(std::filesystem::exists(fired)) << "idle while typing";
+    ASSERT_EQ(s.run("wtype -k Return").status, 0);
+    EXPECT_TRUE(wait_until([&] { return read_file(typed).find("aaaa") != std::string::npos; }, 10))
+        << "the keys went nowhere";
+    // The typing stopped: a second later it fires.
+    EXPECT_TRUE(wait_until([&] { return std::filesystem::exists(fired); }, 10));
+}
+
 TEST(SessionKeys, SuperFShowsTheFocusedBubbleAsItsWholeWindowAndAgainWarpsItBack) {
     Session s(shipped_config());
     ASSERT_TRUE(s.started()) << s.compositor().err();
@@ -208,6 +236,51 @@ TEST(SessionKeys, SuperFShowsTheFocusedBubbleAsItsWholeWindowAndAgainWarpsItBack
         },
         10);
     EXPECT_TRUE(back) << s.list().dump();
+}
+
+TEST(WindowStates, AFullscreenRequestShowsTheWindowUnwarpedOverTheWholeOutput) {
+    Session s("edge-scroll off\n");
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    Process& app = s.spawn(tool("GTK_BUTTONS", "gtk-buttons") + " --fullscreen");
+    // GTK asks before it maps: the bubble is fullscreen, and the window takes the output's
+    // size.
+    const auto full = s.wait_list(
+        [](const json& l) {
+            return l.size() == 1 && l[0]["fill"] == "fullscreen" && l[0]["content"].is_object() &&
+                   l[0]["content"]["width"] == 1920 && l[0]["content"]["height"] == 1080;
+        },
+        30);
+    ASSERT_TRUE(full) << s.list().dump() << app.err();
+    ASSERT_TRUE(wait_until([&] { return app.out().find("ready") != std::string::npos; }, 15));
+    const uint32_t id = (*full)[0]["id"];
+    EXPECT_TRUE((*full)[0]["plain"]);
+    // 1:1 over the output: the window's corners are the output's.
+    for (const auto& [x, y] : {std::pair{3.0, 3.0}, std::pair{1917.0, 1077.0}}) {
+        const auto p = s.map_surface(id, x, y);
+        ASSERT_TRUE(p && p->is_object());
+        EXPECT_NEAR((*p)["x"].get<double>(), x, 0.5);
+        EXPECT_NEAR((*p)["y"].get<double>(), y, 0.5);
+    }
+    const auto shot = s.settled_screenshot("fullscreen");
+    ASSERT_TRUE(shot);
+    // The window everywhere: no table shows, not even in the corners.
+    for (const auto& [x, y] : {std::pair{2, 2}, std::pair{1917, 2}, std::pair{2, 1077},
+                               std::pair{1917, 1077}, std::pair{960, 540}})
+        EXPECT_NE(shot->at(x, y), 0x202830u) << x << "," << y;
+    // Off again (as the window's own request would): a bubble of its size, warped.
+    const CommandResult off =
+        s.run(tool("BUBBLECTL", "bubblectl") + " fullscreen " + std::to_string(id) + " off");
+    ASSERT_EQ(off.status, 0) << off.err;
+    const auto back = s.wait_list(
+        [](const json& l) {
+            return l.size() == 1 && l[0]["fill"] == "none" && l[0]["plain"] == false &&
+                   l[0]["content"]["width"] != 1920;
+        },
+        15);
+    ASSERT_TRUE(back) << s.list().dump();
+    const auto after = s.settled_screenshot("fullscreen-off");
+    ASSERT_TRUE(after);
+    EXPECT_EQ(after->at(2, 2), 0x202830u);
 }
 
 TEST(SessionKeys, BubblectlStartsFocusesClosesReloadsAndEndsTheSession) {

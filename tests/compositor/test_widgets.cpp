@@ -32,11 +32,17 @@ TEST(Widgets, TheClockTicksInItsBubble) {
     ASSERT_TRUE(b) << s.compositor().err();
     const auto first = s.settled_screenshot("widget-clock-0", 0.5);
     ASSERT_TRUE(first);
-    sleep_for(1.2);
-    const auto second = s.screenshot("widget-clock-1");
+    // The second hand moves: a later picture differs (waited for, not timed: a loaded
+    // machine draws late, and the speed is not what this checks).
+    std::optional<Image> second;
+    EXPECT_TRUE(wait_until(
+        [&] {
+            second = s.screenshot("widget-clock-1");
+            return second && differing_pixels(*first, *second, polygon_of((*b)["outline"])) > 20;
+        },
+        10))
+        << "the clock did not move";
     ASSERT_TRUE(second);
-    EXPECT_GT(differing_pixels(*first, *second, polygon_of((*b)["outline"])), 20)
-        << "the clock did not move in a second";
     // The face is white around the hands' pivot: between it and the "3", the "6" and the
     // "9". A hand may lie over one of the three (the second hand passes each once a minute),
     // so two of them must be white.
