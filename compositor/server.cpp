@@ -16,6 +16,7 @@
 #include "util/spawn.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -345,6 +346,20 @@ void Server::reload_config() {
     // Autostart commands ran once at start; a reload does not start them again.
     config = std::move(fresh);
     seat->apply_keyboard_config();
+    for (const auto& out : outputs) {
+        // The outputs as the `output` lines now say (one the file no longer names stays).
+        if (!config.output_named(out->wlr->name)) continue;
+        const bool enabled = stage_output_settings(out->wlr);
+        wlr_output_enable(out->wlr, enabled);
+        if (!wlr_output_commit(out->wlr)) {
+            wlr_log(WLR_ERROR, "output %s refuses its settings", out->wlr->name);
+            continue;
+        }
+        if (enabled)
+            place_output(out->wlr);
+        else
+            wlr_output_layout_remove(output_layout, out->wlr);
+    }
     if (table_layout) table_layout->configure();
     if (sensing) sensing->configure(config.sensing);
     lasers->configure();
@@ -357,18 +372,51 @@ void Server::spawn(const std::string& command) const {
         wlr_log(WLR_ERROR, "cannot start '%s'", command.c_str());
 }
 
+// The configuration's `output` settings for this output, staged for its next commit;
+// false when it is to be disabled.
+bool Server::stage_output_settings(wlr_output* o) {
+    const OutputSettings* want = config.output_named(o->name);
+    if (!want) return true;
+    if (want->width) {
+        // The mode of that size (and rate) the output lists; a custom one where it has none.
+        wlr_output_mode* best = nullptr;
+        wlr_output_mode* m;
+        wl_list_for_each(m, &o->modes, link) {
+            if (m->width != *want->width || m->height != *want->height) continue;
+            if (!want->refresh || std::abs(m->refresh / 1000.0 - *want->refresh) < 0.5) best = m;
+        }
+        if (best)
+            wlr_output_set_mode(o, best);
+        else
+            wlr_output_set_custom_mode(o, *want->width, *want->height,
+                                       want->refresh ? int(*want->refresh * 1000) : 0);
+    }
+    if (want->scale) wlr_output_set_scale(o, float(*want->scale));
+    if (want->transform) wlr_output_set_transform(o, wl_output_transform(*want->transform));
+    return want->enabled.value_or(true);
+}
+
+void Server::place_output(wlr_output* o) {
+    const OutputSettings* want = config.output_named(o->name);
+    if (want && want->x)
+        wlr_output_layout_add(output_layout, o, *want->x, *want->y);
+    else
+        wlr_output_layout_add_auto(output_layout, o);
+}
+
 void Server::handle_new_output(wlr_output* o) {
     wlr_output_init_render(o, allocator, renderer);
     if (wlr_output_mode* mode = wlr_output_preferred_mode(o)) wlr_output_set_mode(o, mode);
     if (wlr_output_is_headless(o))
         wlr_output_set_custom_mode(o, config.headless_width, config.headless_height, 0);
-    wlr_output_enable(o, true);
+    const bool enabled = stage_output_settings(o);
+    wlr_output_enable(o, enabled);
     if (!wlr_output_commit(o)) {
-        wlr_log(WLR_ERROR, "output %s does not start", o->name);
+        wlr_log(WLR_ERROR, "output %s does not start with its settings", o->name);
         return;
     }
     outputs.push_back(std::make_unique<Output>(*this, o));
-    wlr_output_layout_add_auto(output_layout, o);
+    if (enabled) place_output(o);
     wlr_log(WLR_INFO, "output %s: %dx%d", o->name, o->width, o->height);
 }
 
@@ -621,7 +669,30 @@ void Server::lower(Bubble& bubble) {
     damage_bubble(bubble);
 }
 
+void Server::send_outputs(const Content& content) {
+    // wl_surface.enter and leave: the outputs any bubble of the content shows on, so that a
+    // client renders at their scale (wlroots sends each only when it changes).
+    for (const auto& out : outputs) {
+        const wlr_box* box = wlr_output_layout_get_box(output_layout, out->wlr);
+        if (!box) continue;
+        bool on = false;
+        for (const auto& b : bubbles_) {
+            if (&b->content() != &content || !b->has_warp()) continue;
+            const warp::Rect t = b->table_bounds();
+            on = on || (t.x0 < box->x + box->width && t.x1 > box->x &&
+                        t.y0 < box->y + box->height && t.y1 > box->y);
+        }
+        content.for_each_surface([&](wlr_surface* s, double, double) {
+            if (on)
+                wlr_surface_send_enter(s, out->wlr);
+            else
+                wlr_surface_send_leave(s, out->wlr);
+        });
+    }
+}
+
 void Server::content_committed(const Content& content, wlr_surface* surface) {
+    send_outputs(content);
     for (const auto& b : bubbles_) {
         if (&b->content() != &content) continue;
         const wlr_box geo = content.geometry();

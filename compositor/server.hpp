@@ -100,6 +100,12 @@ public:
     void damage_whole();
     // The bounding box of every output, in table coordinates.
     warp::Rect table_box() const;
+    // The configuration's `output` lines: staged for an output's next commit (false: it is
+    // to be off), and its place in the layout.
+    bool stage_output_settings(wlr_output* output);
+    void place_output(wlr_output* output);
+    // Tells the content's surfaces which outputs its bubbles show on.
+    void send_outputs(const Content& content);
     // The box of the output at a table point (the nearest one off every output).
     warp::Rect output_box_at(const warp::Vec2& at) const;
     // The table less what panels keep for themselves (layer-shell exclusive zones).

@@ -22,6 +22,7 @@ test('warp-cli', warp_cli_test_exe, suite : 'warp', timeout : 300,
 # The compositor's parts that need no wlroots: the CPU rasteriser and the config parser.
 compositor_unit_exe = executable('compositor-unit-tests',
   'render/test_mesh_raster.cpp', 'config/test_config.cpp', 'config/test_bindings.cpp',
+  'config/test_outputs.cpp',
   dependencies : [render_core_dep, config_dep, warp_dep, gtest_dep])
 test('compositor-units', compositor_unit_exe, suite : 'compositor')
 

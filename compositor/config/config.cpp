@@ -2,6 +2,7 @@
 
 #include "default_config.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -169,6 +170,94 @@ Directive number_in(double SensingSettings::*field, double lo, double hi) {
     return number_in([field](Config& c) -> double& { return c.sensing.*field; }, lo, hi);
 }
 
+// WIDTHxHEIGHT, each from 64 to 16384; nothing is set unless both are good.
+bool parse_size(const std::string& v, int& width, int& height) {
+    const size_t x = v.find('x');
+    if (x == std::string::npos) return false;
+    const int w = parse_number<int>(v.substr(0, x)).value_or(0);
+    const int h = parse_number<int>(v.substr(x + 1)).value_or(0);
+    if (w < 64 || h < 64 || w > 16384 || h > 16384) return false;
+    width = w;
+    height = h;
+    return true;
+}
+
+// output NAME SETTING... : mode WxH[@Hz], scale S, transform T, position X,Y, enable,
+// disable. The whole line applies or, at its first bad setting, none of it.
+std::string parse_output(Config& c, const Words& w, const std::string&) {
+    if (w.size() < 3)
+        return "'output' wants NAME and a setting (mode, scale, transform, position, "
+               "enable or disable)";
+    OutputSettings o;
+    for (size_t i = 2; i < w.size(); ++i) {
+        const std::string& key = w[i];
+        const bool has_value = i + 1 < w.size();
+        if (key == "enable" || key == "disable") {
+            o.enabled = key == "enable";
+        } else if (key == "mode" && has_value) {
+            const std::string& v = w[++i];
+            const size_t at = v.find('@');
+            std::optional<double> hz;
+            if (at != std::string::npos) {
+                std::string rate = v.substr(at + 1);
+                if (rate.size() > 2 && rate.substr(rate.size() - 2) == "Hz")
+                    rate.resize(rate.size() - 2);
+                hz = parse_number<double>(rate);
+                if (!hz || *hz <= 0 || *hz > 1000)
+                    return "'output' mode wants WIDTHxHEIGHT[@HZ], not '" + v + "'";
+            }
+            int wd = 0, ht = 0;
+            if (!parse_size(v.substr(0, at), wd, ht))
+                return "'output' mode wants WIDTHxHEIGHT[@HZ] (64 to 16384), not '" + v + "'";
+            o.width = wd;
+            o.height = ht;
+            o.refresh = hz;
+        } else if (key == "scale" && has_value) {
+            const auto v = parse_number<double>(w[++i]);
+            if (!v || *v < 0.25 || *v > 10)
+                return "'output' scale wants a number from 0.25 to 10, not '" + w[i] + "'";
+            o.scale = *v;
+        } else if (key == "transform" && has_value) {
+            static const char* names[] = {"normal",  "90",         "180",         "270",
+                                          "flipped", "flipped-90", "flipped-180", "flipped-270"};
+            const std::string& v = w[++i];
+            for (int k = 0; k < 8; ++k)
+                if (v == names[k]) o.transform = k;
+            if (!o.transform)
+                return "'output' transform wants normal, 90, 180, 270, flipped, flipped-90, "
+                       "flipped-180 or flipped-270, not '" +
+                       v + "'";
+        } else if (key == "position" && has_value) {
+            const std::string& v = w[++i];
+            const size_t comma = v.find(',');
+            const auto px = parse_number<int>(v.substr(0, comma));
+            const auto py =
+                comma == std::string::npos ? std::nullopt : parse_number<int>(v.substr(comma + 1));
+            if (!px || !py) return "'output' position wants X,Y, not '" + v + "'";
+            o.x = *px;
+            o.y = *py;
+        } else if (key == "mode" || key == "scale" || key == "transform" || key == "position") {
+            return "'output' " + key + " wants a value";
+        } else {
+            return "'output' does not know '" + key +
+                   "' (mode, scale, transform, position, enable, disable)";
+        }
+    }
+    o.name = w[1];
+    auto it = std::find_if(c.outputs.begin(), c.outputs.end(),
+                           [&](const OutputSettings& x) { return x.name == o.name; });
+    if (it == c.outputs.end()) {
+        c.outputs.push_back(o);
+        return {};
+    }
+    if (o.width) it->width = o.width, it->height = o.height, it->refresh = o.refresh;
+    if (o.scale) it->scale = o.scale;
+    if (o.transform) it->transform = o.transform;
+    if (o.x) it->x = o.x, it->y = o.y;
+    if (o.enabled) it->enabled = o.enabled;
+    return {};
+}
+
 const std::map<std::string, Directive>& directives() {
     static const std::map<std::string, Directive> table = {
         {"keyboard-layout", keyboard_word(&KeyboardConfig::layout)},
@@ -211,14 +300,8 @@ const std::map<std::string, Directive>& directives() {
         {"headless-size",
          [](Config& c, const Words& w, const std::string&) {
              if (auto e = want_args(w, 1); !e.empty()) return e;
-             const size_t x = w[1].find('x');
-             auto wd = parse_number<int>(w[1].substr(0, x));
-             auto ht =
-                 x == std::string::npos ? std::nullopt : parse_number<int>(w[1].substr(x + 1));
-             if (!wd || !ht || *wd < 64 || *ht < 64 || *wd > 16384 || *ht > 16384)
+             if (!parse_size(w[1], c.headless_width, c.headless_height))
                  return "'headless-size' wants WIDTHxHEIGHT (64 to 16384), not '" + w[1] + "'";
-             c.headless_width = *wd;
-             c.headless_height = *ht;
              return std::string();
          }},
         {"xwayland", on_off(&Config::xwayland)},
@@ -296,6 +379,7 @@ const std::map<std::string, Directive>& directives() {
          }},
         {"restore-match", either([](Config& c) -> bool& { return c.restore_by_title; },
                                  "app-id-and-title", "app-id")},
+        {"output", parse_output},
         {"bind",
          [](Config& c, const Words& w, const std::string& rest) {
              auto parsed = parse_binding(Words(w.begin() + 1, w.end()), rest);
@@ -361,6 +445,12 @@ std::optional<std::string> Config::find_file() {
         if (fs::is_regular_file(p, ec)) return p.string();
     }
     return std::nullopt;
+}
+
+const OutputSettings* Config::output_named(const std::string& name) const {
+    for (const auto& o : outputs)
+        if (o.name == name) return &o;
+    return nullptr;
 }
 
 Config Config::defaults() {

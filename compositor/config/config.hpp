@@ -55,6 +55,18 @@ struct SensingSettings {
     bool operator==(const SensingSettings&) const = default;
 };
 
+// An `output` directive's settings for one output, by its name (HDMI-A-1, HEADLESS-1);
+// what is not given is left as the output has it.
+struct OutputSettings {
+    std::string name;
+    std::optional<int> width, height; // a mode
+    std::optional<double> refresh;    // Hz
+    std::optional<double> scale;
+    std::optional<int> transform; // as wl_output_transform: 0 normal ... 7 flipped-270
+    std::optional<int> x, y;      // its place in the layout
+    std::optional<bool> enabled;
+};
+
 struct Config {
     KeyboardConfig keyboard;
     std::string focus_shape = "blob"; // a demo shape name or `rect`
@@ -76,6 +88,9 @@ struct Config {
     // into several apps at once).
     bool laser_own_seats = false;
     std::vector<std::string> autostart;
+    // Outputs by name; settings of later lines for the same output add to earlier ones.
+    std::vector<OutputSettings> outputs;
+    const OutputSettings* output_named(const std::string& name) const;
     // Key bindings; a later `bind` of the same keys replaces an earlier one.
     std::vector<Binding> bindings;
 

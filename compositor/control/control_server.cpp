@@ -172,8 +172,11 @@ json ControlServer::bubble_json(const Bubble& b) const {
     entry["geometry"] = {{"x", geo.x}, {"y", geo.y}, {"width", geo.width}, {"height", geo.height}};
     json surfaces = json::array();
     c.for_each_surface([&](wlr_surface* s, double x, double y) {
-        surfaces.push_back(
-            {{"x", x}, {"y", y}, {"width", s->current.width}, {"height", s->current.height}});
+        surfaces.push_back({{"x", x},
+                            {"y", y},
+                            {"width", s->current.width},
+                            {"height", s->current.height},
+                            {"scale", s->current.scale}});
     });
     entry["surfaces"] = std::move(surfaces);
     if (b.has_warp()) {

@@ -32,6 +32,7 @@ LayerShell::LayerShell(Server& server)
         });
         l->map.connect(&surface->events.map, [this, l](void*) {
             l->going = false;
+            if (l->surface->output) wlr_surface_send_enter(l->surface->surface, l->surface->output);
             server_.damage_whole();
             // A launcher or a lock screen asks for the keyboard: it gets it as it shows.
             if (l->surface->current.keyboard_interactive !=

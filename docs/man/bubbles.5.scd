@@ -204,6 +204,30 @@ sensing calibrate* makes one).
 	Runs _command_ with _/bin/sh_ when the compositor starts (not on reload). May be given
 	any number of times.
 
+# OUTPUTS
+
+*output* _name_ _setting_...
+	Settings for the output called _name_ (as *wlr-randr* lists them: *HDMI-A-1*,
+	*HEADLESS-1*), applied when it appears and on reload; several on a line, and lines
+	for the same output add up. A line with a bad setting is reported and applies not at
+	all. What wlr-output-management clients (*wlr-randr*, *kanshi*) set later applies on
+	top, until the next reload.
+
+	*mode* _size_[*@*_hz_]
+		_size_ is _width_ by _height_ in pixels, as *1920x1080*; a mode of that size (and
+		rate) the output lists, or a custom one where it lists none (a headless output).
+	*scale* _factor_
+		0.25 to 10; apps on it are told to render at that scale.
+	*transform* *normal*|*90*|*180*|*270*|*flipped*|*flipped-90*|*flipped-180*|*flipped-270*
+		The output's rotation (a projector hung from the ceiling). The output takes it,
+		but the painters do not draw rotated outputs right yet: the table comes out turned
+		and partly off the screen.
+	*position* _x_*,*_y_
+		Its place in the layout, in logical pixels; otherwise each output goes to the
+		right of the last.
+	*enable*, *disable*
+		An output that is disabled shows nothing and takes no bubble.
+
 # KEY BINDINGS
 
 *bind* _keys_ _action_

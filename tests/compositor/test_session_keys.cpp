@@ -283,6 +283,44 @@ TEST(WindowStates, AFullscreenRequestShowsTheWindowUnwarpedOverTheWholeOutput) {
     EXPECT_EQ(after->at(2, 2), 0x202830u);
 }
 
+TEST(Outputs, AnAppRendersAtTheScaleOfTheOutputItsBubbleIsOn) {
+    Session s("edge-scroll off\n");
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    s.spawn("foot");
+    const auto scale_is = [&](int scale) {
+        return s.wait_list(
+            [scale](const json& l) {
+                return l.size() == 1 && !l[0]["surfaces"].empty() &&
+                       l[0]["surfaces"][0]["scale"] == scale;
+            },
+            20);
+    };
+    ASSERT_TRUE(scale_is(1)) << s.list().dump();
+    const CommandResult randr = s.run("wlr-randr --output HEADLESS-1 --scale 2");
+    ASSERT_EQ(randr.status, 0) << randr.err;
+    // foot learns it is on an output of scale 2 (wl_surface.enter) and draws at scale 2.
+    EXPECT_TRUE(scale_is(2)) << s.list().dump();
+}
+
+TEST(Outputs, TheOutputDirectiveSetsTheScaleAndABadLineIsReportedWithTheRestApplied) {
+    Session s("edge-scroll off\noutput HEADLESS-1 scale two\noutput HEADLESS-1 scale 2\n");
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    ASSERT_TRUE(wait_until(
+        [&] {
+            return s.compositor().err().find(s.config_path + ":2: 'output' scale wants a number") !=
+                   std::string::npos;
+        },
+        10))
+        << s.compositor().err();
+    s.spawn("foot");
+    EXPECT_TRUE(s.wait_list(
+        [](const json& l) {
+            return l.size() == 1 && !l[0]["surfaces"].empty() && l[0]["surfaces"][0]["scale"] == 2;
+        },
+        20))
+        << s.list().dump();
+}
+
 TEST(SessionKeys, BubblectlStartsFocusesClosesReloadsAndEndsTheSession) {
     Session s(shipped_config());
     ASSERT_TRUE(s.started()) << s.compositor().err();
