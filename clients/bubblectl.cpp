@@ -305,6 +305,14 @@ const std::vector<Command>& commands() {
                       std::printf("playing %llu rows over %.0f ms\n",
                                   b["rows"].get<unsigned long long>(), b["ms"].get<double>());
                   }),
+        operation("touch play", "touch play FILE.csv",
+                  "inject scripted touch points (rows t_ms,touch,x,y,down, table coordinates) "
+                  "through a touch screen of the compositor's making",
+                  {{"path", 'P'}}, {},
+                  [](const json& b) {
+                      std::printf("playing %llu rows over %.0f ms\n",
+                                  b["rows"].get<unsigned long long>(), b["ms"].get<double>());
+                  }),
         operation("raise", "raise ID", "to the front", {{"id", 'i'}}),
         operation("lower", "lower ID", "to the back", {{"id", 'i'}}),
         operation("mesh", "mesh ID",

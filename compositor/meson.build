@@ -66,6 +66,7 @@ compositor_sources = files(
   'input/laser_pointers.cpp',
   'input/laser_seat.cpp',
   'input/seat.cpp',
+  'input/touch_script.cpp',
   'interact/interaction.cpp',
   'interact/mode.cpp',
   'interact/pie_menu.cpp',
@@ -82,6 +83,7 @@ compositor_sources = files(
   'shell/layer_shell.cpp',
   'state/layout_store.cpp',
   'util/spawn.cpp',
+  'util/timed_rows.cpp',
   'shell/xdg_shell.cpp',
   'shell/xwayland_shell.cpp',
 )

@@ -8,6 +8,7 @@
 #include "input/idle_inhibitors.hpp"
 #include "input/laser_pointers.hpp"
 #include "input/seat.hpp"
+#include "input/touch_script.hpp"
 #include "interact/interaction.hpp"
 #include "output/output.hpp"
 #include "shell/layer_shell.hpp"

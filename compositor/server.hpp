@@ -25,6 +25,7 @@ namespace bubbles {
 class Output;
 class Seat;
 class IdleInhibitors;
+class TouchScript;
 class XdgShell;
 class XwaylandShell;
 class LayerShell;
@@ -145,6 +146,8 @@ public:
     std::unique_ptr<LaserPointers> lasers;
     // Every pointer's interaction mode and pie menu.
     std::unique_ptr<Interaction> interaction;
+    // A scripted touch screen, made by the first `bubblectl touch play`.
+    std::unique_ptr<TouchScript> touch_script;
     // Every bubble operation; the control protocol and the user interfaces call these.
     Operations operations{*this};
 

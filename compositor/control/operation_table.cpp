@@ -6,6 +6,7 @@
 #include "compositor/input/key_bindings.hpp"
 #include "compositor/input/laser_pointers.hpp"
 #include "compositor/input/seat.hpp"
+#include "compositor/input/touch_script.hpp"
 #include "compositor/interact/interaction.hpp"
 #include "compositor/layout/table_layout.hpp"
 #include "compositor/sensing/sensing_feed.hpp"
@@ -277,6 +278,20 @@ void paste(OpCall& c) {
     c.answer = json{{"pasted", bubbles}}.dump();
 }
 
+void touch_play(OpCall& c) {
+    const std::string path = c.doc.contains("path") ? c.args.word("path") : "";
+    c.run([&]() -> OpError {
+        if (path.empty()) return "touch play wants a FILE.csv of rows t_ms,touch,x,y,down";
+        if (!c.server.touch_script) c.server.touch_script = std::make_unique<TouchScript>(c.server);
+        if (std::string e = c.server.touch_script->play(path); !e.empty()) return e;
+        return std::nullopt;
+    });
+    if (!c.error)
+        c.answer = json{{"rows", c.server.touch_script->rows()},
+                        {"ms", c.server.touch_script->duration_ms()}}
+                       .dump();
+}
+
 // Fullscreen or maximised on and off, as the window's own request does.
 template <WindowFill how> void fill(OpCall& c) {
     c.id = c.args.id();
@@ -375,6 +390,7 @@ OpHandler find_operation(std::string_view name) {
         {"laser status", laser_status},
         {"interaction status", interaction_status},
         {"laser play", laser_play},
+        {"touch play", touch_play},
         {"raise", id_only<&Operations::raise>},
         {"lower", id_only<&Operations::lower>},
         {"clone", clone},

@@ -5,6 +5,7 @@
 #include "compositor/output/output.hpp"
 #include "compositor/render/overlay.hpp"
 #include "compositor/server.hpp"
+#include "compositor/util/timed_rows.hpp"
 
 #include <cairo.h>
 
@@ -169,35 +170,18 @@ void LaserPointers::apply(Source source, const std::vector<LaserPoint>& points,
 }
 
 std::string LaserPointers::play(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) return path + ": cannot be read";
+    std::vector<TimedRow> read;
+    if (std::string error = read_timed_rows(path, "t_ms,laser,x,y,button", read); !error.empty())
+        return error;
     std::vector<Row> rows;
-    std::string line;
-    int number = 0;
-    while (std::getline(in, line)) {
-        ++number;
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        if (line.empty() || line[0] == '#' || (number == 1 && line.rfind("t_ms", 0) == 0)) continue;
-        std::istringstream fields(line);
-        std::vector<std::string> f;
-        for (std::string v; std::getline(fields, v, ',');) f.push_back(v);
-        const auto where = path + ":" + std::to_string(number) + ": ";
-        if (f.size() != 5) return where + "a row is t_ms,laser,x,y,button";
-        double v[5];
-        for (size_t i = 0; i < 5; ++i) {
-            char* end = nullptr;
-            v[i] = std::strtod(f[i].c_str(), &end);
-            if (f[i].empty() || *end != '\0' || !std::isfinite(v[i]))
-                return where + "'" + f[i] + "' is not a number";
-        }
-        if (v[0] < 0 || v[0] > 3.6e6 || (!rows.empty() && v[0] < rows.back().t_ms))
-            return where + "t_ms must be 0 to 3600000 and never go back";
+    for (const TimedRow& r : read) {
+        const auto& v = r.value;
+        const auto where = path + ":" + std::to_string(r.line) + ": ";
         if (v[1] < 1 || v[1] > 64 || v[1] != std::floor(v[1]))
             return where + "laser must be a whole number from 1 to 64";
         if (v[4] != 0 && v[4] != 1) return where + "button must be 0 or 1";
         rows.push_back({v[0], int(v[1]), {v[2], v[3]}, v[4] == 1});
     }
-    if (rows.empty()) return path + ": has no rows";
     // A script that is playing stops; its lasers go.
     apply(Source::script, {});
     script_ = std::move(rows);

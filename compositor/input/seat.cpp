@@ -182,6 +182,11 @@ Seat::Seat(Server& server)
         wlr_idle_notify_activity(server_.idle, wlr);
         double lx = 0, ly = 0;
         wlr_cursor_absolute_to_layout_coords(cursor, ev->device, ev->x, ev->y, &lx, &ly);
+        // Each finger has a mode of its own: a gesture or the pie menu may take it.
+        if (server_.interaction->touch_down(ev->touch_id, {lx, ly}, ev->time_msec)) {
+            touch_taken_.insert(ev->touch_id);
+            return;
+        }
         const InputTarget t = target_at({lx, ly});
         if (!t.surface) return;
         if (t.bubble) {
@@ -196,6 +201,9 @@ Seat::Seat(Server& server)
         wlr_idle_notify_activity(server_.idle, wlr);
         double lx = 0, ly = 0;
         wlr_cursor_absolute_to_layout_coords(cursor, ev->device, ev->x, ev->y, &lx, &ly);
+        if (server_.interaction->touch_motion(ev->touch_id, {lx, ly}, ev->time_msec) ||
+            touch_taken_.count(ev->touch_id))
+            return;
         const auto it = touch_bubbles_.find(ev->touch_id);
         if (it == touch_bubbles_.end() || !it->second) return;
         const ContentHit h = it->second->hit({lx, ly});
@@ -206,12 +214,22 @@ Seat::Seat(Server& server)
     });
     touch_up_.connect(&cursor->events.touch_up, [this](void* data) {
         auto* ev = static_cast<wlr_event_touch_up*>(data);
+        const bool taken = server_.interaction->touch_up(ev->touch_id, ev->time_msec) ||
+                           touch_taken_.count(ev->touch_id);
+        touch_taken_.erase(ev->touch_id);
+        if (taken) {
+            touch_bubbles_.erase(ev->touch_id);
+            return;
+        }
         touch_bubbles_.erase(ev->touch_id);
         wlr_seat_touch_notify_up(wlr, ev->time_msec, ev->touch_id);
     });
     touch_frame_.connect(&cursor->events.touch_frame,
                          [this](void*) { wlr_seat_touch_notify_frame(wlr); });
-    touch_cancel_.connect(&cursor->events.touch_cancel, [this](void*) { touch_bubbles_.clear(); });
+    touch_cancel_.connect(&cursor->events.touch_cancel, [this](void*) {
+        touch_bubbles_.clear();
+        touch_taken_.clear();
+    });
 
     request_cursor_.connect(&wlr->events.request_set_cursor, [this](void* data) {
         auto* ev = static_cast<wlr_seat_pointer_request_set_cursor_event*>(data);

@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 
 namespace bubbles {
 
@@ -89,6 +90,7 @@ private:
     EdgeScroll edge_scroll_;
     bool start_move(const InputTarget& target, uint32_t button);
     std::map<int32_t, Bubble*> touch_bubbles_;
+    std::set<int32_t> touch_taken_; // fingers the interaction took when they went down
     std::list<std::unique_ptr<Keyboard>> keyboards_;
     int pointers_ = 0;
     bool has_touch_ = false;

@@ -20,10 +20,12 @@ namespace bubbles {
 namespace {
 
 constexpr double pi = 3.14159265358979323846;
-constexpr int show_after_ms = 300;   // a press held this long shows the menu
-constexpr double mark_segment = 80;  // a mark this long toward a submenu goes into it
-constexpr double flick_window = 0.1; // seconds of motion a push's velocity is taken over
-constexpr double max_flick = 4000;   // table pixels a second
+constexpr int show_after_ms = 300;     // a press held this long shows the menu
+constexpr double mark_segment = 80;    // a mark this long toward a submenu goes into it
+constexpr int long_touch_ms = 500;     // a finger held this long at empty table opens the menu
+constexpr double long_touch_slop = 12; // table pixels it may move and still be held
+constexpr double flick_window = 0.1;   // seconds of motion a push's velocity is taken over
+constexpr double max_flick = 4000;     // table pixels a second
 constexpr int badge_height = 22;
 constexpr uint32_t annotation_rgb = 0xffb000;
 constexpr double annotation_width = 4; // content pixels
@@ -82,12 +84,6 @@ Interaction::Pointer& Interaction::pointer(wlr_input_device* device) {
     auto [it, fresh] = pointers_.try_emplace(key);
     if (fresh) it->second.label = key == &server_ ? "mouse" : device->name;
     return it->second;
-}
-
-bool Interaction::opens_menu(wlr_input_device* device, uint32_t button) const {
-    // A laser has one button, its trigger; a mouse opens the menu with the right one.
-    const bool laser = key_of(device) != &server_;
-    return laser ? button == BTN_LEFT : button == BTN_RIGHT;
 }
 
 double Interaction::up_at(const warp::Vec2& at) const {
@@ -163,7 +159,16 @@ void Interaction::open_menu(wlr_input_device* device, const warp::Vec2& at) {
 bool Interaction::button(wlr_input_device* device, const warp::Vec2& at, uint32_t button,
                          bool pressed, uint32_t time_msec) {
     if (server_.seat->inhibited()) return false; // a lock screen has every pointer
-    Pointer& p = pointer(device);
+    const bool laser = key_of(device) != &server_;
+    // A laser has one button, its trigger; a mouse opens the menu with the right one.
+    const std::optional<uint32_t> menu_button =
+        laser ? std::optional<uint32_t>(BTN_LEFT) : std::optional<uint32_t>(BTN_RIGHT);
+    return handle_button(pointer(device), menu_button, !laser, at, button, pressed, time_msec);
+}
+
+bool Interaction::handle_button(Pointer& p, std::optional<uint32_t> menu_button, bool is_mouse,
+                                const warp::Vec2& at, uint32_t button, bool pressed,
+                                uint32_t time_msec) {
     p.at = at;
     const double t = time_msec / 1000.0;
     if (!pressed) {
@@ -204,7 +209,7 @@ bool Interaction::button(wlr_input_device* device, const warp::Vec2& at, uint32_
     const bool empty = !target.bubble && !target.surface;
     // A press at empty table ends the group being made (the bonds stay).
     if (empty && !p.marked.empty()) clear_marks(p);
-    if (empty && opens_menu(device, button)) {
+    if (empty && menu_button == button) {
         p.swallowed.insert(button);
         open(p, at, button);
         return true;
@@ -212,8 +217,8 @@ bool Interaction::button(wlr_input_device* device, const warp::Vec2& at, uint32_
     if (button != BTN_LEFT) return false;
     // Tracing on empty table: in trace mode, and for the mouse whenever the table is bare
     // (there is nothing else a click there could do).
-    if (empty && (p.mode == Mode::trace || (p.mode == Mode::navigate && server_.bubbles().empty() &&
-                                            key_of(device) == &server_))) {
+    if (empty && (p.mode == Mode::trace ||
+                  (p.mode == Mode::navigate && server_.bubbles().empty() && is_mouse))) {
         p.swallowed.insert(button);
         p.stroke = std::vector<warp::Vec2>{at};
         p.stroke_on = 0;
@@ -319,7 +324,57 @@ void Interaction::set_mode(Pointer& p, Mode mode) {
 
 bool Interaction::motion(wlr_input_device* device, const warp::Vec2& at, uint32_t time_msec) {
     if (server_.seat->inhibited()) return false;
-    Pointer& p = pointer(device);
+    return handle_motion(pointer(device), at, time_msec);
+}
+
+Interaction::Pointer& Interaction::touch_point(int32_t id) {
+    const void* key = &touch_keys_[id];
+    auto [it, fresh] = pointers_.try_emplace(key);
+    if (fresh) it->second.label = "touch-" + std::to_string(id);
+    return it->second;
+}
+
+bool Interaction::touch_down(int32_t id, const warp::Vec2& at, uint32_t time_msec) {
+    if (server_.seat->inhibited()) return false;
+    Pointer& p = touch_point(id);
+    damage_badge(p);
+    p.touching = true;
+    const bool taken = handle_button(p, std::nullopt, false, at, BTN_LEFT, true, time_msec);
+    // A long touch at empty table opens the menu there, drawn, to be tapped.
+    const InputTarget target = server_.seat->target_at(at);
+    if (!taken && !target.bubble && !target.surface) {
+        p.touch_start = at;
+        Pointer* self = &p;
+        p.long_touch = std::make_unique<Timer>(server_.loop, [this, self] {
+            if (self->menu || !self->touch_start) return;
+            self->swallowed.insert(BTN_LEFT); // its lift is not the apps'
+            open(*self, *self->touch_start, std::nullopt);
+        });
+        p.long_touch->arm(long_touch_ms);
+    }
+    return taken;
+}
+
+bool Interaction::touch_motion(int32_t id, const warp::Vec2& at, uint32_t time_msec) {
+    if (server_.seat->inhibited()) return false;
+    Pointer& p = touch_point(id);
+    if (p.touch_start && (at - *p.touch_start).norm() > long_touch_slop) {
+        p.long_touch.reset(); // a finger that moves is no long touch
+        p.touch_start.reset();
+    }
+    return handle_motion(p, at, time_msec);
+}
+
+bool Interaction::touch_up(int32_t id, uint32_t time_msec) {
+    if (server_.seat->inhibited()) return false;
+    Pointer& p = touch_point(id);
+    p.touching = false;
+    p.long_touch.reset();
+    p.touch_start.reset();
+    return handle_button(p, std::nullopt, false, p.at, BTN_LEFT, false, time_msec);
+}
+
+bool Interaction::handle_motion(Pointer& p, const warp::Vec2& at, uint32_t time_msec) {
     if (p.mode != Mode::navigate) damage_badge(p);
     p.at = at;
     if (p.mode != Mode::navigate) damage_badge(p);
@@ -508,6 +563,7 @@ nlohmann::json Interaction::status() const {
                                 {"gesture", p.gesture.has_value()},
                                 {"marked", p.marked},
                                 {"stroke", p.stroke ? p.stroke->size() : 0}};
+        if (p.touching) entry["touching"] = *p.touching;
         if (p.menu)
             entry["menu"] = {{"x", p.menu->centre().x()},
                              {"y", p.menu->centre().y()},

@@ -49,6 +49,11 @@ public:
                 uint32_t time_msec);
     // The pointer moved to `at`: true while a gesture or a menu has it (the apps get nothing).
     bool motion(wlr_input_device* device, const warp::Vec2& at, uint32_t time_msec);
+    // A touch point (each finger its own pointer, "touch-N"): true when the interaction
+    // took it. A long touch at empty table opens the menu.
+    bool touch_down(int32_t id, const warp::Vec2& at, uint32_t time_msec);
+    bool touch_motion(int32_t id, const warp::Vec2& at, uint32_t time_msec);
+    bool touch_up(int32_t id, uint32_t time_msec);
     // Super+m: the menu at the pointer, open for pointing.
     void open_menu(wlr_input_device* device, const warp::Vec2& at);
     // The mode of the pointer that device belongs to.
@@ -80,11 +85,19 @@ private:
         std::vector<uint32_t> marked; // group mode: the bubbles of the group being made
         std::set<uint32_t> swallowed; // buttons whose release is not the apps'
         std::string label;            // who, for the status
+        std::optional<warp::Vec2> touch_start; // a finger down, not moved away yet
+        std::optional<bool> touching;          // a finger's pointer: whether it is down
+        std::unique_ptr<Timer> long_touch;     // held, it opens the menu
     };
     // The mouse is one pointer whatever device moves the cursor; each laser is one.
     const void* key_of(wlr_input_device* device) const;
     Pointer& pointer(wlr_input_device* device);
-    bool opens_menu(wlr_input_device* device, uint32_t button) const;
+    Pointer& touch_point(int32_t id);
+    // A press or release of any pointer: the menu button (none for touch) at empty table opens
+    // the menu; the mouse alone traces on a bare table in navigate mode.
+    bool handle_button(Pointer& p, std::optional<uint32_t> menu_button, bool is_mouse,
+                       const warp::Vec2& at, uint32_t button, bool pressed, uint32_t time_msec);
+    bool handle_motion(Pointer& p, const warp::Vec2& at, uint32_t time_msec);
     void open(Pointer& p, const warp::Vec2& at, std::optional<uint32_t> held);
     void close(Pointer& p);
     // Shows the menu if the press that opened it is still held a moment from now.
@@ -108,6 +121,7 @@ private:
 
     Server& server_;
     std::map<const void*, Pointer> pointers_;
+    std::map<int32_t, char> touch_keys_; // a stable address per finger, its pointer's key
     std::map<Mode, wlr_texture*> badges_;
     uint64_t menus_opened_ = 0, menus_drawn_ = 0, marks_ = 0;
     std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();

@@ -138,6 +138,13 @@ shape that would intersect itself or leave R) changes nothing.
 	rate, the last scan's time, the newest mask's age, how many masks reached the layout
 	engine, and the latency from a frame's arrival to the engine having its obstacles.
 
+*touch play* _file.csv_
+	Plays scripted touch points through a touch screen of the compositor's own making
+	(for tests and demos): rows *t_ms,touch,x,y,down* (milliseconds from now, a finger
+	from 0 to 15, a table point, 1 while the finger is down); a first line naming the
+	columns is skipped. A bad row is refused with its file and line and nothing is played;
+	fingers a script leaves down are lifted at its end.
+
 *plain* _id_
 	The bubble as its whole window, unwarped, on top; again, and it is warped and placed
 	as before (*bind ... plain* in *bubbles*(5) does it for the focused bubble).
@@ -168,6 +175,7 @@ shape that would intersect itself or leave R) changes nothing.
 *interaction status*
 	Every pointer's interaction mode (see *bubbles*(1)), where it is, whether a gesture is
 	under way, the bubbles it has marked in group mode, the points of a stroke being drawn,
+	for a finger whether it is down (*touching*),
 	and its pie menu when one is open (centre, facing, path, items, whether drawn); how many
 	menus were opened and drawn and how many marking gestures chose an item.
 

@@ -77,9 +77,10 @@ the focused bubble when it goes.
 
 # MODES AND THE PIE MENU
 
-Every pointer (the mouse, each laser) has an interaction mode of its own, chosen in the pie
-menu. The menu opens at empty table: a right click (mouse), the trigger (laser), or
-*Super+m* at the pointer. It faces the table edge nearest to where it opens, so its labels
+Every pointer (the mouse, each laser, each finger on a touch screen) has an interaction
+mode of its own, chosen in the pie menu. The menu opens at empty table: a right click
+(mouse), the trigger (laser), a long touch (a finger held still for half a second), or
+*Super+m* at the pointer; a finger then taps its items. It faces the table edge nearest to where it opens, so its labels
 are upright for the person standing there. Point at an item and click to choose it; an
 item with an arrowhead at the rim opens its submenu in place; a click on the centre or
 anywhere outside closes the menu and does nothing else. A marking gesture is quicker:

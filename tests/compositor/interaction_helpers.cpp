@@ -151,6 +151,21 @@ Point right_of_shape(const json& bubble) {
             std::round(outline[right][1].get<double>())};
 }
 
+std::pair<json, json> foot_and_gtk(Table& t) {
+    EXPECT_TRUE(t.s.started()) << t.s.compositor().err();
+    t.s.spawn("foot");
+    t.s.spawn(tool("GTK_BUTTONS", "gtk-buttons"));
+    const auto two = t.s.wait_list(
+        [](const json& l) {
+            return l.size() == 2 && l[0]["outline"].is_array() && l[1]["outline"].is_array();
+        },
+        30);
+    EXPECT_TRUE(two) << t.s.compositor().err();
+    if (!two) return {};
+    const bool foot_first = (*two)[0]["app_id"] == "foot";
+    return {(*two)[foot_first ? 0 : 1], (*two)[foot_first ? 1 : 0]};
+}
+
 Point shape_centre(const json& bubble) {
     double x = 0, y = 0;
     for (const auto& p : bubble["shape_table"]) x += p[0].get<double>(), y += p[1].get<double>();

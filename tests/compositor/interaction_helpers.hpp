@@ -49,6 +49,9 @@ double changed_share(const Image& a, const Image& b, const json& bubble);
 // Just inside the rightmost point of the bubble's S on the table, in whole pixels (the
 // virtual pointer carries whole table pixels): where a freeform drag takes the outline.
 Point right_of_shape(const json& bubble);
+// Two bubbles, foot and gtk-buttons, as the compositor lists them (nulls, and a failure,
+// when they do not come).
+std::pair<json, json> foot_and_gtk(Table& t);
 // The mean of the bubble's S on the table.
 Point shape_centre(const json& bubble);
 

@@ -45,22 +45,6 @@ int count_colour(const Image& shot, uint32_t rgb, const json& bubble, int margin
                         y + int(b["height"].get<double>()) + margin);
 }
 
-// Two bubbles, foot and gtk-buttons, as the compositor lists them.
-std::pair<json, json> foot_and_gtk(Table& t) {
-    EXPECT_TRUE(t.s.started()) << t.s.compositor().err();
-    t.s.spawn("foot");
-    t.s.spawn(tool("GTK_BUTTONS", "gtk-buttons"));
-    const auto two = t.s.wait_list(
-        [](const json& l) {
-            return l.size() == 2 && l[0]["outline"].is_array() && l[1]["outline"].is_array();
-        },
-        30);
-    EXPECT_TRUE(two) << t.s.compositor().err();
-    if (!two) return {};
-    const bool foot_first = (*two)[0]["app_id"] == "foot";
-    return {(*two)[foot_first ? 0 : 1], (*two)[foot_first ? 1 : 0]};
-}
-
 // Every bubble's id, group and pose: what a failure shows.
 std::string poses(const json& list) {
     json out = json::array();
