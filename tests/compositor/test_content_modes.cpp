@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
+#include <tuple>
 
 namespace bubbles::test {
 namespace {
@@ -58,16 +60,15 @@ json by_id(const json& list, uint32_t id) {
     return nullptr;
 }
 
-TEST(ContentModes, EveryModeIsReachedByACompoundMarkWithoutTheMenuBeingDrawn) {
-    Table t;
-    ASSERT_TRUE(t.s.started()) << t.s.compositor().err();
-    // The menu's levels (as the compositor lists them) and the mode each leaf sets.
-    struct Leaf {
-        size_t item, of;
-        std::optional<std::pair<size_t, size_t>> sub;
-        std::string mode;
-    };
-    const std::vector<Leaf> leaves = {
+// The menu's levels (as the compositor lists them) and the mode each leaf sets.
+struct Leaf {
+    size_t item, of;
+    std::optional<std::pair<size_t, size_t>> sub;
+    std::string mode;
+};
+
+const std::vector<Leaf>& every_leaf() {
+    static const std::vector<Leaf> leaves = {
         {1, 8, {{0, 4}}, "move"},     {1, 8, {{1, 4}}, "rotate"},    {1, 8, {{2, 4}}, "scale"},
         {1, 8, {{3, 4}}, "push"},     {2, 8, {}, "delete"},          {3, 8, {}, "clone"},
         {4, 8, {{0, 3}}, "focus"},    {4, 8, {{1, 3}}, "potential"}, {4, 8, {{2, 3}}, "align"},
@@ -75,8 +76,15 @@ TEST(ContentModes, EveryModeIsReachedByACompoundMarkWithoutTheMenuBeingDrawn) {
         {7, 8, {{0, 4}}, "cut"},      {7, 8, {{1, 4}}, "paste"},     {7, 8, {{2, 4}}, "cycle"},
         {7, 8, {{3, 4}}, "annotate"}, {0, 8, {}, "navigate"},
     };
+    return leaves;
+}
+
+TEST(ContentModes, EveryModeIsReachedByACompoundMarkWithoutTheMenuBeingDrawn) {
+    Table t;
+    ASSERT_TRUE(t.s.started()) << t.s.compositor().err();
     const double up = -M_PI / 2; // the menu faces the bottom edge, nearest t.empty
     const json before = interaction(t.s);
+    const std::vector<Leaf>& leaves = every_leaf();
     for (const Leaf& leaf : leaves) {
         // Out 100 px toward the top-level item, then (a submenu) 80 px toward its item.
         const Point corner = step(t.empty, toward(up, leaf.item, leaf.of), 100);
@@ -104,6 +112,80 @@ TEST(ContentModes, EveryModeIsReachedByACompoundMarkWithoutTheMenuBeingDrawn) {
     EXPECT_NEAR(sub["x"].get<double>(), corner.first, 0.5);
     EXPECT_NEAR(sub["y"].get<double>(), corner.second, 0.5);
     EXPECT_TRUE(sub["shown"]);
+}
+
+// A laser's script: its point at each time, the trigger held or not.
+void laser_script(Table& t, const std::vector<std::tuple<int, Point, bool>>& rows,
+                  const std::string& name) {
+    const std::string path = t.s.runtime_dir + "/" + name + ".csv";
+    std::ofstream out(path);
+    out << "t_ms,laser,x,y,button\n";
+    for (const auto& [ms, at, held] : rows)
+        out << ms << ",1," << at.first << "," << at.second << "," << (held ? 1 : 0) << "\n";
+    out.close();
+    const CommandResult played = t.s.run(tool("BUBBLECTL", "bubblectl") + " laser play " + path);
+    ASSERT_EQ(played.status, 0) << played.err;
+}
+
+TEST(ContentModes, ALaserReachesEveryModeByItsMarkAndByItsMenuPath) {
+    Table t;
+    ASSERT_TRUE(t.s.started()) << t.s.compositor().err();
+    // Near the top edge: the laser's menu faces that edge, up pointing down the table.
+    const Point e{1500, 120};
+    const double up = M_PI / 2;
+    for (const Leaf& leaf : every_leaf()) {
+        const Point corner = step(e, toward(up, leaf.item, leaf.of), 100);
+        std::vector<std::tuple<int, Point, bool>> rows = {{0, e, false}, {40, e, true}};
+        rows.push_back({80, corner, true});
+        Point end = corner;
+        if (leaf.sub) {
+            end = step(corner, toward(up, leaf.sub->first, leaf.sub->second), 80);
+            rows.push_back({120, end, true});
+        }
+        rows.push_back({160, end, false});
+        rows.push_back({3000, end, false}); // the laser stays, so that its mode can be read
+        const int marks = interaction(t.s)["marks"];
+        laser_script(t, rows, "mark-" + leaf.mode);
+        ASSERT_TRUE(wait_until(
+            [&] {
+                return interaction(t.s)["marks"].get<int>() > marks &&
+                       mode_of(t.s, "laser-1") == leaf.mode;
+            },
+            10))
+            << "a laser's mark for " << leaf.mode << ": " << interaction(t.s).dump();
+    }
+    // By the menu path, in one script (a new script's lasers are new lasers): a trigger
+    // pulled and let go at once opens the menu drawn; pulls on its items go down the path
+    // (a submenu opens in place, so the items' places are known).
+    for (const Leaf& leaf : every_leaf()) {
+        std::vector<std::pair<size_t, size_t>> items = {{leaf.item, leaf.of}};
+        if (leaf.sub) items.push_back(*leaf.sub);
+        const json before = interaction(t.s);
+        std::vector<std::tuple<int, Point, bool>> rows = {
+            {0, e, false}, {40, e, true}, {80, e, false}};
+        int ms = 300;
+        Point last = e;
+        for (const auto& [k, n] : items) {
+            last = step(e, toward(up, k, n), 100);
+            rows.push_back({ms, last, false});
+            rows.push_back({ms + 40, last, true});
+            rows.push_back({ms + 80, last, false});
+            ms += 300;
+        }
+        rows.push_back({ms + 3000, last, false});
+        laser_script(t, rows, "path-" + leaf.mode);
+        // Chosen on a drawn menu (a new laser starts in navigate mode: the count tells).
+        ASSERT_TRUE(wait_until(
+            [&] {
+                return interaction(t.s)["menus_drawn"].get<int>() >
+                           before["menus_drawn"].get<int>() &&
+                       mode_of(t.s, "laser-1") == leaf.mode &&
+                       pointer_state(t.s, "laser-1").is_object() &&
+                       !pointer_state(t.s, "laser-1").contains("menu");
+            },
+            10))
+            << "a laser's path to " << leaf.mode << ": " << interaction(t.s).dump();
+    }
 }
 
 TEST(ContentModes, AFreeformDragPreviewsOnAReducedGridAndCommitsTheFullWarpOnRelease) {
