@@ -539,11 +539,6 @@ void Interaction::damage_badge(const Pointer& p) {
     server_.damage_table({p.at.x(), p.at.y(), p.at.x() + 200, p.at.y() + 24 + badge_height});
 }
 
-Mode Interaction::mode_of(wlr_input_device* device) const {
-    const auto it = pointers_.find(key_of(device));
-    return it == pointers_.end() ? Mode::navigate : it->second.mode;
-}
-
 void Interaction::device_going(wlr_input_device* device) {
     const auto it = pointers_.find(device);
     if (it == pointers_.end()) return;

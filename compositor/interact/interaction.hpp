@@ -56,8 +56,6 @@ public:
     bool touch_up(int32_t id, uint32_t time_msec);
     // Super+m: the menu at the pointer, open for pointing.
     void open_menu(wlr_input_device* device, const warp::Vec2& at);
-    // The mode of the pointer that device belongs to.
-    Mode mode_of(wlr_input_device* device) const;
     nlohmann::json status() const;
     // Before a frame is rendered: the textures of open menus and badges.
     void prepare();

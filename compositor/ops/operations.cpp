@@ -324,28 +324,26 @@ OpError Operations::plain(uint32_t id) {
 }
 
 OpError Operations::toggle_plain(Bubble& b) {
-    {
-        const warp::Rect before = b.table_bounds();
-        if (auto& back = b.plain_before()) {
-            Bubble::State state = std::move(*back);
-            back.reset();
-            b.restore(std::move(state));
-        } else {
-            const warp::BubbleGeometry& g = b.geometry();
-            const double w = g.content_w, h = g.content_h;
-            const warp::BubbleGeometry plain = plain_geometry(w, h, b.params());
-            const warp::Vec2 centre = b.content_to_table().apply(g.S.centroid());
-            Bubble::State state = b.state();
-            if (auto err = b.reshape(plain, b.params())) return err->message;
-            b.set_pose({1, 0, centre - warp::Vec2(w / 2, h / 2)});
-            b.plain_before() = std::move(state);
-        }
-        server_.raise(b);
-        server_.layout_changed();
-        server_.damage_table(before);
-        server_.damage_bubble(b);
-        return std::nullopt;
+    const warp::Rect before = b.table_bounds();
+    if (auto& back = b.plain_before()) {
+        Bubble::State state = std::move(*back);
+        back.reset();
+        b.restore(std::move(state));
+    } else {
+        const warp::BubbleGeometry& g = b.geometry();
+        const double w = g.content_w, h = g.content_h;
+        const warp::BubbleGeometry plain = plain_geometry(w, h, b.params());
+        const warp::Vec2 centre = b.content_to_table().apply(g.S.centroid());
+        Bubble::State state = b.state();
+        if (auto err = b.reshape(plain, b.params())) return err->message;
+        b.set_pose({1, 0, centre - warp::Vec2(w / 2, h / 2)});
+        b.plain_before() = std::move(state);
     }
+    server_.raise(b);
+    server_.layout_changed();
+    server_.damage_table(before);
+    server_.damage_bubble(b);
+    return std::nullopt;
 }
 
 OpError Operations::fill(uint32_t id, WindowFill fill) {
@@ -358,8 +356,7 @@ OpError Operations::fill(uint32_t id, WindowFill fill) {
             const Bubble::Filled was = *filled;
             filled.reset();
             c.configure(was.width, was.height);
-            if (server_.table_layout && !was.was_pinned)
-                server_.table_layout->set_pinned(b, false);
+            if (server_.table_layout && !was.was_pinned) server_.table_layout->set_pinned(b, false);
             return b.is_plain() ? toggle_plain(b) : std::nullopt;
         }
         const warp::Vec2 centre = b.content_to_table().apply(b.geometry().S.centroid());
@@ -385,11 +382,6 @@ OpError Operations::fill(uint32_t id, WindowFill fill) {
         server_.damage_bubble(b);
         return std::nullopt;
     });
-}
-
-bool Operations::is_plain(uint32_t id) const {
-    const Bubble* b = server_.find_bubble(id);
-    return b && b->is_plain();
 }
 
 OpError Operations::raise(uint32_t id) {

@@ -74,7 +74,6 @@ public:
     // upright, at scale 1, centred where S was) and comes to the front; done again, the
     // bubble goes back to its shape, warp and place.
     OpError plain(uint32_t id);
-    bool is_plain(uint32_t id) const;
     // A window asks to be fullscreen or maximised (or neither): it is told so and given the
     // size of its output (or of the table less the panels), and shown plain, its corner at
     // that box's corner, on top; back to none, it gets its size, shape and place again.
