@@ -2,7 +2,7 @@
 BUILD ?= build
 MESON_OPTIONS ?= -Dwerror=true
 
-.PHONY: run test build deps bench bench-compositor bench-layout bench-sensing bench-vnc viz clean format
+.PHONY: run test test-asan fuzz build deps bench bench-compositor bench-layout bench-sensing bench-vnc viz clean format
 
 deps:
 	@scripts/install-deps
@@ -17,6 +17,15 @@ build: deps $(BUILD)/build.ninja
 # (see scripts/run-bubbles). DURATION=N stops it after N seconds.
 run: build
 	BUILD=$(BUILD) scripts/run-bubbles
+
+# The suites again in a build with ASan and UBSan (see scripts/test-asan for what runs).
+test-asan: build
+	BUILD=$(BUILD) BUILD_ASAN=$(BUILD)-asan scripts/test-asan
+
+# Every fuzz target for FUZZ_SECONDS (default 600) under libFuzzer, ASan and UBSan, in its own
+# clang build; the seeds in fuzz/corpus are replayed by `make test` as well.
+fuzz:
+	BUILD_FUZZ=$(BUILD)-fuzz scripts/fuzz --json
 
 viz: build
 	$(BUILD)/warp/tools/warp-viz --demo kidney --out out/warp-viz

@@ -16,6 +16,14 @@ add_project_arguments(cxx.get_supported_arguments([
   '-Wimplicit-fallthrough',
 ]), language : 'cpp')
 
+# `make fuzz`: everything instrumented for libFuzzer's coverage, the targets linked with it.
+if get_option('fuzz')
+  if cxx.get_id() != 'clang'
+    error('-Dfuzz=true needs clang (CC=clang CXX=clang++)')
+  endif
+  add_project_arguments('-fsanitize=fuzzer-no-link', language : ['c', 'cpp'])
+endif
+
 eigen_dep = dependency('eigen3', version : '>= 3.3', include_type : 'system')
 json_dep = dependency('nlohmann_json', version : '>= 3.9', include_type : 'system')
 cairo_dep = dependency('cairo', include_type : 'system')
@@ -31,6 +39,7 @@ subdir('compositor')
 subdir('clients')
 subdir('bench')
 subdir('tests')
+subdir('fuzz')
 
 scdoc = find_program('scdoc', required : false)
 if scdoc.found()

@@ -52,6 +52,17 @@ layout_lib = static_library('bubbles-layout',
 layout_dep = declare_dependency(link_with : [layout_lib, warp_lib],
   include_directories : project_include, dependencies : [box2d_dep, sensing_dep, eigen_dep])
 
+# The saved layout and the scripts bubblectl plays are read by plain libraries, so that their
+# readers can be fuzzed alone.
+layout_store_lib = static_library('bubbles-layout-store', 'state/layout_store.cpp',
+  include_directories : project_include, dependencies : [warp_dep, json_dep])
+layout_store_dep = declare_dependency(link_with : layout_store_lib,
+  include_directories : project_include, dependencies : [warp_dep, json_dep])
+timed_rows_lib = static_library('bubbles-timed-rows', 'util/timed_rows.cpp',
+  include_directories : project_include)
+timed_rows_dep = declare_dependency(link_with : timed_rows_lib,
+  include_directories : project_include)
+
 compositor_sources = files(
   'bubble/bubble.cpp',
   'bubble/light.cpp',
@@ -71,7 +82,6 @@ compositor_sources = files(
   'interact/mode.cpp',
   'interact/pie_menu.cpp',
   'layout/table_layout.cpp',
-  'main.cpp',
   'output/output.cpp',
   'render/gles2_painter.cpp',
   'render/overlay.cpp',
@@ -79,23 +89,34 @@ compositor_sources = files(
   'render/pixman_painter.cpp',
   'sensing/calibration_run.cpp',
   'sensing/sensing_feed.cpp',
+  'security/privileged_globals.cpp',
   'server.cpp',
   'shell/layer_shell.cpp',
-  'state/layout_store.cpp',
   'util/spawn.cpp',
-  'util/timed_rows.cpp',
   'shell/xdg_shell.cpp',
   'shell/xwayland_shell.cpp',
 )
 
-bubbles_exe = executable('bubbles',
+# Everything but main(), so that the fuzz target of the control protocol runs the real
+# compositor in its own process.
+compositor_deps = [wlroots_dep, wayland_server_dep, xkbcommon_dep, pixman_dep, gles2_dep, egl_dep,
+                   libinput_dep, xcb_dep, json_dep, render_core_dep, config_dep, warp_dep, cairo_dep,
+                   pangocairo_compositor_dep, layout_dep, layout_store_dep, timed_rows_dep]
+compositor_lib = static_library('bubbles-compositor',
   compositor_sources, server_protocol_sources, shader_headers,
   include_directories : project_include,
-  cpp_args : ['-DBUBBLES_VERSION="' + meson.project_version() + '"', '-DWLR_USE_UNSTABLE'],
-  dependencies : [wlroots_dep, wayland_server_dep, xkbcommon_dep, pixman_dep, gles2_dep, egl_dep,
-                  libinput_dep, xcb_dep, json_dep, render_core_dep, config_dep, warp_dep, cairo_dep,
-                  pangocairo_compositor_dep,
-                  layout_dep],
+  cpp_args : ['-DWLR_USE_UNSTABLE'],
+  dependencies : compositor_deps)
+compositor_dep = declare_dependency(link_with : compositor_lib,
+  sources : server_protocol_headers + shader_headers,
+  include_directories : project_include,
+  compile_args : ['-DWLR_USE_UNSTABLE'],
+  dependencies : compositor_deps)
+
+bubbles_exe = executable('bubbles', 'main.cpp',
+  include_directories : project_include,
+  cpp_args : ['-DBUBBLES_VERSION="' + meson.project_version() + '"'],
+  dependencies : [compositor_dep],
   install : true)
 
 install_data(meson.project_source_root() / 'data/bubbles.desktop',

@@ -11,6 +11,7 @@
 #include "input/touch_script.hpp"
 #include "interact/interaction.hpp"
 #include "output/output.hpp"
+#include "security/privileged_globals.hpp"
 #include "shell/layer_shell.hpp"
 #include "shell/xdg_shell.hpp"
 #include "shell/xwayland_shell.hpp"
@@ -36,6 +37,7 @@ Server::~Server() {
     if (!display) return;
     // Clients go first, so that their resources are released while the globals exist.
     wl_display_destroy_clients(display);
+    privileged.reset();
     save_timer_.reset();
     sensing.reset();
     lasers.reset();
@@ -65,6 +67,8 @@ Server::~Server() {
 }
 
 bool Server::start(std::string& error) {
+    privileged = std::make_unique<PrivilegedGlobals>(display);
+    privileged->allow_only(config.privileged_clients);
     backend = wlr_backend_autocreate(display);
     if (!backend) {
         error = "no backend could be created (set WLR_BACKENDS=headless to run without a display)";
@@ -347,6 +351,7 @@ void Server::reload_config() {
     // Autostart commands ran once at start; a reload does not start them again.
     config = std::move(fresh);
     seat->apply_keyboard_config();
+    privileged->allow_only(config.privileged_clients);
     for (const auto& out : outputs) {
         // The outputs as the `output` lines now say (one the file no longer names stays).
         if (!config.output_named(out->wlr->name)) continue;

@@ -35,6 +35,7 @@ class SensingFeed;
 class Light;
 class LaserPointers;
 class Interaction;
+class PrivilegedGlobals;
 
 class Server {
 public:
@@ -139,6 +140,8 @@ public:
     std::unique_ptr<XwaylandShell> xwayland;
     std::unique_ptr<LayerShell> layer_shell;
     std::unique_ptr<ControlServer> control;
+    // Which clients are offered the privileged globals.
+    std::unique_ptr<PrivilegedGlobals> privileged;
     // The rigid-body layout of the bubbles on the table.
     std::unique_ptr<TableLayout> table_layout;
     std::unique_ptr<SensingFeed> sensing;

@@ -16,6 +16,7 @@ foreach name, xml : server_protocols
     input : xml, output : name + '-protocol.h',
     command : [wayland_scanner, 'server-header', '@INPUT@', '@OUTPUT@'])
 endforeach
+server_protocol_headers = server_protocol_sources
 # Only the project's own protocol needs its interface code here; wlroots carries the rest.
 server_protocol_sources += custom_target('bubbles-control-server-code',
   input : 'bubbles-control-unstable-v1.xml', output : 'bubbles-control-unstable-v1-protocol.c',

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/structured_light.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <optional>
@@ -208,11 +209,14 @@ std::optional<Calibration> load_calibration(const std::string& path, std::string
     std::stringstream text;
     text << in.rdbuf();
     const nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, false);
+    // Cameras and projectors are far below this; a size past it is not a calibration.
+    constexpr double max_side = 16384;
     const auto size_of = [&](const char* key, cv::Size& out) {
         const auto it = doc.find(key);
         if (it == doc.end() || !it->is_array() || it->size() != 2 ||
             !(*it)[0].is_number_integer() || !(*it)[1].is_number_integer() ||
-            (*it)[0].get<int>() <= 0 || (*it)[1].get<int>() <= 0)
+            (*it)[0].get<double>() < 1 || (*it)[1].get<double>() < 1 ||
+            (*it)[0].get<double>() > max_side || (*it)[1].get<double>() > max_side)
             return false;
         out = cv::Size((*it)[0].get<int>(), (*it)[1].get<int>());
         return true;
@@ -233,10 +237,22 @@ std::optional<Calibration> load_calibration(const std::string& path, std::string
         error = path + ": not a calibration (camera, table, camera_to_table: 3 rows of 3)";
         return std::nullopt;
     }
-    c.residual = doc.value("residual", 0.0);
-    c.pairs = doc.value("pairs", 0);
-    c.off_plane = doc.value("off_plane", 0);
-    if (doc.value("map", false)) {
+    // The figures are only reported; one that is not a number reads as 0.
+    const auto figure = [&](const char* key) {
+        const auto it = doc.find(key);
+        return it != doc.end() && it->is_number() && std::isfinite(it->get<double>())
+                   ? it->get<double>()
+                   : 0.0;
+    };
+    c.residual = figure("residual");
+    c.pairs = int(std::clamp(figure("pairs"), 0.0, 1e9));
+    c.off_plane = int(std::clamp(figure("off_plane"), 0.0, 1e9));
+    const auto map = doc.find("map");
+    if (map != doc.end() && !map->is_boolean()) {
+        error = path + ": \"map\" must be true or false";
+        return std::nullopt;
+    }
+    if (map != doc.end() && map->get<bool>()) {
         std::ifstream raw(path + ".map", std::ios::binary);
         cv::Mat2f departure(c.table);
         for (int y = 0; y < c.table.height && raw; ++y)

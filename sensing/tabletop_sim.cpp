@@ -160,12 +160,18 @@ std::optional<SimScene> parse_scene(const std::string& text, std::string& error)
     }
     SceneReader r;
     SimScene s;
-    const warp::Vec2 table = r.pair(doc, "table", {640, 480}, "scene");
-    s.table_width = int(table.x());
-    s.table_height = int(table.y());
-    if (r.error.empty() && (s.table_width < 16 || s.table_height < 16 || s.table_width > 8192 ||
-                            s.table_height > 8192))
-        r.fail("scene.table must be 16 to 8192 pixels a side");
+    // Sizes are checked before they become ints: a double past int's range has no int.
+    const auto picture_size = [&](const warp::Vec2& size, const char* what, int& w, int& h) {
+        if (!r.error.empty()) return;
+        if (!(size.x() >= 16 && size.y() >= 16 && size.x() <= 8192 && size.y() <= 8192)) {
+            r.fail(std::string(what) + " must be 16 to 8192 pixels a side");
+            return;
+        }
+        w = int(size.x());
+        h = int(size.y());
+    };
+    picture_size(r.pair(doc, "table", {640, 480}, "scene"), "scene.table", s.table_width,
+                 s.table_height);
     s.table_albedo = r.number(doc, "table_albedo", s.table_albedo, "scene", 0, 1);
     s.ambient = r.number(doc, "ambient", s.ambient, "scene", 0, 1);
     s.parallax = r.pair(doc, "parallax", s.parallax, "scene");
@@ -188,10 +194,9 @@ std::optional<SimScene> parse_scene(const std::string& text, std::string& error)
     s.camera_height = s.table_height;
     if (doc.contains("camera")) {
         const json& c = doc["camera"];
-        const warp::Vec2 size =
-            r.pair(c, "size", {double(s.camera_width), double(s.camera_height)}, "scene.camera");
-        s.camera_width = int(size.x());
-        s.camera_height = int(size.y());
+        picture_size(
+            r.pair(c, "size", {double(s.camera_width), double(s.camera_height)}, "scene.camera"),
+            "scene.camera.size", s.camera_width, s.camera_height);
         s.blur = r.number(c, "blur", s.blur, "scene.camera", 0, 20);
         s.noise = r.number(c, "noise", s.noise, "scene.camera", 0, 100);
         s.gain = r.number(c, "gain", s.gain, "scene.camera", 0, 10);
@@ -213,8 +218,18 @@ std::optional<SimScene> parse_scene(const std::string& text, std::string& error)
         int i = 0;
         for (const json& o : doc["objects"].is_array() ? doc["objects"] : json::array()) {
             const std::string where = "scene.objects[" + std::to_string(i++) + "]";
+            if (!o.is_object()) {
+                r.fail(where + " must be an object");
+                continue;
+            }
             SimObject obj;
-            obj.name = o.value("name", where);
+            obj.name = where;
+            if (o.contains("name")) {
+                if (o["name"].is_string())
+                    obj.name = o["name"].get<std::string>();
+                else
+                    r.fail(where + ".name must be a string");
+            }
             if (o.contains("box")) {
                 const auto box = r.box(o["box"], where + ".box");
                 if (!box) continue;
@@ -249,7 +264,12 @@ std::optional<SimScene> parse_scene(const std::string& text, std::string& error)
             obj.appears = r.number(o, "appears", 0, where, 0, 1e9);
             obj.vanishes = r.number(o, "vanishes", 1e300, where, 0, 1e300);
             obj.velocity = r.pair(o, "velocity", {0, 0}, where);
-            obj.obstacle = o.value("obstacle", true);
+            if (o.contains("obstacle")) {
+                if (o["obstacle"].is_boolean())
+                    obj.obstacle = o["obstacle"].get<bool>();
+                else
+                    r.fail(where + ".obstacle must be true or false");
+            }
             s.objects.push_back(std::move(obj));
         }
     }
@@ -258,6 +278,10 @@ std::optional<SimScene> parse_scene(const std::string& text, std::string& error)
         int i = 0;
         for (const json& l : doc["lasers"].is_array() ? doc["lasers"] : json::array()) {
             const std::string where = "scene.lasers[" + std::to_string(i++) + "]";
+            if (!l.is_object()) {
+                r.fail(where + " must be an object");
+                continue;
+            }
             SimLaser laser;
             laser.at = r.pair(l, "at", {0, 0}, where);
             laser.velocity = r.pair(l, "velocity", {0, 0}, where);
@@ -289,6 +313,10 @@ std::optional<SimScene> parse_scene(const std::string& text, std::string& error)
         int i = 0;
         for (const json& c : doc["content"].is_array() ? doc["content"] : json::array()) {
             const std::string where = "scene.content[" + std::to_string(i++) + "]";
+            if (!c.is_object()) {
+                r.fail(where + " must be an object");
+                continue;
+            }
             const auto box = r.box(c.contains("box") ? c["box"] : json(), where + ".box");
             if (!box) continue;
             SimContent content;

@@ -23,12 +23,12 @@ BucketGrid::BucketGrid(const Rect& bounds, int nx, int ny, std::span<const Rect>
 }
 
 BucketGrid::Span BucketGrid::span_of(const Rect& box) const {
-    auto column = [&](double x) {
-        return std::clamp(static_cast<int>((x - bounds_.x0) * sx_), 0, nx_ - 1);
+    // Clamped before the cast: a box far outside the bounds has no bucket number as an int.
+    auto bucket = [](double at, int count) {
+        return at > 0 ? static_cast<int>(std::min(at, count - 1.0)) : 0;
     };
-    auto row = [&](double y) {
-        return std::clamp(static_cast<int>((y - bounds_.y0) * sy_), 0, ny_ - 1);
-    };
+    auto column = [&](double x) { return bucket((x - bounds_.x0) * sx_, nx_); };
+    auto row = [&](double y) { return bucket((y - bounds_.y0) * sy_, ny_); };
     return {column(box.x0), column(box.x1), row(box.y0), row(box.y1)};
 }
 

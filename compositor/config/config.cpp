@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <climits>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -389,6 +390,22 @@ const std::map<std::string, Directive>& directives() {
                  return old.modifiers == b.modifiers && old.keysym == b.keysym;
              });
              c.bindings.push_back(std::move(b));
+             return std::string();
+         }},
+        {"privileged-clients",
+         [](Config& c, const Words& w, const std::string&) {
+             if (w.size() < 2)
+                 return std::string("'privileged-clients' wants one or more programs");
+             std::vector<std::string> programs;
+             for (size_t k = 1; k < w.size(); ++k) {
+                 if (w[k][0] != '/') return "'" + w[k] + "' is not an absolute path";
+                 // Clients are known by /proc/PID/exe, which is the program's real path.
+                 char real[PATH_MAX];
+                 if (!realpath(w[k].c_str(), real)) return "there is no program '" + w[k] + "'";
+                 programs.emplace_back(real);
+             }
+             c.privileged_clients.insert(c.privileged_clients.end(), programs.begin(),
+                                         programs.end());
              return std::string();
          }},
         {"exec",

@@ -88,6 +88,9 @@ struct Config {
     // into several apps at once).
     bool laser_own_seats = false;
     std::vector<std::string> autostart;
+    // The only programs (real paths) that may bind the privileged globals; empty: every
+    // client that is not sandboxed may.
+    std::vector<std::string> privileged_clients;
     // Outputs by name; settings of later lines for the same output add to earlier ones.
     std::vector<OutputSettings> outputs;
     const OutputSettings* output_named(const std::string& name) const;

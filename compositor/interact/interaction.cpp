@@ -560,16 +560,11 @@ nlohmann::json Interaction::status() const {
                                 {"stroke", p.stroke ? p.stroke->size() : 0}};
         if (p.touching) entry["touching"] = *p.touching;
         if (p.menu)
-            entry["menu"] = {{"x", p.menu->centre().x()},
-                             {"y", p.menu->centre().y()},
-                             {"up", p.menu->up()},
-                             {"shown", p.menu_shown},
-                             {"path", p.menu->path()},
-                             {"items", [&] {
-                                  nlohmann::json items = nlohmann::json::array();
-                                  for (const auto& i : p.menu->items()) items.push_back(i.label);
-                                  return items;
-                              }()}};
+            entry["menu"] = {{"x", p.menu->centre().x()}, {"y", p.menu->centre().y()},
+                             {"up", p.menu->up()},        {"shown", p.menu_shown},
+                             {"path", p.menu->path()},    {"items", nlohmann::json::array()}};
+        if (p.menu)
+            for (const auto& i : p.menu->items()) entry["menu"]["items"].push_back(i.label);
         pointers.push_back(entry);
     }
     return {{"pointers", pointers},

@@ -105,7 +105,7 @@ const Output::PlacedBubble& Output::placed(size_t k, const Bubble& bubble,
         p.mesh.build(bubble.warp().mesh, table_to_out.compose(bubble.content_to_table()),
                      bubble.geometry().focus_offset);
         p.solid = render::solid_box(p.mesh);
-        p.inscribed = render::inscribed_box(p.mesh);
+        p.inscribed = render::inscribed_box(p.mesh, {0, 0, wlr->width, wlr->height});
     }
     return p;
 }

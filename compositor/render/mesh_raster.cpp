@@ -156,6 +156,7 @@ inline void copy_span(uint32_t* row, const uint32_t* in, int x0, int x1, bool op
 struct SpanLimits {
     int32_t lo, shi, thi;    // the image with half a pixel of slack, 16.16
     uint32_t s_safe, t_safe; // where all four bilinear taps are inside it
+    bool has_inside;         // there is such a place
 };
 
 // One row of a filtered triangle; returns the pixels written. Opaque content is stored,
@@ -166,7 +167,8 @@ long filter_span(const Sampler& sampler, const SpanLimits& l, uint32_t* row, int
     long written = 0;
     for (int x = x0; x < x1; ++x, si += ds, ti += dt) {
         uint32_t p;
-        if (static_cast<uint32_t>(si) <= l.s_safe && static_cast<uint32_t>(ti) <= l.t_safe) {
+        if (l.has_inside && static_cast<uint32_t>(si) <= l.s_safe &&
+            static_cast<uint32_t>(ti) <= l.t_safe) {
             p = sampler.bilinear_inside(si, ti);
         } else {
             if (si < l.lo || ti < l.lo || si >= l.shi || ti >= l.thi) continue;
@@ -289,8 +291,13 @@ RasterStats draw_mesh(const DrawMesh& mesh, const MeshSource& source, Image32& d
         constexpr int32_t lo = -static_cast<int32_t>(fixed_one);
         const int32_t shi = static_cast<int32_t>(sw * fixed_one);
         const int32_t thi = static_cast<int32_t>(sh * fixed_one);
-        const uint32_t s_safe = static_cast<uint32_t>((src.width - 1) * (1 << frac_bits) - 1);
-        const uint32_t t_safe = static_cast<uint32_t>((src.height - 1) * (1 << frac_bits) - 1);
+        // An image one pixel wide or high has no place where all four taps are inside it
+        // (the limit would wrap round to everywhere, and the fast sampler read past it).
+        const bool has_inside = src.width > 1 && src.height > 1;
+        const uint32_t s_safe =
+            has_inside ? static_cast<uint32_t>((src.width - 1) * (1 << frac_bits) - 1) : 0;
+        const uint32_t t_safe =
+            has_inside ? static_cast<uint32_t>((src.height - 1) * (1 << frac_bits) - 1) : 0;
         bool any = false;
         for (int y = row0; y < row1; ++y) {
             const double yc = y + 0.5;
@@ -320,7 +327,7 @@ RasterStats draw_mesh(const DrawMesh& mesh, const MeshSource& source, Image32& d
                 std::lrint((m.a * (x0 + 0.5) + m.b * yc + m.c - 0.5) * fixed_one));
             int32_t ti = static_cast<int32_t>(
                 std::lrint((m.d * (x0 + 0.5) + m.e * yc + m.f - 0.5) * fixed_one));
-            const SpanLimits limits{lo, shi, thi, s_safe, t_safe};
+            const SpanLimits limits{lo, shi, thi, s_safe, t_safe, has_inside};
             stats.pixels += src.opaque
                                 ? filter_span<true>(sampler, limits, row, x0, x1, si, ti, ds, dt)
                                 : filter_span<false>(sampler, limits, row, x0, x1, si, ti, ds, dt);

@@ -58,10 +58,10 @@ PixelBox solid_box(const DrawMesh& mesh) {
     return {first_centre(a.x), first_centre(a.y), first_centre(c.x), first_centre(c.y)};
 }
 
-PixelBox inscribed_box(const DrawMesh& mesh) {
+PixelBox inscribed_box(const DrawMesh& mesh, const PixelBox& view) {
     const int gw = mesh.grid_w, gh = mesh.grid_h;
-    if (gw < 2 || gh < 2 || mesh.vertices.size() != static_cast<size_t>(gw * gh) ||
-        mesh.bounds.empty())
+    const PixelBox seen = mesh.bounds.intersect(view);
+    if (gw < 2 || gh < 2 || mesh.vertices.size() != static_cast<size_t>(gw * gh) || seen.empty())
         return {};
     // ∂C₂ in output pixels: the grid's border, around.
     std::vector<std::array<double, 2>> outline;
@@ -74,7 +74,7 @@ PixelBox inscribed_box(const DrawMesh& mesh) {
     for (int i = gw - 2; i >= 0; --i) add(i, gh - 1);
     for (int j = gh - 2; j > 0; --j) add(0, j);
     // Per pixel row, the longest run of the outline's inside at the row's centre.
-    const int y0 = mesh.bounds.y0, y1 = mesh.bounds.y1, rows = y1 - y0;
+    const int y0 = seen.y0, y1 = seen.y1, rows = y1 - y0;
     std::vector<double> left(static_cast<size_t>(rows), 0), right(static_cast<size_t>(rows), -1);
     std::vector<double> xs;
     for (int r = 0; r < rows; ++r) {
@@ -87,11 +87,15 @@ PixelBox inscribed_box(const DrawMesh& mesh) {
                 xs.push_back(a[0] + (yc - a[1]) * (b[0] - a[0]) / (b[1] - a[1]));
         }
         std::sort(xs.begin(), xs.end());
-        for (size_t k = 0; k + 1 < xs.size(); k += 2)
-            if (xs[k + 1] - xs[k] > right[static_cast<size_t>(r)] - left[static_cast<size_t>(r)]) {
-                left[static_cast<size_t>(r)] = xs[k];
-                right[static_cast<size_t>(r)] = xs[k + 1];
+        for (size_t k = 0; k + 1 < xs.size(); k += 2) {
+            // The run as far as the view goes (a pixel beyond it, for the margin below).
+            const double l = std::max(xs[k], seen.x0 - 1.0),
+                         rgt = std::min(xs[k + 1], seen.x1 + 1.0);
+            if (rgt - l > right[static_cast<size_t>(r)] - left[static_cast<size_t>(r)]) {
+                left[static_cast<size_t>(r)] = l;
+                right[static_cast<size_t>(r)] = rgt;
             }
+        }
     }
     // The largest rectangle under those runs, rows [a, b], a pixel inside the outline on
     // each side.

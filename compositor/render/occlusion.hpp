@@ -14,7 +14,9 @@ PixelBox solid_box(const DrawMesh& mesh);
 // Output pixels a bubble of opaque content surely writes: the largest axis-aligned
 // rectangle inside its warped outline, a pixel clear of it on every side. The triangles of
 // the mesh cover every pixel centre inside the outline, and opaque content gives every such
-// pixel an opaque colour, filtered or not.
-PixelBox inscribed_box(const DrawMesh& mesh);
+// pixel an opaque colour, filtered or not. Only the part within `view` (the output) is
+// looked at: the search is quadratic in the rows, and a huge bubble reaches far past any
+// output.
+PixelBox inscribed_box(const DrawMesh& mesh, const PixelBox& view);
 
 } // namespace bubbles::render

@@ -204,6 +204,18 @@ sensing calibrate* makes one).
 	Runs _command_ with _/bin/sh_ when the compositor starts (not on reload). May be given
 	any number of times.
 
+*privileged-clients* _program_...
+	The only programs that are offered the globals which see or drive the whole session:
+	the control protocol (*bubblectl*), screencopy (*grim*), export-dmabuf, data-control
+	(*wl-copy*), virtual keyboards (*wtype*) and pointers, foreign-toplevel management
+	(task bars), input methods, output management (*wlr-randr*, *kanshi*), gamma control
+	and the input inhibitor (*swaylock*). Each _program_ is an absolute path; a client is
+	the program its process runs (_/proc/PID/exe_, links resolved), so a script counts as
+	its interpreter. Several lines add up; on reload the new list applies to clients
+	that connect from then on. Without the directive every client that is not sandboxed
+	is offered them. A sandboxed client (a Flatpak app: _/.flatpak-info_ in its root) is
+	never offered them, listed or not.
+
 # OUTPUTS
 
 *output* _name_ _setting_...

@@ -40,6 +40,11 @@ void* bind_global(struct wl_display* display, const struct wl_interface* interfa
 }
 
 struct wl_buffer* solid_buffer(struct wl_shm* shm, int width, int height, uint32_t rgb) {
+    return banded_buffer(shm, width, height, height, rgb);
+}
+
+struct wl_buffer* banded_buffer(struct wl_shm* shm, int width, int height, int rows,
+                                uint32_t rgb) {
     const int stride = width * 4, size = stride * height;
     const int fd = memfd_create("test-client", MFD_CLOEXEC);
     if (fd < 0 || ftruncate(fd, size) < 0) {
@@ -47,7 +52,7 @@ struct wl_buffer* solid_buffer(struct wl_shm* shm, int width, int height, uint32
         exit(1);
     }
     uint32_t* pixels = mmap(NULL, (size_t)size, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
-    for (int i = 0; i < width * height; ++i) pixels[i] = 0xff000000u | rgb;
+    for (int i = 0; i < width * rows; ++i) pixels[i] = 0xff000000u | rgb;
     munmap(pixels, (size_t)size);
     struct wl_shm_pool* pool = wl_shm_create_pool(shm, fd, size);
     struct wl_buffer* buffer =

@@ -48,14 +48,14 @@ std::string artefact_dir() {
     return dir;
 }
 
-namespace {
-
-std::string read_file(const std::string& path) {
+std::string read_text(const std::string& path) {
     std::ifstream in(path);
     std::stringstream s;
     s << in.rdbuf();
     return s.str();
 }
+
+namespace {
 
 int log_counter = 0;
 
@@ -129,10 +129,10 @@ std::optional<int> Process::wait(double seconds) {
 }
 
 std::string Process::out() const {
-    return read_file(out_path_);
+    return read_text(out_path_);
 }
 std::string Process::err() const {
-    return read_file(err_path_);
+    return read_text(err_path_);
 }
 
 std::optional<Image> Image::load_png(const std::string& path) {
@@ -193,6 +193,9 @@ Session::Session(const std::string& config_text, const std::vector<std::string>&
 }
 
 Session::~Session() {
+    // A compositor that died by itself fails the test, whatever the test went on to check.
+    if (compositor_ && started() && !may_end_ && !compositor_->alive())
+        ADD_FAILURE() << "the compositor died during the test: " << compositor_->err();
     clients_.clear();
     compositor_.reset();
     std::error_code ec;
@@ -230,6 +233,9 @@ CommandResult Session::run(const std::string& command, double timeout_seconds) {
     if (auto st = p.wait(timeout_seconds)) r.status = *st;
     r.out = p.out();
     r.err = p.err();
+    if (compositor_ && started() && !may_end_ && !compositor_->alive())
+        ADD_FAILURE() << "the compositor is gone (after '" << command
+                      << "'): " << compositor_->err();
     return r;
 }
 
@@ -313,7 +319,11 @@ CommandResult Session::click_at(double x, double y) {
 std::optional<Image> Session::screenshot(const std::string& name) {
     const std::string path = artefact_dir() + "/" + name + ".png";
     const CommandResult r = run("grim '" + path + "'", 20);
-    if (r.status != 0) return std::nullopt;
+    if (r.status != 0) {
+        ADD_FAILURE() << "grim failed (" << r.status << "): " << r.err
+                      << (compositor_->alive() ? "" : "; the compositor is gone");
+        return std::nullopt;
+    }
     return Image::load_png(path);
 }
 
@@ -326,6 +336,8 @@ std::optional<Image> Session::settled_screenshot(const std::string& name, double
         if (last && next && last->pixels == next->pixels) return next;
         last = std::move(next);
     }
+    // A screen still changing is not the picture the test means to read.
+    ADD_FAILURE() << "the screen did not settle within " << seconds << " s (" << name << ")";
     return last;
 }
 

@@ -69,6 +69,9 @@ public:
     ~Session();
 
     bool started() const { return !wayland_display.empty(); }
+    // The test ends the compositor itself from here on (a kill, bubblectl exit): its end is
+    // then no failure. Otherwise every command run and the session's end check that it lives.
+    void compositor_may_end() { may_end_ = true; }
     Process& compositor() { return *compositor_; }
     // A client (or any command) in the session's environment.
     Process& spawn(const std::string& command);
@@ -108,10 +111,13 @@ private:
     std::optional<json> map_query(const char* command, uint32_t id, double x, double y);
     std::unique_ptr<Process> compositor_;
     std::vector<std::unique_ptr<Process>> clients_;
+    bool may_end_ = false;
 };
 
 // The directory where screenshots and logs are kept.
 std::string artefact_dir();
+// A file's whole text (empty when it cannot be read).
+std::string read_text(const std::string& path);
 std::string tool(const char* env_name, const char* fallback);
 
 // Geometry on the table, for checking screenshots against outlines.

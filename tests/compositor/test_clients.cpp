@@ -12,11 +12,24 @@ namespace {
 
 constexpr uint32_t background = 0x202830; // the compositor's default
 
+// An app that animates (a spinner) never gives a still picture: it is taken once the bubble
+// shows the app's content instead.
 void expect_warped_picture(Session& s, const std::string& app_id, const std::string& shot,
-                           double min_detail, double settle_seconds = 6) {
+                           double min_detail, bool animates = false) {
     const auto b = s.wait_bubble(app_id, 30);
     ASSERT_TRUE(b) << app_id << " never became a bubble; compositor log:\n" << s.compositor().err();
-    const auto img = s.settled_screenshot(shot, settle_seconds);
+    std::optional<Image> img;
+    if (animates)
+        wait_until(
+            [&] {
+                img = s.screenshot(shot);
+                if (!img) return false;
+                const BubblePicture p = check_bubble_picture(*img, *b, s.list(), background);
+                return p.inside_samples > 1000 && p.inside_content >= p.inside_samples * 99 / 100;
+            },
+            20);
+    else
+        img = s.settled_screenshot(shot);
     ASSERT_TRUE(img) << "grim failed";
     const BubblePicture p = check_bubble_picture(*img, *b, s.list(), background);
     // Non-rectangular: the warp pulls R's corners in, and the screenshot shows background
@@ -61,8 +74,8 @@ TEST(Clients, GtkWidgetFactoryIsAWarpedBubble) {
     Session s;
     ASSERT_TRUE(s.started()) << s.compositor().err();
     s.spawn("gtk3-widget-factory");
-    // Its spinner never stops turning, so the picture never settles: a short wait.
-    expect_warped_picture(s, "gtk3-widget-factory", "gtk3-widget-factory", 0.05, 2);
+    // Its spinner never stops turning, so the picture never settles.
+    expect_warped_picture(s, "gtk3-widget-factory", "gtk3-widget-factory", 0.05, true);
 }
 
 TEST(Clients, XtermOverXwaylandIsAWarpedBubble) {

@@ -84,6 +84,7 @@ json wait_rest(Session& s, double seconds = 10) {
         still = same ? still + 1 : 0;
         last = std::move(now);
     }
+    if (still < 3) ADD_FAILURE() << "the bubbles did not come to rest within " << seconds << " s";
     return last;
 }
 

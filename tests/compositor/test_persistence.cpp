@@ -69,6 +69,7 @@ TEST(Persistence, ALayoutComesBackAfterTheCompositorIsKilled) {
             sleep_for(0.05);
         }
         before = *s.wait_bubble("kept");
+        s.compositor_may_end();
         s.compositor().signal(SIGKILL);
         s.compositor().wait(5);
     }
@@ -175,6 +176,7 @@ TEST(Persistence, GroupsAndPinsComeBackWithTheirBubbles) {
             if (grouped == 2 && pinned == 1) break;
             sleep_for(0.05);
         }
+        s.compositor_may_end();
         s.compositor().signal(SIGKILL);
         s.compositor().wait(5);
     }
@@ -259,6 +261,7 @@ TEST(Persistence, ACutBubbleGoesBackIntoTheCutBufferAfterARestart) {
                 break;
             sleep_for(0.05);
         }
+        s.compositor_may_end();
         s.compositor().signal(SIGKILL);
         s.compositor().wait(5);
     }
@@ -311,11 +314,22 @@ TEST(Persistence, AKillDuringAHundredEditsLeavesTheOldOrTheNewLayout) {
         const auto b = start_kept(s);
         ASSERT_TRUE(b) << s.compositor().err();
         const std::string id = id_of(*b);
-        s.spawn("i=100; while [ $i -lt 200 ]; do i=$((i+1)); " + tool("BUBBLECTL", "bubblectl") +
+        // 0.301 to 0.400: none of them the default (0.12), so a file that kept none of the
+        // edits fails below.
+        s.spawn("i=300; while [ $i -lt 400 ]; do i=$((i+1)); " + tool("BUBBLECTL", "bubblectl") +
                 " vdelta " + id + " 0.$i; done");
-        // Somewhere in the middle of the edits (they keep saving), the compositor dies.
-        for (int i = 0; i < 200 && !fs::exists(file); ++i) sleep_for(0.02);
+        // Somewhere in the middle of the edits (they keep saving), once the first of them is
+        // on disk, the compositor dies.
+        ASSERT_TRUE(wait_until(
+            [&] {
+                json saved = read_json(file);
+                return saved.is_object() && !saved["bubbles"].empty() &&
+                       saved["bubbles"][0]["vdelta"].get<double>() > 0.3;
+            },
+            30))
+            << "no edit was saved";
         sleep_for(0.3);
+        s.compositor_may_end();
         s.compositor().signal(SIGKILL);
         s.compositor().wait(5);
     }
@@ -323,8 +337,8 @@ TEST(Persistence, AKillDuringAHundredEditsLeavesTheOldOrTheNewLayout) {
     ASSERT_TRUE(doc.is_object()) << "the state file is broken";
     ASSERT_EQ(doc["bubbles"].size(), 1u);
     const double saved = doc["bubbles"][0]["vdelta"].get<double>();
-    EXPECT_GE(saved, 0.101);
-    EXPECT_LE(saved, 0.2);
+    EXPECT_GE(saved, 0.301);
+    EXPECT_LE(saved, 0.4);
     Session s("", {}, state);
     const auto after = start_kept(s);
     ASSERT_TRUE(after) << s.compositor().err();

@@ -11,13 +11,6 @@
 namespace bubbles::test {
 namespace {
 
-std::string read_text(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 TEST(Session, AutostartAndStartupCommandsRunWithTheSessionEnvironment) {
     char tmpl[] = "/tmp/bubbles-env-XXXXXX";
     const std::string dir = mkdtemp(tmpl);

@@ -351,6 +351,7 @@ TEST(SessionKeys, BubblectlStartsFocusesClosesReloadsAndEndsTheSession) {
     EXPECT_NE(reloaded.out.find("'nonsense' is no key name"), std::string::npos) << reloaded.out;
     EXPECT_EQ(s.list().size(), 1u);
     // exit ends the compositor, cleanly.
+    s.compositor_may_end();
     ASSERT_EQ(s.run(ctl + " exit").status, 0);
     EXPECT_TRUE(wait_until([&] { return !s.compositor().alive(); }, 10));
     EXPECT_EQ(s.compositor().wait(5), 0);

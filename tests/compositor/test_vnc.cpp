@@ -171,7 +171,7 @@ TEST(Vnc, TheRemotePictureClicksAndTypedTextReachTheXServer) {
     ASSERT_TRUE(shot);
     const Samples samples = compare_through_inverse_warp(
         s, *b, *shot, [](double x, double y, const std::string& region) -> std::optional<uint32_t> {
-            if (near_tile_edge(x, y, region == "focus" ? 2 : 8)) return std::nullopt;
+            if (near_tile_edge(x, y, region == "S" ? 2 : 8)) return std::nullopt;
             return tile_colour(x, y);
         });
     EXPECT_GE(samples.total, 100u);
@@ -384,6 +384,10 @@ TEST(Vnc, APasswordIsReadFromAFileAndItsLackIsExplained) {
     EXPECT_GE(samples.matched, samples.total * 97 / 100);
     // The password is on no command line.
     const CommandResult ps = s.run("ps -eo args");
+    // ps answered, and with the viewer among the processes: the password's absence means
+    // something.
+    ASSERT_EQ(ps.status, 0) << ps.err;
+    ASSERT_NE(ps.out.find("bubble-vnc"), std::string::npos) << ps.out;
     EXPECT_EQ(ps.out.find("table top"), std::string::npos);
 }
 
@@ -409,7 +413,7 @@ TEST(Vnc, AnotherBubblesTableServedByWayvncShowsInABubble) {
     // Where the remote table is even around the point (the ring packs several pixels into one).
     const auto expected = [&](double x, double y,
                               const std::string& region) -> std::optional<uint32_t> {
-        const int r = region == "focus" ? 2 : 8, cx = int(x), cy = int(y);
+        const int r = region == "S" ? 2 : 8, cx = int(x), cy = int(y);
         if (!reference->contains(cx - r, cy - r) || !reference->contains(cx + r, cy + r))
             return std::nullopt;
         const uint32_t c = reference->at(cx, cy);

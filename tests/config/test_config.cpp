@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <climits>
+#include <cstdlib>
+
 namespace bubbles {
 namespace {
 
@@ -153,6 +156,30 @@ TEST(Config, BadLaserLinesAreReportedWithTheirLineAndTheRestApplies) {
     EXPECT_FALSE(c.laser_own_seats);
     EXPECT_EQ(c.sensing.laser_blink_off, 3);
     EXPECT_EQ(c.sensing.laser_trigger, SensingSettings::Trigger::blink);
+}
+
+} // namespace
+} // namespace bubbles
+
+namespace bubbles {
+namespace {
+
+TEST(Config, PrivilegedClientsAreRealPathsOfPrograms) {
+    const Config c = Config::parse("privileged-clients /bin/sh /usr/bin/env\n"
+                                   "privileged-clients bubblectl\n"
+                                   "privileged-clients /nonexistent/bubblectl\n"
+                                   "privileged-clients\n",
+                                   "config");
+    ASSERT_EQ(c.problems.size(), 3u);
+    EXPECT_EQ(c.problems[0].text(), "config:2: 'bubblectl' is not an absolute path");
+    EXPECT_EQ(c.problems[1].text(), "config:3: there is no program '/nonexistent/bubblectl'");
+    EXPECT_EQ(c.problems[2].line, 4);
+    // /bin is a link to /usr/bin on Debian 12: the real path is what a client's
+    // /proc/PID/exe shows.
+    char sh[PATH_MAX];
+    ASSERT_TRUE(realpath("/bin/sh", sh));
+    const std::vector<std::string> expected = {sh, "/usr/bin/env"};
+    EXPECT_EQ(c.privileged_clients, expected);
 }
 
 } // namespace

@@ -235,7 +235,7 @@ TEST(Occlusion, TheSolidBoxIsInsideTheCopiedPixels) {
 TEST(Occlusion, TheInscribedBoxIsWrittenEverywhereByOpaqueContent) {
     for (const char* name : {"blob", "kidney", "star"}) {
         const DrawMesh draw = demo_bubble(name, {150.25, 80.5});
-        const PixelBox box = inscribed_box(draw);
+        const PixelBox box = inscribed_box(draw, {0, 0, 1100, 800});
         ASSERT_FALSE(box.empty()) << name;
         // Opaque content into a frame of a colour the content never has: no pixel of the box
         // keeps that colour.
@@ -250,6 +250,24 @@ TEST(Occlusion, TheInscribedBoxIsWrittenEverywhereByOpaqueContent) {
         const auto area = [](const PixelBox& b) { return long(b.x1 - b.x0) * (b.y1 - b.y0); };
         EXPECT_GE(area(box), area(solid_box(draw))) << name;
     }
+}
+
+TEST(Occlusion, TheInscribedBoxOfABubbleLargerThanTheViewIsWithinTheView) {
+    // The same bubble seen through a window of the frame: the box stays inside the window,
+    // and inside what the whole frame's box allows where the window holds all of that.
+    const DrawMesh draw = demo_bubble("blob", {150.25, 80.5});
+    const PixelBox whole = inscribed_box(draw, {0, 0, 1100, 800});
+    const PixelBox view{300, 200, 700, 500};
+    const PixelBox part = inscribed_box(draw, view);
+    ASSERT_FALSE(part.empty());
+    EXPECT_EQ(part.intersect(view).x0, part.x0);
+    EXPECT_EQ(part.intersect(view).x1, part.x1);
+    EXPECT_EQ(part.intersect(view).y0, part.y0);
+    EXPECT_EQ(part.intersect(view).y1, part.y1);
+    // The view lies inside the bubble's outline: the box is the view less its margin.
+    EXPECT_GE(long(part.x1 - part.x0) * (part.y1 - part.y0), 380L * 280);
+    EXPECT_TRUE(inscribed_box(draw, {2000, 2000, 2100, 2100}).empty());
+    EXPECT_FALSE(whole.empty());
 }
 
 TEST(Occlusion, ADistortedMeshHasNoSolidBox) {

@@ -10,15 +10,22 @@ namespace bubbles::warp::tools {
 
 namespace {
 
-nlohmann::json read_json(const std::string& path) {
-    std::ifstream in(path);
+std::string read_text(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
     if (!in) throw UsageError("cannot open " + path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+nlohmann::json parse_json(const std::string& text, const std::string& name) {
     try {
-        return nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error& e) {
+        return nlohmann::json::parse(text);
+    } catch (
+        const nlohmann::json::exception& e) { // a syntax error, or a number past double's range
         std::string what = e.what();
         std::replace(what.begin(), what.end(), '\n', ' ');
-        throw UsageError(path + ": not valid JSON (" + what + ")");
+        throw UsageError(name + ": not valid JSON (" + what + ")");
     }
 }
 
@@ -31,7 +38,11 @@ Vec2 point_from(const nlohmann::json& j, const std::string& where) {
 } // namespace
 
 ShapeFile load_shape_file(const std::string& path) {
-    const nlohmann::json j = read_json(path);
+    return parse_shape_file(read_text(path), path);
+}
+
+ShapeFile parse_shape_file(const std::string& text, const std::string& path) {
+    const nlohmann::json j = parse_json(text, path);
     if (!j.is_object()) throw UsageError(path + ": expected an object with \"rect\" and \"shape\"");
     if (!j.contains("rect")) throw UsageError(path + ": missing \"rect\"");
     if (!j.contains("shape")) throw UsageError(path + ": missing \"shape\"");
@@ -49,7 +60,11 @@ ShapeFile load_shape_file(const std::string& path) {
 }
 
 std::vector<Vec2> load_points_file(const std::string& path) {
-    const nlohmann::json j = read_json(path);
+    return parse_points_file(read_text(path), path);
+}
+
+std::vector<Vec2> parse_points_file(const std::string& text, const std::string& path) {
+    const nlohmann::json j = parse_json(text, path);
     if (!j.is_array()) throw UsageError(path + ": expected a JSON array of [u, v]");
     std::vector<Vec2> out;
     for (size_t k = 0; k < j.size(); ++k)

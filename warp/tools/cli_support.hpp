@@ -23,8 +23,11 @@ struct ShapeFile {
 
 // {"rect":[w,h], "shape":[[x,y],...]} in content pixels.
 ShapeFile load_shape_file(const std::string& path);
+// The same from a file's text; name stands for the file in messages.
+ShapeFile parse_shape_file(const std::string& text, const std::string& name);
 // A JSON array of [u, v].
 std::vector<Vec2> load_points_file(const std::string& path);
+std::vector<Vec2> parse_points_file(const std::string& text, const std::string& name);
 
 // "100x75" → {100, 75}.
 std::pair<int, int> parse_size(const std::string& text, const char* option);

@@ -1,0 +1,101 @@
+// The privileged globals: a client made to look sandboxed (a Flatpak-style bubblewrap
+// sandbox with /.flatpak-info in its root) is offered none of them and cannot bind them,
+// while the same programs outside are; `privileged-clients` narrows them to the programs
+// it names.
+#include "harness.hpp"
+
+#include <gtest/gtest.h>
+
+#include <climits>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace bubbles::test {
+namespace {
+
+const char* const privileged_globals[] = {
+    "zbubbles_control_v1",
+    "zwlr_screencopy_manager_v1",
+    "zwlr_data_control_manager_v1",
+    "zwp_virtual_keyboard_manager_v1",
+    "zwlr_virtual_pointer_manager_v1",
+    "zwlr_foreign_toplevel_manager_v1",
+    "zwlr_output_manager_v1",
+    "zwlr_gamma_control_manager_v1",
+    "zwlr_input_inhibit_manager_v1",
+};
+
+bool lists(const std::string& wayland_info, const char* global) {
+    return wayland_info.find(std::string("'") + global + "'") != std::string::npos;
+}
+
+// The command in a sandbox the way Flatpak makes one: a root of its own holding /usr, the
+// session's runtime directory, the build's programs and /.flatpak-info.
+std::string sandboxed(const Session& s, const std::string& command) {
+    const std::string info = s.runtime_dir + "/flatpak-info";
+    std::ofstream(info) << "[Application]\nname=org.example.Sandboxed\n";
+    const std::string programs =
+        std::filesystem::path(tool("BUBBLECTL", "/usr/bin/bubblectl")).parent_path().string();
+    return "bwrap --unshare-user --unshare-pid --die-with-parent --ro-bind /usr /usr "
+           "--symlink usr/lib /lib --symlink usr/lib64 /lib64 --symlink usr/bin /bin "
+           "--ro-bind /etc /etc --proc /proc --dev /dev --bind " +
+           s.runtime_dir + " " + s.runtime_dir + " --ro-bind " + programs + " " + programs +
+           " --ro-bind " + info + " /.flatpak-info " + command;
+}
+
+TEST(Privileged, ASandboxedClientIsOfferedNoneAndCannotBindThem) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    const CommandResult outside = s.run("wayland-info");
+    ASSERT_EQ(outside.status, 0) << outside.err;
+    for (const char* global : privileged_globals)
+        EXPECT_TRUE(lists(outside.out, global)) << global << " is not offered outside";
+
+    const CommandResult inside = s.run(sandboxed(s, "wayland-info"));
+    ASSERT_EQ(inside.status, 0) << inside.err;
+    // It did connect and was told of the ordinary globals...
+    for (const char* global : {"wl_compositor", "xdg_wm_base", "wl_seat", "zwlr_layer_shell_v1"})
+        EXPECT_TRUE(lists(inside.out, global)) << global << " is not offered in the sandbox";
+    // ...and of none of the privileged ones.
+    for (const char* global : privileged_globals)
+        EXPECT_FALSE(lists(inside.out, global)) << global << " is offered in the sandbox";
+
+    // Programs that need them fail inside and work outside, in the same session.
+    const std::string bubblectl = tool("BUBBLECTL", "bubblectl");
+    const CommandResult ctl_inside = s.run(sandboxed(s, bubblectl + " list"));
+    EXPECT_NE(ctl_inside.status, 0) << ctl_inside.out;
+    const CommandResult grim_inside = s.run(sandboxed(s, "grim -"));
+    EXPECT_NE(grim_inside.status, 0) << "grim took a screenshot from the sandbox";
+    const CommandResult ctl_outside = s.run(bubblectl + " list");
+    EXPECT_EQ(ctl_outside.status, 0) << ctl_outside.err;
+    EXPECT_TRUE(s.screenshot("privileged-outside"));
+    EXPECT_TRUE(s.compositor().alive());
+}
+
+TEST(Privileged, PrivilegedClientsNamesTheOnlyProgramsOfferedThem) {
+    char bubblectl[PATH_MAX];
+    ASSERT_TRUE(realpath(tool("BUBBLECTL", "bubblectl").c_str(), bubblectl));
+    Session s(std::string("privileged-clients ") + bubblectl + "\n");
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    const CommandResult ctl = s.run(std::string(bubblectl) + " list");
+    EXPECT_EQ(ctl.status, 0) << ctl.err;
+
+    const CommandResult info = s.run("wayland-info");
+    ASSERT_EQ(info.status, 0) << info.err;
+    EXPECT_TRUE(lists(info.out, "wl_compositor"));
+    for (const char* global : privileged_globals)
+        EXPECT_FALSE(lists(info.out, global)) << global << " is offered to wayland-info";
+    const CommandResult grim = s.run("grim -");
+    EXPECT_NE(grim.status, 0) << "grim is not named, yet took a screenshot";
+
+    // A reload that names no program gives them back to every unsandboxed client.
+    std::ofstream(s.config_path) << "# everyone\n";
+    ASSERT_EQ(s.run(std::string(bubblectl) + " reload").status, 0);
+    const CommandResult after = s.run("wayland-info");
+    EXPECT_TRUE(lists(after.out, "zwlr_screencopy_manager_v1")) << after.out;
+    EXPECT_TRUE(s.compositor().alive());
+}
+
+} // namespace
+} // namespace bubbles::test
