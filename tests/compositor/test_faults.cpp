@@ -6,8 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <sys/stat.h>
 
 namespace bubbles::test {
 namespace {
@@ -138,6 +140,28 @@ TEST_F(Faults, AFloodOfControlRequestsIsAnsweredAndHarmsNothing) {
     EXPECT_NEAR(after[0]["pose"]["rotation"].get<double>(),
                 witness->bubble["pose"]["rotation"].get<double>(), 1e-9);
     expect_witness_answers(s, *witness, "after the requests");
+}
+
+// The camera a FIFO that nobody writes: opening it blocks the sensing thread for good. The
+// main loop must not wait for it anywhere.
+TEST(StalledCamera, ACameraThatNeverDeliversBlocksNothingElse) {
+    char dir[] = "/tmp/bubbles-fifo-XXXXXX";
+    ASSERT_TRUE(mkdtemp(dir));
+    const std::string fifo = std::string(dir) + "/camera.mjpeg";
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    Session s("sensing-camera " + fifo + "\n");
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    const auto witness = start_witness(s);
+    ASSERT_TRUE(witness);
+    const CommandResult status = s.run(tool("BUBBLECTL", "bubblectl") + " sensing status", 10);
+    EXPECT_EQ(status.status, 0) << "the sensing status waited for the camera: " << status.err;
+    EXPECT_NE(status.out.find("0 frames"), std::string::npos) << status.out;
+    expect_witness_answers(s, *witness, "while the camera stalls");
+    // A writer that comes and goes at once gives the reader an end of file and no frame:
+    // whatever the source makes of it, the session goes on.
+    { std::ofstream unblock(fifo); }
+    expect_witness_answers(s, *witness, "after the camera went");
+    std::filesystem::remove_all(dir);
 }
 
 } // namespace
