@@ -2,7 +2,7 @@
 BUILD ?= build
 MESON_OPTIONS ?= -Dwerror=true
 
-.PHONY: run test test-asan fuzz build deps bench bench-compositor bench-layout bench-sensing bench-vnc viz clean format
+.PHONY: run test test-asan fuzz soak build deps bench bench-compositor bench-layout bench-sensing bench-vnc viz clean format
 
 deps:
 	@scripts/install-deps
@@ -21,6 +21,11 @@ run: build
 # The suites again in a build with ASan and UBSan (see scripts/test-asan for what runs).
 test-asan: build
 	BUILD=$(BUILD) BUILD_ASAN=$(BUILD)-asan scripts/test-asan
+
+# SOAK_MINUTES (30) of operations and SOAK_CLIENTS (500) client lifetimes; memory and
+# descriptors must stay flat (not in CI).
+soak: build
+	BUILD=$(BUILD) scripts/soak --json
 
 # Every fuzz target for FUZZ_SECONDS (default 600) under libFuzzer, ASan and UBSan, in its own
 # clang build; the seeds in fuzz/corpus are replayed by `make test` as well.
