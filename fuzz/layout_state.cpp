@@ -7,14 +7,6 @@
 #include <cmath>
 #include <filesystem>
 
-namespace {
-
-bool finite(const bubbles::warp::Vec2& p) {
-    return std::isfinite(p.x()) && std::isfinite(p.y());
-}
-
-} // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     using namespace bubbles;
     static fuzz::InputFile file(".json");
@@ -35,12 +27,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         return 0;
     }
     for (const auto& b : bubbles) {
-        for (const auto& p : b.shape) fuzz::require(finite(p), "a saved shape is finite");
+        for (const auto& p : b.shape) fuzz::require(warp::is_finite(p), "a saved shape is finite");
         fuzz::require(std::isfinite(b.V_delta) && std::isfinite(b.D_delta),
                       "saved warp parameters are finite");
         for (const auto& stroke : b.strokes)
             for (const auto& p : stroke.points)
-                fuzz::require(finite(p), "a saved stroke is finite");
+                fuzz::require(warp::is_finite(p), "a saved stroke is finite");
     }
     return 0;
 }

@@ -8,10 +8,6 @@ namespace bubbles::fuzz {
 
 namespace {
 
-bool finite(const warp::Vec2& p) {
-    return std::isfinite(p.x()) && std::isfinite(p.y());
-}
-
 warp::WarpParams small_params(uint8_t selector) {
     const warp::ContextMode modes[] = {warp::ContextMode::potential, warp::ContextMode::distance,
                                        warp::ContextMode::convex};
@@ -35,11 +31,11 @@ void check_mapping(const warp::Warp& warp, const std::vector<warp::Vec2>& points
     const double slack = 1e-6 * (R.width() + R.height());
     for (const auto& p : points) {
         if (const auto uv = warp.mesh.forward(p)) {
-            require(finite(*uv), "the forward map of a point in R is finite");
+            require(warp::is_finite(*uv), "the forward map of a point in R is finite");
             require(R.contains(*uv, slack), "the forward map keeps a point in R");
         }
         if (const auto xy = inverse.content_at(p)) {
-            require(finite(*xy), "the inverse map of a point on the bubble is finite");
+            require(warp::is_finite(*xy), "the inverse map of a point on the bubble is finite");
             require(R.contains(*xy, slack), "the inverse map gives a point of R");
         }
     }
@@ -54,7 +50,7 @@ void check_warp(warp::Warper& warper, const warp::Shape& S, const warp::Rect& R,
     const warp::Warp& warp = *result;
     const double slack = 1e-6 * (R.width() + R.height());
     for (const auto& uv : warp.mesh.warped()) {
-        require(finite(uv), "every warped vertex is finite");
+        require(warp::is_finite(uv), "every warped vertex is finite");
         require(R.contains(uv, slack), "every warped vertex lies in R");
     }
     std::vector<warp::Vec2> probes = S.points();
