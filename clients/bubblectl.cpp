@@ -373,6 +373,16 @@ const std::vector<Command>& commands() {
                           std::printf("  %s (line skipped)\n", p.get<std::string>().c_str());
                   }),
         operation("exit", "exit", "end the session", {}, {}, [](const json&) {}),
+        operation(
+            "output create", "output create",
+            "a headless output of the configured size beside the others (sway's "
+            "create_output)",
+            {}, {},
+            [](const json& d) { std::printf("%s\n", d["output"].get<std::string>().c_str()); }),
+        operation("output unplug", "output unplug NAME",
+                  "take a headless output away as if it were unplugged: its panels close, its "
+                  "bubbles come to the other outputs",
+                  {{"name", 'w'}}, {}, [](const json&) {}),
     };
     return table;
 }

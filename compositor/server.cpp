@@ -164,8 +164,12 @@ bool Server::start(std::string& error) {
     };
     output_apply_.connect(&output_manager->events.apply, [apply](void* d) { apply(d, false); });
     output_test_.connect(&output_manager->events.test, [apply](void* d) { apply(d, true); });
-    layout_change_.connect(&output_layout->events.change,
-                           [this](void*) { publish_output_configuration(); });
+    layout_change_.connect(&output_layout->events.change, [this](void*) {
+        publish_output_configuration();
+        // An output disabled or unplugged: its panels close, and no bubble is left on it.
+        if (layer_shell) layer_shell->close_on(nullptr);
+        keep_bubbles_on_table();
+    });
 
     // Bubbles are frameless: clients are told the server decorates, and nothing is drawn.
     wlr_server_decoration_manager_set_default_mode(wlr_server_decoration_manager_create(display),
@@ -458,8 +462,40 @@ void Server::handle_new_output(wlr_output* o) {
 }
 
 void Server::remove_output(Output& output) {
+    // Its damage tracking is gone already: it leaves the list before its panels close
+    // (which damages what remains).
+    wlr_output* gone = output.wlr;
     outputs.remove_if([&](const auto& o) { return o.get() == &output; });
+    if (layer_shell) layer_shell->close_on(gone);
     publish_output_configuration();
+}
+
+void Server::keep_bubbles_on_table() {
+    if (wl_list_empty(&output_layout->outputs)) return; // nowhere to go: they wait
+    bool moved = false;
+    for (const auto& b : bubbles_) {
+        if (!b->has_warp()) continue;
+        const warp::Vec2 centre = b->content_to_table().apply(b->geometry().S.centroid());
+        if (wlr_output_layout_output_at(output_layout, centre.x(), centre.y())) continue;
+        // To the nearest output, all of it on that output where it fits.
+        double x = 0, y = 0;
+        wlr_output_layout_closest_point(output_layout, nullptr, centre.x(), centre.y(), &x, &y);
+        const warp::Rect out = output_box_at({x, y});
+        const warp::Rect bounds = b->table_bounds();
+        const double hw = std::min((bounds.x1 - bounds.x0) / 2, (out.x1 - out.x0) / 2);
+        const double hh = std::min((bounds.y1 - bounds.y0) / 2, (out.y1 - out.y0) / 2);
+        const warp::Vec2 to{std::clamp(x, out.x0 + hw, out.x1 - hw),
+                            std::clamp(y, out.y0 + hh, out.y1 - hh)};
+        damage_bubble(*b);
+        warp::Similarity pose = b->pose();
+        pose.translation += to - centre;
+        b->set_pose(pose);
+        damage_bubble(*b);
+        wlr_log(WLR_INFO, "bubble %u: its output went; now at (%.0f, %.0f)", b->id(), to.x(),
+                to.y());
+        moved = true;
+    }
+    if (moved) layout_changed();
 }
 
 void Server::publish_output_configuration() {
@@ -736,6 +772,7 @@ void Server::content_committed(const Content& content, wlr_surface* surface) {
         const warp::Rect before = b->table_bounds();
         if (b->update_size(geo.width, geo.height)) {
             damage_table(before);
+            seat->content_resized(*b);
             damage_bubble(*b);
             if (table_layout) table_layout->wake();
             continue;

@@ -165,6 +165,8 @@ public:
 private:
     void handle_new_output(wlr_output* output);
     void publish_output_configuration();
+    // A bubble whose centre lies on no output (its output went) comes to the nearest one.
+    void keep_bubbles_on_table();
     void place(Bubble& bubble);
     std::vector<std::unique_ptr<Bubble>>::iterator slot_of(const Bubble& bubble);
     std::unique_ptr<Bubble> take_off_table(std::vector<std::unique_ptr<Bubble>>::iterator it,

@@ -48,15 +48,12 @@ Server& compositor() {
     return *server;
 }
 
+// Left out: what starts programs, ends or reloads the session, reads files, or (outputs)
+// changes the one compositor every later input runs on for good.
 bool sent(const std::string& op) {
-    static const std::set<std::string> not_sent = {"exec",
-                                                   "exit",
-                                                   "reload",
-                                                   "vnc connect",
-                                                   "laser play",
-                                                   "touch play",
-                                                   "sensing calibrate",
-                                                   "obstacles"};
+    static const std::set<std::string> not_sent = {
+        "exec",       "output create", "output unplug",     "exit",     "reload", "vnc connect",
+        "laser play", "touch play",    "sensing calibrate", "obstacles"};
     return !not_sent.count(op);
 }
 

@@ -99,6 +99,10 @@ void SensingThread::run() {
                                        config_.rate);
             if (!source) {
                 trouble(error);
+                {
+                    std::lock_guard lock(mutex_);
+                    ++status_.failed_opens;
+                }
                 if (!wait_unless_stopped(retry)) break;
                 retry = std::min(retry * 2, config_.last_retry);
                 continue;
@@ -108,6 +112,10 @@ void SensingThread::run() {
         if (!frame && source->finite()) {
             // A file plays once: its end is said once, and it is not opened again.
             trouble(error, true);
+            {
+                std::lock_guard lock(mutex_);
+                status_.ended = true;
+            }
             while (wait_unless_stopped(1)) {
             }
             break;

@@ -60,8 +60,10 @@ struct LaserSample {
 
 struct SensingStatus {
     std::string source;
-    bool running = false; // frames are coming
-    std::string problem;  // why not, when not
+    bool running = false;      // frames are coming
+    std::string problem;       // why not, when not
+    bool ended = false;        // a file that has played: it is not opened again
+    uint64_t failed_opens = 0; // the source could not be opened, so many times so far
     uint64_t frames = 0;
     double fps = 0; // over the last second or so
     double last_scan_ms = 0;

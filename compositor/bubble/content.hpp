@@ -38,6 +38,8 @@ public:
     // Tells the client it is shown fullscreen or maximised (it may draw no shadows, no
     // rounded corners); nothing for content that has no such states.
     virtual void set_window_state(bool /*fullscreen*/, bool /*maximized*/) {}
+    // Tells the client the user is resizing it now (it may draw only what it must).
+    virtual void set_resizing(bool /*resizing*/) {}
     // Content drawn from its own pixels rather than from client surfaces (a light), made in
     // prepare(), which runs before each frame is rendered; null for clients' windows.
     virtual wlr_texture* own_texture() const { return nullptr; }

@@ -282,11 +282,24 @@ std::string ControlServer::stats_json() const {
                              {"saves", saving.saves},
                              {"failures", saving.failures},
                              {"error", saving.error.empty() ? json(nullptr) : json(saving.error)}};
+    // What the pointer holds and which modifiers are down: a test waits on these rather
+    // than on time.
+    json modifiers = json::array();
+    const uint32_t mods = server_.seat->modifiers();
+    const std::pair<uint32_t, const char*> names[] = {{WLR_MODIFIER_SHIFT, "shift"},
+                                                      {WLR_MODIFIER_CTRL, "ctrl"},
+                                                      {WLR_MODIFIER_ALT, "alt"},
+                                                      {WLR_MODIFIER_LOGO, "logo"}};
+    for (const auto& [bit, name] : names)
+        if (mods & bit) modifiers.push_back(name);
+    const char* grab = server_.seat->grab_name();
+    const json seat = {{"modifiers", modifiers}, {"grab", grab ? json(grab) : json(nullptr)}};
     return json{{"painter", server_.painter->name()},
                 {"bubbles", server_.bubbles().size()},
                 {"outputs", outputs},
                 {"layout", layout},
-                {"state_file", state_file}}
+                {"state_file", state_file},
+                {"seat", seat}}
         .dump();
 }
 

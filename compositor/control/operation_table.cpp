@@ -9,6 +9,7 @@
 #include "compositor/input/touch_script.hpp"
 #include "compositor/interact/interaction.hpp"
 #include "compositor/layout/table_layout.hpp"
+#include "compositor/output/virtual_outputs.hpp"
 #include "compositor/sensing/sensing_feed.hpp"
 #include "compositor/server.hpp"
 
@@ -362,6 +363,21 @@ void exit_session(OpCall& c) {
     c.answer = json{{"exit", true}}.dump();
 }
 
+void output_create(OpCall& c) {
+    std::string name;
+    c.run([&]() -> OpError { return create_virtual_output(c.server, name); });
+    if (!c.error) c.answer = json{{"output", name}}.dump();
+}
+
+void output_unplug(OpCall& c) {
+    const std::string name = c.args.word("name");
+    c.run([&]() -> OpError {
+        if (name.empty()) return "output unplug wants the name of an output";
+        return unplug_virtual_output(c.server, name);
+    });
+    if (!c.error) c.answer = json{{"unplugged", name}}.dump();
+}
+
 } // namespace
 
 OpHandler find_operation(std::string_view name) {
@@ -412,6 +428,8 @@ OpHandler find_operation(std::string_view name) {
         {"close", close},
         {"reload", reload},
         {"exit", exit_session},
+        {"output create", output_create},
+        {"output unplug", output_unplug},
     };
     const auto it = table.find(name);
     return it == table.end() ? nullptr : it->second;

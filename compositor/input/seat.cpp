@@ -90,7 +90,7 @@ Seat::Seat(Server& server)
         wlr_seat_pointer_clear_focus(wlr);
         if (wlr->keyboard_state.focused_surface && !allowed(wlr->keyboard_state.focused_surface))
             wlr_seat_keyboard_clear_focus(wlr);
-        move_grab_.reset();
+        end_grab();
     });
     inhibit_deactivate_.connect(&inhibit_->events.deactivate, [this](void*) {
         // Unlocked. The lock screen's surface hands the keyboard back as it goes (focus_layer
@@ -144,9 +144,14 @@ Seat::Seat(Server& server)
     button_.connect(&cursor->events.button, [this](void* data) {
         auto* ev = static_cast<wlr_event_pointer_button*>(data);
         wlr_idle_notify_activity(server_.idle, wlr);
-        if (move_grab_ && ev->button == BTN_LEFT && ev->state == WLR_BUTTON_RELEASED) {
-            server_.operations.drop(move_grab_->bubble);
-            move_grab_.reset();
+        if (grab_) {
+            // Other buttons go nowhere while a bubble is held; the one that holds it lets go.
+            if (ev->button != grab_->button() || ev->state != WLR_BUTTON_RELEASED) return;
+            end_grab();
+            // The seat counts the button up: a client whose request began the grab saw it
+            // go down (nothing is sent, the pointer is on no surface now).
+            wlr_seat_pointer_notify_button(wlr, ev->time_msec, ev->button, ev->state);
+            pointer_moved(ev->device, ev->time_msec);
             return;
         }
         // The pointer's mode, a gesture or a pie menu may take the button.
@@ -167,7 +172,7 @@ Seat::Seat(Server& server)
                         ZWLR_LAYER_SURFACE_V1_KEYBOARD_INTERACTIVITY_NONE)
                     focus_layer(root);
             }
-            if (start_move(t, ev->button)) return;
+            if (start_modifier_grab(t, ev->button)) return;
         }
         wlr_seat_pointer_notify_button(wlr, ev->time_msec, ev->button, ev->state);
     });
@@ -238,8 +243,10 @@ Seat::Seat(Server& server)
     request_cursor_.connect(&wlr->events.request_set_cursor, [this](void* data) {
         auto* ev = static_cast<wlr_seat_pointer_request_set_cursor_event*>(data);
         // The cursor image comes from the client under the pointer, and only from it.
-        if (wlr->pointer_state.focused_client == ev->seat_client)
+        if (wlr->pointer_state.focused_client == ev->seat_client) {
             wlr_cursor_set_surface(cursor, ev->surface, ev->hotspot_x, ev->hotspot_y);
+            cursor_image_ = nullptr;
+        }
     });
     request_selection_.connect(&wlr->events.request_set_selection, [this](void* data) {
         auto* ev = static_cast<wlr_seat_request_set_selection_event*>(data);
@@ -381,23 +388,130 @@ InputTarget Seat::unfiltered_target_at(const warp::Vec2& table) const {
     return t;
 }
 
-bool Seat::start_move(const InputTarget& t, uint32_t button) {
-    // As in sway's floating windows: Super and the left button drag a bubble, whatever the
-    // client under the pointer would have done with the click.
+bool Seat::start_modifier_grab(const InputTarget& t, uint32_t button) {
+    // As in sway's floating windows: Super and the left button drag a bubble, the right one
+    // resizes its window by the corner nearest the pointer, whatever the client under the
+    // pointer would have done with the click.
     wlr_keyboard* keyboard = wlr_seat_get_keyboard(wlr);
-    if (!t.bubble || button != BTN_LEFT || !keyboard ||
+    if (!t.bubble || (button != BTN_LEFT && button != BTN_RIGHT) || !keyboard ||
         !(wlr_keyboard_get_modifiers(keyboard) & WLR_MODIFIER_LOGO))
         return false;
-    move_grab_ =
-        MoveGrab{t.bubble->id(), t.bubble->pose().translation - warp::Vec2(cursor->x, cursor->y)};
+    const warp::Vec2 at(cursor->x, cursor->y);
+    if (button == BTN_LEFT) {
+        begin_grab(PointerGrab::move(*t.bubble, at, button));
+        return true;
+    }
+    if (!t.bubble->has_warp()) return false;
+    const warp::BubbleGeometry& g = t.bubble->geometry();
+    const warp::Vec2 window = g.surface_point(t.hit.content);
+    const uint32_t edges = (window.x() < g.content_w / 2 ? WLR_EDGE_LEFT : WLR_EDGE_RIGHT) |
+                           (window.y() < g.content_h / 2 ? WLR_EDGE_TOP : WLR_EDGE_BOTTOM);
+    auto grab = PointerGrab::resize(*t.bubble, at, button, edges);
+    if (!grab) return false;
+    begin_grab(*grab);
     return true;
+}
+
+Bubble* Seat::requesting_bubble(const Content& content, std::optional<uint32_t> serial) const {
+    // The request must come from a press still held: xdg-shell names the press by its
+    // serial; Xwayland's requests carry none, so a button must be down.
+    if (grab_ || inhibited()) return nullptr;
+    if (serial ? !wlr_seat_validate_pointer_grab_serial(wlr, nullptr, *serial)
+               : wlr->pointer_state.button_count == 0)
+        return nullptr;
+    // A window may show in several bubbles (clones): the one pressed is the one under the
+    // pointer.
+    if (pointer_bubble_ && &pointer_bubble_->content() == &content) return pointer_bubble_;
+    return nullptr;
+}
+
+bool Seat::request_move(const Content& content, std::optional<uint32_t> serial) {
+    Bubble* b = requesting_bubble(content, serial);
+    if (!b) return false;
+    begin_grab(PointerGrab::move(*b, {cursor->x, cursor->y}, wlr->pointer_state.grab_button));
+    return true;
+}
+
+bool Seat::request_resize(const Content& content, std::optional<uint32_t> serial, uint32_t edges) {
+    Bubble* b = requesting_bubble(content, serial);
+    if (!b) return false;
+    auto grab =
+        PointerGrab::resize(*b, {cursor->x, cursor->y}, wlr->pointer_state.grab_button, edges);
+    if (!grab) return false;
+    begin_grab(*grab);
+    return true;
+}
+
+void Seat::begin_grab(PointerGrab grab) {
+    grab_ = grab;
+    settling_.reset();
+    // The client sees the pointer leave: it gets no motion while its window is held.
+    wlr_seat_pointer_notify_clear_focus(wlr);
+    const char* image = grab.kind() == PointerGrab::Kind::move
+                            ? "grabbing"
+                            : wlr_xcursor_get_resize_name(static_cast<wlr_edges>(grab.edges()));
+    show_cursor(image);
+    if (Bubble* b = server_.find_bubble(grab.bubble());
+        b && grab.kind() == PointerGrab::Kind::resize)
+        b->content().set_resizing(true);
+}
+
+void Seat::end_grab() {
+    if (!grab_) return;
+    const PointerGrab grab = *grab_;
+    grab_.reset();
+    Bubble* b = server_.find_bubble(grab.bubble());
+    if (!b) return;
+    grab.end(server_.operations);
+    if (grab.kind() != PointerGrab::Kind::resize) return;
+    b->content().set_resizing(false);
+    settling_ = grab;
+    settle_until_ = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+}
+
+void Seat::content_resized(Bubble& bubble) {
+    if (grab_ && grab_->bubble() == bubble.id()) {
+        grab_->resized(server_.operations, bubble);
+        return;
+    }
+    if (!settling_ || settling_->bubble() != bubble.id()) return;
+    if (std::chrono::steady_clock::now() > settle_until_) {
+        settling_.reset();
+        return;
+    }
+    const bool done = settling_->resized(server_.operations, bubble);
+    settling_->end(server_.operations);
+    if (done) settling_.reset();
+}
+
+void Seat::show_cursor(const char* name) {
+    cursor_image_ = name;
+    wlr_xcursor_manager_set_cursor_image(xcursor_, name, cursor);
+}
+
+void Seat::output_scale(float scale) {
+    // wlr_cursor draws an output the theme's image for its scale when there is one; else a
+    // scale-1 image at half the size it should have on a scale-2 output.
+    if (!wlr_xcursor_manager_load(xcursor_, scale))
+        wlr_log(WLR_ERROR, "no cursor theme at scale %.2f", static_cast<double>(scale));
+    if (cursor_image_) show_cursor(cursor_image_);
+}
+
+const char* Seat::grab_name() const {
+    if (!grab_) return nullptr;
+    return grab_->kind() == PointerGrab::Kind::move ? "move" : "resize";
+}
+
+uint32_t Seat::modifiers() const {
+    wlr_keyboard* keyboard = wlr_seat_get_keyboard(wlr);
+    return keyboard ? wlr_keyboard_get_modifiers(keyboard) : 0;
 }
 
 void Seat::pointer_moved(wlr_input_device* device, uint32_t time_msec) {
     wlr_idle_notify_activity(server_.idle, wlr);
-    if (move_grab_) {
-        const warp::Vec2 to = warp::Vec2(cursor->x, cursor->y) + move_grab_->offset;
-        if (server_.operations.drag(move_grab_->bubble, to)) move_grab_.reset();
+    if (grab_) {
+        Bubble* b = server_.find_bubble(grab_->bubble());
+        if (!b || !grab_->motion(server_.operations, *b, {cursor->x, cursor->y})) grab_.reset();
         return;
     }
     if (server_.interaction->motion(device, {cursor->x, cursor->y}, time_msec)) return;
@@ -405,7 +519,7 @@ void Seat::pointer_moved(wlr_input_device* device, uint32_t time_msec) {
     pointer_bubble_ = t.bubble;
     edge_scroll_.pointer_at({cursor->x, cursor->y}, t.bubble, t.hit);
     if (!t.surface) {
-        wlr_xcursor_manager_set_cursor_image(xcursor_, "left_ptr", cursor);
+        show_cursor("left_ptr");
         wlr_seat_pointer_clear_focus(wlr);
         return;
     }
@@ -509,7 +623,8 @@ void Seat::focus_layer(wlr_surface* surface) {
 
 void Seat::bubble_going(Bubble& bubble) {
     if (pointer_bubble_ == &bubble) pointer_bubble_ = nullptr;
-    if (move_grab_ && move_grab_->bubble == bubble.id()) move_grab_.reset();
+    if (grab_ && grab_->bubble() == bubble.id()) grab_.reset();
+    if (settling_ && settling_->bubble() == bubble.id()) settling_.reset();
     for (auto& [id, b] : touch_bubbles_)
         if (b == &bubble) b = nullptr;
     if (focused_ != &bubble) return;

@@ -5,9 +5,11 @@
 
 #include "compositor/bubble/bubble.hpp"
 #include "compositor/input/edge_scroll.hpp"
+#include "compositor/input/pointer_grab.hpp"
 #include "compositor/util/listener.hpp"
 #include "compositor/wlr.hpp"
 
+#include <chrono>
 #include <list>
 #include <map>
 #include <memory>
@@ -50,6 +52,21 @@ public:
     bool inhibited() const;
     // Whether input may reach the surface now.
     bool allowed(wlr_surface* surface) const;
+    // A client's title bar or border was pressed and it asks for its window to follow the
+    // pointer (move) or to be resized by it (edges as wlr_edges). Honoured when the press
+    // is the one of the serial (none for Xwayland, whose requests carry none: a button must
+    // be down) and was on the content's bubble; false otherwise.
+    bool request_move(const Content& content, std::optional<uint32_t> serial);
+    bool request_resize(const Content& content, std::optional<uint32_t> serial, uint32_t edges);
+    // The content committed a new size (an interactive resize places its bubble again).
+    void content_resized(Bubble& bubble);
+    // What the pointer is doing with a bubble ("move", "resize"), or null; the keyboard's
+    // modifiers (wlr_keyboard_modifier bits). bubblectl stats shows both.
+    const char* grab_name() const;
+    uint32_t modifiers() const;
+    // An output has this scale now: the cursor theme is loaded at it, so that the pointer
+    // shows there, sharp.
+    void output_scale(float scale);
     // A device of the seat's: from the backend, a virtual-pointer client, or the compositor's
     // own making (a laser).
     void add_input(wlr_input_device* device);
@@ -67,6 +84,10 @@ private:
 
     Server& server_;
     wlr_xcursor_manager* xcursor_;
+    // The theme's image shown now (null while a client's surface is the cursor): set again
+    // when a scale is loaded.
+    const char* cursor_image_ = nullptr;
+    void show_cursor(const char* name);
     wlr_relative_pointer_manager_v1* relative_;
     wlr_pointer_constraints_v1* constraints_;
     wlr_pointer_constraint_v1* active_constraint_ = nullptr;
@@ -83,14 +104,18 @@ private:
     Listener inhibit_activate_, inhibit_deactivate_;
     std::unique_ptr<ShortcutsInhibitors> shortcuts_inhibitors_;
     Bubble* pointer_bubble_ = nullptr;
-    // Super and the left button held on a bubble: it follows the pointer.
-    struct MoveGrab {
-        uint32_t bubble;
-        warp::Vec2 offset; // from the pointer to the bubble's pose translation
-    };
-    std::optional<MoveGrab> move_grab_;
+    std::optional<PointerGrab> grab_;
+    // A resize let go before the client drew the size asked last: its commits still place
+    // the bubble (for a second at most: a client may never take that size).
+    std::optional<PointerGrab> settling_;
+    std::chrono::steady_clock::time_point settle_until_;
     EdgeScroll edge_scroll_;
-    bool start_move(const InputTarget& target, uint32_t button);
+    // Super and a button on a bubble: left moves it, right resizes it.
+    bool start_modifier_grab(const InputTarget& target, uint32_t button);
+    // The bubble a client's request is about: the one under the pointer that shows it.
+    Bubble* requesting_bubble(const Content& content, std::optional<uint32_t> serial) const;
+    void begin_grab(PointerGrab grab);
+    void end_grab();
     std::map<int32_t, Bubble*> touch_bubbles_;
     std::set<int32_t> touch_taken_; // fingers the interaction took when they went down
     std::list<std::unique_ptr<Keyboard>> keyboards_;

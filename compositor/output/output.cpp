@@ -1,6 +1,7 @@
 #include "output.hpp"
 
 #include "compositor/input/laser_pointers.hpp"
+#include "compositor/input/seat.hpp"
 #include "compositor/interact/interaction.hpp"
 #include "compositor/render/occlusion.hpp"
 #include "compositor/sensing/sensing_feed.hpp"
@@ -22,6 +23,11 @@ Output::Output(Server& server, wlr_output* output)
     frame_.connect(&damage_->events.frame, [this](void*) { render(); });
     mode_.connect(&wlr->events.mode, [this](void*) { damage_whole(); });
     destroy_.connect(&wlr->events.destroy, [this](void*) { server_.remove_output(*this); });
+    commit_.connect(&wlr->events.commit, [this](void* data) {
+        if (static_cast<wlr_output_event_commit*>(data)->committed & WLR_OUTPUT_STATE_SCALE)
+            server_.seat->output_scale(wlr->scale);
+    });
+    server_.seat->output_scale(wlr->scale);
 }
 
 Output::~Output() {

@@ -51,7 +51,7 @@ private:
 
     Server& server_;
     wlr_output_damage* damage_;
-    Listener frame_, destroy_, mode_;
+    Listener frame_, destroy_, mode_, commit_;
     void draw_bubbles(const pixman_region32_t& damage);
     // The bubble's main surface is opaque and covers its content rectangle.
     bool covers_its_content(const Bubble& bubble, wlr_surface* surface) const;

@@ -298,6 +298,7 @@ nlohmann::json SensingFeed::status() const {
     out["source"] = s.source;
     out["running"] = s.running;
     out["problem"] = s.problem;
+    out["ended"] = s.ended;
     out["frames"] = s.frames;
     out["fps"] = s.fps;
     out["last_scan_ms"] = s.last_scan_ms;

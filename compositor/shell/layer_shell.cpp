@@ -8,17 +8,56 @@
 
 namespace bubbles {
 
+struct LayerShell::Popup {
+    Popup(LayerShell& shell, wlr_layer_surface_v1* panel, wlr_xdg_popup* popup)
+        : root(panel)
+        , xdg(popup->base)
+        , tracker(popup->base->surface,
+                  [&shell, this](wlr_surface*) { shell.damage_popup(*this); }) {
+        // Where the popup may show: the output of its panel, in the panel's coordinates.
+        for (const auto& l : shell.layers_) {
+            if (l->surface != panel || !panel->output) continue;
+            wlr_box out{};
+            if (const wlr_box* b =
+                    wlr_output_layout_get_box(shell.server_.output_layout, panel->output))
+                out = *b;
+            wlr_box box{out.x - l->box.x, out.y - l->box.y, out.width, out.height};
+            wlr_xdg_popup_unconstrain_from_box(popup, &box);
+        }
+        new_popup.connect(&xdg->events.new_popup, [&shell, this](void* data) {
+            shell.add_popup(this->root, static_cast<wlr_xdg_popup*>(data));
+        });
+        map.connect(&xdg->events.map, [&shell](void*) { shell.server_.damage_whole(); });
+        unmap.connect(&xdg->events.unmap, [&shell](void*) { shell.server_.damage_whole(); });
+        destroy.connect(&xdg->events.destroy, [&shell, this](void*) {
+            LayerShell& self = shell; // this handler lives in the popup, which goes now
+            Popup* gone = this;
+            self.popups_.remove_if([gone](const auto& p) { return p.get() == gone; });
+            self.server_.damage_whole();
+        });
+    }
+    wlr_layer_surface_v1* root; // the panel whose popup (or popup's popup) this is
+    wlr_xdg_surface* xdg;
+    SurfaceTracker tracker;
+    Listener new_popup, map, unmap, destroy;
+};
+
 LayerShell::LayerShell(Server& server)
     : server_(server)
     , shell_(wlr_layer_shell_v1_create(server.display)) {
     new_surface_.connect(&shell_->events.new_surface, [this](void* data) {
         auto* surface = static_cast<wlr_layer_surface_v1*>(data);
         if (!surface->output) {
-            if (server_.outputs.empty()) {
+            // The client leaves it to the compositor: the output under the pointer, as sway
+            // gives it the focused one, or the first.
+            wlr_output* under = wlr_output_layout_output_at(
+                server_.output_layout, server_.seat->cursor->x, server_.seat->cursor->y);
+            if (!under && !server_.outputs.empty()) under = server_.outputs.front()->wlr;
+            if (!under) {
                 wlr_layer_surface_v1_destroy(surface);
                 return;
             }
-            surface->output = server_.outputs.front()->wlr;
+            surface->output = under;
         }
         auto layer = std::make_unique<Layer>();
         Layer* l = layer.get();
@@ -29,6 +68,9 @@ LayerShell::LayerShell(Server& server)
             server_.damage_table({double(l->box.x), double(l->box.y),
                                   double(l->box.x + l->box.width),
                                   double(l->box.y + l->box.height)});
+        });
+        l->new_popup.connect(&surface->events.new_popup, [this, l](void* popup) {
+            add_popup(l->surface, static_cast<wlr_xdg_popup*>(popup));
         });
         l->map.connect(&surface->events.map, [this, l](void*) {
             l->going = false;
@@ -60,7 +102,57 @@ LayerShell::LayerShell(Server& server)
 }
 
 LayerShell::~LayerShell() {
+    popups_.clear();
     layers_.clear();
+}
+
+void LayerShell::add_popup(wlr_layer_surface_v1* root, wlr_xdg_popup* popup) {
+    popups_.push_back(std::make_unique<Popup>(*this, root, popup));
+}
+
+void LayerShell::damage_popup(const Popup& popup) {
+    const Layer* layer = nullptr;
+    for (const auto& l : layers_)
+        if (l->surface == popup.root) layer = l.get();
+    if (!layer || popup.xdg->role != WLR_XDG_SURFACE_ROLE_POPUP) {
+        server_.damage_whole();
+        return;
+    }
+    // The popup's surface tree, from its place in the panel's coordinates.
+    int x = 0, y = 0;
+    wlr_xdg_popup_get_toplevel_coords(popup.xdg->popup, popup.xdg->popup->geometry.x,
+                                      popup.xdg->popup->geometry.y, &x, &y);
+    x -= popup.xdg->current.geometry.x;
+    y -= popup.xdg->current.geometry.y;
+    struct Extent {
+        int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    } e;
+    wlr_xdg_surface_for_each_surface(
+        popup.xdg,
+        [](wlr_surface* s, int sx, int sy, void* data) {
+            auto* ext = static_cast<Extent*>(data);
+            ext->x0 = std::min(ext->x0, sx);
+            ext->y0 = std::min(ext->y0, sy);
+            ext->x1 = std::max(ext->x1, sx + s->current.width);
+            ext->y1 = std::max(ext->y1, sy + s->current.height);
+        },
+        &e);
+    const double ox = layer->box.x + x, oy = layer->box.y + y;
+    server_.damage_table({ox + e.x0, oy + e.y0, ox + e.x1, oy + e.y1});
+}
+
+void LayerShell::close_on(wlr_output* output) {
+    std::vector<wlr_layer_surface_v1*> closing;
+    for (const auto& l : layers_)
+        if (l->surface->output &&
+            (l->surface->output == output ||
+             !wlr_output_layout_get(server_.output_layout, l->surface->output)))
+            closing.push_back(l->surface);
+    for (wlr_layer_surface_v1* surface : closing) {
+        // Its output is no place to arrange it in any more.
+        surface->output = nullptr;
+        wlr_layer_surface_v1_destroy(surface);
+    }
 }
 
 LayerShell::Band LayerShell::band_of(const Layer& layer) {
@@ -112,6 +204,38 @@ void LayerShell::render(Output& output, Band band, const pixman_region32_t& dama
     int n = 0;
     const pixman_box32_t* rects =
         pixman_region32_rectangles(const_cast<pixman_region32_t*>(&damage), &n);
+    struct Ctx {
+        wlr_renderer* r;
+        wlr_output* out;
+        warp::Vec2 origin;
+        double scale;
+        const pixman_box32_t* rects;
+        int n;
+    };
+    const wlr_surface_iterator_func_t draw = [](wlr_surface* s, int sx, int sy, void* data) {
+        auto* c = static_cast<Ctx*>(data);
+        wlr_texture* tex = wlr_surface_get_texture(s);
+        if (!tex) return;
+        wlr_box box{static_cast<int>(c->origin.x() + sx * c->scale),
+                    static_cast<int>(c->origin.y() + sy * c->scale),
+                    static_cast<int>(s->current.width * c->scale),
+                    static_cast<int>(s->current.height * c->scale)};
+        float matrix[9];
+        wlr_matrix_project_box(matrix, &box, WL_OUTPUT_TRANSFORM_NORMAL, 0,
+                               c->out->transform_matrix);
+        for (int i = 0; i < c->n; ++i) {
+            wlr_box clip{c->rects[i].x1, c->rects[i].y1, c->rects[i].x2 - c->rects[i].x1,
+                         c->rects[i].y2 - c->rects[i].y1};
+            wlr_renderer_scissor(c->r, &clip);
+            wlr_render_texture_with_matrix(c->r, tex, matrix, 1.0f);
+        }
+        wlr_renderer_scissor(c->r, nullptr);
+    };
+    const auto context = [&](const Layer& l) {
+        return Ctx{
+            r,     output.wlr, to_output.apply({double(l.box.x), double(l.box.y)}), to_output.scale,
+            rects, n};
+    };
     // Background first, then bottom (or top, then overlay): the layer order of the protocol.
     for (int pass = 0; pass < 2; ++pass) {
         for (const auto& l : layers_) {
@@ -121,43 +245,16 @@ void LayerShell::render(Output& output, Band band, const pixman_region32_t& dama
             const bool first = kind == ZWLR_LAYER_SHELL_V1_LAYER_BACKGROUND ||
                                kind == ZWLR_LAYER_SHELL_V1_LAYER_TOP;
             if (first != (pass == 0)) continue;
-            struct Ctx {
-                wlr_renderer* r;
-                wlr_output* out;
-                warp::Vec2 origin;
-                double scale;
-                const pixman_box32_t* rects;
-                int n;
-            } ctx{r,
-                  output.wlr,
-                  to_output.apply({double(l->box.x), double(l->box.y)}),
-                  to_output.scale,
-                  rects,
-                  n};
-            wlr_layer_surface_v1_for_each_surface(
-                l->surface,
-                [](wlr_surface* s, int sx, int sy, void* data) {
-                    auto* c = static_cast<Ctx*>(data);
-                    wlr_texture* tex = wlr_surface_get_texture(s);
-                    if (!tex) return;
-                    wlr_box box{static_cast<int>(c->origin.x() + sx * c->scale),
-                                static_cast<int>(c->origin.y() + sy * c->scale),
-                                static_cast<int>(s->current.width * c->scale),
-                                static_cast<int>(s->current.height * c->scale)};
-                    float matrix[9];
-                    wlr_matrix_project_box(matrix, &box, WL_OUTPUT_TRANSFORM_NORMAL, 0,
-                                           c->out->transform_matrix);
-                    for (int i = 0; i < c->n; ++i) {
-                        wlr_box clip{c->rects[i].x1, c->rects[i].y1,
-                                     c->rects[i].x2 - c->rects[i].x1,
-                                     c->rects[i].y2 - c->rects[i].y1};
-                        wlr_renderer_scissor(c->r, &clip);
-                        wlr_render_texture_with_matrix(c->r, tex, matrix, 1.0f);
-                    }
-                    wlr_renderer_scissor(c->r, nullptr);
-                },
-                &ctx);
+            Ctx ctx = context(*l);
+            wlr_surface_for_each_surface(l->surface->surface, draw, &ctx);
         }
+    }
+    if (band != Band::above) return;
+    // Every panel's popups last: a menu is never under a bubble.
+    for (const auto& l : layers_) {
+        if (l->surface->output != output.wlr || !l->surface->mapped) continue;
+        Ctx ctx = context(*l);
+        wlr_layer_surface_v1_for_each_popup_surface(l->surface, draw, &ctx);
     }
 }
 
@@ -175,11 +272,20 @@ void LayerShell::frame_done(Output& output, const timespec& when) {
 
 wlr_surface* LayerShell::surface_at(const warp::Vec2& table, Band band, double& sx,
                                     double& sy) const {
+    // Popups are on top of everything, so they are found first.
+    if (band == Band::above)
+        for (auto it = layers_.rbegin(); it != layers_.rend(); ++it) {
+            const Layer& l = **it;
+            if (!l.surface->mapped) continue;
+            if (wlr_surface* s = wlr_layer_surface_v1_popup_surface_at(
+                    l.surface, table.x() - l.box.x, table.y() - l.box.y, &sx, &sy))
+                return s;
+        }
     for (auto it = layers_.rbegin(); it != layers_.rend(); ++it) {
         const Layer& l = **it;
         if (!l.surface->mapped || band_of(l) != band) continue;
-        if (wlr_surface* s = wlr_layer_surface_v1_surface_at(l.surface, table.x() - l.box.x,
-                                                             table.y() - l.box.y, &sx, &sy))
+        if (wlr_surface* s = wlr_surface_surface_at(l.surface->surface, table.x() - l.box.x,
+                                                    table.y() - l.box.y, &sx, &sy))
             return s;
     }
     return nullptr;

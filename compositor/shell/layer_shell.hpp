@@ -1,8 +1,10 @@
 // wlr-layer-shell: panels, docks and backgrounds anchored to an output edge. They are not
 // bubbles and are drawn unwarped, below the bubbles (background, bottom) or above them
-// (top, overlay).
+// (top, overlay). Their popups (a panel's menus) are drawn above everything, whatever the
+// layer of their panel, as sway does.
 #pragma once
 
+#include "compositor/shell/surface_tracker.hpp"
 #include "compositor/util/listener.hpp"
 #include "compositor/wlr.hpp"
 #include "warp/geometry.hpp"
@@ -31,6 +33,9 @@ public:
     warp::Rect usable_area(warp::Rect table) const;
     // A layer surface that wants the keyboard (exclusive interactivity), if any.
     wlr_surface* exclusive_keyboard() const;
+    // An output goes (unplugged) or leaves the table (disabled): the layer surfaces on it
+    // are closed, as the protocol says, and those on outputs off the table too.
+    void close_on(wlr_output* output);
 
 private:
     struct Layer {
@@ -39,14 +44,20 @@ private:
         // wlroots still counts a surface as mapped while it tells of its unmap: this says
         // it is going, so that it is not given the keyboard back.
         bool going = false;
-        Listener map, unmap, destroy, commit;
+        Listener map, unmap, destroy, commit, new_popup;
     };
+    // A popup of a layer surface (a panel's menu) or of another such popup: followed so
+    // that its commits damage the table where it shows.
+    struct Popup;
+    void add_popup(wlr_layer_surface_v1* root, wlr_xdg_popup* popup);
+    void damage_popup(const Popup& popup);
     void arrange(wlr_output* output);
     static Band band_of(const Layer& layer);
 
     Server& server_;
     wlr_layer_shell_v1* shell_;
     std::list<std::unique_ptr<Layer>> layers_;
+    std::list<std::unique_ptr<Popup>> popups_;
     Listener new_surface_;
 };
 

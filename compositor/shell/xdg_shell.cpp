@@ -54,6 +54,16 @@ XdgToplevel::XdgToplevel(Server& server, wlr_xdg_surface* xdg)
     request_maximize_.connect(&xdg->toplevel->events.request_maximize, requested);
     request_fullscreen_.connect(&xdg->toplevel->events.request_fullscreen, requested);
     request_minimize_.connect(&xdg->toplevel->events.request_minimize, [](void*) {});
+    // Client-side decorations: its title bar or border was pressed. The seat holds the
+    // bubble while that button is down (a request from any other moment is ignored).
+    request_move_.connect(&xdg->toplevel->events.request_move, [this](void* data) {
+        auto* ev = static_cast<wlr_xdg_toplevel_move_event*>(data);
+        if (mapped_) server_.seat->request_move(*this, ev->serial);
+    });
+    request_resize_.connect(&xdg->toplevel->events.request_resize, [this](void* data) {
+        auto* ev = static_cast<wlr_xdg_toplevel_resize_event*>(data);
+        if (mapped_) server_.seat->request_resize(*this, ev->serial, ev->edges);
+    });
     tracker_ = std::make_unique<SurfaceTracker>(xdg->surface, [this](wlr_surface* s) {
         if (mapped_) server_.content_committed(*this, s);
     });
@@ -117,6 +127,10 @@ void XdgToplevel::set_window_state(bool fullscreen, bool maximized) {
         wlr_foreign_toplevel_handle_v1_set_fullscreen(handle_, fullscreen);
         wlr_foreign_toplevel_handle_v1_set_maximized(handle_, maximized);
     }
+}
+
+void XdgToplevel::set_resizing(bool resizing) {
+    wlr_xdg_toplevel_set_resizing(xdg_, resizing);
 }
 
 void XdgToplevel::apply_requested_state() {

@@ -30,6 +30,7 @@ public:
     void close() override;
     void configure(int width, int height) override;
     void set_window_state(bool fullscreen, bool maximized) override;
+    void set_resizing(bool resizing) override;
 
 private:
     struct Popup;
@@ -47,6 +48,7 @@ private:
     std::list<std::unique_ptr<Popup>> popups_;
     Listener map_, unmap_, destroy_, new_popup_, set_title_, set_app_id_;
     Listener request_maximize_, request_fullscreen_, request_minimize_;
+    Listener request_move_, request_resize_;
     Listener handle_request_activate_, handle_request_close_;
 };
 

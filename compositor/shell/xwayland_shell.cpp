@@ -23,6 +23,15 @@ XwaylandWindow::XwaylandWindow(XwaylandShell& shell, wlr_xwayland_surface* xsurf
     request_activate_.connect(&xsurface->events.request_activate, [this](void*) {
         if (Bubble* b = shell_.server.bubble_of(*this)) shell_.server.seat->focus(b);
     });
+    // An X client's own title bar (_NET_WM_MOVERESIZE): held while its button is down.
+    request_move_.connect(&xsurface->events.request_move, [this](void*) {
+        if (mapped_ && !override_redirect()) shell_.server.seat->request_move(*this, std::nullopt);
+    });
+    request_resize_.connect(&xsurface->events.request_resize, [this](void* data) {
+        auto* ev = static_cast<wlr_xwayland_resize_event*>(data);
+        if (mapped_ && !override_redirect())
+            shell_.server.seat->request_resize(*this, std::nullopt, ev->edges);
+    });
 }
 
 XwaylandWindow::~XwaylandWindow() {

@@ -45,6 +45,7 @@ private:
     bool mapped_ = false;
     std::unique_ptr<SurfaceTracker> tracker_;
     Listener map_, unmap_, request_configure_, set_title_, request_activate_;
+    Listener request_move_, request_resize_;
 };
 
 class XwaylandShell {

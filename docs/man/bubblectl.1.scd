@@ -52,7 +52,9 @@ short text, or with *--json* the JSON document the compositor sent.
 	mean), with the painter in use; the layout engine's state (*layout*: *enabled*,
 	*running*, and the *steps* simulated so far); and the saved layout (*state_file*: its
 	*path*, the *saves* and *failures* so far, and the *error* while saving fails, say on a
-	full disk, when the layout is kept in memory and tried again every 2 seconds).
+	full disk, when the layout is kept in memory and tried again every 2 seconds); and the
+	seat (*seat*: the keyboard's *modifiers* held now, and *grab*, *move* or *resize*
+	while the pointer holds a bubble, else *null*).
 
 *repaint* [_frames_]
 	Repaints every output in full for the next _frames_ frames (default 1) and starts the
@@ -136,7 +138,8 @@ shape that would intersect itself or leave R) changes nothing.
 	keep it.
 
 *sensing status*
-	The sensing thread: its source, whether frames are coming (and why not), the frame
+	The sensing thread: its source, whether frames are coming (and why not), whether a
+	file source has played to its end (*ended*: it is not opened again), the frame
 	rate, the last scan's time, the newest mask's age, how many masks reached the layout
 	engine, and the latency from a frame's arrival to the engine having its obstacles.
 
@@ -173,6 +176,18 @@ shape that would intersect itself or leave R) changes nothing.
 
 *exit*
 	Ends the session: the compositor answers, then quits.
+
+*output create*
+	Adds a headless output of the configured *headless-size* to the right of the others
+	(sway's *create_output*) and prints its name: a table area for a projector not
+	plugged in yet, or a screen to share over VNC. On a session without a headless
+	backend one joins the others.
+
+*output unplug* _name_
+	Takes headless output _name_ away as if it were unplugged. As with a real output
+	unplugged (or one disabled): the panels on it are closed and the bubbles whose centre
+	was on it come to the nearest output that remains, whole where they fit. Only a
+	headless output can be unplugged.
 
 *interaction status*
 	Every pointer's interaction mode (see *bubbles*(1)), where it is, whether a gesture is

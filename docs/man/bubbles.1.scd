@@ -52,8 +52,11 @@ systemd user manager and the D-Bus activation environment where they exist.
 Clicks go to the application under the pointer, through the bubble's inverse warp; a click
 raises its bubble and gives it the keyboard. Super and the left button held on a bubble drag
 it: it follows the pointer, other bubbles give way, and when let go it glides on with the
-drag's speed (with the layout engine on; see *layout* in *bubbles*(5)). Resting the pointer
-at a bubble's outer edge scrolls its content into the focus (*edge-scroll*).
+drag's speed (with the layout engine on; see *layout* in *bubbles*(5)). Super and the right
+button resize its window by the corner nearest the pointer, the opposite corner staying
+where it is. An app that draws its own title bar and borders (client-side decorations)
+moves and resizes its bubble the same way when they are dragged. Resting the pointer at a
+bubble's outer edge scrolls its content into the focus (*edge-scroll*).
 
 Laser pointers seen by the camera (*sensing-camera* in *bubbles*(5)) are pointers too: the
 dot moves the pointer, the laser's trigger (its dot blinking, or turning green) is the left

@@ -10,15 +10,17 @@
 struct wanted {
     const struct wl_interface* interface;
     uint32_t version;
+    int skip; /* globals of the interface passed over before the one bound */
     void* bound;
 };
 
 static void on_global(void* data, struct wl_registry* registry, uint32_t name,
                       const char* interface, uint32_t version) {
     struct wanted* w = data;
-    if (!w->bound && strcmp(interface, w->interface->name) == 0)
-        w->bound = wl_registry_bind(registry, name, w->interface,
-                                    version < w->version ? version : w->version);
+    if (w->bound || strcmp(interface, w->interface->name) != 0) return;
+    if (w->skip-- > 0) return;
+    w->bound =
+        wl_registry_bind(registry, name, w->interface, version < w->version ? version : w->version);
 }
 
 static void on_global_remove(void* data, struct wl_registry* registry, uint32_t name) {
@@ -31,7 +33,12 @@ static const struct wl_registry_listener registry_listener = {on_global, on_glob
 
 void* bind_global(struct wl_display* display, const struct wl_interface* interface,
                   uint32_t version) {
-    struct wanted w = {interface, version, NULL};
+    return bind_nth_global(display, interface, version, 0);
+}
+
+void* bind_nth_global(struct wl_display* display, const struct wl_interface* interface,
+                      uint32_t version, int index) {
+    struct wanted w = {interface, version, index, NULL};
     struct wl_registry* registry = wl_display_get_registry(display);
     wl_registry_add_listener(registry, &registry_listener, &w);
     wl_display_roundtrip(display);
@@ -81,4 +88,13 @@ static void paint_band(uint32_t* pixels, int width, int height, void* data) {
 struct wl_buffer* banded_buffer(struct wl_shm* shm, int width, int height, int rows, uint32_t rgb) {
     struct band b = {rows, rgb};
     return painted_buffer(shm, width, height, paint_band, &b);
+}
+
+void ignore_pointer_axis(void* data, struct wl_pointer* pointer, uint32_t time, uint32_t axis,
+                         wl_fixed_t value) {
+    (void)data;
+    (void)pointer;
+    (void)time;
+    (void)axis;
+    (void)value;
 }

@@ -7,6 +7,10 @@
 /* The first global of the interface, bound at most at the version; NULL when there is none. */
 void* bind_global(struct wl_display* display, const struct wl_interface* interface,
                   uint32_t version);
+/* The same for the global of the interface at that index in the order they are announced
+ * (0 the first). */
+void* bind_nth_global(struct wl_display* display, const struct wl_interface* interface,
+                      uint32_t version, int index);
 
 /* A width×height XRGB buffer whose pixels paint() writes (row after row, width to a row);
  * exits on failure. */
@@ -18,3 +22,7 @@ struct wl_buffer* solid_buffer(struct wl_shm* shm, int width, int height, uint32
 /* The same with only the first `rows` rows coloured: the rest is never touched, so a huge
  * buffer costs the client next to no memory. */
 struct wl_buffer* banded_buffer(struct wl_shm* shm, int width, int height, int rows, uint32_t rgb);
+
+/* The pointer axis event, which the test clients have no use for. */
+void ignore_pointer_axis(void* data, struct wl_pointer* pointer, uint32_t time, uint32_t axis,
+                         wl_fixed_t value);

@@ -1,10 +1,14 @@
-/* coordinate-client APP_ID [WIDTHxHEIGHT] [MARKER]: a toplevel whose every pixel tells where
+/* coordinate-client APP_ID [WIDTHxHEIGHT] [MARKER] [CSD]: a toplevel whose every pixel tells where
  * in the window it is, so that a screenshot says which content point shows at each table
  * point: red is x scaled to 0..255 over the width, green y over the height, blue the marker
  * (0..255, default 90) that tells two such windows apart. It takes the size the compositor
  * configures (drawing the pattern anew), prints "drawn WxH" after each commit of a new
  * size, prints pointer motion in the words of weston-eventdemo --log-motion ("motion time:
- * T, x: X, y: Y"), so that the suite reads both alike, and stays until killed. */
+ * T, x: X, y: Y"), so that the suite reads both alike, and stays until killed. With CSD > 0
+ * it decorates itself as toolkits do: a left press in its top CSD rows asks the compositor
+ * to move it, one in the top-left or bottom-right CSD × CSD corner to resize it from there
+ * (it prints
+ * "move asked" or "resize asked"); it prints "leave" when the pointer leaves it. */
 #define _GNU_SOURCE
 #include "client_util.h"
 #include "xdg-shell-client-protocol.h"
@@ -18,6 +22,10 @@ static struct wl_shm* shm;
 static int width = 600, height = 400, pending_width, pending_height, drawn_width, drawn_height;
 static uint32_t marker = 90;
 static uint32_t pending_serial;
+static int csd;
+static double pointer_x, pointer_y;
+static struct wl_seat* seat;
+static struct xdg_toplevel* toplevel;
 static int configure_pending;
 
 static void on_ping(void* data, struct xdg_wm_base* base, uint32_t serial) {
@@ -75,8 +83,8 @@ static void on_pointer_enter(void* data, struct wl_pointer* pointer, uint32_t se
     (void)pointer;
     (void)serial;
     (void)surface;
-    (void)x;
-    (void)y;
+    pointer_x = wl_fixed_to_double(x);
+    pointer_y = wl_fixed_to_double(y);
 }
 
 static void on_pointer_leave(void* data, struct wl_pointer* pointer, uint32_t serial,
@@ -85,12 +93,16 @@ static void on_pointer_leave(void* data, struct wl_pointer* pointer, uint32_t se
     (void)pointer;
     (void)serial;
     (void)surface;
+    printf("leave\n");
+    fflush(stdout);
 }
 
 static void on_pointer_motion(void* data, struct wl_pointer* pointer, uint32_t time, wl_fixed_t x,
                               wl_fixed_t y) {
     (void)data;
     (void)pointer;
+    pointer_x = wl_fixed_to_double(x);
+    pointer_y = wl_fixed_to_double(y);
     printf("motion time: %u, x: %f, y: %f\n", time, wl_fixed_to_double(x), wl_fixed_to_double(y));
     fflush(stdout);
 }
@@ -99,19 +111,20 @@ static void on_pointer_button(void* data, struct wl_pointer* pointer, uint32_t s
                               uint32_t time, uint32_t button, uint32_t state) {
     (void)data;
     (void)pointer;
-    (void)serial;
     (void)time;
-    (void)button;
-    (void)state;
-}
-
-static void on_pointer_axis(void* data, struct wl_pointer* pointer, uint32_t time, uint32_t axis,
-                            wl_fixed_t value) {
-    (void)data;
-    (void)pointer;
-    (void)time;
-    (void)axis;
-    (void)value;
+    if (csd <= 0 || button != 0x110 /* BTN_LEFT */ || state != WL_POINTER_BUTTON_STATE_PRESSED)
+        return;
+    if (pointer_x < csd && pointer_y < csd) {
+        xdg_toplevel_resize(toplevel, seat, serial, XDG_TOPLEVEL_RESIZE_EDGE_TOP_LEFT);
+        printf("resize asked\n");
+    } else if (pointer_y < csd) {
+        xdg_toplevel_move(toplevel, seat, serial);
+        printf("move asked\n");
+    } else if (pointer_x >= drawn_width - csd && pointer_y >= drawn_height - csd) {
+        xdg_toplevel_resize(toplevel, seat, serial, XDG_TOPLEVEL_RESIZE_EDGE_BOTTOM_RIGHT);
+        printf("resize asked\n");
+    }
+    fflush(stdout);
 }
 
 /* The seat and pointer are bound at version 1: only these events come. */
@@ -120,7 +133,7 @@ static const struct wl_pointer_listener pointer_listener = {
     .leave = on_pointer_leave,
     .motion = on_pointer_motion,
     .button = on_pointer_button,
-    .axis = on_pointer_axis,
+    .axis = ignore_pointer_axis,
 };
 
 static void on_seat_capabilities(void* data, struct wl_seat* seat, uint32_t capabilities) {
@@ -147,13 +160,14 @@ int main(int argc, char** argv) {
     const char* app_id = argc > 1 ? argv[1] : "coordinates";
     if (argc > 2 && sscanf(argv[2], "%dx%d", &width, &height) != 2) return 2;
     if (argc > 3) marker = (uint32_t)atoi(argv[3]) & 0xff;
+    if (argc > 4) csd = atoi(argv[4]);
     if (width < 2 || height < 2 || width > 4096 || height > 4096) return 2;
     struct wl_display* display = wl_display_connect(NULL);
     if (!display) return 1;
     struct wl_compositor* compositor = bind_global(display, &wl_compositor_interface, 4);
     shm = bind_global(display, &wl_shm_interface, 1);
     struct xdg_wm_base* wm_base = bind_global(display, &xdg_wm_base_interface, 1);
-    struct wl_seat* seat = bind_global(display, &wl_seat_interface, 1);
+    seat = bind_global(display, &wl_seat_interface, 1);
     if (!compositor || !shm || !wm_base) return 1;
     xdg_wm_base_add_listener(wm_base, &wm_base_listener, NULL);
     struct wl_pointer* pointer = NULL;
@@ -161,7 +175,7 @@ int main(int argc, char** argv) {
     struct wl_surface* surface = wl_compositor_create_surface(compositor);
     struct xdg_surface* xdg = xdg_wm_base_get_xdg_surface(wm_base, surface);
     xdg_surface_add_listener(xdg, &surface_listener, NULL);
-    struct xdg_toplevel* toplevel = xdg_surface_get_toplevel(xdg);
+    toplevel = xdg_surface_get_toplevel(xdg);
     xdg_toplevel_add_listener(toplevel, &toplevel_listener, NULL);
     xdg_toplevel_set_app_id(toplevel, app_id);
     xdg_toplevel_set_title(toplevel, app_id);

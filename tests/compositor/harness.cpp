@@ -242,6 +242,35 @@ CommandResult Session::run(const std::string& command, double timeout_seconds) {
     return r;
 }
 
+json Session::stats() {
+    const CommandResult r = run(tool("BUBBLECTL", "bubblectl") + " --json stats", 10);
+    const json doc = r.status == 0 ? json::parse(r.out, nullptr, false) : json();
+    if (!doc.is_object()) {
+        ADD_FAILURE() << "bubblectl stats failed (" << r.status << "): " << r.err << r.out
+                      << (compositor_->alive() ? "" : "; the compositor is gone");
+        return json::object();
+    }
+    return doc;
+}
+
+bool Session::wait_seat(const std::function<bool(const json&)>& pred, double seconds) {
+    return wait_until(
+        [&] {
+            const json st = stats();
+            return st.contains("seat") && pred(st["seat"]);
+        },
+        seconds);
+}
+
+bool Session::wait_modifier(const std::string& modifier, double seconds) {
+    return wait_seat(
+        [&](const json& seat) {
+            const json& mods = seat["modifiers"];
+            return std::find(mods.begin(), mods.end(), modifier) != mods.end();
+        },
+        seconds);
+}
+
 json Session::list() {
     const CommandResult r = run(tool("BUBBLECTL", "bubblectl") + " list --json", 10);
     // A compositor that cannot answer fails the test here: its silence is no empty table.

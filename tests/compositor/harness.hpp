@@ -78,6 +78,12 @@ public:
     CommandResult run(const std::string& command, double timeout_seconds = 20);
 
     json list();
+    // bubblectl stats; a compositor that cannot answer fails the test.
+    json stats();
+    // Polls until pred holds for the seat's part of the stats ("modifiers", "grab").
+    bool wait_seat(const std::function<bool(const json&)>& pred, double seconds = 10);
+    // Until the seat's keyboard holds the modifier ("logo", "shift", "ctrl", "alt").
+    bool wait_modifier(const std::string& modifier, double seconds = 10);
     // Polls until pred holds for the bubble list, or the timeout passes.
     std::optional<json> wait_list(const std::function<bool(const json&)>& pred,
                                   double seconds = 15);

@@ -6,6 +6,7 @@
 #include <cairo.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -302,7 +303,7 @@ TEST(Layout, SuperAndTheLeftButtonDragABubbleThatOthersGiveWayTo) {
     // Super held (wtype keeps it down while it sleeps) while the pointer drags bubble a
     // 500 px to the right, into bubble b's place.
     Process& super = s.spawn("wtype -M logo -s 4000 -m logo");
-    sleep_for(0.5);
+    ASSERT_TRUE(s.wait_modifier("logo")) << s.stats().dump();
     std::ostringstream steps;
     steps << "move 500 540 press 272";
     for (int k = 1; k <= 25; ++k) steps << " move " << 500 + 20 * k << " 540";
@@ -556,8 +557,8 @@ TEST(Sensing, TheCompositorCalibratesTheCameraByShowingThePatterns) {
     EXPECT_LE(worst, 0.5);
     // It goes on scanning, now through the calibration.
     const uint64_t frames = st.value("frames", 0);
-    sleep_for(0.5);
-    EXPECT_GT(sensing_status(s).value("frames", 0), frames);
+    EXPECT_TRUE(wait_until([&] { return sensing_status(s).value("frames", 0u) > frames; }, 10))
+        << sensing_status(s).dump();
     std::filesystem::remove(file);
     std::filesystem::remove(file + ".map");
 }
@@ -582,8 +583,9 @@ TEST(Sensing, ACameraThatEndsIsReportedOnceAndTheCompositorKeepsDrawing) {
     ASSERT_TRUE(
         wait_until([&] { return s.compositor().err().find("has ended") != std::string::npos; }, 20))
         << "the end was never reported: " << s.compositor().err();
-    // As long again as the three frames took: it is not played again.
-    sleep_for(0.5);
+    // The sensing thread says it is done with the file: it will not be played again.
+    ASSERT_TRUE(wait_until([&] { return sensing_status(s).value("ended", false); }, 10))
+        << sensing_status(s).dump();
     const std::string err = s.compositor().err();
     const auto count = [&](const std::string& what) {
         size_t n = 0;

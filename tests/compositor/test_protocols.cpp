@@ -71,8 +71,7 @@ TEST(Protocols, ALayerShellPanelIsDrawnUnwarpedAboveTheBubbles) {
     for (const auto& b : *both) reaches_top = reaches_top || b["bounds"]["y"].get<double>() < 40;
     ASSERT_TRUE(reaches_top) << "no bubble reaches under the panel: " << both->dump();
     Process& panel = s.spawn(tool("LAYER_PANEL", "layer-panel") + " 3366aa");
-    for (int i = 0; i < 100 && panel.out().find("configured") == std::string::npos; ++i)
-        sleep_for(0.05);
+    wait_until([&] { return panel.out().find("configured") != std::string::npos; }, 10);
     ASSERT_NE(panel.out().find("configured 1920 48"), std::string::npos)
         << panel.out() << panel.err();
     const auto img = s.settled_screenshot("layer-panel", 4);
@@ -90,6 +89,40 @@ TEST(Protocols, ALayerShellPanelIsDrawnUnwarpedAboveTheBubbles) {
     const auto later = s.wait_bubble("after-the-panel");
     ASSERT_TRUE(later);
     EXPECT_GE((*later)["pose"]["y"].get<double>(), 48.0) << later->dump();
+}
+
+TEST(Protocols, APanelsPopupShowsAboveTheBubblesAndTakesThePointer) {
+    Session s("layout off\nedge-scroll off\n");
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    // A bubble right under where the panel's menu will open.
+    Process& app = s.spawn(tool("COORDINATE_CLIENT", "coordinate-client") + " under-the-menu");
+    const auto b = s.wait_bubble("under-the-menu");
+    ASSERT_TRUE(b) << app.err();
+    const std::string id = std::to_string((*b)["id"].get<uint32_t>());
+    ASSERT_EQ(s.run(tool("BUBBLECTL", "bubblectl") + " move " + id + " 400 260").status, 0);
+    Process& panel = s.spawn(tool("LAYER_PANEL", "layer-panel") + " 3366aa --popup");
+    ASSERT_TRUE(wait_until([&] { return panel.out().find("configured") != std::string::npos; }, 10))
+        << panel.err();
+    // A press on the panel at x = 300: its menu opens below the panel from there.
+    ASSERT_EQ(s.pointer("move 300 24 click 272").status, 0);
+    ASSERT_TRUE(wait_until([&] { return panel.out().find("popup at") != std::string::npos; }, 10))
+        << panel.out() << panel.err();
+    EXPECT_NE(panel.out().find("popup at 300 48"), std::string::npos) << panel.out();
+    const auto img = s.settled_screenshot("layer-popup", 4);
+    ASSERT_TRUE(img);
+    // The menu's whole box is its green, over the bubble; the bubble shows around it.
+    int wrong = 0;
+    for (int y = 50; y < 196; y += 4)
+        for (int x = 302; x < 498; x += 4)
+            if (img->at(x, y) != 0x33aa66u) ++wrong;
+    EXPECT_EQ(wrong, 0);
+    EXPECT_NE(img->at(400, 210), 0x33aa66u) << "the popup is taller than it asked to be";
+    EXPECT_NE(img->at(400, 210), 0x202830u) << "the bubble is not under the menu";
+    // The pointer over the menu reaches the menu, in its own coordinates, not the bubble.
+    ASSERT_EQ(s.pointer("move 401 120 move 400 120").status, 0);
+    EXPECT_TRUE(wait_until(
+        [&] { return panel.out().find("popup pointer 100.0 72.0") != std::string::npos; }, 5))
+        << panel.out();
 }
 
 // Just enough of RFB 3.8 (no authentication, raw encoding) to read one frame.

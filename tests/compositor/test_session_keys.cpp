@@ -2,6 +2,7 @@
 // through a virtual keyboard), the launcher on layer-shell taking the keyboard, plain view,
 // bubblectl's session commands, and a bad bind line reported while the rest applies.
 #include "harness.hpp"
+#include "interaction_helpers.hpp"
 #include "picture_checks.hpp"
 
 #include <gtest/gtest.h>
@@ -308,6 +309,139 @@ TEST(WindowStates, AFullscreenRequestShowsTheWindowUnwarpedOverTheWholeOutput) {
     EXPECT_EQ(after->at(2, 2), 0x202830u);
 }
 
+// Where a point of the bubble's window shows on the table.
+Point shown_at(Session& s, uint32_t id, double x, double y) {
+    const auto p = s.map_surface(id, x, y);
+    if (!p || !p->is_object() || !(*p)["x"].is_number()) {
+        ADD_FAILURE() << "window point " << x << "," << y << " does not show";
+        return {0, 0};
+    }
+    return {(*p)["x"].get<double>(), (*p)["y"].get<double>()};
+}
+
+// The pointer goes from `from` to `to` in 20 steps, the button held, and lets it go.
+std::string drag_steps(Point from, Point to) {
+    std::ostringstream steps;
+    for (int k = 1; k <= 20; ++k)
+        steps << " move " << std::lround(from.first + (to.first - from.first) * k / 20) << " "
+              << std::lround(from.second + (to.second - from.second) * k / 20);
+    steps << " release 272";
+    return steps.str();
+}
+
+// The left button pressed at a table point where the window decorates itself: the client
+// says it asked (its `times`-th "move asked" or "resize asked"), and the seat holds the
+// bubble for that.
+::testing::AssertionResult press_for(Session& s, Process& app, Point at_point,
+                                     const std::string& kind, int times) {
+    if (s.pointer("move " + at(at_point) + " press 272").status != 0)
+        return ::testing::AssertionFailure() << "pointer-script failed";
+    const std::string said = kind + " asked";
+    const auto count = [&] {
+        const std::string out = app.out();
+        int n = 0;
+        for (size_t p = out.find(said); p != std::string::npos; p = out.find(said, p + 1)) ++n;
+        return n;
+    };
+    if (!wait_until([&] { return count() >= times; }, 10))
+        return ::testing::AssertionFailure() << "the client did not ask: " << app.out();
+    if (!s.wait_seat([&](const json& seat) { return seat["grab"] == kind; }))
+        return ::testing::AssertionFailure() << "no " << kind << " grab: " << s.stats().dump();
+    return ::testing::AssertionSuccess();
+}
+
+TEST(WindowStates, AClientsTitleBarMovesItsBubbleAndItsCornerResizesIt) {
+    Session s("layout off\nedge-scroll off\n");
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    // The window decorates itself: its top 40 rows are a title bar, its bottom-right 40 × 40
+    // a resize handle. Shown plain, as a window of its own size.
+    Process& app = s.spawn(coordinate_app("csd", "600x400") + " 40");
+    const auto b = s.wait_bubble("csd");
+    ASSERT_TRUE(b) << app.err();
+    const uint32_t id = (*b)["id"];
+    const std::string bubblectl = tool("BUBBLECTL", "bubblectl");
+    ASSERT_EQ(s.run(bubblectl + " plain " + std::to_string(id)).status, 0);
+    ASSERT_TRUE(s.wait_list([](const json& l) { return l.size() == 1 && l[0]["plain"] == true; }));
+
+    // A press on the title bar: the client asks to be moved, and the window follows the
+    // pointer until the button is let go; meanwhile the client gets no motion.
+    const Point grip = shown_at(s, id, 300, 20);
+    const Point press{std::round(grip.first), std::round(grip.second)};
+    ASSERT_TRUE(press_for(s, app, press, "move", 1));
+    const Point moved_to{press.first + 200, press.second + 100};
+    ASSERT_EQ(s.pointer(drag_steps(press, moved_to)).status, 0);
+    ASSERT_TRUE(s.wait_seat([](const json& seat) { return seat["grab"].is_null(); }));
+    const Point grip_after = shown_at(s, id, 300, 20);
+    EXPECT_NEAR(grip_after.first, grip.first + 200, 1);
+    EXPECT_NEAR(grip_after.second, grip.second + 100, 1);
+    EXPECT_NE(app.out().find("leave"), std::string::npos) << app.out();
+    // Given the pointer back, the client finds it where it pressed its title bar: the
+    // window came along under it (one pixel on, so that a motion event tells).
+    ASSERT_EQ(s.pointer("move " + at({moved_to.first + 1, moved_to.second})).status, 0);
+    const auto back = eventdemo_motion(app, 301, 20, 1.5, 5);
+    ASSERT_TRUE(back) << app.out();
+    EXPECT_NEAR(back->first, 301, 1.5) << app.out();
+    EXPECT_NEAR(back->second, 20, 1.5) << app.out();
+    EXPECT_TRUE(shows_content_as_mapped(s, "csd-moved", id));
+
+    // A press on the corner: the client asks to be resized from there; the window takes
+    // the size the pointer makes, and its top-left corner stays where it is.
+    const Point origin = shown_at(s, id, 0, 0);
+    const Point corner = shown_at(s, id, 590, 390);
+    const Point handle{std::round(corner.first), std::round(corner.second)};
+    ASSERT_TRUE(press_for(s, app, handle, "resize", 1));
+    ASSERT_EQ(s.pointer(drag_steps(handle, {handle.first + 100, handle.second + 60})).status, 0);
+    ASSERT_TRUE(s.wait_seat([](const json& seat) { return seat["grab"].is_null(); }));
+    const auto resized = s.wait_list([](const json& l) {
+        return l.size() == 1 && l[0]["content"]["width"] == 700 && l[0]["content"]["height"] == 460;
+    });
+    ASSERT_TRUE(resized) << s.list().dump() << app.out();
+    EXPECT_NE(app.out().find("drawn 700x460"), std::string::npos) << app.out();
+    EXPECT_TRUE((*resized)[0]["plain"]);
+    const Point origin_after = shown_at(s, id, 0, 0);
+    EXPECT_NEAR(origin_after.first, origin.first, 1);
+    EXPECT_NEAR(origin_after.second, origin.second, 1);
+    const Point far = shown_at(s, id, 699, 459);
+    EXPECT_NEAR(far.first, origin.first + 699, 1);
+    EXPECT_NEAR(far.second, origin.second + 459, 1);
+    EXPECT_TRUE(shows_content_as_mapped(s, "csd-resized", id));
+
+    // From the other corner, the bottom-right one stays.
+    const Point top_left = shown_at(s, id, 10, 10);
+    const Point grip_tl{std::round(top_left.first), std::round(top_left.second)};
+    ASSERT_TRUE(press_for(s, app, grip_tl, "resize", 2));
+    ASSERT_EQ(s.pointer(drag_steps(grip_tl, {grip_tl.first - 50, grip_tl.second - 40})).status, 0);
+    ASSERT_TRUE(s.wait_seat([](const json& seat) { return seat["grab"].is_null(); }));
+    ASSERT_TRUE(s.wait_list([](const json& l) {
+        return l.size() == 1 && l[0]["content"]["width"] == 750 && l[0]["content"]["height"] == 500;
+    })) << s.list().dump();
+    const Point far_after = shown_at(s, id, 749, 499);
+    EXPECT_NEAR(far_after.first, far.first, 1);
+    EXPECT_NEAR(far_after.second, far.second, 1);
+    const Point origin_moved = shown_at(s, id, 0, 0);
+    EXPECT_NEAR(origin_moved.first, origin.first - 50, 1);
+    EXPECT_NEAR(origin_moved.second, origin.second - 40, 1);
+    EXPECT_TRUE(shows_content_as_mapped(s, "csd-resized-top-left", id));
+
+    // Super and the right button resize any bubble by its nearest corner, as in sway.
+    Process& super = s.spawn("wtype -M logo -s 4000 -m logo");
+    ASSERT_TRUE(s.wait_modifier("logo")) << s.stats().dump();
+    const Point inner = shown_at(s, id, 600, 400);
+    const Point grip_br{std::round(inner.first), std::round(inner.second)};
+    ASSERT_EQ(s.pointer("move " + at(grip_br) + " press 273").status, 0);
+    ASSERT_TRUE(s.wait_seat([](const json& seat) { return seat["grab"] == "resize"; }));
+    std::string steps = drag_steps(grip_br, {grip_br.first + 40, grip_br.second + 30});
+    steps.replace(steps.rfind("272"), 3, "273");
+    ASSERT_EQ(s.pointer(steps).status, 0);
+    ASSERT_TRUE(s.wait_list([](const json& l) {
+        return l.size() == 1 && l[0]["content"]["width"] == 790 && l[0]["content"]["height"] == 530;
+    })) << s.list().dump();
+    const Point origin_kept = shown_at(s, id, 0, 0);
+    EXPECT_NEAR(origin_kept.first, origin_moved.first, 1);
+    EXPECT_NEAR(origin_kept.second, origin_moved.second, 1);
+    super.wait(6);
+}
+
 TEST(Outputs, AnAppRendersAtTheScaleOfTheOutputItsBubbleIsOn) {
     Session s("edge-scroll off\n");
     ASSERT_TRUE(s.started()) << s.compositor().err();
@@ -325,6 +459,39 @@ TEST(Outputs, AnAppRendersAtTheScaleOfTheOutputItsBubbleIsOn) {
     ASSERT_EQ(randr.status, 0) << randr.err;
     // foot learns it is on an output of scale 2 (wl_surface.enter) and draws at scale 2.
     EXPECT_TRUE(scale_is(2)) << s.list().dump();
+}
+
+// The height in pixels of what the pointer draws over the empty table below and right of
+// its hot spot at (x, y).
+int pointer_height(const Image& img, int x, int y) {
+    int top = -1, bottom = -1;
+    for (int py = y - 4; py < y + 120 && py < img.height; ++py)
+        for (int px = x - 4; px < x + 120 && px < img.width; ++px)
+            if (img.at(px, py) != 0x202830u) {
+                if (top < 0) top = py;
+                bottom = py;
+            }
+    return top < 0 ? 0 : bottom - top + 1;
+}
+
+TEST(Outputs, ThePointerShowsAtEveryScaleAndIsDrawnForIt) {
+    Session s("edge-scroll off\n");
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    ASSERT_EQ(s.pointer("move 961 540 move 960 540").status, 0);
+    const auto at_one = s.settled_screenshot("pointer-scale-1");
+    ASSERT_TRUE(at_one);
+    const int one = pointer_height(*at_one, 960, 540);
+    EXPECT_GE(one, 12) << "no pointer at scale 1";
+    const CommandResult randr = s.run("wlr-randr --output HEADLESS-1 --scale 2");
+    ASSERT_EQ(randr.status, 0) << randr.err;
+    // The same place of the output (the virtual pointer's coordinates are the layout's
+    // share), now half as many table pixels across: the image is the theme's at scale 2.
+    ASSERT_EQ(s.pointer("move 961 540 move 960 540").status, 0);
+    const auto at_two = s.settled_screenshot("pointer-scale-2");
+    ASSERT_TRUE(at_two);
+    const int two = pointer_height(*at_two, 960, 540);
+    EXPECT_GE(two, one * 3 / 2) << "the pointer at scale 2 is " << two << " px, at 1 " << one;
+    EXPECT_LE(two, one * 5 / 2) << "the pointer at scale 2 is " << two << " px, at 1 " << one;
 }
 
 // A projector hung upside down or on its side: the output's buffer is turned, and what it

@@ -77,20 +77,19 @@ TEST(SensingThread, AFileThatEndsIsReportedOnceAndNotPlayedAgain) {
     std::vector<double> times;
     {
         SensingThread thread(config, reports.sink());
-        // Until the end is reported, and as long again after it: nothing more comes.
+        // Until the thread is done with the file (it never opens it again), then what it
+        // published before that.
         const auto limit = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-        std::optional<std::chrono::steady_clock::time_point> ended;
-        while (std::chrono::steady_clock::now() < limit &&
-               (!ended ||
-                std::chrono::steady_clock::now() < *ended + std::chrono::milliseconds(500))) {
-            if (readable(thread.notify_fd(), 50))
-                if (auto m = thread.take_mask()) {
-                    ++masks;
-                    times.push_back(m->frame_time);
-                }
-            if (!ended && !reports.copy().empty()) ended = std::chrono::steady_clock::now();
-        }
-        ASSERT_TRUE(ended) << "the end of the sequence was never reported";
+        const auto take = [&] {
+            if (auto m = thread.take_mask()) {
+                ++masks;
+                times.push_back(m->frame_time);
+            }
+        };
+        while (std::chrono::steady_clock::now() < limit && !thread.status().ended)
+            if (readable(thread.notify_fd(), 50)) take();
+        ASSERT_TRUE(thread.status().ended) << "the end of the sequence was never reached";
+        take();
         EXPECT_NE(thread.status().problem.find("has ended"), std::string::npos);
     }
     const auto lines = reports.copy();
@@ -114,9 +113,13 @@ TEST(SensingThread, AMissingCameraIsReportedOnceAndNothingBlocks) {
         const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
         while (thread.status().problem.empty() && std::chrono::steady_clock::now() < until)
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
-        // Ten more retries (0.05 s apart), none of which may report again.
-        std::this_thread::sleep_for(std::chrono::milliseconds(500));
+        // Ten more tries to open it, none of which may report again.
+        const uint64_t first = thread.status().failed_opens;
+        while (thread.status().failed_opens < first + 10 &&
+               std::chrono::steady_clock::now() < until)
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
         const SensingStatus s = thread.status();
+        EXPECT_GE(s.failed_opens, first + 10) << "the camera was not tried again";
         EXPECT_FALSE(s.running);
         EXPECT_NE(s.problem.find("video-that-is-not-there"), std::string::npos) << s.problem;
         EXPECT_FALSE(thread.take_mask());
