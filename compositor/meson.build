@@ -77,6 +77,7 @@ compositor_sources = files(
   'input/laser_device.cpp',
   'input/laser_pointers.cpp',
   'input/laser_seat.cpp',
+  'input/pointer_gestures.cpp',
   'input/pointer_grab.cpp',
   'input/seat.cpp',
   'input/touch_script.cpp',

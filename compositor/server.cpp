@@ -103,6 +103,14 @@ bool Server::start(std::string& error) {
     output_layout = wlr_output_layout_create();
     wlr_xdg_output_manager_v1_create(display, output_layout);
     wlr_screencopy_manager_v1_create(display);
+    // Screen recorders that take the output's buffers (privileged); with pixman there are no
+    // dmabufs to give, and each frame is refused as the protocol allows.
+    wlr_export_dmabuf_manager_v1_create(display);
+    // A dialog of one app placed over another's window (a portal's file chooser): the
+    // handles are honoured; bubbles have no parent-child stacking beyond them.
+    wlr_xdg_foreign_registry* foreign = wlr_xdg_foreign_registry_create(display);
+    wlr_xdg_foreign_v1_create(display, foreign);
+    wlr_xdg_foreign_v2_create(display, foreign);
     wlr_viewporter_create(display);
     wlr_gamma_control_manager_v1_create(display);
     presentation = wlr_presentation_create(display, backend);
@@ -761,6 +769,7 @@ void Server::send_outputs(const Content& content) {
             else
                 wlr_surface_send_leave(s, out->wlr);
         });
+        content.set_on_output(out->wlr, on);
     }
 }
 

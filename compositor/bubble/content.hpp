@@ -40,6 +40,8 @@ public:
     virtual void set_window_state(bool /*fullscreen*/, bool /*maximized*/) {}
     // Tells the client the user is resizing it now (it may draw only what it must).
     virtual void set_resizing(bool /*resizing*/) {}
+    // Whether one of its bubbles shows on the output (taskbars list windows per output).
+    virtual void set_on_output(wlr_output* /*output*/, bool /*on*/) const {}
     // Content drawn from its own pixels rather than from client surfaces (a light), made in
     // prepare(), which runs before each frame is rendered; null for clients' windows.
     virtual wlr_texture* own_texture() const { return nullptr; }

@@ -105,6 +105,7 @@ Seat::Seat(Server& server)
     shortcuts_inhibitors_ = std::make_unique<ShortcutsInhibitors>(server.display, wlr, [this] {
         return keyboard_target_ ? keyboard_target_ : wlr->keyboard_state.focused_surface;
     });
+    gestures_ = std::make_unique<PointerGestures>(server.display, wlr, cursor);
     auto* vkbd = wlr_virtual_keyboard_manager_v1_create(server.display);
     new_virtual_keyboard_.connect(&vkbd->events.new_virtual_keyboard, [this](void* data) {
         add_keyboard(&static_cast<wlr_virtual_keyboard_v1*>(data)->input_device, true);
@@ -269,6 +270,7 @@ Seat::Seat(Server& server)
 }
 
 Seat::~Seat() {
+    gestures_.reset(); // its listeners are on the cursor
     keyboards_.clear();
     device_destroy_.clear();
     wlr_xcursor_manager_destroy(xcursor_);

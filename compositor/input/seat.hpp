@@ -5,6 +5,7 @@
 
 #include "compositor/bubble/bubble.hpp"
 #include "compositor/input/edge_scroll.hpp"
+#include "compositor/input/pointer_gestures.hpp"
 #include "compositor/input/pointer_grab.hpp"
 #include "compositor/util/listener.hpp"
 #include "compositor/wlr.hpp"
@@ -103,6 +104,7 @@ private:
     wlr_input_inhibit_manager* inhibit_ = nullptr;
     Listener inhibit_activate_, inhibit_deactivate_;
     std::unique_ptr<ShortcutsInhibitors> shortcuts_inhibitors_;
+    std::unique_ptr<PointerGestures> gestures_;
     Bubble* pointer_bubble_ = nullptr;
     std::optional<PointerGrab> grab_;
     // A resize let go before the client drew the size asked last: its commits still place

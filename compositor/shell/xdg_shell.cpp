@@ -133,6 +133,15 @@ void XdgToplevel::set_resizing(bool resizing) {
     wlr_xdg_toplevel_set_resizing(xdg_, resizing);
 }
 
+void XdgToplevel::set_on_output(wlr_output* output, bool on) const {
+    // wlroots sends each only when it changes.
+    if (!handle_) return;
+    if (on)
+        wlr_foreign_toplevel_handle_v1_output_enter(handle_, output);
+    else
+        wlr_foreign_toplevel_handle_v1_output_leave(handle_, output);
+}
+
 void XdgToplevel::apply_requested_state() {
     Bubble* b = server_.bubble_of(*this);
     if (!b) return;

@@ -31,6 +31,7 @@ public:
     void configure(int width, int height) override;
     void set_window_state(bool fullscreen, bool maximized) override;
     void set_resizing(bool resizing) override;
+    void set_on_output(wlr_output* output, bool on) const override;
 
 private:
     struct Popup;

@@ -43,6 +43,15 @@ TEST(Protocols, WaylandInfoListsTheGlobals) {
                                "zwlr_foreign_toplevel_manager_v1",
                                "zwp_pointer_constraints_v1",
                                "zwp_relative_pointer_manager_v1",
+                               "zwp_pointer_gestures_v1",
+                               "zwp_keyboard_shortcuts_inhibit_manager_v1",
+                               "zwlr_input_inhibit_manager_v1",
+                               "org_kde_kwin_idle",
+                               "zwlr_export_dmabuf_manager_v1",
+                               "zxdg_exporter_v1",
+                               "zxdg_importer_v1",
+                               "zxdg_exporter_v2",
+                               "zxdg_importer_v2",
                                "zbubbles_control_v1"})
         EXPECT_NE(r.out.find(std::string("'") + global + "'"), std::string::npos)
             << global << " is missing";
