@@ -394,6 +394,7 @@ void Server::reload_config() {
     // Autostart commands ran once at start; a reload does not start them again.
     config = std::move(fresh);
     seat->apply_keyboard_config();
+    seat->apply_input_config();
     privileged->allow_only(config.privileged_clients);
     for (const auto& out : outputs) {
         // The outputs as the `output` lines now say (one the file no longer names stays).

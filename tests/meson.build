@@ -23,6 +23,7 @@ test('warp-cli', warp_cli_test_exe, suite : 'warp', timeout : 300,
 compositor_unit_exe = executable('compositor-unit-tests',
   'render/test_mesh_raster.cpp', 'config/test_config.cpp', 'config/test_bindings.cpp',
   'config/test_outputs.cpp',
+  'config/test_input_settings.cpp',
   dependencies : [render_core_dep, config_dep, warp_dep, gtest_dep])
 test('compositor-units', compositor_unit_exe, suite : 'compositor')
 

@@ -385,6 +385,19 @@ const std::map<std::string, Directive>& directives() {
         {"restore-match", either([](Config& c) -> bool& { return c.restore_by_title; },
                                  "app-id-and-title", "app-id")},
         {"output", parse_output},
+        {"input",
+         [](Config& c, const Words& w, const std::string&) {
+             auto parsed = parse_input_settings(Words(w.begin() + 1, w.end()));
+             if (auto* error = std::get_if<std::string>(&parsed)) return *error;
+             const InputSettings& s = std::get<InputSettings>(parsed);
+             auto it = std::find_if(c.inputs.begin(), c.inputs.end(),
+                                    [&](const InputSettings& x) { return x.devices == s.devices; });
+             if (it == c.inputs.end())
+                 c.inputs.push_back(s);
+             else
+                 it->add(s);
+             return std::string();
+         }},
         {"bind",
          [](Config& c, const Words& w, const std::string& rest) {
              auto parsed = parse_binding(Words(w.begin() + 1, w.end()), rest);

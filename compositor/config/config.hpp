@@ -5,6 +5,7 @@
 #pragma once
 
 #include "compositor/config/binding.hpp"
+#include "compositor/config/input_settings.hpp"
 
 #include <optional>
 #include <string>
@@ -94,6 +95,8 @@ struct Config {
     // Outputs by name; settings of later lines for the same output add to earlier ones.
     std::vector<OutputSettings> outputs;
     const OutputSettings* output_named(const std::string& name) const;
+    // libinput settings by the devices they are for, in the order first named.
+    std::vector<InputSettings> inputs;
     // Key bindings; a later `bind` of the same keys replaces an earlier one.
     std::vector<Binding> bindings;
 

@@ -1,6 +1,7 @@
 #include "seat.hpp"
 
 #include "compositor/input/key_bindings.hpp"
+#include "compositor/input/libinput_settings.hpp"
 #include "compositor/input/shortcuts_inhibitors.hpp"
 #include "compositor/interact/interaction.hpp"
 #include "compositor/server.hpp"
@@ -292,10 +293,13 @@ void Seat::add_input(wlr_input_device* device) {
         return;
     }
     wlr_cursor_attach_input_device(cursor, device);
+    apply_input_settings(device, server_.config.inputs);
+    pointing_devices_.push_back(device);
     auto l = std::make_unique<Listener>();
     Listener* raw = l.get();
     device_destroy_.push_back(std::move(l));
-    raw->connect(&device->events.destroy, [this, raw, type = device->type](void*) {
+    raw->connect(&device->events.destroy, [this, raw, device, type = device->type](void*) {
+        std::erase(pointing_devices_, device);
         if (type == WLR_INPUT_DEVICE_POINTER) --pointers_;
         update_capabilities();
         device_destroy_.remove_if([raw](const auto& x) { return x.get() == raw; });
@@ -339,6 +343,11 @@ void Seat::add_keyboard(wlr_input_device* device, bool virtual_device) {
     // virtual keyboard sets its keymap before its first key, and the key makes it current.
     if (device->keyboard->keymap) wlr_seat_set_keyboard(wlr, device);
     update_capabilities();
+}
+
+void Seat::apply_input_config() {
+    for (wlr_input_device* device : pointing_devices_)
+        apply_input_settings(device, server_.config.inputs);
 }
 
 void Seat::apply_keyboard_config() {

@@ -14,6 +14,7 @@
 #include <list>
 #include <map>
 #include <memory>
+#include <vector>
 #include <optional>
 #include <set>
 
@@ -45,6 +46,8 @@ public:
     // A bubble is about to be destroyed: forget it.
     void bubble_going(Bubble& bubble);
     void apply_keyboard_config();
+    // The configuration's `input` lines to every pointer and touch device (on reload).
+    void apply_input_config();
 
     // What takes input at a table point; nothing but the inhibiting client's surfaces while
     // one inhibits input.
@@ -122,6 +125,7 @@ private:
     std::set<int32_t> touch_taken_; // fingers the interaction took when they went down
     std::list<std::unique_ptr<Keyboard>> keyboards_;
     int pointers_ = 0;
+    std::vector<wlr_input_device*> pointing_devices_; // pointers and touch screens
     bool has_touch_ = false;
     Listener new_input_, new_virtual_pointer_, new_virtual_keyboard_, new_constraint_;
     Listener motion_, motion_absolute_, button_, axis_, frame_;

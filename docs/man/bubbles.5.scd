@@ -216,6 +216,35 @@ sensing calibrate* makes one).
 	is offered them. A sandboxed client (a Flatpak app: _/.flatpak-info_ in its root) is
 	never offered them, listed or not.
 
+# POINTING DEVICES
+
+*input* _devices_ _setting_ _value_
+	A libinput setting for touchpads, mice and touch screens, applied when a device
+	appears and on reload; one setting a line, and lines for the same _devices_ add up.
+	_devices_ is *\** (every one), *type:touchpad*, *type:pointer* (a mouse, a
+	trackball), *type:touch* (a touch screen), or one device by the name libinput gives
+	it. A device takes the *\** lines, then its kind's, then its own: the most
+	particular wins. What no line sets is left as libinput has it. Devices that are not
+	libinput's (virtual pointers, lasers) have no such settings. The installed
+	configuration turns tapping on for touchpads.
+
+	*tap* *enabled*|*disabled*
+		A tap is a click (two fingers: right, three: middle).
+	*natural_scroll* *enabled*|*disabled*
+		The content follows the fingers.
+	*dwt* *enabled*|*disabled*
+		The touchpad is off while you type.
+	*left_handed* *enabled*|*disabled*
+		The left and right buttons swap.
+	*middle_emulation* *enabled*|*disabled*
+		Both buttons at once are the middle one.
+	*accel_profile* *flat*|*adaptive*
+		Pointer acceleration: none, or by the speed of the motion.
+	*pointer_accel* _speed_
+		From -1 (slowest) to 1 (fastest).
+	*scroll_method* *none*|*two_finger*|*edge*|*on_button_down*
+		How a touchpad or mouse scrolls.
+
 # OUTPUTS
 
 *output* _name_ _setting_...
