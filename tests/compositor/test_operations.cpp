@@ -117,13 +117,14 @@ TEST(Operations, AShapeFileReplacesSAndBadShapesChangeNothing) {
 }
 
 TEST(Operations, PotentialVariationAndModeChangeTheWarp) {
-    Fixture f;
+    Fixture f("ops", true);
     ASSERT_NE(f.id, 0u) << f.s.compositor().err();
     const double area_before =
         f.before["bounds"]["width"].get<double>() * f.before["bounds"]["height"].get<double>();
     ASSERT_EQ(ctl(f.s, "vdelta " + f.sid() + " 5").status, 0);
     const json wide = bubble(f.s, f.id);
     EXPECT_DOUBLE_EQ(wide["vdelta"].get<double>(), 5.0);
+    EXPECT_TRUE(shows_content_as_mapped(f.s, "op-vdelta", f.id));
     EXPECT_GT(wide["bounds"]["width"].get<double>() * wide["bounds"]["height"].get<double>(),
               area_before * 1.05)
         << "a larger V_delta gives back more of the rectangle";
@@ -137,6 +138,7 @@ TEST(Operations, PotentialVariationAndModeChangeTheWarp) {
     EXPECT_EQ(distance["mode"], "distance");
     EXPECT_DOUBLE_EQ(distance["ddelta"].get<double>(), 120.0);
     EXPECT_NE(distance["outline"], wide["outline"]);
+    EXPECT_TRUE(shows_content_as_mapped(f.s, "op-distance-mode", f.id));
     EXPECT_EQ(ctl(f.s, "mode " + f.sid() + " sideways").status, 1);
     EXPECT_EQ(ctl(f.s, "ddelta " + f.sid() + " 0").status, 1);
     EXPECT_EQ(bubble(f.s, f.id)["mode"], "distance");
@@ -182,7 +184,7 @@ TEST(Operations, MoveRotateAndScaleThePoseAndInputFollows) {
 }
 
 TEST(Operations, FocusChangeSlidesTheContentUnderS) {
-    Fixture f;
+    Fixture f("ops", true);
     ASSERT_NE(f.id, 0u) << f.s.compositor().err();
     const Point c = centroid_table(f.before);
     const auto before = f.s.map(f.id, c.first, c.second);
@@ -192,6 +194,8 @@ TEST(Operations, FocusChangeSlidesTheContentUnderS) {
     const double moved = std::hypot((*after)["x"].get<double>() - (*before)["x"].get<double>(),
                                     (*after)["y"].get<double>() - (*before)["y"].get<double>());
     EXPECT_NEAR(moved, 50, 1.0) << "the content under the same table point moved by the offset";
+    // And what shows there is that content: the painter slid it too.
+    EXPECT_TRUE(shows_content_as_mapped(f.s, "op-focus-change", f.id));
 }
 
 TEST(Operations, RectangleAlignmentMovesTheContentUnderAFixedS) {
