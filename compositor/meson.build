@@ -93,6 +93,7 @@ compositor_sources = files(
   'render/overlay.cpp',
   'render/painter.cpp',
   'render/pixman_painter.cpp',
+  'render/surface_blit.cpp',
   'sensing/calibration_run.cpp',
   'sensing/sensing_feed.cpp',
   'security/privileged_globals.cpp',

@@ -835,6 +835,8 @@ void Server::frame_done(Output& output, const timespec& when) {
         b->content().for_each_surface(
             [&](wlr_surface* s, double, double) { wlr_surface_send_frame_done(s, &when); });
     layer_shell->frame_done(output, when);
+    if (wlr_drag_icon* icon = seat->drag_icon(); icon && icon->mapped)
+        wlr_surface_send_frame_done(icon->surface, &when);
 }
 
 } // namespace bubbles

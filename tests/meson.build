@@ -68,6 +68,8 @@ bad_client = executable('bad-client', 'clients/bad_client.c', 'clients/client_ut
   dependencies : [wayland_client_dep])
 shortcuts_client = executable('shortcuts-client', 'clients/shortcuts_client.c', 'clients/client_util.c', 'clients/simple_window.c', shortcuts_inhibit_client_sources,
   dependencies : [wayland_client_dep, xkbcommon_client_dep])
+drag_client = executable('drag-client', 'clients/drag_client.c', 'clients/client_util.c', 'clients/simple_window.c', xdg_shell_client_sources,
+  dependencies : [wayland_client_dep])
 coordinate_client = executable('coordinate-client', 'clients/coordinate_client.c', 'clients/client_util.c', xdg_shell_client_sources,
   dependencies : [wayland_client_dep])
 
@@ -93,6 +95,7 @@ test('compositor', compositor_test_exe, suite : 'compositor', timeout : 600, is_
     'BAD_CLIENT=' + bad_client.full_path(),
     'COORDINATE_CLIENT=' + coordinate_client.full_path(),
     'SHORTCUTS_CLIENT=' + shortcuts_client.full_path(),
+    'DRAG_CLIENT=' + drag_client.full_path(),
     'BUBBLE_VNC=' + bubble_vnc.full_path(),
     'BUBBLE_CLOCK=' + bubble_clock.full_path(),
     'BUBBLE_AGENDA=' + bubble_agenda.full_path(),
@@ -100,5 +103,5 @@ test('compositor', compositor_test_exe, suite : 'compositor', timeout : 600, is_
     'BUBBLES_ARTEFACTS=' + meson.current_build_dir() / 'artefacts',
   ],
   depends : [bubbles_exe, bubblectl, gtk_buttons, pointer_script, layer_panel, bad_client,
-             coordinate_client, shortcuts_client,
+             coordinate_client, shortcuts_client, drag_client,
              bubble_vnc, bubble_clock, bubble_agenda])

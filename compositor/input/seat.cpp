@@ -265,6 +265,21 @@ Seat::Seat(Server& server)
         else
             wlr_data_source_destroy(ev->drag->source);
     });
+    // The drag's icon follows the pointer until the drag ends (the icon goes with it).
+    start_drag_.connect(&wlr->events.start_drag, [this](void* data) {
+        wlr_drag_icon* icon = static_cast<wlr_drag*>(data)->icon;
+        if (!icon) return;
+        drag_icon_ = icon;
+        drag_icon_commit_.connect(&icon->surface->events.commit,
+                                  [this](void*) { damage_drag_icon(); });
+        drag_icon_destroy_.connect(&icon->events.destroy, [this](void*) {
+            server_.damage_table(drag_icon_box_);
+            drag_icon_ = nullptr;
+            drag_icon_commit_.disconnect();
+            drag_icon_destroy_.disconnect(); // last: this handler is its own
+        });
+        damage_drag_icon();
+    });
     new_constraint_.connect(&constraints_->events.new_constraint,
                             [this](void*) { activate_constraint(); });
     update_capabilities();
@@ -495,6 +510,21 @@ void Seat::content_resized(Bubble& bubble) {
     if (done) settling_.reset();
 }
 
+warp::Vec2 Seat::drag_icon_origin() const {
+    return drag_icon_ ? warp::Vec2(cursor->x + drag_icon_->surface->sx,
+                                   cursor->y + drag_icon_->surface->sy)
+                      : warp::Vec2(cursor->x, cursor->y);
+}
+
+void Seat::damage_drag_icon() {
+    if (!drag_icon_) return;
+    server_.damage_table(drag_icon_box_);
+    const warp::Vec2 at = drag_icon_origin();
+    drag_icon_box_ = {at.x(), at.y(), at.x() + drag_icon_->surface->current.width,
+                      at.y() + drag_icon_->surface->current.height};
+    server_.damage_table(drag_icon_box_);
+}
+
 void Seat::show_cursor(const char* name) {
     cursor_image_ = name;
     wlr_xcursor_manager_set_cursor_image(xcursor_, name, cursor);
@@ -520,6 +550,7 @@ uint32_t Seat::modifiers() const {
 
 void Seat::pointer_moved(wlr_input_device* device, uint32_t time_msec) {
     wlr_idle_notify_activity(server_.idle, wlr);
+    damage_drag_icon();
     if (grab_) {
         Bubble* b = server_.find_bubble(grab_->bubble());
         if (!b || !grab_->motion(server_.operations, *b, {cursor->x, cursor->y})) grab_.reset();

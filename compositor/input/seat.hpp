@@ -14,9 +14,9 @@
 #include <list>
 #include <map>
 #include <memory>
-#include <vector>
 #include <optional>
 #include <set>
+#include <vector>
 
 namespace bubbles {
 
@@ -68,6 +68,10 @@ public:
     // modifiers (wlr_keyboard_modifier bits). bubblectl stats shows both.
     const char* grab_name() const;
     uint32_t modifiers() const;
+    // The icon of a drag and drop under way, drawn at the pointer (null when there is none),
+    // and the table point its surface's corner goes to.
+    wlr_drag_icon* drag_icon() const { return drag_icon_; }
+    warp::Vec2 drag_icon_origin() const;
     // An output has this scale now: the cursor theme is loaded at it, so that the pointer
     // shows there, sharp.
     void output_scale(float scale);
@@ -109,6 +113,10 @@ private:
     std::unique_ptr<ShortcutsInhibitors> shortcuts_inhibitors_;
     std::unique_ptr<PointerGestures> gestures_;
     Bubble* pointer_bubble_ = nullptr;
+    wlr_drag_icon* drag_icon_ = nullptr;
+    Listener drag_icon_destroy_, drag_icon_commit_;
+    warp::Rect drag_icon_box_{}; // where it was last drawn, to be drawn over when it moves
+    void damage_drag_icon();
     std::optional<PointerGrab> grab_;
     // A resize let go before the client drew the size asked last: its commits still place
     // the bubble (for a second at most: a client may never take that size).

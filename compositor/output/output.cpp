@@ -4,6 +4,7 @@
 #include "compositor/input/seat.hpp"
 #include "compositor/interact/interaction.hpp"
 #include "compositor/render/occlusion.hpp"
+#include "compositor/render/surface_blit.hpp"
 #include "compositor/sensing/sensing_feed.hpp"
 #include "compositor/server.hpp"
 #include "compositor/shell/layer_shell.hpp"
@@ -299,6 +300,12 @@ void Output::render() {
     draw_bubbles(buffer_damage);
 
     server_.layer_shell->render(*this, LayerShell::Band::above, buffer_damage);
+    if (wlr_drag_icon* icon = server_.seat->drag_icon(); icon && icon->mapped) {
+        const warp::Similarity to_output = table_to_output();
+        render::SurfaceBlit blit{r, wlr, to_output.apply(server_.seat->drag_icon_origin()),
+                                 to_output.scale, &buffer_damage};
+        wlr_surface_for_each_surface(icon->surface, &render::SurfaceBlit::draw, &blit);
+    }
     server_.interaction->render(*this, buffer_damage);
     server_.lasers->render(*this, buffer_damage);
     pixman_region32_fini(&buffer_damage);

@@ -2,6 +2,7 @@
 
 #include "compositor/input/seat.hpp"
 #include "compositor/output/output.hpp"
+#include "compositor/render/surface_blit.hpp"
 #include "compositor/server.hpp"
 
 #include <algorithm>
@@ -199,42 +200,12 @@ void LayerShell::arrange(wlr_output* output) {
 }
 
 void LayerShell::render(Output& output, Band band, const pixman_region32_t& damage) {
-    wlr_renderer* r = server_.renderer;
     const warp::Similarity to_output = output.table_to_output();
-    int n = 0;
-    const pixman_box32_t* rects =
-        pixman_region32_rectangles(const_cast<pixman_region32_t*>(&damage), &n);
-    struct Ctx {
-        wlr_renderer* r;
-        wlr_output* out;
-        warp::Vec2 origin;
-        double scale;
-        const pixman_box32_t* rects;
-        int n;
-    };
-    const wlr_surface_iterator_func_t draw = [](wlr_surface* s, int sx, int sy, void* data) {
-        auto* c = static_cast<Ctx*>(data);
-        wlr_texture* tex = wlr_surface_get_texture(s);
-        if (!tex) return;
-        wlr_box box{static_cast<int>(c->origin.x() + sx * c->scale),
-                    static_cast<int>(c->origin.y() + sy * c->scale),
-                    static_cast<int>(s->current.width * c->scale),
-                    static_cast<int>(s->current.height * c->scale)};
-        float matrix[9];
-        wlr_matrix_project_box(matrix, &box, WL_OUTPUT_TRANSFORM_NORMAL, 0,
-                               c->out->transform_matrix);
-        for (int i = 0; i < c->n; ++i) {
-            wlr_box clip{c->rects[i].x1, c->rects[i].y1, c->rects[i].x2 - c->rects[i].x1,
-                         c->rects[i].y2 - c->rects[i].y1};
-            wlr_renderer_scissor(c->r, &clip);
-            wlr_render_texture_with_matrix(c->r, tex, matrix, 1.0f);
-        }
-        wlr_renderer_scissor(c->r, nullptr);
-    };
+    const wlr_surface_iterator_func_t draw = &render::SurfaceBlit::draw;
     const auto context = [&](const Layer& l) {
-        return Ctx{
-            r,     output.wlr, to_output.apply({double(l.box.x), double(l.box.y)}), to_output.scale,
-            rects, n};
+        return render::SurfaceBlit{server_.renderer, output.wlr,
+                                   to_output.apply({double(l.box.x), double(l.box.y)}),
+                                   to_output.scale, &damage};
     };
     // Background first, then bottom (or top, then overlay): the layer order of the protocol.
     for (int pass = 0; pass < 2; ++pass) {
@@ -245,16 +216,16 @@ void LayerShell::render(Output& output, Band band, const pixman_region32_t& dama
             const bool first = kind == ZWLR_LAYER_SHELL_V1_LAYER_BACKGROUND ||
                                kind == ZWLR_LAYER_SHELL_V1_LAYER_TOP;
             if (first != (pass == 0)) continue;
-            Ctx ctx = context(*l);
-            wlr_surface_for_each_surface(l->surface->surface, draw, &ctx);
+            render::SurfaceBlit blit = context(*l);
+            wlr_surface_for_each_surface(l->surface->surface, draw, &blit);
         }
     }
     if (band != Band::above) return;
     // Every panel's popups last: a menu is never under a bubble.
     for (const auto& l : layers_) {
         if (l->surface->output != output.wlr || !l->surface->mapped) continue;
-        Ctx ctx = context(*l);
-        wlr_layer_surface_v1_for_each_popup_surface(l->surface, draw, &ctx);
+        render::SurfaceBlit blit = context(*l);
+        wlr_layer_surface_v1_for_each_popup_surface(l->surface, draw, &blit);
     }
 }
 

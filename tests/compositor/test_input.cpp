@@ -249,6 +249,65 @@ namespace bubbles::test {
 
 // Paper 6.4: the pointer resting at a bubble's outer edge scrolls the content towards it;
 // moved into S it stops. With edge-scroll off nothing scrolls.
+// Whether the drag icon (40 × 40 magenta) shows with its corner at table point (x, y): read
+// beyond the pointer's arrow, which covers the corner.
+bool icon_at(const Image& img, int x, int y) {
+    for (const auto& [dx, dy] : {std::pair{30, 30}, std::pair{36, 8}, std::pair{8, 36}})
+        if (img.at(x + dx, y + dy) != 0xcc33ccu) return false;
+    return true;
+}
+
+TEST(Input, ADragShowsItsIconAtThePointerUntilItEnds) {
+    Session s("layout off\nedge-scroll off\n");
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    Process& app = s.spawn(tool("DRAG_CLIENT", "drag-client"));
+    const auto b = s.wait_bubble("dragger");
+    ASSERT_TRUE(b) << app.err();
+    const auto outline = polygon_of((*b)["outline"]);
+    const Point c = centroid_table(*b);
+    const std::vector<Point> stops = {{150, 950}, {1500, 950}};
+    for (const auto& [x, y] : stops)
+        ASSERT_FALSE(polygon_contains(outline, x, y)) << "the table point is on the bubble";
+    // A press on the window starts a drag; the icon follows the pointer over the table.
+    ASSERT_EQ(s.pointer("move " + std::to_string(std::lround(c.first) + 1) + " " +
+                        std::to_string(std::lround(c.second)) + " move " +
+                        std::to_string(std::lround(c.first)) + " " +
+                        std::to_string(std::lround(c.second)) + " press 272")
+                  .status,
+              0);
+    ASSERT_TRUE(wait_until([&] { return app.out().find("dragging") != std::string::npos; }, 10))
+        << app.out() << app.err();
+    std::optional<Image> shot;
+    const auto shows = [&](const std::string& name, auto&& pred) {
+        return wait_until(
+            [&] {
+                shot = s.screenshot(name);
+                return shot && pred(*shot);
+            },
+            10);
+    };
+    ASSERT_EQ(s.pointer("move 151 950 move 150 950").status, 0);
+    EXPECT_TRUE(shows("drag-icon-first", [](const Image& i) { return icon_at(i, 150, 950); }))
+        << "no icon at the pointer";
+    // Moved on: it shows at the new place, and is gone from the old one.
+    ASSERT_EQ(s.pointer("move 1501 950 move 1500 950").status, 0);
+    EXPECT_TRUE(shows("drag-icon-moved", [](const Image& i) {
+        return icon_at(i, 1500, 950) && !icon_at(i, 150, 950);
+    })) << "the icon did not follow the pointer";
+    // Let go over the bare table: the drag ends, and its icon with it.
+    ASSERT_EQ(s.pointer("release 272").status, 0);
+    EXPECT_TRUE(wait_until(
+        [&] {
+            const std::string out = app.out();
+            return out.find("cancelled") != std::string::npos ||
+                   out.find("dropped") != std::string::npos;
+        },
+        10))
+        << app.out();
+    EXPECT_TRUE(shows("drag-icon-gone", [](const Image& i) { return !icon_at(i, 1500, 950); }))
+        << "the icon stayed after the drag";
+}
+
 TEST(Input, APointerRestingAtABubblesEdgeScrollsItsContent) {
     double scroll_took = 1.5; // measured with edge-scroll on, then the wait with it off
     for (const bool on : {true, false}) {
