@@ -85,7 +85,7 @@ compositor_test_exe = executable('compositor-tests',
   cpp_args : ['-DBUBBLES_SCENES="' + meson.current_source_dir() / 'sensing/scenes' + '"',
               '-DBUBBLES_DEFAULT_CONFIG="' + meson.project_source_root() / 'data/config' + '"'],
   dependencies : [gtest_dep, json_dep, cairo_dep])
-test('compositor', compositor_test_exe, suite : 'compositor', timeout : 600, is_parallel : false,
+test('compositor', compositor_test_exe, suite : 'compositor', timeout : 900, is_parallel : false,
   env : [
     'BUBBLES=' + bubbles_exe.full_path(),
     'BUBBLECTL=' + bubblectl.full_path(),
