@@ -30,8 +30,27 @@ TEST(Widgets, TheClockTicksInItsBubble) {
     s.spawn(tool("BUBBLE_CLOCK", "bubble-clock") + " --size 240");
     const auto b = s.wait_bubble("bubble-clock");
     ASSERT_TRUE(b) << s.compositor().err();
-    const auto first = s.settled_screenshot("widget-clock-0", 0.5);
-    ASSERT_TRUE(first);
+    const uint32_t id = (*b)["id"].get<uint32_t>();
+    // The face is white around the hands' pivot: between it and the "3", the "6" and the
+    // "9". A hand may lie over one of the three (the second hand passes each once a minute),
+    // so two of them must be white.
+    const auto white_around_pivot = [&](const Image& img) {
+        int white = 0;
+        for (const auto& [dx, dy] : {std::pair{45, 0}, std::pair{0, 45}, std::pair{-45, 0}}) {
+            const auto face = colour_at(s, img, id, 120 + dx, 105 + dy);
+            if (face && (*face & 0xff) >= 0xe0u && ((*face >> 16) & 0xff) >= 0xe0u) ++white;
+        }
+        return white;
+    };
+    // A first picture once the clock has drawn its face (it ticks, so it never settles).
+    std::optional<Image> first;
+    ASSERT_TRUE(wait_until(
+        [&] {
+            first = s.screenshot("widget-clock-0");
+            return first && white_around_pivot(*first) >= 2;
+        },
+        10))
+        << "the clock's face never showed";
     // The second hand moves: a later picture differs (waited for, not timed: a loaded
     // machine draws late, and the speed is not what this checks).
     std::optional<Image> second;
@@ -43,16 +62,7 @@ TEST(Widgets, TheClockTicksInItsBubble) {
         10))
         << "the clock did not move";
     ASSERT_TRUE(second);
-    // The face is white around the hands' pivot: between it and the "3", the "6" and the
-    // "9". A hand may lie over one of the three (the second hand passes each once a minute),
-    // so two of them must be white.
-    int white = 0;
-    for (const auto& [dx, dy] : {std::pair{45, 0}, std::pair{0, 45}, std::pair{-45, 0}}) {
-        const auto face = colour_at(s, *second, (*b)["id"].get<uint32_t>(), 120 + dx, 105 + dy);
-        ASSERT_TRUE(face);
-        if ((*face & 0xff) >= 0xe0u && ((*face >> 16) & 0xff) >= 0xe0u) ++white;
-    }
-    EXPECT_GE(white, 2) << "the clock's face is not white around its centre";
+    EXPECT_GE(white_around_pivot(*second), 2) << "the clock's face is not white around its centre";
 }
 
 TEST(Widgets, TheAgendaShowsWhatIsComingFollowsItsFileAndReportsBadLines) {
