@@ -16,8 +16,7 @@ struct LayerShell::Popup {
         , tracker(popup->base->surface,
                   [&shell, this](wlr_surface*) { shell.damage_popup(*this); }) {
         // Where the popup may show: the output of its panel, in the panel's coordinates.
-        for (const auto& l : shell.layers_) {
-            if (l->surface != panel || !panel->output) continue;
+        if (const Layer* l = shell.layer_of(panel); l && panel->output) {
             wlr_box out{};
             if (const wlr_box* b =
                     wlr_output_layout_get_box(shell.server_.output_layout, panel->output))
@@ -111,10 +110,14 @@ void LayerShell::add_popup(wlr_layer_surface_v1* root, wlr_xdg_popup* popup) {
     popups_.push_back(std::make_unique<Popup>(*this, root, popup));
 }
 
-void LayerShell::damage_popup(const Popup& popup) {
-    const Layer* layer = nullptr;
+const LayerShell::Layer* LayerShell::layer_of(const wlr_layer_surface_v1* surface) const {
     for (const auto& l : layers_)
-        if (l->surface == popup.root) layer = l.get();
+        if (l->surface == surface) return l.get();
+    return nullptr;
+}
+
+void LayerShell::damage_popup(const Popup& popup) {
+    const Layer* layer = layer_of(popup.root);
     if (!layer || popup.xdg->role != WLR_XDG_SURFACE_ROLE_POPUP) {
         server_.damage_whole();
         return;

@@ -51,6 +51,7 @@ private:
     struct Popup;
     void add_popup(wlr_layer_surface_v1* root, wlr_xdg_popup* popup);
     void damage_popup(const Popup& popup);
+    const Layer* layer_of(const wlr_layer_surface_v1* surface) const;
     void arrange(wlr_output* output);
     static Band band_of(const Layer& layer);
 

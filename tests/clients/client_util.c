@@ -90,6 +90,33 @@ struct wl_buffer* banded_buffer(struct wl_shm* shm, int width, int height, int r
     return painted_buffer(shm, width, height, paint_band, &b);
 }
 
+void ignore_pointer_enter(void* data, struct wl_pointer* pointer, uint32_t serial,
+                          struct wl_surface* surface, wl_fixed_t x, wl_fixed_t y) {
+    (void)data;
+    (void)pointer;
+    (void)serial;
+    (void)surface;
+    (void)x;
+    (void)y;
+}
+
+void ignore_pointer_leave(void* data, struct wl_pointer* pointer, uint32_t serial,
+                          struct wl_surface* surface) {
+    (void)data;
+    (void)pointer;
+    (void)serial;
+    (void)surface;
+}
+
+void ignore_pointer_motion(void* data, struct wl_pointer* pointer, uint32_t time, wl_fixed_t x,
+                           wl_fixed_t y) {
+    (void)data;
+    (void)pointer;
+    (void)time;
+    (void)x;
+    (void)y;
+}
+
 void ignore_pointer_axis(void* data, struct wl_pointer* pointer, uint32_t time, uint32_t axis,
                          wl_fixed_t value) {
     (void)data;

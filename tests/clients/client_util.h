@@ -23,6 +23,12 @@ struct wl_buffer* solid_buffer(struct wl_shm* shm, int width, int height, uint32
  * buffer costs the client next to no memory. */
 struct wl_buffer* banded_buffer(struct wl_shm* shm, int width, int height, int rows, uint32_t rgb);
 
-/* The pointer axis event, which the test clients have no use for. */
+/* Pointer events a test client may have no use for. */
+void ignore_pointer_enter(void* data, struct wl_pointer* pointer, uint32_t serial,
+                          struct wl_surface* surface, wl_fixed_t x, wl_fixed_t y);
+void ignore_pointer_leave(void* data, struct wl_pointer* pointer, uint32_t serial,
+                          struct wl_surface* surface);
+void ignore_pointer_motion(void* data, struct wl_pointer* pointer, uint32_t time, wl_fixed_t x,
+                           wl_fixed_t y);
 void ignore_pointer_axis(void* data, struct wl_pointer* pointer, uint32_t time, uint32_t axis,
                          wl_fixed_t value);

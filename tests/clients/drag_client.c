@@ -69,33 +69,6 @@ static const struct wl_data_source_listener source_listener = {
     .action = on_action,
 };
 
-static void on_pointer_enter(void* data, struct wl_pointer* pointer, uint32_t serial,
-                             struct wl_surface* s, wl_fixed_t x, wl_fixed_t y) {
-    (void)data;
-    (void)pointer;
-    (void)serial;
-    (void)s;
-    (void)x;
-    (void)y;
-}
-
-static void on_pointer_leave(void* data, struct wl_pointer* pointer, uint32_t serial,
-                             struct wl_surface* s) {
-    (void)data;
-    (void)pointer;
-    (void)serial;
-    (void)s;
-}
-
-static void on_pointer_motion(void* data, struct wl_pointer* pointer, uint32_t time, wl_fixed_t x,
-                              wl_fixed_t y) {
-    (void)data;
-    (void)pointer;
-    (void)time;
-    (void)x;
-    (void)y;
-}
-
 static void on_pointer_button(void* data, struct wl_pointer* pointer, uint32_t serial,
                               uint32_t time, uint32_t button, uint32_t state) {
     (void)data;
@@ -116,9 +89,9 @@ static void on_pointer_button(void* data, struct wl_pointer* pointer, uint32_t s
 
 /* Bound at version 1: only these events come. */
 static const struct wl_pointer_listener pointer_listener = {
-    .enter = on_pointer_enter,
-    .leave = on_pointer_leave,
-    .motion = on_pointer_motion,
+    .enter = ignore_pointer_enter,
+    .leave = ignore_pointer_leave,
+    .motion = ignore_pointer_motion,
     .button = on_pointer_button,
     .axis = ignore_pointer_axis,
 };
