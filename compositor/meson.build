@@ -100,6 +100,7 @@ compositor_sources = files(
   'server.cpp',
   'shell/layer_shell.cpp',
   'util/spawn.cpp',
+  'shell/toplevel_handle.cpp',
   'shell/xdg_shell.cpp',
   'shell/xwayland_shell.cpp',
 )

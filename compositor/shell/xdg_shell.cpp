@@ -38,10 +38,10 @@ XdgToplevel::XdgToplevel(Server& server, wlr_xdg_surface* xdg)
     new_popup_.connect(&xdg->events.new_popup,
                        [this](void* data) { add_popup(static_cast<wlr_xdg_popup*>(data)); });
     set_title_.connect(&xdg->toplevel->events.set_title, [this](void*) {
-        if (handle_) wlr_foreign_toplevel_handle_v1_set_title(handle_, title().c_str());
+        if (handle_) handle_->set_title(title());
     });
     set_app_id_.connect(&xdg->toplevel->events.set_app_id, [this](void*) {
-        if (handle_) wlr_foreign_toplevel_handle_v1_set_app_id(handle_, app_id().c_str());
+        if (handle_) handle_->set_app_id(app_id());
     });
     // Fullscreen and maximised are honoured once the window is a bubble (asked before it
     // maps, they apply as it maps); the protocol wants an answer either way.
@@ -109,7 +109,7 @@ wlr_surface* XdgToplevel::surface_at(double x, double y, double& sx, double& sy)
 
 void XdgToplevel::set_activated(bool activated) {
     wlr_xdg_toplevel_set_activated(xdg_, activated);
-    if (handle_) wlr_foreign_toplevel_handle_v1_set_activated(handle_, activated);
+    if (handle_) handle_->set_activated(activated);
 }
 
 void XdgToplevel::close() {
@@ -123,10 +123,7 @@ void XdgToplevel::configure(int width, int height) {
 void XdgToplevel::set_window_state(bool fullscreen, bool maximized) {
     wlr_xdg_toplevel_set_fullscreen(xdg_, fullscreen);
     wlr_xdg_toplevel_set_maximized(xdg_, maximized);
-    if (handle_) {
-        wlr_foreign_toplevel_handle_v1_set_fullscreen(handle_, fullscreen);
-        wlr_foreign_toplevel_handle_v1_set_maximized(handle_, maximized);
-    }
+    if (handle_) handle_->set_state(fullscreen, maximized);
 }
 
 void XdgToplevel::set_resizing(bool resizing) {
@@ -134,12 +131,7 @@ void XdgToplevel::set_resizing(bool resizing) {
 }
 
 void XdgToplevel::set_on_output(wlr_output* output, bool on) const {
-    // wlroots sends each only when it changes.
-    if (!handle_) return;
-    if (on)
-        wlr_foreign_toplevel_handle_v1_output_enter(handle_, output);
-    else
-        wlr_foreign_toplevel_handle_v1_output_leave(handle_, output);
+    if (handle_) handle_->set_on_output(output, on);
 }
 
 void XdgToplevel::apply_requested_state() {
@@ -164,16 +156,7 @@ void XdgToplevel::add_popup(wlr_xdg_popup* popup) {
 void XdgToplevel::handle_map() {
     if (mapped_) return;
     mapped_ = true;
-    handle_ = wlr_foreign_toplevel_handle_v1_create(server_.foreign_toplevels);
-    wlr_foreign_toplevel_handle_v1_set_title(handle_, title().c_str());
-    wlr_foreign_toplevel_handle_v1_set_app_id(handle_, app_id().c_str());
-    handle_request_activate_.connect(&handle_->events.request_activate, [this](void*) {
-        if (Bubble* b = server_.bubble_of(*this)) {
-            server_.raise(*b);
-            server_.seat->focus(b);
-        }
-    });
-    handle_request_close_.connect(&handle_->events.request_close, [this](void*) { close(); });
+    handle_ = std::make_unique<ToplevelHandle>(server_, *this);
     if (Bubble* bubble = server_.add_bubble(*this)) {
         server_.seat->focus(bubble);
         if (xdg_->toplevel->requested.fullscreen || xdg_->toplevel->requested.maximized)
@@ -185,10 +168,7 @@ void XdgToplevel::handle_unmap() {
     if (!mapped_) return;
     mapped_ = false;
     server_.remove_bubbles_of(*this);
-    handle_request_activate_.disconnect();
-    handle_request_close_.disconnect();
-    if (handle_) wlr_foreign_toplevel_handle_v1_destroy(handle_);
-    handle_ = nullptr;
+    handle_.reset();
 }
 
 XdgShell::XdgShell(Server& server)

@@ -6,6 +6,7 @@
 #include "compositor/bubble/content.hpp"
 #include "compositor/util/listener.hpp"
 #include "surface_tracker.hpp"
+#include "toplevel_handle.hpp"
 
 #include <list>
 #include <memory>
@@ -43,14 +44,13 @@ private:
 
     Server& server_;
     wlr_xdg_surface* xdg_;
-    wlr_foreign_toplevel_handle_v1* handle_ = nullptr;
+    std::unique_ptr<ToplevelHandle> handle_;
     bool mapped_ = false;
     std::unique_ptr<SurfaceTracker> tracker_;
     std::list<std::unique_ptr<Popup>> popups_;
     Listener map_, unmap_, destroy_, new_popup_, set_title_, set_app_id_;
     Listener request_maximize_, request_fullscreen_, request_minimize_;
     Listener request_move_, request_resize_;
-    Listener handle_request_activate_, handle_request_close_;
 };
 
 class XdgShell {

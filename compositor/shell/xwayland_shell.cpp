@@ -19,7 +19,17 @@ XwaylandWindow::XwaylandWindow(XwaylandShell& shell, wlr_xwayland_surface* xsurf
                                        override_redirect() ? ev->y : xsurface_->y, ev->width,
                                        ev->height);
     });
-    set_title_.connect(&xsurface->events.set_title, [](void*) {});
+    set_title_.connect(&xsurface->events.set_title, [this](void*) {
+        if (handle_) handle_->set_title(title());
+    });
+    set_class_.connect(&xsurface->events.set_class, [this](void*) {
+        if (handle_) handle_->set_app_id(app_id());
+    });
+    const auto requested = [this](void*) {
+        if (mapped_ && !override_redirect()) apply_requested_state();
+    };
+    request_fullscreen_.connect(&xsurface->events.request_fullscreen, requested);
+    request_maximize_.connect(&xsurface->events.request_maximize, requested);
     request_activate_.connect(&xsurface->events.request_activate, [this](void*) {
         if (Bubble* b = shell_.server.bubble_of(*this)) shell_.server.seat->focus(b);
     });
@@ -87,6 +97,7 @@ wlr_surface* XwaylandWindow::surface_at(double x, double y, double& sx, double& 
 
 void XwaylandWindow::set_activated(bool activated) {
     wlr_xwayland_surface_activate(xsurface_, activated);
+    if (handle_) handle_->set_activated(activated);
     if (activated) {
         wlr_xwayland_surface_restack(xsurface_, nullptr, XCB_STACK_MODE_ABOVE);
         shell_.last_focused = this;
@@ -101,6 +112,26 @@ void XwaylandWindow::configure(int width, int height) {
     if (width > 0 && height > 0)
         wlr_xwayland_surface_configure(xsurface_, xsurface_->x, xsurface_->y,
                                        static_cast<uint16_t>(width), static_cast<uint16_t>(height));
+}
+
+void XwaylandWindow::set_window_state(bool fullscreen, bool maximized) {
+    wlr_xwayland_surface_set_fullscreen(xsurface_, fullscreen);
+    wlr_xwayland_surface_set_maximized(xsurface_, maximized);
+    if (handle_) handle_->set_state(fullscreen, maximized);
+}
+
+void XwaylandWindow::set_on_output(wlr_output* output, bool on) const {
+    if (handle_) handle_->set_on_output(output, on);
+}
+
+void XwaylandWindow::apply_requested_state() {
+    Bubble* b = shell_.server.bubble_of(*this);
+    if (!b) return;
+    // X has no single "maximised": a window maximised both ways is.
+    const bool maximized = xsurface_->maximized_horz && xsurface_->maximized_vert;
+    shell_.server.operations.fill(b->id(), xsurface_->fullscreen ? WindowFill::output
+                                           : maximized           ? WindowFill::table
+                                                                 : WindowFill::none);
 }
 
 void XwaylandWindow::handle_map() {
@@ -122,6 +153,7 @@ void XwaylandWindow::handle_map() {
             if (Bubble* b = server.bubble_of(*owner)) server.damage_bubble(*b);
         return;
     }
+    handle_ = std::make_unique<ToplevelHandle>(server, *this);
     Bubble* bubble = server.add_bubble(*this);
     if (!bubble) return; // restored into the cut buffer
     // The window sits on the X root where its bubble sits on the table, so that X's idea of
@@ -131,6 +163,8 @@ void XwaylandWindow::handle_map() {
                                    static_cast<int16_t>(at.y()), xsurface_->width,
                                    xsurface_->height);
     server.seat->focus(bubble);
+    if (xsurface_->fullscreen || (xsurface_->maximized_horz && xsurface_->maximized_vert))
+        apply_requested_state();
 }
 
 void XwaylandWindow::handle_unmap() {
@@ -148,6 +182,7 @@ void XwaylandWindow::handle_unmap() {
     for (const auto& w : shell_.windows)
         if (w->owner == this) w->owner = nullptr;
     server.remove_bubbles_of(*this);
+    handle_.reset();
 }
 
 XwaylandShell::XwaylandShell(Server& srv)

@@ -5,6 +5,7 @@
 #include "compositor/bubble/content.hpp"
 #include "compositor/util/listener.hpp"
 #include "surface_tracker.hpp"
+#include "toplevel_handle.hpp"
 
 #include <list>
 #include <memory>
@@ -29,6 +30,8 @@ public:
     void set_activated(bool activated) override;
     void close() override;
     void configure(int width, int height) override;
+    void set_window_state(bool fullscreen, bool maximized) override;
+    void set_on_output(wlr_output* output, bool on) const override;
 
     wlr_xwayland_surface* xsurface() const { return xsurface_; }
     bool override_redirect() const { return xsurface_->override_redirect; }
@@ -39,13 +42,17 @@ public:
 private:
     void handle_map();
     void handle_unmap();
+    // What the client asks for in _NET_WM_STATE: full screen, maximised, or back.
+    void apply_requested_state();
 
     XwaylandShell& shell_;
     wlr_xwayland_surface* xsurface_;
     bool mapped_ = false;
     std::unique_ptr<SurfaceTracker> tracker_;
-    Listener map_, unmap_, request_configure_, set_title_, request_activate_;
-    Listener request_move_, request_resize_;
+    // Managed windows only, while mapped: override-redirect ones are not on a taskbar.
+    std::unique_ptr<ToplevelHandle> handle_;
+    Listener map_, unmap_, request_configure_, set_title_, set_class_, request_activate_;
+    Listener request_move_, request_resize_, request_fullscreen_, request_maximize_;
 };
 
 class XwaylandShell {

@@ -264,18 +264,19 @@ TEST(SessionKeys, SuperFShowsTheFocusedBubbleAsItsWholeWindowAndAgainWarpsItBack
     EXPECT_TRUE(back) << s.list().dump();
 }
 
+// One bubble, fullscreen, its window of the output's size.
+bool one_window_over_the_output(const json& l) {
+    return l.size() == 1 && l[0]["fill"] == "fullscreen" && l[0]["content"].is_object() &&
+           l[0]["content"]["width"] == 1920 && l[0]["content"]["height"] == 1080;
+}
+
 TEST(WindowStates, AFullscreenRequestShowsTheWindowUnwarpedOverTheWholeOutput) {
     Session s("edge-scroll off\n");
     ASSERT_TRUE(s.started()) << s.compositor().err();
     Process& app = s.spawn(tool("GTK_BUTTONS", "gtk-buttons") + " --fullscreen");
     // GTK asks before it maps: the bubble is fullscreen, and the window takes the output's
     // size.
-    const auto full = s.wait_list(
-        [](const json& l) {
-            return l.size() == 1 && l[0]["fill"] == "fullscreen" && l[0]["content"].is_object() &&
-                   l[0]["content"]["width"] == 1920 && l[0]["content"]["height"] == 1080;
-        },
-        30);
+    const auto full = s.wait_list(one_window_over_the_output, 30);
     ASSERT_TRUE(full) << s.list().dump() << app.err();
     ASSERT_TRUE(wait_until([&] { return app.out().find("ready") != std::string::npos; }, 15));
     const uint32_t id = (*full)[0]["id"];
@@ -307,6 +308,20 @@ TEST(WindowStates, AFullscreenRequestShowsTheWindowUnwarpedOverTheWholeOutput) {
     const auto after = s.settled_screenshot("fullscreen-off");
     ASSERT_TRUE(after);
     EXPECT_EQ(after->at(2, 2), 0x202830u);
+}
+
+TEST(WindowStates, AnX11WindowsFullscreenRequestFillsTheOutputToo) {
+    Session s("edge-scroll off\n");
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    // xterm asks through _NET_WM_STATE; the window is configured to the output's size.
+    Process& app = s.spawn("xterm -class fullscreen-xterm -fullscreen -e sleep 600");
+    const auto full = s.wait_list(one_window_over_the_output, 30);
+    ASSERT_TRUE(full) << s.list().dump() << app.err();
+    const uint32_t id = (*full)[0]["id"];
+    const auto corner = s.map_surface(id, 1917, 1077);
+    ASSERT_TRUE(corner && corner->is_object());
+    EXPECT_NEAR((*corner)["x"].get<double>(), 1917, 0.5);
+    EXPECT_NEAR((*corner)["y"].get<double>(), 1077, 0.5);
 }
 
 // Where a point of the bubble's window shows on the table.
