@@ -383,6 +383,9 @@ const std::vector<Command>& commands() {
                   "take a headless output away as if it were unplugged: its panels close, its "
                   "bubbles come to the other outputs",
                   {{"name", 'w'}}, {}, [](const json&) {}),
+        operation("output power", "output power NAME|* on|off",
+                  "blank an output or light it again (DPMS), keeping its panels and bubbles",
+                  {{"name", 'w'}, {"state", 'w'}}, {}, [](const json&) {}),
     };
     return table;
 }

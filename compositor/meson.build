@@ -88,6 +88,7 @@ compositor_sources = files(
   'interact/pie_menu.cpp',
   'layout/table_layout.cpp',
   'output/output.cpp',
+  'output/output_power.cpp',
   'output/virtual_outputs.cpp',
   'render/gles2_painter.cpp',
   'render/overlay.cpp',

@@ -11,6 +11,7 @@
 #include "input/touch_script.hpp"
 #include "interact/interaction.hpp"
 #include "output/output.hpp"
+#include "output/output_power.hpp"
 #include "security/privileged_globals.hpp"
 #include "shell/layer_shell.hpp"
 #include "shell/xdg_shell.hpp"
@@ -57,6 +58,7 @@ Server::~Server() {
     annotations_.clear();
     lights_.clear(); // after every bubble that showed one
     seat.reset();
+    output_power.reset();
     outputs.clear();
     new_output_.disconnect();
     layout_change_.disconnect();
@@ -130,6 +132,7 @@ bool Server::start(std::string& error) {
     });
 
     output_manager = wlr_output_manager_v1_create(display);
+    output_power = std::make_unique<OutputPower>(*this);
     const auto apply = [this](void* data, bool test_only) {
         auto* config_in = static_cast<wlr_output_configuration_v1*>(data);
         bool ok = true;
@@ -514,7 +517,8 @@ void Server::publish_output_configuration() {
             wlr_output_configuration_head_v1_create(cfg, out->wlr);
         wlr_box box{};
         if (const wlr_box* b_ = wlr_output_layout_get_box(output_layout, out->wlr)) box = *b_;
-        head->state.enabled = out->wlr->enabled;
+        // A blanked output is still part of the table (sway reports it so too).
+        head->state.enabled = out->wlr->enabled || out->powered_off();
         head->state.x = box.x;
         head->state.y = box.y;
     }

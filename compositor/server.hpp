@@ -36,6 +36,7 @@ class Light;
 class LaserPointers;
 class Interaction;
 class PrivilegedGlobals;
+class OutputPower;
 
 class Server {
 public:
@@ -138,6 +139,7 @@ public:
     wlr_idle_inhibit_manager_v1* idle_inhibit = nullptr;
     wlr_foreign_toplevel_manager_v1* foreign_toplevels = nullptr;
     wlr_output_manager_v1* output_manager = nullptr;
+    std::unique_ptr<OutputPower> output_power;
     std::unique_ptr<render::Painter> painter;
     Config config;
 

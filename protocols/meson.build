@@ -8,6 +8,7 @@ server_protocols = {
   'pointer-constraints-unstable-v1' : wl_protocol_dir / 'unstable/pointer-constraints/pointer-constraints-unstable-v1.xml',
   'wlr-layer-shell-unstable-v1' : files('wlr-layer-shell-unstable-v1.xml')[0],
   'bubbles-control-unstable-v1' : files('bubbles-control-unstable-v1.xml')[0],
+  'wlr-output-power-management-unstable-v1' : files('wlr-output-power-management-unstable-v1.xml')[0],
 }
 
 server_protocol_sources = []
@@ -17,10 +18,13 @@ foreach name, xml : server_protocols
     command : [wayland_scanner, 'server-header', '@INPUT@', '@OUTPUT@'])
 endforeach
 server_protocol_headers = server_protocol_sources
-# Only the project's own protocol needs its interface code here; wlroots carries the rest.
-server_protocol_sources += custom_target('bubbles-control-server-code',
-  input : 'bubbles-control-unstable-v1.xml', output : 'bubbles-control-unstable-v1-protocol.c',
-  command : [wayland_scanner, 'private-code', '@INPUT@', '@OUTPUT@'])
+# Only the protocols bubbles serves itself need their interface code here; wlroots carries
+# the rest.
+foreach name : ['bubbles-control-unstable-v1', 'wlr-output-power-management-unstable-v1']
+  server_protocol_sources += custom_target(name + '-server-code',
+    input : name + '.xml', output : name + '-protocol.c',
+    command : [wayland_scanner, 'private-code', '@INPUT@', '@OUTPUT@'])
+endforeach
 
 # Client code: bubblectl's control protocol, and the protocols of the test clients.
 client_protocols = {
@@ -29,6 +33,7 @@ client_protocols = {
   'wlr-layer-shell-unstable-v1' : 'wlr-layer-shell-unstable-v1.xml',
   'xdg-shell' : wl_protocol_dir / 'stable/xdg-shell/xdg-shell.xml',
   'keyboard-shortcuts-inhibit-unstable-v1' : wl_protocol_dir / 'unstable/keyboard-shortcuts-inhibit/keyboard-shortcuts-inhibit-unstable-v1.xml',
+  'wlr-output-power-management-unstable-v1' : 'wlr-output-power-management-unstable-v1.xml',
 }
 client_protocol_code = {}
 foreach name, xml : client_protocols
@@ -46,3 +51,4 @@ layer_shell_client_sources = client_protocol_code['wlr-layer-shell-unstable-v1']
 xdg_shell_client_sources = client_protocol_code['xdg-shell']
 shortcuts_inhibit_client_sources = client_protocol_code['keyboard-shortcuts-inhibit-unstable-v1'] + client_protocol_code['xdg-shell']
 toolkit_protocol_sources = client_protocol_code['xdg-shell']
+output_power_client_sources = client_protocol_code['wlr-output-power-management-unstable-v1']

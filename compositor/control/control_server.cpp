@@ -268,6 +268,7 @@ std::string ControlServer::stats_json() const {
         outputs.push_back({{"name", o->wlr->name},
                            {"width", o->wlr->width},
                            {"height", o->wlr->height},
+                           {"power", o->powered_off() ? "off" : "on"},
                            {"frames", st.frames},
                            {"last_ms", st.last_ms},
                            {"mean_ms", st.total_ms / n},

@@ -9,6 +9,7 @@
 #include "compositor/input/touch_script.hpp"
 #include "compositor/interact/interaction.hpp"
 #include "compositor/layout/table_layout.hpp"
+#include "compositor/output/output_power.hpp"
 #include "compositor/output/virtual_outputs.hpp"
 #include "compositor/sensing/sensing_feed.hpp"
 #include "compositor/server.hpp"
@@ -378,6 +379,16 @@ void output_unplug(OpCall& c) {
     if (!c.error) c.answer = json{{"unplugged", name}}.dump();
 }
 
+void output_power(OpCall& c) {
+    const std::string name = c.args.word("name"), state = c.args.word("state");
+    c.run([&]() -> OpError {
+        if (name.empty()) return "output power wants the name of an output (or *)";
+        if (state != "on" && state != "off") return "output power wants on or off";
+        return set_output_power(c.server, name, state == "on");
+    });
+    if (!c.error) c.answer = json{{"output", name}, {"power", state}}.dump();
+}
+
 } // namespace
 
 OpHandler find_operation(std::string_view name) {
@@ -430,6 +441,7 @@ OpHandler find_operation(std::string_view name) {
         {"exit", exit_session},
         {"output create", output_create},
         {"output unplug", output_unplug},
+        {"output power", output_power},
     };
     const auto it = table.find(name);
     return it == table.end() ? nullptr : it->second;

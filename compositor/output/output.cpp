@@ -25,8 +25,14 @@ Output::Output(Server& server, wlr_output* output)
     mode_.connect(&wlr->events.mode, [this](void*) { damage_whole(); });
     destroy_.connect(&wlr->events.destroy, [this](void*) { server_.remove_output(*this); });
     commit_.connect(&wlr->events.commit, [this](void* data) {
-        if (static_cast<wlr_output_event_commit*>(data)->committed & WLR_OUTPUT_STATE_SCALE)
-            server_.seat->output_scale(wlr->scale);
+        const uint32_t committed = static_cast<wlr_output_event_commit*>(data)->committed;
+        if (committed & WLR_OUTPUT_STATE_SCALE) server_.seat->output_scale(wlr->scale);
+        // Lit again (by output power, output management or a reload): what it shows may
+        // have changed all the while it was dark.
+        if ((committed & WLR_OUTPUT_STATE_ENABLED) && wlr->enabled && !blanked_) {
+            powered_off_ = false;
+            damage_whole();
+        }
     });
     server_.seat->output_scale(wlr->scale);
 }
@@ -229,7 +235,55 @@ void Output::render_pattern(const timespec& now) {
     server_.frame_done(*this, now);
 }
 
+bool Output::set_power(bool on) {
+    if (on == !powered_off_) return true;
+    if (on) {
+        if (!blanked_) {
+            wlr_output_enable(wlr, true);
+            if (!wlr_output_commit(wlr)) return false;
+        }
+        powered_off_ = blanked_ = false;
+        damage_whole();
+        return true;
+    }
+    if (!wlr->enabled) return false; // disabled outright: there is no power to turn off
+    wlr_output_enable(wlr, false);
+    if (!wlr_output_commit(wlr)) {
+        // The headless and nested backends cannot disable an output: it goes black instead.
+        wlr_output_rollback(wlr);
+        blanked_ = true;
+        damage_whole();
+    }
+    powered_off_ = true;
+    return true;
+}
+
+void Output::render_blank() {
+    // Black wherever anything asks for a frame (damage, a screenshot): nothing else shows.
+    bool needs_frame = false;
+    pixman_region32_t damage;
+    pixman_region32_init(&damage);
+    const bool attached = wlr_output_damage_attach_render(damage_, &needs_frame, &damage);
+    pixman_region32_fini(&damage);
+    if (!attached) return;
+    if (!needs_frame) {
+        wlr_output_rollback(wlr);
+        return;
+    }
+    wlr_renderer* r = server_.renderer;
+    wlr_renderer_begin(r, static_cast<uint32_t>(wlr->width), static_cast<uint32_t>(wlr->height));
+    const float black[4] = {0, 0, 0, 1};
+    wlr_renderer_clear(r, black);
+    wlr_renderer_end(r);
+    wlr_output_commit(wlr);
+}
+
 void Output::render() {
+    if (blanked_) {
+        // The apps get no frame callbacks meanwhile, as on a disabled output.
+        render_blank();
+        return;
+    }
     bool needs_frame = false;
     pixman_region32_t damage;
     pixman_region32_init(&damage);

@@ -40,6 +40,11 @@ public:
     warp::Similarity table_to_buffer() const;
 
     wlr_output* const wlr;
+    // Output power (DPMS). Off, the output is disabled where its backend can do that, and
+    // otherwise (headless, nested) shows black and draws nothing more; either way it keeps
+    // its place in the table. False when the backend refuses.
+    bool set_power(bool on);
+    bool powered_off() const { return powered_off_; }
     const FrameStats& stats() const { return stats_; }
     // The next frames repaint the whole output; the statistics start again.
     void repaint_full(unsigned frames);
@@ -48,6 +53,8 @@ private:
     void render();
     // The stripes alone, for the camera (sensing-pattern interleaved).
     void render_pattern(const timespec& now);
+    // A black frame for an output that cannot be disabled but is turned off.
+    void render_blank();
 
     Server& server_;
     wlr_output_damage* damage_;
@@ -73,6 +80,9 @@ private:
     std::vector<render::SurfaceTexture> textures_;
     FrameStats stats_;
     unsigned full_frames_ = 0;
+    bool powered_off_ = false;
+    // Off by showing black (the backend keeps it enabled).
+    bool blanked_ = false;
 };
 
 } // namespace bubbles

@@ -12,7 +12,7 @@ namespace bubbles {
 
 namespace {
 
-constexpr std::array<std::string_view, 11> privileged_interfaces = {
+constexpr std::array<std::string_view, 12> privileged_interfaces = {
     "zbubbles_control_v1",
     "zwlr_screencopy_manager_v1",
     "zwlr_export_dmabuf_manager_v1",
@@ -22,6 +22,7 @@ constexpr std::array<std::string_view, 11> privileged_interfaces = {
     "zwlr_foreign_toplevel_manager_v1",
     "zwp_input_method_manager_v2",
     "zwlr_output_manager_v1",
+    "zwlr_output_power_manager_v1",
     "zwlr_gamma_control_manager_v1",
     "zwlr_input_inhibit_manager_v1",
 };

@@ -189,6 +189,13 @@ shape that would intersect itself or leave R) changes nothing.
 	was on it come to the nearest output that remains, whole where they fit. Only a
 	headless output can be unplugged.
 
+*output power* _name_|\* *on*|*off*
+	Turns output _name_, or every output of the table, off (DPMS) or on again, as
+	wlr-output-power-management does; swayidle runs it to blank the screens. A dark
+	output keeps its panels and bubbles, and is still listed as enabled. Where the
+	backend cannot turn an output off (headless, nested), it shows black. *stats* tells
+	each output's *power*.
+
 *interaction status*
 	Every pointer's interaction mode (see *bubbles*(1)), where it is, whether a gesture is
 	under way, the bubbles it has marked in group mode, the points of a stroke being drawn,

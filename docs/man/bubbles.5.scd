@@ -208,7 +208,8 @@ sensing calibrate* makes one).
 	The only programs that are offered the globals which see or drive the whole session:
 	the control protocol (*bubblectl*), screencopy (*grim*), export-dmabuf, data-control
 	(*wl-copy*), virtual keyboards (*wtype*) and pointers, foreign-toplevel management
-	(task bars), input methods, output management (*wlr-randr*, *kanshi*), gamma control
+	(task bars), input methods, output management (*wlr-randr*, *kanshi*) and power
+	(*wlopm*), gamma control
 	and the input inhibitor (*swaylock*). Each _program_ is an absolute path; a client is
 	the program its process runs (_/proc/PID/exe_, links resolved), so a script counts as
 	its interpreter. Several lines add up; on reload the new list applies to clients

@@ -22,6 +22,7 @@ const char* const privileged_globals[] = {
     "zwlr_virtual_pointer_manager_v1",
     "zwlr_foreign_toplevel_manager_v1",
     "zwlr_output_manager_v1",
+    "zwlr_output_power_manager_v1",
     "zwlr_gamma_control_manager_v1",
     "zwlr_input_inhibit_manager_v1",
 };

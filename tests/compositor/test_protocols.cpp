@@ -37,6 +37,7 @@ TEST(Protocols, WaylandInfoListsTheGlobals) {
                                "wp_presentation",
                                "wp_viewporter",
                                "zwlr_output_manager_v1",
+                               "zwlr_output_power_manager_v1",
                                "zwlr_gamma_control_manager_v1",
                                "zwp_idle_inhibit_manager_v1",
                                "xdg_activation_v1",
