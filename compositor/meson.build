@@ -74,6 +74,7 @@ compositor_sources = files(
   'input/edge_scroll.cpp',
   'input/idle_inhibitors.cpp',
   'input/shortcuts_inhibitors.cpp',
+  'input/input_method_relay.cpp',
   'input/key_bindings.cpp',
   'input/laser_device.cpp',
   'input/laser_pointers.cpp',

@@ -1,6 +1,6 @@
 // The one door to wlroots. Its 0.15 headers are C and not all of them are valid C++: array
-// parameters are declared `[static N]` and two structs have fields called `class` and
-// `namespace`. The system headers they pull in are included first, so that the macros
+// parameters are declared `[static N]` and structs have fields called `class`, `namespace`
+// and `delete`. The system headers they pull in are included first, so that the macros
 // below touch nothing but wlroots' own declarations.
 #pragma once
 
@@ -45,6 +45,10 @@ extern "C" {
 #include <wlr/types/wlr_idle_inhibit_v1.h>
 #include <wlr/types/wlr_input_device.h>
 #include <wlr/types/wlr_input_inhibitor.h>
+// Its state has a field called `delete`.
+#define delete delete_
+#include <wlr/types/wlr_input_method_v2.h>
+#undef delete
 #include <wlr/types/wlr_keyboard.h>
 #include <wlr/types/wlr_keyboard_shortcuts_inhibit_v1.h>
 #include <wlr/types/wlr_layer_shell_v1.h>
@@ -65,6 +69,7 @@ extern "C" {
 #include <wlr/types/wlr_server_decoration.h>
 #include <wlr/types/wlr_surface.h>
 #include <wlr/types/wlr_touch.h>
+#include <wlr/types/wlr_text_input_v3.h>
 #include <wlr/types/wlr_viewporter.h>
 #include <wlr/types/wlr_virtual_keyboard_v1.h>
 #include <wlr/types/wlr_virtual_pointer_v1.h>

@@ -34,6 +34,7 @@ client_protocols = {
   'xdg-shell' : wl_protocol_dir / 'stable/xdg-shell/xdg-shell.xml',
   'keyboard-shortcuts-inhibit-unstable-v1' : wl_protocol_dir / 'unstable/keyboard-shortcuts-inhibit/keyboard-shortcuts-inhibit-unstable-v1.xml',
   'wlr-output-power-management-unstable-v1' : 'wlr-output-power-management-unstable-v1.xml',
+  'input-method-unstable-v2' : 'input-method-unstable-v2.xml',
 }
 client_protocol_code = {}
 foreach name, xml : client_protocols
@@ -52,3 +53,4 @@ xdg_shell_client_sources = client_protocol_code['xdg-shell']
 shortcuts_inhibit_client_sources = client_protocol_code['keyboard-shortcuts-inhibit-unstable-v1'] + client_protocol_code['xdg-shell']
 toolkit_protocol_sources = client_protocol_code['xdg-shell']
 output_power_client_sources = client_protocol_code['wlr-output-power-management-unstable-v1']
+input_method_client_sources = client_protocol_code['input-method-unstable-v2']

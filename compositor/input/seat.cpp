@@ -1,5 +1,6 @@
 #include "seat.hpp"
 
+#include "compositor/input/input_method_relay.hpp"
 #include "compositor/input/key_bindings.hpp"
 #include "compositor/input/libinput_settings.hpp"
 #include "compositor/input/shortcuts_inhibitors.hpp"
@@ -23,6 +24,12 @@ struct Seat::Keyboard {
             if (!device->keyboard->keymap) return;
             wlr_seat_set_keyboard(seat.wlr, device);
             seat.keyboard_ready();
+            if (auto* grab = seat.input_method_->grab_for(device)) {
+                wlr_input_method_keyboard_grab_v2_set_keyboard(grab, device->keyboard);
+                wlr_input_method_keyboard_grab_v2_send_modifiers(grab,
+                                                                 &device->keyboard->modifiers);
+                return;
+            }
             wlr_seat_keyboard_notify_modifiers(seat.wlr, &device->keyboard->modifiers);
         });
         key.connect(&kb->events.key,
@@ -55,6 +62,13 @@ struct Seat::Keyboard {
         if (handled) return;
         wlr_seat_set_keyboard(seat.wlr, device);
         seat.keyboard_ready();
+        // An input method composing text takes the keys (bindings have had theirs).
+        if (auto* grab = seat.input_method_->grab_for(device)) {
+            wlr_input_method_keyboard_grab_v2_set_keyboard(grab, kb);
+            wlr_input_method_keyboard_grab_v2_send_key(grab, event->time_msec, event->keycode,
+                                                       event->state);
+            return;
+        }
         wlr_seat_keyboard_notify_key(seat.wlr, event->time_msec, event->keycode, event->state);
     }
 
@@ -107,6 +121,7 @@ Seat::Seat(Server& server)
         return keyboard_target_ ? keyboard_target_ : wlr->keyboard_state.focused_surface;
     });
     gestures_ = std::make_unique<PointerGestures>(server.display, wlr, cursor);
+    input_method_ = std::make_unique<InputMethodRelay>(server.display, wlr);
     auto* vkbd = wlr_virtual_keyboard_manager_v1_create(server.display);
     new_virtual_keyboard_.connect(&vkbd->events.new_virtual_keyboard, [this](void* data) {
         add_keyboard(&static_cast<wlr_virtual_keyboard_v1*>(data)->input_device, true);
@@ -286,6 +301,7 @@ Seat::Seat(Server& server)
 }
 
 Seat::~Seat() {
+    input_method_.reset();
     gestures_.reset(); // its listeners are on the cursor
     keyboards_.clear();
     device_destroy_.clear();

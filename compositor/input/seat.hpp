@@ -22,6 +22,7 @@ namespace bubbles {
 
 class Server;
 class ShortcutsInhibitors;
+class InputMethodRelay;
 
 // Where an input point lands.
 struct InputTarget {
@@ -112,6 +113,7 @@ private:
     Listener inhibit_activate_, inhibit_deactivate_;
     std::unique_ptr<ShortcutsInhibitors> shortcuts_inhibitors_;
     std::unique_ptr<PointerGestures> gestures_;
+    std::unique_ptr<InputMethodRelay> input_method_;
     Bubble* pointer_bubble_ = nullptr;
     wlr_drag_icon* drag_icon_ = nullptr;
     Listener drag_icon_destroy_, drag_icon_commit_;

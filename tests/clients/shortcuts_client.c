@@ -6,6 +6,7 @@
  * ("inhibitor destroyed"). It stays until killed. */
 #include "client_util.h"
 #include "keyboard-shortcuts-inhibit-unstable-v1-client-protocol.h"
+#include "keymap_util.h"
 #include "simple_window.h"
 #include "xdg-shell-client-protocol.h"
 
@@ -41,16 +42,10 @@ static void on_keymap(void* data, struct wl_keyboard* kb, uint32_t format, int32
                       uint32_t size) {
     (void)data;
     (void)kb;
-    char* text = mmap(NULL, size, PROT_READ, MAP_PRIVATE, fd, 0);
-    close(fd);
-    if (format != WL_KEYBOARD_KEYMAP_FORMAT_XKB_V1 || text == MAP_FAILED) return;
-    struct xkb_keymap* keymap = xkb_keymap_new_from_buffer(
-        xkb, text, strnlen(text, size), XKB_KEYMAP_FORMAT_TEXT_V1, XKB_KEYMAP_COMPILE_NO_FLAGS);
-    munmap(text, size);
-    if (!keymap) return;
+    struct xkb_state* state = keymap_state(xkb, format, fd, size);
+    if (!state) return;
     if (xkb_state) xkb_state_unref(xkb_state);
-    xkb_state = xkb_state_new(keymap);
-    xkb_keymap_unref(keymap);
+    xkb_state = state;
 }
 
 static void on_enter(void* data, struct wl_keyboard* kb, uint32_t serial, struct wl_surface* s,

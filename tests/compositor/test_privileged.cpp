@@ -21,6 +21,7 @@ const char* const privileged_globals[] = {
     "zwp_virtual_keyboard_manager_v1",
     "zwlr_virtual_pointer_manager_v1",
     "zwlr_foreign_toplevel_manager_v1",
+    "zwp_input_method_manager_v2",
     "zwlr_output_manager_v1",
     "zwlr_output_power_manager_v1",
     "zwlr_gamma_control_manager_v1",

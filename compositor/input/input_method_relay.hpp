@@ -1,0 +1,58 @@
+// Input methods (fcitx5, ibus, a virtual keyboard's word list) typing into windows, as in
+// sway: text-input-v3 is what a window offers (foot, GTK, Qt), input-method-v2 what the
+// input method speaks, and the relay passes between the two for the surface with the
+// keyboard. The window's state (surrounding text, content type) goes to the input method;
+// its preedit, commits and deletions go to the window. While the input method grabs the
+// keyboard it gets the keys instead of the window, except those of its own virtual keyboard
+// (what it types through it reaches the window).
+#pragma once
+
+#include "compositor/util/listener.hpp"
+#include "compositor/wlr.hpp"
+
+#include <list>
+#include <memory>
+
+namespace bubbles {
+
+class InputMethodRelay {
+public:
+    InputMethodRelay(wl_display* display, wlr_seat* seat);
+    ~InputMethodRelay();
+    InputMethodRelay(const InputMethodRelay&) = delete;
+    InputMethodRelay& operator=(const InputMethodRelay&) = delete;
+
+    // Where a key of this keyboard goes instead of the focused window: the input method's
+    // grab, or null.
+    wlr_input_method_keyboard_grab_v2* grab_for(wlr_input_device* keyboard) const;
+
+private:
+    struct TextInput {
+        wlr_text_input_v3* wlr;
+        Listener enable, commit, disable, destroy;
+    };
+    void add_text_input(wlr_text_input_v3* text_input);
+    void add_input_method(wlr_input_method_v2* input_method);
+    void focus_changed(wlr_surface* surface);
+    // The enabled text input of the surface with the keyboard, if any.
+    wlr_text_input_v3* active() const;
+    // The input method told it composes for this window (once), and the window's state.
+    void activate(wlr_text_input_v3* text_input);
+    // The window's state to the input method, and done.
+    void send_state(wlr_text_input_v3* text_input);
+    void deactivate();
+    // The input method's commit to the window.
+    void deliver();
+
+    wlr_seat* seat_;
+    wlr_text_input_manager_v3* text_inputs_;
+    wlr_input_method_manager_v2* input_methods_;
+    wlr_input_method_v2* input_method_ = nullptr;
+    bool activated_ = false; // what the input method was last told
+    wlr_input_method_keyboard_grab_v2* grab_ = nullptr;
+    std::list<std::unique_ptr<TextInput>> inputs_;
+    Listener new_text_input_, new_input_method_, focus_change_;
+    Listener im_commit_, im_grab_, im_destroy_, grab_destroy_;
+};
+
+} // namespace bubbles

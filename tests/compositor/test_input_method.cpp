@@ -1,0 +1,69 @@
+// Input methods: the input-method client (input-method-v2, as fcitx5 speaks it) composes
+// text for foot (text-input-v3) through the compositor's relay. Keys go to the input method
+// while it grabs the keyboard; what it commits reaches the terminal, and from there the file
+// that cat in it writes.
+#include "harness.hpp"
+#include "picture_checks.hpp"
+
+#include <gtest/gtest.h>
+
+namespace bubbles::test {
+namespace {
+
+TEST(InputMethod, AnInputMethodTypesJapaneseIntoTheTerminalWithTheKeyboard) {
+    Session s("edge-scroll off\n");
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    const std::string typed = s.runtime_dir + "/typed";
+    s.spawn("foot --app-id=ime-target sh -c 'cat > " + typed + "'");
+    const auto terminal = s.wait_bubble("ime-target", 30);
+    ASSERT_TRUE(terminal);
+    // The first keyboard (wtype's) brings the keyboard to the terminal: a line of its own.
+    ASSERT_EQ(s.run("wtype -k Return").status, 0);
+    ASSERT_TRUE(wait_until([&] { return read_text(typed) == "\n"; }, 10)) << read_text(typed);
+
+    Process& im = s.spawn(tool("INPUT_METHOD", "input-method") + " 日本語");
+    // The terminal enables its text input as it has the keyboard: the method is active.
+    ASSERT_TRUE(wait_until([&] { return im.out().find("activate") != std::string::npos; }, 10))
+        << im.out() << im.err();
+    ASSERT_EQ(s.run("wtype -k a").status, 0);
+    ASSERT_TRUE(wait_until([&] { return im.out().find("committed") != std::string::npos; }, 10))
+        << im.out();
+    EXPECT_NE(im.out().find("key a"), std::string::npos) << im.out();
+    ASSERT_EQ(s.run("wtype -k Return").status, 0);
+    // The key went to the method, not the terminal: the line holds what it composed alone.
+    EXPECT_TRUE(wait_until([&] { return read_text(typed) == "\n日本語\n"; }, 10))
+        << "typed: '" << read_text(typed) << "'";
+
+    // Another window takes the keyboard: the method is told; back, it is active again.
+    Process& other = s.spawn(coordinate_app("no-text-input"));
+    const auto b = s.wait_bubble("no-text-input");
+    ASSERT_TRUE(b) << other.err();
+    ASSERT_TRUE(s.wait_list(
+        [](const json& l) {
+            for (const auto& e : l)
+                if (e["app_id"] == "no-text-input") return e["focused"].get<bool>();
+            return false;
+        },
+        10));
+    EXPECT_TRUE(wait_until([&] { return im.out().find("deactivate") != std::string::npos; }, 10))
+        << im.out();
+    const std::string id = std::to_string((*terminal)["id"].get<uint32_t>());
+    ASSERT_EQ(s.run(tool("BUBBLECTL", "bubblectl") + " focus " + id).status, 0);
+    // Each wtype's keyboard goes with it: a key brings one, and with it the keyboard's focus.
+    ASSERT_EQ(s.run("wtype -k Shift_L").status, 0);
+    EXPECT_TRUE(wait_until(
+        [&] {
+            const std::string out = im.out();
+            return out.rfind("activate") > out.rfind("deactivate") + 2;
+        },
+        10))
+        << im.out();
+
+    // A second input method on the seat is told it is unavailable.
+    const CommandResult second = s.run(tool("INPUT_METHOD", "input-method") + " x", 10);
+    EXPECT_EQ(second.status, 1);
+    EXPECT_NE(second.out.find("unavailable"), std::string::npos) << second.out;
+}
+
+} // namespace
+} // namespace bubbles::test
