@@ -131,3 +131,6 @@ bubbles_exe = executable('bubbles', 'main.cpp',
 
 install_data(meson.project_source_root() / 'data/bubbles.desktop',
   install_dir : get_option('datadir') / 'wayland-sessions')
+# The portal backends a bubbles session uses (xdg-desktop-portal 1.17 and later).
+install_data(meson.project_source_root() / 'data/bubbles-portals.conf',
+  install_dir : get_option('datadir') / 'xdg-desktop-portal')

@@ -74,6 +74,9 @@ output_power = executable('output-power', 'clients/output_power.c', 'clients/cli
   dependencies : [wayland_client_dep])
 input_method = executable('input-method', 'clients/input_method.c', 'clients/client_util.c', 'clients/keymap_util.c', input_method_client_sources,
   dependencies : [wayland_client_dep, xkbcommon_client_dep])
+gio_dep = dependency('gio-2.0', include_type : 'system')
+portal_screenshot = executable('portal-screenshot', 'clients/portal_screenshot.c', dependencies : [gio_dep],
+  c_args : ['-Wno-pedantic'])
 coordinate_client = executable('coordinate-client', 'clients/coordinate_client.c', 'clients/client_util.c', xdg_shell_client_sources,
   dependencies : [wayland_client_dep])
 
@@ -85,7 +88,7 @@ compositor_test_exe = executable('compositor-tests',
   'compositor/test_widgets.cpp', 'compositor/test_laser_pointers.cpp',
   'compositor/test_interaction.cpp', 'compositor/test_content_modes.cpp',
   'compositor/test_session_keys.cpp', 'compositor/test_hotplug.cpp', 'compositor/test_touch.cpp', 'compositor/test_privileged.cpp',
-  'compositor/test_faults.cpp', 'compositor/test_taskbar.cpp', 'compositor/test_output_power.cpp', 'compositor/test_input_method.cpp',
+  'compositor/test_faults.cpp', 'compositor/test_taskbar.cpp', 'compositor/test_output_power.cpp', 'compositor/test_input_method.cpp', 'compositor/test_portal.cpp',
   cpp_args : ['-DBUBBLES_SCENES="' + meson.current_source_dir() / 'sensing/scenes' + '"',
               '-DBUBBLES_DEFAULT_CONFIG="' + meson.project_source_root() / 'data/config' + '"'],
   dependencies : [gtest_dep, json_dep, cairo_dep])
@@ -98,6 +101,7 @@ test('compositor', compositor_test_exe, suite : 'compositor', timeout : 900, is_
     'LAYER_PANEL=' + layer_panel.full_path(),
     'OUTPUT_POWER=' + output_power.full_path(),
     'INPUT_METHOD=' + input_method.full_path(),
+    'PORTAL_SCREENSHOT=' + portal_screenshot.full_path(),
     'BAD_CLIENT=' + bad_client.full_path(),
     'COORDINATE_CLIENT=' + coordinate_client.full_path(),
     'SHORTCUTS_CLIENT=' + shortcuts_client.full_path(),
