@@ -122,6 +122,12 @@ void print_mesh(const json& b) {
                 b["width"].get<int>(), b["height"].get<int>(), b["flipped_triangles"].get<int>());
 }
 
+// The answer of laser, touch and tablet play.
+void print_playing(const json& b) {
+    std::printf("playing %llu rows over %.0f ms\n", b["rows"].get<unsigned long long>(),
+                b["ms"].get<double>());
+}
+
 void print_obstacles(const json& b) {
     if (b["obstacles"].get<bool>())
         std::printf("obstacles: a %dx%d mask over the table\n", b["width"].get<int>(),
@@ -300,19 +306,15 @@ const std::vector<Command>& commands() {
         operation("laser play", "laser play FILE.csv",
                   "inject a scripted laser path (rows t_ms,laser,x,y,button) through the lasers' "
                   "pointer devices, the camera bypassed",
-                  {{"path", 'P'}}, {},
-                  [](const json& b) {
-                      std::printf("playing %llu rows over %.0f ms\n",
-                                  b["rows"].get<unsigned long long>(), b["ms"].get<double>());
-                  }),
+                  {{"path", 'P'}}, {}, print_playing),
         operation("touch play", "touch play FILE.csv",
                   "inject scripted touch points (rows t_ms,touch,x,y,down, table coordinates) "
                   "through a touch screen of the compositor's making",
-                  {{"path", 'P'}}, {},
-                  [](const json& b) {
-                      std::printf("playing %llu rows over %.0f ms\n",
-                                  b["rows"].get<unsigned long long>(), b["ms"].get<double>());
-                  }),
+                  {{"path", 'P'}}, {}, print_playing),
+        operation("tablet play", "tablet play FILE.csv",
+                  "move a scripted pen (rows t_ms,x,y,near,tip,pressure, table coordinates) "
+                  "over a drawing tablet of the compositor's making",
+                  {{"path", 'P'}}, {}, print_playing),
         operation("raise", "raise ID", "to the front", {{"id", 'i'}}),
         operation("lower", "lower ID", "to the back", {{"id", 'i'}}),
         operation("mesh", "mesh ID",

@@ -83,6 +83,8 @@ compositor_sources = files(
   'input/pointer_gestures.cpp',
   'input/pointer_grab.cpp',
   'input/seat.cpp',
+  'input/tablet_script.cpp',
+  'input/tablets.cpp',
   'input/touch_script.cpp',
   'interact/interaction.cpp',
   'interact/mode.cpp',

@@ -8,6 +8,7 @@
 #include "input/idle_inhibitors.hpp"
 #include "input/laser_pointers.hpp"
 #include "input/seat.hpp"
+#include "input/tablet_script.hpp"
 #include "input/touch_script.hpp"
 #include "interact/interaction.hpp"
 #include "output/output.hpp"
@@ -57,6 +58,9 @@ Server::~Server() {
     cut_.clear();
     annotations_.clear();
     lights_.clear(); // after every bubble that showed one
+    // The scripted devices go while the seat that holds them is there.
+    touch_script.reset();
+    tablet_script.reset();
     seat.reset();
     output_power.reset();
     outputs.clear();

@@ -26,6 +26,7 @@ class Output;
 class Seat;
 class IdleInhibitors;
 class TouchScript;
+class TabletScript;
 class XdgShell;
 class XwaylandShell;
 class LayerShell;
@@ -161,6 +162,7 @@ public:
     std::unique_ptr<Interaction> interaction;
     // A scripted touch screen, made by the first `bubblectl touch play`.
     std::unique_ptr<TouchScript> touch_script;
+    std::unique_ptr<TabletScript> tablet_script;
     // Every bubble operation; the control protocol and the user interfaces call these.
     Operations operations{*this};
 

@@ -6,6 +6,7 @@ wl_protocol_dir = dependency('wayland-protocols').get_variable('pkgdatadir')
 server_protocols = {
   'xdg-shell' : wl_protocol_dir / 'stable/xdg-shell/xdg-shell.xml',
   'pointer-constraints-unstable-v1' : wl_protocol_dir / 'unstable/pointer-constraints/pointer-constraints-unstable-v1.xml',
+  'tablet-unstable-v2' : wl_protocol_dir / 'unstable/tablet/tablet-unstable-v2.xml',
   'wlr-layer-shell-unstable-v1' : files('wlr-layer-shell-unstable-v1.xml')[0],
   'bubbles-control-unstable-v1' : files('bubbles-control-unstable-v1.xml')[0],
   'wlr-output-power-management-unstable-v1' : files('wlr-output-power-management-unstable-v1.xml')[0],

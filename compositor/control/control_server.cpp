@@ -294,7 +294,10 @@ std::string ControlServer::stats_json() const {
     for (const auto& [bit, name] : names)
         if (mods & bit) modifiers.push_back(name);
     const char* grab = server_.seat->grab_name();
-    const json seat = {{"modifiers", modifiers}, {"grab", grab ? json(grab) : json(nullptr)}};
+    const char* pen = server_.seat->pen_path();
+    const json seat = {{"modifiers", modifiers},
+                       {"grab", grab ? json(grab) : json(nullptr)},
+                       {"pen", pen ? json(pen) : json(nullptr)}};
     return json{{"painter", server_.painter->name()},
                 {"bubbles", server_.bubbles().size()},
                 {"outputs", outputs},

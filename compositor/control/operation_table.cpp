@@ -6,6 +6,7 @@
 #include "compositor/input/key_bindings.hpp"
 #include "compositor/input/laser_pointers.hpp"
 #include "compositor/input/seat.hpp"
+#include "compositor/input/tablet_script.hpp"
 #include "compositor/input/touch_script.hpp"
 #include "compositor/interact/interaction.hpp"
 #include "compositor/layout/table_layout.hpp"
@@ -294,6 +295,21 @@ void touch_play(OpCall& c) {
                        .dump();
 }
 
+void tablet_play(OpCall& c) {
+    const std::string path = c.doc.contains("path") ? c.args.word("path") : "";
+    c.run([&]() -> OpError {
+        if (path.empty()) return "tablet play wants a FILE.csv of rows t_ms,x,y,near,tip,pressure";
+        if (!c.server.tablet_script)
+            c.server.tablet_script = std::make_unique<TabletScript>(c.server);
+        if (std::string e = c.server.tablet_script->play(path); !e.empty()) return e;
+        return std::nullopt;
+    });
+    if (!c.error)
+        c.answer = json{{"rows", c.server.tablet_script->rows()},
+                        {"ms", c.server.tablet_script->duration_ms()}}
+                       .dump();
+}
+
 // Fullscreen or maximised on and off, as the window's own request does.
 template <WindowFill how> void fill(OpCall& c) {
     c.id = c.args.id();
@@ -418,6 +434,7 @@ OpHandler find_operation(std::string_view name) {
         {"interaction status", interaction_status},
         {"laser play", laser_play},
         {"touch play", touch_play},
+        {"tablet play", tablet_play},
         {"raise", id_only<&Operations::raise>},
         {"lower", id_only<&Operations::lower>},
         {"clone", clone},

@@ -4,6 +4,7 @@
 #include "compositor/input/key_bindings.hpp"
 #include "compositor/input/libinput_settings.hpp"
 #include "compositor/input/shortcuts_inhibitors.hpp"
+#include "compositor/input/tablets.hpp"
 #include "compositor/interact/interaction.hpp"
 #include "compositor/server.hpp"
 #include "compositor/shell/layer_shell.hpp"
@@ -122,6 +123,23 @@ Seat::Seat(Server& server)
     });
     gestures_ = std::make_unique<PointerGestures>(server.display, wlr, cursor);
     input_method_ = std::make_unique<InputMethodRelay>(server.display, wlr);
+    tablets_ = std::make_unique<Tablets>(
+        server.display, wlr, cursor,
+        Tablets::Hooks{
+            .target =
+                [this] {
+                    return target_at({cursor->x, cursor->y});
+                },
+            .pointer_moved = [this](wlr_input_device* d, uint32_t t) { pointer_moved(d, t); },
+            .pointer_button =
+                [this](wlr_input_device* d, uint32_t t, uint32_t button, bool pressed) {
+                    pointer_button(d, t, button,
+                                   pressed ? WLR_BUTTON_PRESSED : WLR_BUTTON_RELEASED);
+                    wlr_seat_pointer_notify_frame(wlr);
+                },
+            .pressed_on = [this](const InputTarget& t) { focus_clicked(t); },
+            .activity = [this] { wlr_idle_notify_activity(server_.idle, wlr); },
+        });
     auto* vkbd = wlr_virtual_keyboard_manager_v1_create(server.display);
     new_virtual_keyboard_.connect(&vkbd->events.new_virtual_keyboard, [this](void* data) {
         add_keyboard(&static_cast<wlr_virtual_keyboard_v1*>(data)->input_device, true);
@@ -160,38 +178,7 @@ Seat::Seat(Server& server)
     });
     button_.connect(&cursor->events.button, [this](void* data) {
         auto* ev = static_cast<wlr_event_pointer_button*>(data);
-        wlr_idle_notify_activity(server_.idle, wlr);
-        if (grab_) {
-            // Other buttons go nowhere while a bubble is held; the one that holds it lets go.
-            if (ev->button != grab_->button() || ev->state != WLR_BUTTON_RELEASED) return;
-            end_grab();
-            // The seat counts the button up: a client whose request began the grab saw it
-            // go down (nothing is sent, the pointer is on no surface now).
-            wlr_seat_pointer_notify_button(wlr, ev->time_msec, ev->button, ev->state);
-            pointer_moved(ev->device, ev->time_msec);
-            return;
-        }
-        // The pointer's mode, a gesture or a pie menu may take the button.
-        if (server_.interaction->button(ev->device, {cursor->x, cursor->y}, ev->button,
-                                        ev->state == WLR_BUTTON_PRESSED, ev->time_msec))
-            return;
-        if (ev->state == WLR_BUTTON_PRESSED) {
-            // Focus follows click, and the clicked bubble comes to the front.
-            const InputTarget t = target_at({cursor->x, cursor->y});
-            if (t.bubble) {
-                server_.raise(*t.bubble);
-                focus(t.bubble);
-            } else if (t.surface) {
-                // A layer surface that takes the keyboard takes it on a click (on demand).
-                wlr_surface* root = wlr_surface_get_root_surface(t.surface);
-                if (wlr_surface_is_layer_surface(root) &&
-                    wlr_layer_surface_v1_from_wlr_surface(root)->current.keyboard_interactive !=
-                        ZWLR_LAYER_SURFACE_V1_KEYBOARD_INTERACTIVITY_NONE)
-                    focus_layer(root);
-            }
-            if (start_modifier_grab(t, ev->button)) return;
-        }
-        wlr_seat_pointer_notify_button(wlr, ev->time_msec, ev->button, ev->state);
+        pointer_button(ev->device, ev->time_msec, ev->button, ev->state);
     });
     axis_.connect(&cursor->events.axis, [this](void* data) {
         auto* ev = static_cast<wlr_event_pointer_axis*>(data);
@@ -302,6 +289,7 @@ Seat::Seat(Server& server)
 
 Seat::~Seat() {
     input_method_.reset();
+    tablets_.reset();  // its listeners are on the cursor
     gestures_.reset(); // its listeners are on the cursor
     keyboards_.clear();
     device_destroy_.clear();
@@ -320,6 +308,11 @@ void Seat::add_input(wlr_input_device* device) {
     case WLR_INPUT_DEVICE_TOUCH:
         has_touch_ = true;
         break;
+    case WLR_INPUT_DEVICE_TABLET_TOOL:
+        // A pen is a pointer too, for the windows that know no tablets.
+        ++pointers_;
+        tablets_->add(device);
+        break;
     default:
         return;
     }
@@ -331,7 +324,7 @@ void Seat::add_input(wlr_input_device* device) {
     device_destroy_.push_back(std::move(l));
     raw->connect(&device->events.destroy, [this, raw, device, type = device->type](void*) {
         std::erase(pointing_devices_, device);
-        if (type == WLR_INPUT_DEVICE_POINTER) --pointers_;
+        if (type == WLR_INPUT_DEVICE_POINTER || type == WLR_INPUT_DEVICE_TABLET_TOOL) --pointers_;
         update_capabilities();
         device_destroy_.remove_if([raw](const auto& x) { return x.get() == raw; });
     });
@@ -559,6 +552,10 @@ const char* Seat::grab_name() const {
     return grab_->kind() == PointerGrab::Kind::move ? "move" : "resize";
 }
 
+const char* Seat::pen_path() const {
+    return tablets_->pen_path();
+}
+
 uint32_t Seat::modifiers() const {
     wlr_keyboard* keyboard = wlr_seat_get_keyboard(wlr);
     return keyboard ? wlr_keyboard_get_modifiers(keyboard) : 0;
@@ -586,6 +583,45 @@ void Seat::pointer_moved(wlr_input_device* device, uint32_t time_msec) {
         activate_constraint();
     }
     wlr_seat_pointer_notify_motion(wlr, time_msec, t.sx, t.sy);
+}
+
+void Seat::pointer_button(wlr_input_device* device, uint32_t time_msec, uint32_t button,
+                          wlr_button_state state) {
+    wlr_idle_notify_activity(server_.idle, wlr);
+    if (grab_) {
+        // Other buttons go nowhere while a bubble is held; the one that holds it lets go.
+        if (button != grab_->button() || state != WLR_BUTTON_RELEASED) return;
+        end_grab();
+        // The seat counts the button up: a client whose request began the grab saw it go
+        // down (nothing is sent, the pointer is on no surface now).
+        wlr_seat_pointer_notify_button(wlr, time_msec, button, state);
+        pointer_moved(device, time_msec);
+        return;
+    }
+    // The pointer's mode, a gesture or a pie menu may take the button.
+    if (server_.interaction->button(device, {cursor->x, cursor->y}, button,
+                                    state == WLR_BUTTON_PRESSED, time_msec))
+        return;
+    if (state == WLR_BUTTON_PRESSED) {
+        const InputTarget t = target_at({cursor->x, cursor->y});
+        focus_clicked(t);
+        if (start_modifier_grab(t, button)) return;
+    }
+    wlr_seat_pointer_notify_button(wlr, time_msec, button, state);
+}
+
+void Seat::focus_clicked(const InputTarget& t) {
+    if (t.bubble) {
+        server_.raise(*t.bubble);
+        focus(t.bubble);
+    } else if (t.surface) {
+        // A layer surface that takes the keyboard takes it on a click (on demand).
+        wlr_surface* root = wlr_surface_get_root_surface(t.surface);
+        if (wlr_surface_is_layer_surface(root) &&
+            wlr_layer_surface_v1_from_wlr_surface(root)->current.keyboard_interactive !=
+                ZWLR_LAYER_SURFACE_V1_KEYBOARD_INTERACTIVITY_NONE)
+            focus_layer(root);
+    }
 }
 
 void Seat::activate_constraint() {

@@ -23,6 +23,7 @@ namespace bubbles {
 class Server;
 class ShortcutsInhibitors;
 class InputMethodRelay;
+class Tablets;
 
 // Where an input point lands.
 struct InputTarget {
@@ -68,6 +69,8 @@ public:
     // What the pointer is doing with a bubble ("move", "resize"), or null; the keyboard's
     // modifiers (wlr_keyboard_modifier bits). bubblectl stats shows both.
     const char* grab_name() const;
+    // What the window under the last pen gets it as ("tablet", "pointer"), null: none near.
+    const char* pen_path() const;
     uint32_t modifiers() const;
     // The icon of a drag and drop under way, drawn at the pointer (null when there is none),
     // and the table point its surface's corner goes to.
@@ -87,6 +90,11 @@ private:
     struct Keyboard;
     void add_keyboard(wlr_input_device* device, bool virtual_device);
     void pointer_moved(wlr_input_device* device, uint32_t time_msec);
+    // A button of any pointing device (a pen's tip too): grabs, modes, focus, the client.
+    void pointer_button(wlr_input_device* device, uint32_t time_msec, uint32_t button,
+                        wlr_button_state state);
+    // Focus follows click: the bubble clicked comes to the front with the keyboard.
+    void focus_clicked(const InputTarget& target);
     void update_capabilities();
     bool handle_binding(xkb_keysym_t sym, uint32_t modifiers);
     void activate_constraint();
@@ -114,6 +122,7 @@ private:
     std::unique_ptr<ShortcutsInhibitors> shortcuts_inhibitors_;
     std::unique_ptr<PointerGestures> gestures_;
     std::unique_ptr<InputMethodRelay> input_method_;
+    std::unique_ptr<Tablets> tablets_;
     Bubble* pointer_bubble_ = nullptr;
     wlr_drag_icon* drag_icon_ = nullptr;
     Listener drag_icon_destroy_, drag_icon_commit_;

@@ -53,8 +53,9 @@ short text, or with *--json* the JSON document the compositor sent.
 	*running*, and the *steps* simulated so far); and the saved layout (*state_file*: its
 	*path*, the *saves* and *failures* so far, and the *error* while saving fails, say on a
 	full disk, when the layout is kept in memory and tried again every 2 seconds); and the
-	seat (*seat*: the keyboard's *modifiers* held now, and *grab*, *move* or *resize*
-	while the pointer holds a bubble, else *null*).
+	seat (*seat*: the keyboard's *modifiers* held now, *grab*, *move* or *resize* while
+	the pointer holds a bubble, else *null*, and *pen*, *tablet* or *pointer*: what the
+	window under a pen that is near gets it as, else *null*).
 
 *repaint* [_frames_]
 	Repaints every output in full for the next _frames_ frames (default 1) and starts the
@@ -149,6 +150,14 @@ shape that would intersect itself or leave R) changes nothing.
 	from 0 to 15, a table point, 1 while the finger is down); a first line naming the
 	columns is skipped. A bad row is refused with its file and line and nothing is played;
 	fingers a script leaves down are lifted at its end.
+
+*tablet play* _file.csv_
+	Moves a scripted pen over a drawing tablet of the compositor's own making (for tests
+	and demos): rows *t_ms,x,y,near,tip,pressure* (milliseconds from now, a table point,
+	1 while the pen is over the tablet, 1 while its tip touches, pressure from 0 to 1).
+	The pen reaches a window that speaks tablet-v2 as a pen and any other as the pointer,
+	its tip the left button. A bad row is refused with its file and line and nothing is
+	played; a pen the script leaves near stays there.
 
 *plain* _id_
 	The bubble as its whole window, unwarped, on top; again, and it is warped and placed

@@ -433,6 +433,15 @@ Point centroid_table(const json& bubble) {
     return pose_apply(bubble["pose"], cx / n, cy / n);
 }
 
+Point shown_at(Session& s, uint32_t id, double x, double y) {
+    const auto p = s.map_surface(id, x, y);
+    if (!p || !p->is_object() || !(*p)["x"].is_number()) {
+        ADD_FAILURE() << "window point " << x << "," << y << " does not show";
+        return {0, 0};
+    }
+    return {(*p)["x"].get<double>(), (*p)["y"].get<double>()};
+}
+
 std::optional<Point> last_eventdemo_motion(const std::string& log) {
     static const std::regex re(R"(motion time: \d+, x: ([-0-9.]+), y: ([-0-9.]+))");
     std::optional<Point> last;

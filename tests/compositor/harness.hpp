@@ -135,6 +135,9 @@ double distance_to_polygon(const std::vector<Point>& poly, double x, double y);
 Point pose_apply(const json& pose, double x, double y);
 // Where the mean of a listed bubble's shape points lies on the table.
 Point centroid_table(const json& bubble);
+// Where a point of the bubble's window shows on the table (bubblectl map-surface); a
+// failure of the test, and 0,0, when it does not show.
+Point shown_at(Session& s, uint32_t id, double x, double y);
 
 void sleep_for(double seconds);
 // Polls pred every 20 ms until it holds (true) or the time is up (false).

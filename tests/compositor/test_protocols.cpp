@@ -45,6 +45,7 @@ TEST(Protocols, WaylandInfoListsTheGlobals) {
                                "zwp_pointer_constraints_v1",
                                "zwp_relative_pointer_manager_v1",
                                "zwp_pointer_gestures_v1",
+                               "zwp_tablet_manager_v2",
                                "zwp_text_input_manager_v3",
                                "zwp_input_method_manager_v2",
                                "zwp_keyboard_shortcuts_inhibit_manager_v1",

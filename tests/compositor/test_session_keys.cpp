@@ -324,16 +324,6 @@ TEST(WindowStates, AnX11WindowsFullscreenRequestFillsTheOutputToo) {
     EXPECT_NEAR((*corner)["y"].get<double>(), 1077, 0.5);
 }
 
-// Where a point of the bubble's window shows on the table.
-Point shown_at(Session& s, uint32_t id, double x, double y) {
-    const auto p = s.map_surface(id, x, y);
-    if (!p || !p->is_object() || !(*p)["x"].is_number()) {
-        ADD_FAILURE() << "window point " << x << "," << y << " does not show";
-        return {0, 0};
-    }
-    return {(*p)["x"].get<double>(), (*p)["y"].get<double>()};
-}
-
 // The pointer goes from `from` to `to` in 20 steps, the button held, and lets it go.
 std::string drag_steps(Point from, Point to) {
     std::ostringstream steps;
