@@ -315,6 +315,15 @@ const std::vector<Command>& commands() {
                   "move a scripted pen (rows t_ms,x,y,near,tip,pressure, table coordinates) "
                   "over a drawing tablet of the compositor's making",
                   {{"path", 'P'}}, {}, print_playing),
+        operation("gesture swipe", "gesture swipe FINGERS DX DY",
+                  "a swipe on a touchpad of the compositor's making, to the window under the "
+                  "pointer",
+                  {{"fingers", 'n'}, {"dx", 'n'}, {"dy", 'n'}}),
+        operation("gesture pinch", "gesture pinch FINGERS SCALE [DEGREES]",
+                  "a pinch to SCALE, turning by DEGREES, on that touchpad",
+                  {{"fingers", 'n'}, {"scale", 'n'}, {"degrees", 'N'}}),
+        operation("gesture hold", "gesture hold FINGERS", "fingers resting on that touchpad",
+                  {{"fingers", 'n'}}),
         operation("raise", "raise ID", "to the front", {{"id", 'i'}}),
         operation("lower", "lower ID", "to the back", {{"id", 'i'}}),
         operation("mesh", "mesh ID",

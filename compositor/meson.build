@@ -86,6 +86,7 @@ compositor_sources = files(
   'input/tablet_script.cpp',
   'input/tablets.cpp',
   'input/touch_script.cpp',
+  'input/touchpad_script.cpp',
   'interact/interaction.cpp',
   'interact/mode.cpp',
   'interact/pie_menu.cpp',

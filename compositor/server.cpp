@@ -6,10 +6,12 @@
 #include "bubble/light.hpp"
 #include "control/control_server.hpp"
 #include "input/idle_inhibitors.hpp"
+#include "input/input_method_relay.hpp"
 #include "input/laser_pointers.hpp"
 #include "input/seat.hpp"
 #include "input/tablet_script.hpp"
 #include "input/touch_script.hpp"
+#include "input/touchpad_script.hpp"
 #include "interact/interaction.hpp"
 #include "output/output.hpp"
 #include "output/output_power.hpp"
@@ -61,6 +63,7 @@ Server::~Server() {
     // The scripted devices go while the seat that holds them is there.
     touch_script.reset();
     tablet_script.reset();
+    touchpad_script.reset();
     seat.reset();
     output_power.reset();
     outputs.clear();
@@ -845,6 +848,8 @@ void Server::frame_done(Output& output, const timespec& when) {
     layer_shell->frame_done(output, when);
     if (wlr_drag_icon* icon = seat->drag_icon(); icon && icon->mapped)
         wlr_surface_send_frame_done(icon->surface, &when);
+    seat->input_method().for_each_popup(
+        [&](wlr_surface* popup, const warp::Vec2&) { wlr_surface_send_frame_done(popup, &when); });
 }
 
 } // namespace bubbles

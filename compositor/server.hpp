@@ -27,6 +27,7 @@ class Seat;
 class IdleInhibitors;
 class TouchScript;
 class TabletScript;
+class TouchpadScript;
 class XdgShell;
 class XwaylandShell;
 class LayerShell;
@@ -163,6 +164,7 @@ public:
     // A scripted touch screen, made by the first `bubblectl touch play`.
     std::unique_ptr<TouchScript> touch_script;
     std::unique_ptr<TabletScript> tablet_script;
+    std::unique_ptr<TouchpadScript> touchpad_script;
     // Every bubble operation; the control protocol and the user interfaces call these.
     Operations operations{*this};
 

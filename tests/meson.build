@@ -88,7 +88,7 @@ compositor_test_exe = executable('compositor-tests',
   'compositor/test_widgets.cpp', 'compositor/test_laser_pointers.cpp',
   'compositor/test_interaction.cpp', 'compositor/test_content_modes.cpp',
   'compositor/test_session_keys.cpp', 'compositor/test_hotplug.cpp', 'compositor/test_touch.cpp', 'compositor/test_privileged.cpp',
-  'compositor/test_faults.cpp', 'compositor/test_taskbar.cpp', 'compositor/test_output_power.cpp', 'compositor/test_input_method.cpp', 'compositor/test_portal.cpp', 'compositor/test_tablet.cpp',
+  'compositor/test_faults.cpp', 'compositor/test_taskbar.cpp', 'compositor/test_output_power.cpp', 'compositor/test_input_method.cpp', 'compositor/test_portal.cpp', 'compositor/test_tablet.cpp', 'compositor/test_gestures.cpp',
   cpp_args : ['-DBUBBLES_SCENES="' + meson.current_source_dir() / 'sensing/scenes' + '"',
               '-DBUBBLES_DEFAULT_CONFIG="' + meson.project_source_root() / 'data/config' + '"'],
   dependencies : [gtest_dep, json_dep, cairo_dep])

@@ -1,5 +1,7 @@
 #include "control_server.hpp"
 
+#include "compositor/input/input_method_relay.hpp"
+
 #include "operation_table.hpp"
 
 #include "compositor/layout/table_layout.hpp"
@@ -295,9 +297,18 @@ std::string ControlServer::stats_json() const {
         if (mods & bit) modifiers.push_back(name);
     const char* grab = server_.seat->grab_name();
     const char* pen = server_.seat->pen_path();
+    // The text cursor of the window an input method composes for, and where its candidate
+    // windows go on the table.
+    json composing = nullptr;
+    if (const auto cursor = server_.seat->input_method().text_cursor()) {
+        const auto at = server_.seat->input_method().popup_origin();
+        composing = {{"cursor", {cursor->x, cursor->y, cursor->width, cursor->height}},
+                     {"popup_at", at ? json{at->x(), at->y()} : json(nullptr)}};
+    }
     const json seat = {{"modifiers", modifiers},
                        {"grab", grab ? json(grab) : json(nullptr)},
-                       {"pen", pen ? json(pen) : json(nullptr)}};
+                       {"pen", pen ? json(pen) : json(nullptr)},
+                       {"input_method", composing}};
     return json{{"painter", server_.painter->name()},
                 {"bubbles", server_.bubbles().size()},
                 {"outputs", outputs},

@@ -8,6 +8,7 @@
 #include "compositor/input/seat.hpp"
 #include "compositor/input/tablet_script.hpp"
 #include "compositor/input/touch_script.hpp"
+#include "compositor/input/touchpad_script.hpp"
 #include "compositor/interact/interaction.hpp"
 #include "compositor/layout/table_layout.hpp"
 #include "compositor/output/output_power.hpp"
@@ -310,6 +311,51 @@ void tablet_play(OpCall& c) {
                        .dump();
 }
 
+// A gesture's fingers: one to five, as touchpads report.
+OpError check_fingers(double fingers) {
+    if (fingers < 1 || fingers > 5 || fingers != std::floor(fingers))
+        return "a gesture has 1 to 5 fingers";
+    return std::nullopt;
+}
+
+TouchpadScript& touchpad(Server& server) {
+    if (!server.touchpad_script) server.touchpad_script = std::make_unique<TouchpadScript>(server);
+    return *server.touchpad_script;
+}
+
+void gesture_swipe(OpCall& c) {
+    const double fingers = c.args.number("fingers");
+    const warp::Vec2 by{c.args.number("dx"), c.args.number("dy")};
+    c.run([&]() -> OpError {
+        if (OpError e = check_fingers(fingers)) return e;
+        touchpad(c.server).swipe(uint32_t(fingers), by);
+        return std::nullopt;
+    });
+    if (!c.error) c.answer = json{{"gesture", "swipe"}}.dump();
+}
+
+void gesture_pinch(OpCall& c) {
+    const double fingers = c.args.number("fingers"), scale = c.args.number("scale"),
+                 turn = c.args.number("degrees", 0.0);
+    c.run([&]() -> OpError {
+        if (OpError e = check_fingers(fingers)) return e;
+        if (!(scale > 0)) return "a pinch's scale is more than 0";
+        touchpad(c.server).pinch(uint32_t(fingers), scale, turn);
+        return std::nullopt;
+    });
+    if (!c.error) c.answer = json{{"gesture", "pinch"}}.dump();
+}
+
+void gesture_hold(OpCall& c) {
+    const double fingers = c.args.number("fingers");
+    c.run([&]() -> OpError {
+        if (OpError e = check_fingers(fingers)) return e;
+        touchpad(c.server).hold(uint32_t(fingers));
+        return std::nullopt;
+    });
+    if (!c.error) c.answer = json{{"gesture", "hold"}}.dump();
+}
+
 // Fullscreen or maximised on and off, as the window's own request does.
 template <WindowFill how> void fill(OpCall& c) {
     c.id = c.args.id();
@@ -435,6 +481,9 @@ OpHandler find_operation(std::string_view name) {
         {"laser play", laser_play},
         {"touch play", touch_play},
         {"tablet play", tablet_play},
+        {"gesture swipe", gesture_swipe},
+        {"gesture pinch", gesture_pinch},
+        {"gesture hold", gesture_hold},
         {"raise", id_only<&Operations::raise>},
         {"lower", id_only<&Operations::lower>},
         {"clone", clone},

@@ -10,8 +10,9 @@ wl_client* client_of(wlr_surface* surface) {
 
 } // namespace
 
-InputMethodRelay::InputMethodRelay(wl_display* display, wlr_seat* seat)
+InputMethodRelay::InputMethodRelay(wl_display* display, wlr_seat* seat, Hooks hooks)
     : seat_(seat)
+    , hooks_(std::move(hooks))
     , text_inputs_(wlr_text_input_manager_v3_create(display))
     , input_methods_(wlr_input_method_manager_v2_create(display)) {
     new_text_input_.connect(&text_inputs_->events.text_input, [this](void* data) {
@@ -26,6 +27,7 @@ InputMethodRelay::InputMethodRelay(wl_display* display, wlr_seat* seat)
 }
 
 InputMethodRelay::~InputMethodRelay() {
+    popups_.clear();
     inputs_.clear();
 }
 
@@ -73,6 +75,9 @@ void InputMethodRelay::add_input_method(wlr_input_method_v2* im) {
     }
     input_method_ = im;
     im_commit_.connect(&im->events.commit, [this](void*) { deliver(); });
+    im_new_popup_.connect(&im->events.new_popup_surface, [this](void* data) {
+        add_popup(static_cast<wlr_input_popup_surface_v2*>(data));
+    });
     im_grab_.connect(&im->events.grab_keyboard, [this](void* data) {
         grab_ = static_cast<wlr_input_method_keyboard_grab_v2*>(data);
         if (wlr_keyboard* kb = wlr_seat_get_keyboard(seat_))
@@ -91,6 +96,7 @@ void InputMethodRelay::add_input_method(wlr_input_method_v2* im) {
         grab_ = nullptr;
         grab_destroy_.disconnect();
         im_commit_.disconnect();
+        im_new_popup_.disconnect();
         im_grab_.disconnect();
         im_destroy_.disconnect();
         // What it left half-typed goes from the window.
@@ -131,6 +137,50 @@ void InputMethodRelay::activate(wlr_text_input_v3* ti) {
     send_state(ti);
 }
 
+void InputMethodRelay::add_popup(wlr_input_popup_surface_v2* wlr) {
+    auto entry = std::make_unique<Popup>();
+    Popup* p = entry.get();
+    p->wlr = wlr;
+    popups_.push_back(std::move(entry));
+    p->map.connect(&wlr->events.map, [this](void*) { hooks_.damage(); });
+    p->unmap.connect(&wlr->events.unmap, [this](void*) { hooks_.damage(); });
+    p->commit.connect(&wlr->surface->events.commit, [this](void*) { hooks_.damage(); });
+    p->destroy.connect(&wlr->events.destroy, [this, p](void*) {
+        popups_.remove_if([p](const auto& x) { return x.get() == p; });
+        hooks_.damage();
+    });
+    send_rectangle(wlr);
+}
+
+void InputMethodRelay::send_rectangle(wlr_input_popup_surface_v2* popup) {
+    const std::optional<wlr_box> cursor = text_cursor();
+    if (!cursor) return;
+    // The popup's corner is at the cursor's bottom-left: the cursor is just above it.
+    wlr_box box{0, -cursor->height, cursor->width, cursor->height};
+    wlr_input_popup_surface_v2_send_text_input_rectangle(popup, &box);
+}
+
+std::optional<wlr_box> InputMethodRelay::text_cursor() const {
+    wlr_text_input_v3* ti = active();
+    if (!ti || !input_method_ || !activated_) return std::nullopt;
+    return ti->current.cursor_rectangle;
+}
+
+std::optional<warp::Vec2> InputMethodRelay::popup_origin() const {
+    const std::optional<wlr_box> cursor = text_cursor();
+    if (!cursor) return std::nullopt;
+    return hooks_.to_table(active()->focused_surface, cursor->x, cursor->y + cursor->height);
+}
+
+void InputMethodRelay::for_each_popup(
+    const std::function<void(wlr_surface*, const warp::Vec2&)>& visit) const {
+    if (popups_.empty()) return;
+    const std::optional<warp::Vec2> at = popup_origin();
+    if (!at) return;
+    for (const auto& p : popups_)
+        if (p->wlr->mapped && p->wlr->surface) visit(p->wlr->surface, *at);
+}
+
 void InputMethodRelay::send_state(wlr_text_input_v3* ti) {
     const auto& state = ti->current;
     if (ti->active_features & WLR_TEXT_INPUT_V3_FEATURE_SURROUNDING_TEXT)
@@ -142,11 +192,16 @@ void InputMethodRelay::send_state(wlr_text_input_v3* ti) {
         wlr_input_method_v2_send_content_type(input_method_, state.content_type.hint,
                                               state.content_type.purpose);
     wlr_input_method_v2_send_done(input_method_);
+    if (!popups_.empty()) {
+        for (const auto& p : popups_) send_rectangle(p->wlr);
+        hooks_.damage();
+    }
 }
 
 void InputMethodRelay::deactivate() {
     if (!input_method_ || !activated_) return;
     activated_ = false;
+    if (!popups_.empty()) hooks_.damage();
     wlr_input_method_v2_send_deactivate(input_method_);
     wlr_input_method_v2_send_done(input_method_);
 }

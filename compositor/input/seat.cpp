@@ -122,7 +122,20 @@ Seat::Seat(Server& server)
         return keyboard_target_ ? keyboard_target_ : wlr->keyboard_state.focused_surface;
     });
     gestures_ = std::make_unique<PointerGestures>(server.display, wlr, cursor);
-    input_method_ = std::make_unique<InputMethodRelay>(server.display, wlr);
+    input_method_ = std::make_unique<InputMethodRelay>(
+        server.display, wlr,
+        InputMethodRelay::Hooks{
+            .to_table = [this](wlr_surface* surface, double x,
+                               double y) -> std::optional<warp::Vec2> {
+                for (const auto& b : server_.bubbles()) {
+                    if (b->content().surface() != surface) continue;
+                    const wlr_box geo = b->content().geometry();
+                    return b->table_point({x - geo.x, y - geo.y});
+                }
+                return std::nullopt;
+            },
+            .damage = [this] { server_.damage_whole(); },
+        });
     tablets_ = std::make_unique<Tablets>(
         server.display, wlr, cursor,
         Tablets::Hooks{

@@ -71,6 +71,7 @@ public:
     const char* grab_name() const;
     // What the window under the last pen gets it as ("tablet", "pointer"), null: none near.
     const char* pen_path() const;
+    const InputMethodRelay& input_method() const { return *input_method_; }
     uint32_t modifiers() const;
     // The icon of a drag and drop under way, drawn at the pointer (null when there is none),
     // and the table point its surface's corner goes to.

@@ -18,9 +18,10 @@ Tablets::Tablets(wl_display* display, wlr_seat* seat, wlr_cursor* cursor, Hooks 
         if (!tablet) return;
         Tool& tool = tool_of(ev->tool);
         if (ev->updated_axes & (WLR_TABLET_TOOL_AXIS_X | WLR_TABLET_TOOL_AXIS_Y)) {
-            wlr_cursor_warp_absolute(cursor_, ev->device,
-                                     (ev->updated_axes & WLR_TABLET_TOOL_AXIS_X) ? ev->x : std::nan(""),
-                                     (ev->updated_axes & WLR_TABLET_TOOL_AXIS_Y) ? ev->y : std::nan(""));
+            wlr_cursor_warp_absolute(
+                cursor_, ev->device,
+                (ev->updated_axes & WLR_TABLET_TOOL_AXIS_X) ? ev->x : std::nan(""),
+                (ev->updated_axes & WLR_TABLET_TOOL_AXIS_Y) ? ev->y : std::nan(""));
             moved(tool, *tablet, ev->time_msec);
         }
         if (!tool.as_pointer && (ev->updated_axes & WLR_TABLET_TOOL_AXIS_PRESSURE))

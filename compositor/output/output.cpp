@@ -1,5 +1,7 @@
 #include "output.hpp"
 
+#include "compositor/input/input_method_relay.hpp"
+
 #include "compositor/input/laser_pointers.hpp"
 #include "compositor/input/seat.hpp"
 #include "compositor/interact/interaction.hpp"
@@ -360,6 +362,12 @@ void Output::render() {
                                  to_output.scale, &buffer_damage};
         wlr_surface_for_each_surface(icon->surface, &render::SurfaceBlit::draw, &blit);
     }
+    // An input method's candidate windows, unwarped under the text cursor.
+    server_.seat->input_method().for_each_popup([&](wlr_surface* popup, const warp::Vec2& at) {
+        const warp::Similarity to_output = table_to_output();
+        render::SurfaceBlit blit{r, wlr, to_output.apply(at), to_output.scale, &buffer_damage};
+        wlr_surface_for_each_surface(popup, &render::SurfaceBlit::draw, &blit);
+    });
     server_.interaction->render(*this, buffer_damage);
     server_.lasers->render(*this, buffer_damage);
     pixman_region32_fini(&buffer_damage);

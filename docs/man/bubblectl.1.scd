@@ -54,8 +54,10 @@ short text, or with *--json* the JSON document the compositor sent.
 	*path*, the *saves* and *failures* so far, and the *error* while saving fails, say on a
 	full disk, when the layout is kept in memory and tried again every 2 seconds); and the
 	seat (*seat*: the keyboard's *modifiers* held now, *grab*, *move* or *resize* while
-	the pointer holds a bubble, else *null*, and *pen*, *tablet* or *pointer*: what the
-	window under a pen that is near gets it as, else *null*).
+	the pointer holds a bubble, else *null*; *pen*, *tablet* or *pointer*: what the
+	window under a pen that is near gets it as, else *null*; and *input_method* while an
+	input method composes for a window: its text *cursor* (surface-local x, y, width,
+	height) and *popup_at*, the table point where the candidate window's corner goes).
 
 *repaint* [_frames_]
 	Repaints every output in full for the next _frames_ frames (default 1) and starts the
@@ -158,6 +160,12 @@ shape that would intersect itself or leave R) changes nothing.
 	The pen reaches a window that speaks tablet-v2 as a pen and any other as the pointer,
 	its tip the left button. A bad row is refused with its file and line and nothing is
 	played; a pen the script leaves near stays there.
+
+*gesture swipe* _fingers_ _dx_ _dy_, *gesture pinch* _fingers_ _scale_ [_degrees_], *gesture hold* _fingers_
+	A gesture on a touchpad of the compositor's own making (for tests and demos), played
+	at once in five steps: fingers (1 to 5) moving together by _dx_, _dy_, spreading to
+	_scale_ while turning by _degrees_ clockwise, or resting. It goes, as a real
+	touchpad's does, to the window under the pointer (pointer-gestures).
 
 *plain* _id_
 	The bubble as its whole window, unwarped, on top; again, and it is warped and placed

@@ -1,14 +1,17 @@
 /* An input method of input-method-v2, as fcitx5 or a virtual keyboard's word list is:
- *   input-method TEXT
+ *   input-method TEXT [--popup]
  * It prints "activate" and "deactivate" as windows with a text input gain and lose the
  * keyboard, and grabs the keyboard: each key pressed is printed by its keysym ("key a")
  * and, while it is active, commits TEXT to the window ("committed"; Return sends a
- * newline). It prints "unavailable" and exits 1 when another input method has the seat. */
+ * newline). It prints "unavailable" and exits 1 when another input method has the seat.
+ * With --popup it shows a candidate window, 120×40 of #c040c0, and prints the text cursor's
+ * rectangle it is told ("rectangle X Y W H", from its own corner). */
 #include "client_util.h"
 #include "input-method-unstable-v2-client-protocol.h"
 #include "keymap_util.h"
 
 #include <stdio.h>
+#include <string.h>
 
 struct state {
     struct zwp_input_method_v2* im;
@@ -101,6 +104,16 @@ static void grab_repeat(void* data, struct zwp_input_method_keyboard_grab_v2* gr
                         int32_t delay) {
     (void)data, (void)grab, (void)rate, (void)delay;
 }
+static void popup_rectangle(void* data, struct zwp_input_popup_surface_v2* popup, int32_t x,
+                            int32_t y, int32_t width, int32_t height) {
+    (void)data, (void)popup;
+    printf("rectangle %d %d %d %d\n", x, y, width, height);
+    fflush(stdout);
+}
+static const struct zwp_input_popup_surface_v2_listener popup_listener = {
+    .text_input_rectangle = popup_rectangle,
+};
+
 static const struct zwp_input_method_keyboard_grab_v2_listener grab_listener = {
     .keymap = grab_keymap,
     .key = grab_key,
@@ -128,6 +141,21 @@ int main(int argc, char** argv) {
     struct state st = {.text = argv[1], .xkb = xkb_context_new(XKB_CONTEXT_NO_FLAGS)};
     st.im = zwp_input_method_manager_v2_get_input_method(manager, seat);
     zwp_input_method_v2_add_listener(st.im, &im_listener, &st);
+    if (argc > 2 && strcmp(argv[2], "--popup") == 0) {
+        struct wl_compositor* compositor = bind_global(display, &wl_compositor_interface, 4);
+        struct wl_shm* shm = bind_global(display, &wl_shm_interface, 1);
+        if (!compositor || !shm) {
+            fprintf(stderr, "input-method: no compositor or shm for the popup\n");
+            return 1;
+        }
+        struct wl_surface* surface = wl_compositor_create_surface(compositor);
+        struct zwp_input_popup_surface_v2* popup =
+            zwp_input_method_v2_get_input_popup_surface(st.im, surface);
+        zwp_input_popup_surface_v2_add_listener(popup, &popup_listener, &st);
+        wl_surface_attach(surface, solid_buffer(shm, 120, 40, 0xc040c0), 0, 0);
+        wl_surface_damage(surface, 0, 0, 120, 40);
+        wl_surface_commit(surface);
+    }
     struct zwp_input_method_keyboard_grab_v2* grab = zwp_input_method_v2_grab_keyboard(st.im);
     zwp_input_method_keyboard_grab_v2_add_listener(grab, &grab_listener, &st);
     printf("ready\n");

@@ -1,11 +1,13 @@
 // Input methods: the input-method client (input-method-v2, as fcitx5 speaks it) composes
 // text for foot (text-input-v3) through the compositor's relay. Keys go to the input method
 // while it grabs the keyboard; what it commits reaches the terminal, and from there the file
-// that cat in it writes.
+// that cat in it writes. Its candidate window shows below the terminal's text cursor.
 #include "harness.hpp"
 #include "picture_checks.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace bubbles::test {
 namespace {
@@ -63,6 +65,54 @@ TEST(InputMethod, AnInputMethodTypesJapaneseIntoTheTerminalWithTheKeyboard) {
     const CommandResult second = s.run(tool("INPUT_METHOD", "input-method") + " x", 10);
     EXPECT_EQ(second.status, 1);
     EXPECT_NE(second.out.find("unavailable"), std::string::npos) << second.out;
+}
+
+TEST(InputMethod, ItsCandidateWindowShowsUnwarpedBelowTheTextCursor) {
+    Session s("edge-scroll off\nlayout off\n");
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    const std::string typed = s.runtime_dir + "/typed";
+    s.spawn("foot --app-id=ime-popup sh -c 'cat > " + typed + "'");
+    const auto terminal = s.wait_bubble("ime-popup", 30);
+    ASSERT_TRUE(terminal);
+    ASSERT_EQ(s.run("wtype -k Return").status, 0);
+    ASSERT_TRUE(wait_until([&] { return read_text(typed) == "\n"; }, 10)) << read_text(typed);
+    Process& im = s.spawn(tool("INPUT_METHOD", "input-method") + " 日本語 --popup");
+    ASSERT_TRUE(wait_until([&] { return im.out().find("rectangle") != std::string::npos; }, 10))
+        << im.out() << im.err();
+    // Where the compositor puts it: at the bottom-left of the terminal's text cursor, as the
+    // bubble's warp shows that point.
+    json composing;
+    ASSERT_TRUE(s.wait_seat(
+        [&](const json& seat) {
+            composing = seat["input_method"];
+            return composing.is_object() && composing["popup_at"].is_array();
+        },
+        10))
+        << s.stats().dump();
+    const auto& cursor = composing["cursor"];
+    const uint32_t id = (*terminal)["id"];
+    const Point below =
+        shown_at(s, id, cursor[0].get<double>(), cursor[1].get<double>() + cursor[3].get<double>());
+    const double px = composing["popup_at"][0], py = composing["popup_at"][1];
+    EXPECT_NEAR(px, below.first, 0.01);
+    EXPECT_NEAR(py, below.second, 0.01);
+    // The input method is told the cursor is just above its window's corner.
+    EXPECT_NE(im.out().find("rectangle 0 -" + std::to_string(cursor[3].get<int>())),
+              std::string::npos)
+        << im.out() << composing.dump();
+    // Drawn there whole, 120×40, upright and unwarped, over the terminal.
+    const auto shot = s.settled_screenshot("ime-popup", 4);
+    ASSERT_TRUE(shot);
+    int wrong = 0, read = 0;
+    for (int y = 3; y < 38; y += 4)
+        for (int x = 3; x < 118; x += 4) {
+            const int tx = int(std::lround(px)) + x, ty = int(std::lround(py)) + y;
+            if (!shot->contains(tx, ty)) continue;
+            ++read;
+            if (shot->at(tx, ty) != 0xc040c0u) ++wrong;
+        }
+    EXPECT_GE(read, 200);
+    EXPECT_EQ(wrong, 0) << "the candidate window is not where the compositor says";
 }
 
 } // namespace
