@@ -76,6 +76,7 @@ compositor_sources = files(
   'input/shortcuts_inhibitors.cpp',
   'input/input_method_relay.cpp',
   'input/key_bindings.cpp',
+  'input/inert_impls.cpp',
   'input/laser_device.cpp',
   'input/laser_pointers.cpp',
   'input/laser_seat.cpp',

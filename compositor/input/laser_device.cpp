@@ -1,20 +1,15 @@
 #include "laser_device.hpp"
 
+#include "inert_impls.hpp"
+
 #include <linux/input-event-codes.h>
 
 namespace bubbles {
 
-namespace {
-
-const wlr_input_device_impl device_impl = {.destroy = [](wlr_input_device*) {}};
-const wlr_pointer_impl pointer_impl = {.destroy = [](wlr_pointer*) {}};
-
-} // namespace
-
 LaserDevice::LaserDevice(const std::string& name) {
-    wlr_input_device_init(&parts_.device, WLR_INPUT_DEVICE_POINTER, &device_impl, name.c_str(), 0,
-                          0);
-    wlr_pointer_init(&parts_.pointer, &pointer_impl);
+    wlr_input_device_init(&parts_.device, WLR_INPUT_DEVICE_POINTER, &inert_device_impl,
+                          name.c_str(), 0, 0);
+    wlr_pointer_init(&parts_.pointer, &inert_pointer_impl);
     parts_.device.pointer = &parts_.pointer;
 }
 

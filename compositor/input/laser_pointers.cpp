@@ -5,6 +5,7 @@
 #include "compositor/output/output.hpp"
 #include "compositor/render/overlay.hpp"
 #include "compositor/server.hpp"
+#include "compositor/util/event_time.hpp"
 #include "compositor/util/timed_rows.hpp"
 
 #include <cairo.h>
@@ -25,12 +26,6 @@ constexpr size_t kept_latencies = 1024;
 
 // Each laser's colour, so that people tell their spots apart (RGB).
 constexpr uint32_t spot_colours[] = {0xff3030, 0x30e040, 0x3080ff, 0xffd020, 0xe040e0, 0x20e0e0};
-
-uint32_t now_msec() {
-    timespec t{};
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return uint32_t(uint64_t(t.tv_sec) * 1000 + uint64_t(t.tv_nsec) / 1000000);
-}
 
 // A ring in the laser's colour with a dark rim, so that it shows on light and dark content.
 wlr_texture* make_spot(wlr_renderer* renderer, uint32_t rgb) {
@@ -124,7 +119,7 @@ void LaserPointers::damage_spot(const warp::Vec2& at) {
 void LaserPointers::apply(Source source, const std::vector<LaserPoint>& points,
                           std::optional<steady::time_point> arrived) {
     const warp::Rect table = server_.table_box();
-    const uint32_t time = now_msec();
+    const uint32_t time = event_time_msec();
     std::vector<Laser*> seen;
     for (const LaserPoint& p : points) {
         Laser& l = laser_for(source, p.track);

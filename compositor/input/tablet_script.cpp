@@ -1,32 +1,21 @@
 #include "tablet_script.hpp"
 
+#include "compositor/input/inert_impls.hpp"
 #include "compositor/input/seat.hpp"
 #include "compositor/server.hpp"
+#include "compositor/util/event_time.hpp"
 #include "compositor/util/timed_rows.hpp"
 
 #include <cmath>
 
 namespace bubbles {
 
-namespace {
-
-const wlr_input_device_impl device_impl = {.destroy = [](wlr_input_device*) {}};
-const wlr_tablet_impl tablet_impl = {.destroy = [](wlr_tablet*) {}};
-
-uint32_t now_msec() {
-    return uint32_t(std::chrono::duration_cast<std::chrono::milliseconds>(
-                        std::chrono::steady_clock::now().time_since_epoch())
-                        .count());
-}
-
-} // namespace
-
 TabletScript::TabletScript(Server& server)
     : server_(server)
     , timer_(std::make_unique<Timer>(server.loop, [this] { step(); })) {
-    wlr_input_device_init(&parts_.device, WLR_INPUT_DEVICE_TABLET_TOOL, &device_impl,
+    wlr_input_device_init(&parts_.device, WLR_INPUT_DEVICE_TABLET_TOOL, &inert_device_impl,
                           "tablet-script", 0, 0);
-    wlr_tablet_init(&parts_.tablet, &tablet_impl);
+    wlr_tablet_init(&parts_.tablet, &inert_tablet_impl);
     parts_.device.tablet = &parts_.tablet;
     parts_.tablet.name = parts_.name;
     parts_.pen.type = WLR_TABLET_TOOL_TYPE_PEN;
@@ -104,7 +93,7 @@ void TabletScript::step() {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_)
             .count();
     while (next_ < rows_.size() && rows_[next_].t_ms <= elapsed + 0.5)
-        apply(rows_[next_++], now_msec());
+        apply(rows_[next_++], event_time_msec());
     if (next_ < rows_.size()) timer_->arm(std::max(1, int(std::ceil(rows_[next_].t_ms - elapsed))));
 }
 

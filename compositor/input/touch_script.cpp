@@ -1,26 +1,21 @@
 #include "touch_script.hpp"
 
+#include "compositor/input/inert_impls.hpp"
 #include "compositor/input/seat.hpp"
 #include "compositor/server.hpp"
+#include "compositor/util/event_time.hpp"
 #include "compositor/util/timed_rows.hpp"
 
 #include <cmath>
 
 namespace bubbles {
 
-namespace {
-
-const wlr_input_device_impl device_impl = {.destroy = [](wlr_input_device*) {}};
-const wlr_touch_impl touch_impl = {.destroy = [](wlr_touch*) {}};
-
-} // namespace
-
 TouchScript::TouchScript(Server& server)
     : server_(server)
     , timer_(std::make_unique<Timer>(server.loop, [this] { step(); })) {
-    wlr_input_device_init(&parts_.device, WLR_INPUT_DEVICE_TOUCH, &device_impl, "touch-script", 0,
-                          0);
-    wlr_touch_init(&parts_.touch, &touch_impl);
+    wlr_input_device_init(&parts_.device, WLR_INPUT_DEVICE_TOUCH, &inert_device_impl,
+                          "touch-script", 0, 0);
+    wlr_touch_init(&parts_.touch, &inert_touch_impl);
     parts_.device.touch = &parts_.touch;
     server_.seat->add_input(&parts_.device);
 }
@@ -28,12 +23,6 @@ TouchScript::TouchScript(Server& server)
 TouchScript::~TouchScript() {
     timer_.reset();
     wlr_input_device_destroy(&parts_.device);
-}
-
-uint32_t TouchScript::now_msec() const {
-    return uint32_t(std::chrono::duration_cast<std::chrono::milliseconds>(
-                        std::chrono::steady_clock::now().time_since_epoch())
-                        .count());
 }
 
 std::string TouchScript::play(const std::string& path) {
@@ -49,7 +38,7 @@ std::string TouchScript::play(const std::string& path) {
         if (v[4] != 0 && v[4] != 1) return where + "down must be 0 or 1";
         rows.push_back({v[0], int32_t(v[1]), {v[2], v[3]}, v[4] == 1});
     }
-    lift_all(now_msec());
+    lift_all(event_time_msec());
     rows_ = std::move(rows);
     next_ = 0;
     start_ = std::chrono::steady_clock::now();
@@ -87,7 +76,7 @@ void TouchScript::step() {
             .count();
     while (next_ < rows_.size() && rows_[next_].t_ms <= elapsed + 0.5) {
         const double t = rows_[next_].t_ms;
-        const uint32_t time_msec = now_msec();
+        const uint32_t time_msec = event_time_msec();
         for (; next_ < rows_.size() && rows_[next_].t_ms == t; ++next_) {
             const Row& r = rows_[next_];
             const bool was_down = down_.count(r.touch) > 0;
@@ -107,7 +96,7 @@ void TouchScript::step() {
         timer_->arm(std::max(1, int(std::ceil(wait))));
     } else {
         // The script is over: a finger it left down is lifted.
-        lift_all(now_msec());
+        lift_all(event_time_msec());
     }
 }
 

@@ -42,10 +42,9 @@ private:
     void lift_all(uint32_t time_msec);
     // Table point to the 0..1 a touch screen gives over the output layout.
     void emit_down_or_motion(int32_t touch, const warp::Vec2& at, bool down, uint32_t time_msec);
-    uint32_t now_msec() const;
 
     Server& server_;
-    // wlroots frees neither part: they are this object's, and the destroy hooks do nothing.
+    // wlroots frees neither part: they are this object's (inert_impls).
     struct Parts {
         wlr_input_device device;
         wlr_touch touch;
