@@ -1,7 +1,7 @@
 // Pens: a scripted pen (`bubblectl tablet play`, a drawing tablet of the compositor's
-// making) reaches a window that speaks tablet-v2 as a pen (GTK; its protocol log shows what
-// it was sent), and any other window as the pointer, its tip as the left button. Either way
-// the pen's point goes through the inverse warp.
+// making) reaches a window that speaks tablet-v2 as a pen (GTK's button under it is pressed,
+// and its protocol log shows what it was sent), and any other window as the pointer, its tip
+// as the left button. Either way the pen's point goes through the inverse warp.
 #include "harness.hpp"
 
 #include <gtest/gtest.h>
@@ -52,14 +52,20 @@ TEST(Tablet, APenReachesATabletWindowAsAPenAtTheWarpedPoint) {
     ASSERT_TRUE(b) << app.err().substr(0, 2000);
     ASSERT_TRUE(wait_until([&] { return app.out().find("ready") != std::string::npos; }, 15));
     const uint32_t id = (*b)["id"].get<uint32_t>();
-    play_pen(s, tap_at(shown_at(s, id, 318, 207)), "pen-on-gtk");
-    // What GTK was sent: the pen came near its surface, moved to the window point under it,
-    // touched and lifted.
-    const std::regex down(
-        R"(zwp_tablet_tool_v2@\d+\.motion\(318\.0+, 207\.0+\)[\s\S]*zwp_tablet_tool_v2@\d+\.down\([\s\S]*zwp_tablet_tool_v2@\d+\.up\(\))");
-    EXPECT_TRUE(wait_until([&] { return std::regex_search(app.err(), down); }, 10))
-        << "GTK saw no pen at 318,207";
-    EXPECT_NE(app.err().find("zwp_tablet_tool_v2@"), std::string::npos);
+    const auto buttons = gtk_buttons_of(app.out());
+    ASSERT_TRUE(buttons.count("b5")) << app.out();
+    const GtkButtonBox& b5 = buttons.at("b5");
+    play_pen(s, tap_at(shown_at(s, id, b5.x, b5.y)), "pen-on-gtk");
+    // The pen presses the button under it, and what GTK was sent says how: the pen came near
+    // its surface, moved to the window point under it, touched and lifted.
+    EXPECT_TRUE(wait_until([&] { return app.out().find("clicked b5") != std::string::npos; }, 10))
+        << app.out();
+    const std::regex pen("zwp_tablet_tool_v2@\\d+\\.motion\\(" + std::to_string(int(b5.x)) +
+                         "\\.0+, " + std::to_string(int(b5.y)) +
+                         "\\.0+\\)[\\s\\S]*zwp_tablet_tool_v2@\\d+\\.down\\([\\s\\S]*"
+                         "zwp_tablet_tool_v2@\\d+\\.up\\(\\)");
+    EXPECT_TRUE(wait_until([&] { return std::regex_search(app.err(), pen); }, 10))
+        << "GTK was not sent the pen at " << b5.x << "," << b5.y;
     EXPECT_EQ(pen_path(s), "tablet");
 }
 
