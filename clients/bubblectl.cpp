@@ -122,6 +122,11 @@ void print_mesh(const json& b) {
                 b["width"].get<int>(), b["height"].get<int>(), b["flipped_triangles"].get<int>());
 }
 
+// The answer of a gesture: it has been played.
+void print_gesture(const json& b) {
+    std::printf("%s played\n", b["gesture"].get<std::string>().c_str());
+}
+
 // The answer of laser, touch and tablet play.
 void print_playing(const json& b) {
     std::printf("playing %llu rows over %.0f ms\n", b["rows"].get<unsigned long long>(),
@@ -318,12 +323,12 @@ const std::vector<Command>& commands() {
         operation("gesture swipe", "gesture swipe FINGERS DX DY",
                   "a swipe on a touchpad of the compositor's making, to the window under the "
                   "pointer",
-                  {{"fingers", 'n'}, {"dx", 'n'}, {"dy", 'n'}}),
+                  {{"fingers", 'n'}, {"dx", 'n'}, {"dy", 'n'}}, {}, print_gesture),
         operation("gesture pinch", "gesture pinch FINGERS SCALE [DEGREES]",
                   "a pinch to SCALE, turning by DEGREES, on that touchpad",
-                  {{"fingers", 'n'}, {"scale", 'n'}, {"degrees", 'N'}}),
+                  {{"fingers", 'n'}, {"scale", 'n'}, {"degrees", 'N'}}, {}, print_gesture),
         operation("gesture hold", "gesture hold FINGERS", "fingers resting on that touchpad",
-                  {{"fingers", 'n'}}),
+                  {{"fingers", 'n'}}, {}, print_gesture),
         operation("raise", "raise ID", "to the front", {{"id", 'i'}}),
         operation("lower", "lower ID", "to the back", {{"id", 'i'}}),
         operation("mesh", "mesh ID",

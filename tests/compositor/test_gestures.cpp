@@ -26,8 +26,12 @@ TEST(Gestures, SwipesAndPinchesGoToTheWindowUnderThePointer) {
         },
         10));
     const std::string ctl = tool("BUBBLECTL", "bubblectl");
-    ASSERT_EQ(s.run(ctl + " gesture pinch 2 1.5 30").status, 0);
-    ASSERT_EQ(s.run(ctl + " gesture swipe 3 200 -50").status, 0);
+    const CommandResult pinched = s.run(ctl + " gesture pinch 2 1.5 30");
+    ASSERT_EQ(pinched.status, 0) << pinched.err;
+    EXPECT_EQ(pinched.out, "pinch played\n");
+    const CommandResult swiped = s.run(ctl + " gesture swipe 3 200 -50");
+    ASSERT_EQ(swiped.status, 0) << swiped.err;
+    EXPECT_EQ(swiped.out, "swipe played\n");
     // A pinch of two fingers that ends at scale 1.5 having turned 30° in five steps, then a
     // swipe of three that moves 200,-50 in five.
     const std::regex pinch(
