@@ -56,10 +56,12 @@ void InputMethodRelay::add_text_input(wlr_text_input_v3* wlr) {
         if (wlr->focused_surface == seat_->keyboard_state.focused_surface) deactivate();
     });
     ti->destroy.connect(&wlr->events.destroy, [this, ti](void*) {
+        // The handler dies with the entry: what it needs after is copied first.
+        InputMethodRelay* self = this;
         const bool was_active = ti->wlr->current_enabled &&
                                 ti->wlr->focused_surface == seat_->keyboard_state.focused_surface;
         inputs_.remove_if([ti](const auto& t) { return t.get() == ti; });
-        if (was_active) deactivate();
+        if (was_active) self->deactivate();
     });
     // A window that asks once it has the keyboard is told at once.
     wlr_surface* focused = seat_->keyboard_state.focused_surface;
@@ -146,8 +148,9 @@ void InputMethodRelay::add_popup(wlr_input_popup_surface_v2* wlr) {
     p->unmap.connect(&wlr->events.unmap, [this](void*) { hooks_.damage(); });
     p->commit.connect(&wlr->surface->events.commit, [this](void*) { hooks_.damage(); });
     p->destroy.connect(&wlr->events.destroy, [this, p](void*) {
+        InputMethodRelay* self = this; // the handler dies with the popup
         popups_.remove_if([p](const auto& x) { return x.get() == p; });
-        hooks_.damage();
+        self->hooks_.damage();
     });
     send_rectangle(wlr);
 }
