@@ -35,13 +35,26 @@ bool wait_port(int port, double seconds = 10) {
     return false;
 }
 
-// An X display number and a port nobody uses.
+// Whether an X server of that number runs. A server that was killed leaves its lock and socket
+// behind; X servers take such a number over, and so may the tests.
+bool display_taken(int n) {
+    std::ifstream lock("/tmp/.X" + std::to_string(n) + "-lock");
+    if (!lock) return std::filesystem::exists("/tmp/.X11-unix/X" + std::to_string(n));
+    pid_t owner = 0;
+    lock >> owner;
+    return owner > 0 && (kill(owner, 0) == 0 || errno == EPERM);
+}
+
+// An X display number and a port nobody uses. Below 100, since HOST:N names display N only
+// there (as vncviewer reads it); from 100 up it is a port.
 int free_display() {
-    for (int n = 40 + static_cast<int>(getpid() % 40);; ++n)
-        if (!std::filesystem::exists("/tmp/.X11-unix/X" + std::to_string(n)) &&
-            !std::filesystem::exists("/tmp/.X" + std::to_string(n) + "-lock") &&
-            !port_open(6000 + n) && !port_open(5900 + n))
-            return n;
+    constexpr int first = 40, count = 60;
+    for (int k = 0; k < count; ++k) {
+        const int n = first + static_cast<int>((getpid() + k) % count);
+        if (!display_taken(n) && !port_open(6000 + n) && !port_open(5900 + n)) return n;
+    }
+    ADD_FAILURE() << "every X display from " << first << " to " << first + count - 1 << " is taken";
+    return first;
 }
 
 // A tiled X root of red and blue squares of 40 pixels, red at the origin.
