@@ -47,6 +47,7 @@ bench-layout: build
 
 bench-compositor: build
 	$(BUILD)/bench/render-bench --json
+	$(BUILD)/bench/render-bench --json --transform flipped-180
 	BUILD=$(BUILD) scripts/bench-compositor --json
 
 # The surface scanner and laser tracking on one core, a camera frame's way to the layout

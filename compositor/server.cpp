@@ -144,17 +144,6 @@ bool Server::start(std::string& error) {
         auto* config_in = static_cast<wlr_output_configuration_v1*>(data);
         bool ok = true;
         wlr_output_configuration_head_v1* head;
-        // A flipped transform is refused, as in the config (the painters cannot mirror), and
-        // the whole configuration with it: nothing of it is applied.
-        wl_list_for_each(head, &config_in->heads, link) {
-            if (head->state.enabled && head->state.transform >= WL_OUTPUT_TRANSFORM_FLIPPED)
-                ok = false;
-        }
-        if (!ok) {
-            wlr_output_configuration_v1_send_failed(config_in);
-            wlr_output_configuration_v1_destroy(config_in);
-            return;
-        }
         wl_list_for_each(head, &config_in->heads, link) {
             wlr_output* o = head->state.output;
             wlr_output_enable(o, head->state.enabled);

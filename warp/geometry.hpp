@@ -113,4 +113,31 @@ struct Similarity {
     }
 };
 
+// An affine map p ↦ L·p + t. A similarity followed by an output's transform is one: a flipped
+// (mirrored) output turns the table's orientation over, which no similarity can.
+struct Affine {
+    Eigen::Matrix2d linear = Eigen::Matrix2d::Identity();
+    Vec2 translation = Vec2::Zero();
+
+    Affine() = default;
+    Affine(const Eigen::Matrix2d& l, const Vec2& t)
+        : linear(l)
+        , translation(t) {}
+    // Every similarity is one, so the two mix freely.
+    Affine(const Similarity& s)
+        : translation(s.translation) {
+        const double c = std::cos(s.angle) * s.scale, sn = std::sin(s.angle) * s.scale;
+        linear << c, -sn, sn, c;
+    }
+
+    Vec2 apply(const Vec2& p) const { return linear * p + translation; }
+    // (this ∘ other)(p) = this(other(p))
+    Affine compose(const Affine& other) const {
+        return {linear * other.linear, apply(other.translation)};
+    }
+    bool operator==(const Affine& o) const {
+        return linear == o.linear && translation == o.translation;
+    }
+};
+
 } // namespace bubbles::warp

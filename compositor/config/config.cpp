@@ -228,10 +228,6 @@ std::string parse_output(Config& c, const Words& w, const std::string&) {
                 return "'output' transform wants normal, 90, 180, 270, flipped, flipped-90, "
                        "flipped-180 or flipped-270, not '" +
                        v + "'";
-            // The bubble painters turn the table by a similarity, which has no mirror.
-            if (*o.transform >= 4)
-                return "'output' transform '" + v +
-                       "': flipped transforms are not drawn yet (normal, 90, 180 or 270)";
         } else if (key == "position" && has_value) {
             const std::string& v = w[++i];
             const size_t comma = v.find(',');

@@ -14,7 +14,6 @@
 #include <chrono>
 #include <ctime>
 #include <drm_fourcc.h>
-#include <numbers>
 #include <opencv2/core.hpp>
 
 namespace bubbles {
@@ -53,29 +52,24 @@ warp::Similarity Output::table_to_output() const {
     return m;
 }
 
-warp::Similarity Output::table_to_buffer() const {
-    // wlroots turns the transformed space into the buffer by the inverse transform
-    // (wlr_box_transform); for the four rotations that is a quarter turn and a shift.
+warp::Affine Output::table_to_buffer() const {
+    // The transformed space goes into the buffer the way wlroots takes damage there: by the
+    // inverse transform (wlr_box_transform). That is affine; its images of the origin and of
+    // the two far corners give it exactly, flipped or not.
     int w = 0, h = 0;
     wlr_output_transformed_resolution(wlr, &w, &h);
-    warp::Similarity turn;
-    switch (wlr->transform) {
-    case WL_OUTPUT_TRANSFORM_90: // (x, y) → (y, w − x)
-        turn.angle = -std::numbers::pi / 2;
-        turn.translation = {0, double(w)};
-        break;
-    case WL_OUTPUT_TRANSFORM_180: // (x, y) → (w − x, h − y)
-        turn.angle = std::numbers::pi;
-        turn.translation = {double(w), double(h)};
-        break;
-    case WL_OUTPUT_TRANSFORM_270: // (x, y) → (h − y, x)
-        turn.angle = std::numbers::pi / 2;
-        turn.translation = {double(h), 0};
-        break;
-    default:
-        break;
-    }
-    return turn.compose(table_to_output());
+    const wl_output_transform to_buffer = wlr_output_transform_invert(wlr->transform);
+    const auto image = [&](int x, int y) {
+        const wlr_box point{x, y, 0, 0};
+        wlr_box out{};
+        wlr_box_transform(&out, &point, to_buffer, w, h);
+        return warp::Vec2(out.x, out.y);
+    };
+    const warp::Vec2 origin = image(0, 0);
+    Eigen::Matrix2d linear;
+    linear.col(0) = (image(w, 0) - origin) / std::max(w, 1);
+    linear.col(1) = (image(0, h) - origin) / std::max(h, 1);
+    return warp::Affine(linear, origin).compose(table_to_output());
 }
 
 void Output::damage_whole() {
@@ -132,13 +126,11 @@ bool Output::surface_is_opaque(wlr_surface* surface, wlr_texture* tex) const {
 }
 
 const Output::PlacedBubble& Output::placed(size_t k, const Bubble& bubble,
-                                           const warp::Similarity& table_to_out) {
+                                           const warp::Affine& table_to_out) {
     // Slots follow the stacking order, so a raise moves bubbles between them; a slot is
     // rebuilt when it holds another bubble or an older state of this one.
     PlacedBubble& p = placed_[k];
-    const bool same_place = p.table_to_output.scale == table_to_out.scale &&
-                            p.table_to_output.angle == table_to_out.angle &&
-                            p.table_to_output.translation == table_to_out.translation;
+    const bool same_place = p.table_to_output == table_to_out;
     if (p.id != bubble.id() || p.generation != bubble.generation() || !same_place) {
         p.id = bubble.id();
         p.generation = bubble.generation();
@@ -161,7 +153,7 @@ void Output::draw_bubbles(const pixman_region32_t& damage) {
     std::vector<pixman_region32_t> clips(n);
     pixman_region32_t hidden;
     pixman_region32_init(&hidden);
-    const warp::Similarity table_to_out = table_to_buffer();
+    const warp::Affine table_to_out = table_to_buffer();
     for (size_t k = n; k-- > 0;) {
         pixman_region32_init(&clips[k]);
         const Bubble& bubble = *bubbles[k];

@@ -36,8 +36,8 @@ public:
     // surfaces and overlays are placed in, through wlroots' transform_matrix).
     warp::Similarity table_to_output() const;
     // Table → its buffer's pixels, where the bubble painters draw: the above turned by the
-    // output's transform (90, 180, 270; a flipped one is refused when it is set).
-    warp::Similarity table_to_buffer() const;
+    // output's transform (a quarter turn or a half, mirrored when flipped).
+    warp::Affine table_to_buffer() const;
 
     wlr_output* const wlr;
     // Output power (DPMS). Off, the output is disabled where its backend can do that, and
@@ -70,12 +70,12 @@ private:
     struct PlacedBubble {
         uint32_t id = 0;
         uint64_t generation = ~uint64_t(0);
-        warp::Similarity table_to_output;
+        warp::Affine table_to_output;
         render::DrawMesh mesh;
         render::PixelBox solid, inscribed; // see occlusion.hpp
     };
     const PlacedBubble& placed(size_t k, const Bubble& bubble,
-                               const warp::Similarity& table_to_out);
+                               const warp::Affine& table_to_out);
     std::vector<PlacedBubble> placed_; // in stacking order, storage kept between frames
     std::vector<render::SurfaceTexture> textures_;
     FrameStats stats_;

@@ -34,19 +34,14 @@ struct BoundsAccumulator {
 
 } // namespace
 
-void DrawMesh::build(const warp::WarpMesh& mesh, const warp::Similarity& local_to_output,
+void DrawMesh::build(const warp::WarpMesh& mesh, const warp::Affine& local_to_output,
                      const warp::Vec2& texture_offset) {
     const int W = mesh.width(), H = mesh.height();
     vertices.resize(static_cast<size_t>(W) * H);
     BoundsAccumulator acc;
-    // The similarity's sine and cosine once, not per vertex.
-    const double c = std::cos(local_to_output.angle) * local_to_output.scale;
-    const double s = std::sin(local_to_output.angle) * local_to_output.scale;
-    const warp::Vec2 t = local_to_output.translation;
     for (int j = 0; j < H; ++j) {
         for (int i = 0; i < W; ++i) {
-            const warp::Vec2& w = mesh.warped(i, j);
-            const warp::Vec2 out(c * w.x() - s * w.y() + t.x(), s * w.x() + c * w.y() + t.y());
+            const warp::Vec2 out = local_to_output.apply(mesh.warped(i, j));
             const warp::Vec2 content = mesh.content(i, j) - texture_offset;
             acc.add(out);
             vertices[static_cast<size_t>(j) * W + i] = {
@@ -59,7 +54,34 @@ void DrawMesh::build(const warp::WarpMesh& mesh, const warp::Similarity& local_t
     grid_w = W;
     grid_h = H;
     bounds = acc.pixels();
+    copy_map = whole_pixel_map(local_to_output);
     classify_cells();
+}
+
+PixelBox DrawMesh::cell_pixels(int i0, int j0, int i1, int j1) const {
+    const MeshVertex& a = vertices[static_cast<size_t>(j0 * grid_w + i0)];
+    const MeshVertex& c = vertices[static_cast<size_t>(j1 * grid_w + i1)];
+    const auto first_centre = [](float v) {
+        return static_cast<int>(std::ceil(static_cast<double>(v) - 0.5));
+    };
+    return {first_centre(std::min(a.x, c.x)), first_centre(std::min(a.y, c.y)),
+            first_centre(std::max(a.x, c.x)), first_centre(std::max(a.y, c.y))};
+}
+
+std::array<int, 4> DrawMesh::whole_pixel_map(const warp::Affine& local_to_output) {
+    // A quarter turn, a half turn or a mirror, unscaled: its matrix holds only 0 and ±1, and
+    // its inverse (content from output) is its transpose.
+    const Eigen::Matrix2d& l = local_to_output.linear;
+    std::array<int, 4> p{};
+    for (int r = 0; r < 2; ++r)
+        for (int c = 0; c < 2; ++c) {
+            const double v = l(c, r);
+            const double whole = std::round(v);
+            if (std::abs(v - whole) > 1e-9 || std::abs(whole) > 1) return {1, 0, 0, 1};
+            p[static_cast<size_t>(r * 2 + c)] = static_cast<int>(whole);
+        }
+    if (std::abs(p[0] * p[3] - p[1] * p[2]) != 1) return {1, 0, 0, 1};
+    return p;
 }
 
 void DrawMesh::classify_cells() {
@@ -68,8 +90,9 @@ void DrawMesh::classify_cells() {
     cell_offset.assign(static_cast<size_t>(cells), {0, 0});
     const auto offset = [&](int i, int j) {
         const MeshVertex& v = vertices[static_cast<size_t>(j * grid_w + i)];
-        return warp::Vec2(static_cast<double>(v.s) - static_cast<double>(v.x),
-                          static_cast<double>(v.t) - static_cast<double>(v.y));
+        const double x = static_cast<double>(v.x), y = static_cast<double>(v.y);
+        return warp::Vec2(static_cast<double>(v.s) - (copy_map[0] * x + copy_map[1] * y),
+                          static_cast<double>(v.t) - (copy_map[2] * x + copy_map[3] * y));
     };
     for (int j = 0; j + 1 < grid_h; ++j) {
         for (int i = 0; i + 1 < grid_w; ++i) {
@@ -87,7 +110,7 @@ void DrawMesh::classify_cells() {
     }
 }
 
-PixelBox damage_through_warp(const warp::WarpMesh& mesh, const warp::Similarity& local_to_output,
+PixelBox damage_through_warp(const warp::WarpMesh& mesh, const warp::Affine& local_to_output,
                              const warp::Rect& content_damage) {
     const int W = mesh.width(), H = mesh.height();
     if (W < 2 || H < 2) return {};

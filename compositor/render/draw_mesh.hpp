@@ -36,23 +36,34 @@ struct DrawMesh {
     PixelBox bounds;                       // output pixels covered by any triangle
     // Per grid cell (row by row): whether its four corners show the content moved by the same
     // whole number of pixels (the undistorted inside of S), and by how much (content minus
-    // output). The rasteriser copies such cells; an opaque bubble hides what lies under them.
+    // P times output). The rasteriser copies such cells; an opaque bubble hides what lies under
+    // them.
     std::vector<uint8_t> undistorted;
     std::vector<std::array<int, 2>> cell_offset;
+    // How the content is read in such cells: content = P · output + offset, P row by row. The
+    // identity but on a turned or mirrored output (a ceiling or rear projector), where the
+    // inside of S is still copied pixel for pixel, in another order.
+    std::array<int, 4> copy_map{1, 0, 0, 1};
 
     // Refills the mesh from a warp mesh and the map from the bubble's local frame to the
     // output. Keeps its storage between calls.
     // texture_offset: subtracted from content points (the focus offset of equation 6).
-    void build(const warp::WarpMesh& mesh, const warp::Similarity& local_to_output,
+    void build(const warp::WarpMesh& mesh, const warp::Affine& local_to_output,
                const warp::Vec2& texture_offset = warp::Vec2::Zero());
 
+    // The output pixels whose centres lie in grid cells [i0, i1) × [j0, j1) of undistorted
+    // cells (an axis-aligned rectangle on the output, whatever way P reads it): what the
+    // rasteriser's copy of them writes.
+    PixelBox cell_pixels(int i0, int j0, int i1, int j1) const;
+
 private:
+    static std::array<int, 4> whole_pixel_map(const warp::Affine& local_to_output);
     void classify_cells();
 };
 
 // The output pixels that a content rectangle can reach: the posed bounding box of the warped
 // grid cells it overlaps. A client's damage becomes output damage this way.
-PixelBox damage_through_warp(const warp::WarpMesh& mesh, const warp::Similarity& local_to_output,
+PixelBox damage_through_warp(const warp::WarpMesh& mesh, const warp::Affine& local_to_output,
                              const warp::Rect& content_damage);
 
 } // namespace bubbles::render

@@ -68,16 +68,26 @@ bool triangle_affine(const Vertex& p0, const Vertex& p1, const Vertex& p2, const
     return true;
 }
 
-bool is_whole_pixel_translation(const Vertex& p0, const Vertex& p1, const Vertex& p2,
-                                const MeshSource& source) {
+// Whether the triangle shows the source unscaled and unfiltered: content = P · output + a whole
+// number of pixels at each vertex (P as the mesh's copy_map). Gives that offset, less the
+// source's place.
+bool is_whole_pixel_copy(const Vertex& p0, const Vertex& p1, const Vertex& p2,
+                         const MeshSource& source, const std::array<int, 4>& p,
+                         std::array<int, 2>& offset) {
     if (source.scale_x != 1 || source.scale_y != 1) return false;
-    const double dx = p0.s - source.x - p0.x, dy = p0.t - source.y - p0.y;
-    constexpr double eps = 2e-3;
-    if (std::abs(dx - std::round(dx)) > eps || std::abs(dy - std::round(dy)) > eps) return false;
-    for (const Vertex* p : {&p1, &p2})
-        if (std::abs(p->s - source.x - p->x - dx) > eps ||
-            std::abs(p->t - source.y - p->y - dy) > eps)
-            return false;
+    const auto off = [&](const Vertex& v) {
+        return std::array<double, 2>{v.s - source.x - (p[0] * v.x + p[1] * v.y),
+                                     v.t - source.y - (p[2] * v.x + p[3] * v.y)};
+    };
+    const auto o = off(p0);
+    const double dx = std::round(o[0]), dy = std::round(o[1]);
+    constexpr double eps = whole_pixel_eps;
+    if (std::abs(o[0] - dx) > eps || std::abs(o[1] - dy) > eps) return false;
+    for (const Vertex* v : {&p1, &p2}) {
+        const auto q = off(*v);
+        if (std::abs(q[0] - dx) > eps || std::abs(q[1] - dy) > eps) return false;
+    }
+    offset = {static_cast<int>(dx), static_cast<int>(dy)};
     return true;
 }
 
@@ -153,6 +163,58 @@ inline void copy_span(uint32_t* row, const uint32_t* in, int x0, int x1, bool op
     stats.pixels += x1 - x0;
 }
 
+// The undistorted cells' copy: output pixel (x, y) shows source texel P · (x, y) + q. With
+// P the identity (a normal output) a row is one run of the source row; turned or mirrored,
+// the source is walked backwards or down a column.
+class PixelCopy {
+public:
+    PixelCopy(const std::array<int, 4>& p, const std::array<int, 2>& offset, int sx0, int sy0)
+        : p_(p) {
+        // Pixel centres: content = P · (x + ½, y + ½) + offset, texel = content − ½ − source
+        // corner; P · (½, ½) − ½ is 0 or −1 in each row, since each row of P is one ±1.
+        q_[0] = offset[0] - sx0 + (p[0] + p[1] - 1) / 2;
+        q_[1] = offset[1] - sy0 + (p[2] + p[3] - 1) / 2;
+    }
+    // The output pixels whose texel lies inside the source.
+    PixelBox output_of_source(const Image32& src) const {
+        const auto output = [&](int sx, int sy) { // P is a signed permutation: P⁻¹ = Pᵀ
+            const int u = sx - q_[0], v = sy - q_[1];
+            return std::array<int, 2>{p_[0] * u + p_[2] * v, p_[1] * u + p_[3] * v};
+        };
+        const auto a = output(0, 0), b = output(src.width - 1, src.height - 1);
+        return {std::min(a[0], b[0]), std::min(a[1], b[1]), std::max(a[0], b[0]) + 1,
+                std::max(a[1], b[1]) + 1};
+    }
+    void row(Image32& dst, const Image32& src, int y, int x0, int x1, RasterStats& stats) const {
+        uint32_t* out = dst.data + static_cast<ptrdiff_t>(y) * dst.stride;
+        const int sx = p_[0] * x0 + p_[1] * y + q_[0], sy = p_[2] * x0 + p_[3] * y + q_[1];
+        const uint32_t* in = src.data + static_cast<ptrdiff_t>(sy) * src.stride + sx;
+        const ptrdiff_t step = p_[0] + static_cast<ptrdiff_t>(p_[2]) * src.stride;
+        if (step == 1) {
+            copy_span(out, in - x0, x0, x1, src.opaque, stats);
+            return;
+        }
+        if (step == -1 && src.opaque) { // a mirror: a fixed step the compiler vectorises
+            const int n = x1 - x0;
+            for (int k = 0; k < n; ++k) out[x0 + k] = in[-k] | 0xff000000u;
+            stats.copied_pixels += n;
+            stats.pixels += n;
+            return;
+        }
+        if (src.opaque) {
+            for (int x = x0; x < x1; ++x, in += step) out[x] = *in | 0xff000000u;
+        } else {
+            for (int x = x0; x < x1; ++x, in += step) out[x] = over(*in, out[x]);
+        }
+        stats.copied_pixels += x1 - x0;
+        stats.pixels += x1 - x0;
+    }
+
+private:
+    std::array<int, 4> p_;
+    std::array<int, 2> q_{};
+};
+
 struct SpanLimits {
     int32_t lo, shi, thi;    // the image with half a pixel of slack, 16.16
     uint32_t s_safe, t_safe; // where all four bilinear taps are inside it
@@ -220,23 +282,12 @@ RasterStats draw_mesh(const DrawMesh& mesh, const MeshSource& source, Image32& d
                 while (k < cells_w && mesh.undistorted[row_cells + static_cast<size_t>(k)] &&
                        mesh.cell_offset[row_cells + static_cast<size_t>(k)] == offset)
                     ++k;
-                const int dx = offset[0] - sx0, dy = offset[1] - sy0;
-                const MeshVertex& a = mesh.vertices[static_cast<size_t>(j * gw + i)];
-                const MeshVertex& b = mesh.vertices[static_cast<size_t>(j * gw + k)];
-                const MeshVertex& d = mesh.vertices[static_cast<size_t>((j + 1) * gw + i)];
-                const auto first_centre = [](float v) {
-                    return static_cast<int>(std::ceil(static_cast<double>(v) - 0.5));
-                };
-                const int x0 = std::max({first_centre(a.x), clip.x0, -dx});
-                const int x1 = std::min({first_centre(b.x), clip.x1, src.width - dx});
-                const int y0 = std::max({first_centre(a.y), clip.y0, -dy});
-                const int y1 = std::min({first_centre(d.y), clip.y1, src.height - dy});
-                for (int y = y0; y < y1 && x0 < x1; ++y) {
-                    uint32_t* row = dst.data + static_cast<ptrdiff_t>(y) * dst.stride;
-                    const uint32_t* in =
-                        src.data + static_cast<ptrdiff_t>(y + dy) * src.stride + dx;
-                    copy_span(row, in, x0, x1, src.opaque, stats);
-                }
+                const PixelCopy copy(mesh.copy_map, offset, sx0, sy0);
+                const PixelBox run = mesh.cell_pixels(i, j, k, j + 1)
+                                         .intersect(clip)
+                                         .intersect(copy.output_of_source(src));
+                for (int y = run.y0; y < run.y1 && run.x0 < run.x1; ++y)
+                    copy.row(dst, src, y, run.x0, run.x1, stats);
                 stats.triangles += 2 * (k - i);
                 i = k;
             }
@@ -263,12 +314,15 @@ RasterStats draw_mesh(const DrawMesh& mesh, const MeshSource& source, Image32& d
         if (xmax < clip.x0 || xmin > clip.x1) continue;
         Affine m;
         if (!triangle_affine(p0, p1, p2, source, m)) continue;
-        // The undistorted inside of S: a whole-pixel translation needs no filtering. It is
-        // recognised on the vertices (each moved by the same whole number of pixels, up to
-        // the rounding of float vertices), not on the affine map, whose coefficients carry
-        // that rounding divided by the triangle's size.
-        const double cs = m.c, ct = m.f;
-        const bool translation = is_whole_pixel_translation(p0, p1, p2, source);
+        // The undistorted inside of S: a whole-pixel copy needs no filtering. It is recognised
+        // on the vertices (each moved by the same whole number of pixels, up to the rounding
+        // of float vertices), not on the affine map, whose coefficients carry that rounding
+        // divided by the triangle's size.
+        std::array<int, 2> whole_offset{};
+        const bool translation =
+            is_whole_pixel_copy(p0, p1, p2, source, mesh.copy_map, whole_offset);
+        const PixelCopy copy(mesh.copy_map, whole_offset, 0, 0);
+        const PixelBox copy_box = translation ? copy.output_of_source(src) : PixelBox{};
         // Vertices from top to bottom (ties by x). An edge's crossing with a row is computed
         // from its upper end with its own slope, so the two triangles that share an edge
         // compute the same crossing to the last bit: no seam, no pixel drawn twice.
@@ -311,14 +365,11 @@ RasterStats draw_mesh(const DrawMesh& mesh, const MeshSource& source, Image32& d
             if (x0 >= x1) continue;
             uint32_t* row = dst.data + static_cast<ptrdiff_t>(y) * dst.stride;
             if (translation) {
-                const int sy = y + static_cast<int>(std::round(ct));
-                if (sy < 0 || sy >= src.height) continue;
-                const int dx = static_cast<int>(std::round(cs));
-                x0 = std::max(x0, -dx);
-                x1 = std::min(x1, src.width - dx);
+                if (y < copy_box.y0 || y >= copy_box.y1) continue;
+                x0 = std::max(x0, copy_box.x0);
+                x1 = std::min(x1, copy_box.x1);
                 if (x0 >= x1) continue;
-                const uint32_t* in = src.data + static_cast<ptrdiff_t>(sy) * src.stride + dx;
-                copy_span(row, in, x0, x1, src.opaque, stats);
+                copy.row(dst, src, y, x0, x1, stats);
                 any = true;
                 continue;
             }

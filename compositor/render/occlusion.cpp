@@ -49,13 +49,7 @@ PixelBox solid_box(const DrawMesh& mesh) {
         }
     }
     if (best == 0) return {};
-    const MeshVertex& a = mesh.vertices[static_cast<size_t>(bj0 * gw + bi0)];
-    const MeshVertex& c = mesh.vertices[static_cast<size_t>(bj1 * gw + bi1)];
-    // The pixels the rasteriser's copy writes: centres in [a, c).
-    const auto first_centre = [](float v) {
-        return static_cast<int>(std::ceil(static_cast<double>(v) - 0.5));
-    };
-    return {first_centre(a.x), first_centre(a.y), first_centre(c.x), first_centre(c.y)};
+    return mesh.cell_pixels(bi0, bj0, bi1, bj1);
 }
 
 PixelBox inscribed_box(const DrawMesh& mesh, const PixelBox& view) {

@@ -260,12 +260,11 @@ sensing calibrate* makes one).
 		rate) the output lists, or a custom one where it lists none (a headless output).
 	*scale* _factor_
 		0.25 to 10; apps on it are told to render at that scale.
-	*transform* *normal*|*90*|*180*|*270*
-		The output's rotation (a projector on its side, or hung from the ceiling: *180*);
-		the table shows on it as on a normal one, upright to whoever reads it the way the
-		output is mounted. The flipped transforms (*flipped*, *flipped-90*, *flipped-180*,
-		*flipped-270*) are refused with a message, here and from wlr-output-management
-		clients: the painters cannot mirror the table yet.
+	*transform* *normal*|*90*|*180*|*270*|*flipped*|*flipped-90*|*flipped-180*|*flipped-270*
+		The output's rotation (a portrait monitor, a projector on its side, or one hung
+		from the ceiling: *180*), mirrored for the *flipped* ones (a rear projector, or a
+		projector over a mirror); the table shows on it as on a normal one, upright and
+		readable to whoever sees it the way the output is mounted.
 	*position* _x_*,*_y_
 		Its place in the layout, in logical pixels; otherwise each output goes to the
 		right of the last.

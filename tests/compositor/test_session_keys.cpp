@@ -499,8 +499,9 @@ TEST(Outputs, ThePointerShowsAtEveryScaleAndIsDrawnForIt) {
     EXPECT_LE(two, one * 5 / 2) << "the pointer at scale 2 is " << two << " px, at 1 " << one;
 }
 
-// A projector hung upside down or on its side: the output's buffer is turned, and what it
-// shows, read back upright (grim undoes the transform), is the table as on a normal output.
+// A projector hung upside down, on its side, or behind the screen (a rear projector mirrors):
+// the output's buffer is turned or mirrored, and what it shows, read back upright (grim undoes
+// the transform), is the table as on a normal output.
 TEST(Outputs, ARotatedOutputShowsTheTableAsANormalOneDoes) {
     Session s("edge-scroll off\nlayout off\n");
     ASSERT_TRUE(s.started()) << s.compositor().err();
@@ -520,12 +521,12 @@ TEST(Outputs, ARotatedOutputShowsTheTableAsANormalOneDoes) {
     ASSERT_TRUE(normal);
     ASSERT_EQ(normal->at(540, 24), 0xcc6633u) << "the panel is along the top edge";
     ASSERT_TRUE(shows_content_as_mapped(s, *normal, id));
-    for (const char* turn : {"90", "180", "270"}) {
-        SCOPED_TRACE(std::string("transform ") + turn);
-        const CommandResult randr =
-            s.run(std::string("wlr-randr --output HEADLESS-1 --transform ") + turn);
+    for (const std::string turn :
+         {"90", "180", "270", "flipped", "flipped-90", "flipped-180", "flipped-270"}) {
+        SCOPED_TRACE("transform " + turn);
+        const CommandResult randr = s.run("wlr-randr --output HEADLESS-1 --transform " + turn);
         ASSERT_EQ(randr.status, 0) << randr.err;
-        const bool sideways = std::string(turn) != "180";
+        const bool sideways = turn.ends_with("90") || turn.ends_with("270");
         std::optional<Image> shot;
         ASSERT_TRUE(wait_until(
             [&] {
@@ -543,9 +544,6 @@ TEST(Outputs, ARotatedOutputShowsTheTableAsANormalOneDoes) {
             for (int x = 0; x < 1080; x += 5, ++total) same += shot->at(x, y) == normal->at(x, y);
         EXPECT_GE(same, total * 99 / 100) << same << " of " << total << " alike";
     }
-    ASSERT_EQ(s.run("wlr-randr --output HEADLESS-1 --transform normal").status, 0);
-    EXPECT_NE(s.run("wlr-randr --output HEADLESS-1 --transform flipped").status, 0)
-        << "a flipped transform is refused";
 }
 
 TEST(Outputs, TheOutputDirectiveSetsTheScaleAndABadLineIsReportedWithTheRestApplied) {

@@ -92,19 +92,23 @@ TEST(MeshRaster, NeighbouringTrianglesLeaveNoSeamAndOverlapNowhere) {
     EXPECT_EQ(st.pixels, centres_inside(mesh.outline(), 330, 230));
 }
 
-TEST(MeshRaster, CopiedCellsAndFilteredTrianglesMeetWithoutSeams) {
-    // An undistorted middle (copied a run of cells at a time) inside a distorted ring (drawn
-    // triangle by triangle), as in every bubble.
-    const Buffer src = pattern(300, 200);
+// An undistorted middle (copied a run of cells at a time) inside a distorted ring (drawn
+// triangle by triangle), as in every bubble: 300×200 content moved by (13, 9), cells of 20.
+warp::WarpMesh middle_in_a_ring() {
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> jitter(-4.1, 4.1);
-    const auto mesh =
-        grid_mesh(warp::Rect::from_size(300, 200), 16, 11, [&](const warp::Vec2& c, int i, int j) {
-            const bool middle = i >= 4 && i <= 11 && j >= 3 && j <= 7;
-            const bool border = i == 0 || j == 0 || i == 15 || j == 10;
-            if (middle || border) return warp::Vec2(c + warp::Vec2(13, 9));
-            return warp::Vec2(c + warp::Vec2(13 + jitter(rng), 9 + jitter(rng)));
-        });
+    return grid_mesh(warp::Rect::from_size(300, 200), 16, 11,
+                     [&](const warp::Vec2& c, int i, int j) {
+                         const bool middle = i >= 4 && i <= 11 && j >= 3 && j <= 7;
+                         const bool border = i == 0 || j == 0 || i == 15 || j == 10;
+                         if (middle || border) return warp::Vec2(c + warp::Vec2(13, 9));
+                         return warp::Vec2(c + warp::Vec2(13 + jitter(rng), 9 + jitter(rng)));
+                     });
+}
+
+TEST(MeshRaster, CopiedCellsAndFilteredTrianglesMeetWithoutSeams) {
+    const Buffer src = pattern(300, 200);
+    const auto mesh = middle_in_a_ring();
     DrawMesh draw;
     draw.build(mesh, {});
     Buffer dst(330, 230);
@@ -115,6 +119,78 @@ TEST(MeshRaster, CopiedCellsAndFilteredTrianglesMeetWithoutSeams) {
     for (int y = 3 * 20 + 9; y < 7 * 20 + 9; ++y)
         for (int x = 4 * 20 + 13; x < 11 * 20 + 13; ++x)
             ASSERT_EQ(dst.at(x, y), src.at(x - 13, y - 9)) << x << "," << y;
+}
+
+// A ceiling or rear projector: the output's buffer is the table turned or mirrored. The inside
+// of S is still copied pixel for pixel (read backwards or down a column), and the picture is
+// the normal one moved pixel for pixel, ring and all.
+TEST(MeshRaster, ATurnedOrMirroredOutputStillCopiesSAndShowsTheSamePicture) {
+    const Buffer src = pattern(300, 200);
+    const auto mesh = middle_in_a_ring();
+    constexpr int w = 330, h = 230;
+    DrawMesh normal_mesh;
+    normal_mesh.build(mesh, {});
+    Buffer normal(w, h);
+    const RasterStats normal_stats =
+        draw_mesh(normal_mesh, {&src.image, 0, 0, 1, 1}, normal.image, {0, 0, w, h});
+
+    // The eight output transforms: the four turns, each also mirrored.
+    const std::array<std::array<double, 4>, 8> turns = {{{1, 0, 0, 1},
+                                                         {0, -1, 1, 0},
+                                                         {-1, 0, 0, -1},
+                                                         {0, 1, -1, 0},
+                                                         {-1, 0, 0, 1},
+                                                         {0, 1, 1, 0},
+                                                         {1, 0, 0, -1},
+                                                         {0, -1, -1, 0}}};
+    for (const auto& m : turns) {
+        Eigen::Matrix2d linear;
+        linear << m[0], m[1], m[2], m[3];
+        // Placed so that the whole w×h table lands in the buffer.
+        const warp::Vec2 far = linear * warp::Vec2(w, h);
+        const warp::Vec2 corner(-std::min(0.0, far.x()), -std::min(0.0, far.y()));
+        const warp::Affine to_buffer(linear, corner);
+        const int bw = std::abs(static_cast<int>(far.x())),
+                  bh = std::abs(static_cast<int>(far.y()));
+        SCOPED_TRACE(testing::Message()
+                     << "transform " << m[0] << "," << m[1] << "," << m[2] << "," << m[3]);
+        DrawMesh turned_mesh;
+        turned_mesh.build(mesh, to_buffer);
+        Buffer turned(bw, bh);
+        const RasterStats st =
+            draw_mesh(turned_mesh, {&src.image, 0, 0, 1, 1}, turned.image, {0, 0, bw, bh});
+        EXPECT_EQ(st.pixels, normal_stats.pixels);
+        EXPECT_EQ(st.copied_pixels, normal_stats.copied_pixels)
+            << "the inside of S is copied, not filtered";
+        // The same pixels, copied ones exactly; filtered ones walk their rows the other way,
+        // so the fixed-point sample position may round the other way: a step of the filter.
+        long differ = 0, copied_differ = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const warp::Vec2 at = to_buffer.apply({x + 0.5, y + 0.5});
+                const uint32_t got = turned.at(static_cast<int>(at.x()), static_cast<int>(at.y()));
+                const uint32_t want = normal.at(x, y);
+                int worst = 0;
+                for (int shift : {0, 8, 16, 24})
+                    worst = std::max(worst, std::abs(static_cast<int>((got >> shift) & 0xff) -
+                                                     static_cast<int>((want >> shift) & 0xff)));
+                differ += worst > 2;
+                const bool in_middle =
+                    x >= 4 * 20 + 13 && x < 11 * 20 + 13 && y >= 3 * 20 + 9 && y < 7 * 20 + 9;
+                copied_differ += in_middle && got != want;
+            }
+        EXPECT_EQ(differ, 0);
+        EXPECT_EQ(copied_differ, 0);
+        // What an opaque bubble hides below it is the same box, turned.
+        const PixelBox solid = solid_box(normal_mesh), turned_solid = solid_box(turned_mesh);
+        const warp::Vec2 a = to_buffer.apply({solid.x0, solid.y0}),
+                         b = to_buffer.apply({solid.x1, solid.y1});
+        EXPECT_EQ(turned_solid.x0, static_cast<int>(std::min(a.x(), b.x())));
+        EXPECT_EQ(turned_solid.y0, static_cast<int>(std::min(a.y(), b.y())));
+        EXPECT_EQ(turned_solid.x1, static_cast<int>(std::max(a.x(), b.x())));
+        EXPECT_EQ(turned_solid.y1, static_cast<int>(std::max(a.y(), b.y())));
+        EXPECT_FALSE(solid.empty());
+    }
 }
 
 TEST(MeshRaster, HalfPixelOffsetsAreFilteredBilinearly) {
