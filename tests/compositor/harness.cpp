@@ -94,10 +94,7 @@ Process::~Process() {
             wait(3);
         }
     }
-    // Whatever the shell left behind in the group got the SIGTERM too: it may still be
-    // cleaning up (an X server removes its lock and socket), so it has a moment before it goes.
-    for (int i = 0; i < 50 && kill(-pid_, 0) == 0; ++i)
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    // Whatever the shell left behind in the group goes too.
     kill(-pid_, SIGKILL);
     if (!keep_logs) {
         std::error_code ec;
