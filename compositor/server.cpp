@@ -130,12 +130,10 @@ bool Server::start(std::string& error) {
     xdg_activation_request_.connect(&xdg_activation_->events.request_activate, [this](void* data) {
         auto* event = static_cast<wlr_xdg_activation_v1_request_activate_event*>(data);
         if (!wlr_surface_is_xdg_surface(event->surface)) return;
-        for (const auto& b : bubbles_)
-            if (b->content().surface() == event->surface) {
-                raise(*b);
-                seat->focus(b.get());
-                return;
-            }
+        if (Bubble* b = bubble_of(event->surface)) {
+            raise(*b);
+            seat->focus(b);
+        }
     });
 
     output_manager = wlr_output_manager_v1_create(display);
@@ -724,6 +722,12 @@ Bubble* Server::find_bubble(uint32_t id) const {
 Bubble* Server::bubble_of(const Content& content) const {
     for (const auto& b : bubbles_)
         if (&b->content() == &content) return b.get();
+    return nullptr;
+}
+
+Bubble* Server::bubble_of(const wlr_surface* surface) const {
+    for (const auto& b : bubbles_)
+        if (b->content().surface() == surface) return b.get();
     return nullptr;
 }
 

@@ -100,6 +100,8 @@ public:
     Annotations* find_annotations(const Content& content) const;
     Bubble* find_bubble(uint32_t id) const;
     Bubble* bubble_of(const Content& content) const;
+    // The (first) bubble whose content's main surface this is.
+    Bubble* bubble_of(const wlr_surface* surface) const;
     Bubble* bubble_at(const warp::Vec2& table, ContentHit* hit = nullptr) const;
     void raise(Bubble& bubble);
     void lower(Bubble& bubble);

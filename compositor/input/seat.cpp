@@ -127,12 +127,10 @@ Seat::Seat(Server& server)
         InputMethodRelay::Hooks{
             .to_table = [this](wlr_surface* surface, double x,
                                double y) -> std::optional<warp::Vec2> {
-                for (const auto& b : server_.bubbles()) {
-                    if (b->content().surface() != surface) continue;
-                    const wlr_box geo = b->content().geometry();
-                    return b->table_point({x - geo.x, y - geo.y});
-                }
-                return std::nullopt;
+                const Bubble* b = server_.bubble_of(surface);
+                if (!b) return std::nullopt;
+                const wlr_box geo = b->content().geometry();
+                return b->table_point({x - geo.x, y - geo.y});
             },
             .damage = [this] { server_.damage_whole(); },
         });

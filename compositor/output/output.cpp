@@ -348,18 +348,17 @@ void Output::render() {
     draw_bubbles(buffer_damage);
 
     server_.layer_shell->render(*this, LayerShell::Band::above, buffer_damage);
-    if (wlr_drag_icon* icon = server_.seat->drag_icon(); icon && icon->mapped) {
-        const warp::Similarity to_output = table_to_output();
-        render::SurfaceBlit blit{r, wlr, to_output.apply(server_.seat->drag_icon_origin()),
-                                 to_output.scale, &buffer_damage};
-        wlr_surface_for_each_surface(icon->surface, &render::SurfaceBlit::draw, &blit);
-    }
-    // An input method's candidate windows, unwarped under the text cursor.
-    server_.seat->input_method().for_each_popup([&](wlr_surface* popup, const warp::Vec2& at) {
-        const warp::Similarity to_output = table_to_output();
-        render::SurfaceBlit blit{r, wlr, to_output.apply(at), to_output.scale, &buffer_damage};
-        wlr_surface_for_each_surface(popup, &render::SurfaceBlit::draw, &blit);
-    });
+    // The drag icon at the pointer, and an input method's candidate windows under the text
+    // cursor: upright and unwarped, above everything.
+    const warp::Similarity to_output = table_to_output();
+    const auto draw_unwarped = [&](wlr_surface* surface, const warp::Vec2& table_at) {
+        render::SurfaceBlit blit{r, wlr, to_output.apply(table_at), to_output.scale,
+                                 &buffer_damage};
+        wlr_surface_for_each_surface(surface, &render::SurfaceBlit::draw, &blit);
+    };
+    if (wlr_drag_icon* icon = server_.seat->drag_icon(); icon && icon->mapped)
+        draw_unwarped(icon->surface, server_.seat->drag_icon_origin());
+    server_.seat->input_method().for_each_popup(draw_unwarped);
     server_.interaction->render(*this, buffer_damage);
     server_.lasers->render(*this, buffer_damage);
     pixman_region32_fini(&buffer_damage);

@@ -12,16 +12,26 @@
 namespace bubbles::test {
 namespace {
 
+// A terminal whose typed text cat writes to `typed`, with the keyboard: the first keyboard
+// (wtype's) brings it there, with a line of its own. Its bubble, or null.
+std::optional<json> start_terminal(Session& s, const std::string& app_id,
+                                   const std::string& typed) {
+    s.spawn("foot --app-id=" + app_id + " sh -c 'cat > " + typed + "'");
+    const auto terminal = s.wait_bubble(app_id, 30);
+    if (!terminal || s.run("wtype -k Return").status != 0 ||
+        !wait_until([&] { return read_text(typed) == "\n"; }, 10)) {
+        ADD_FAILURE() << "the terminal did not take the keyboard: '" << read_text(typed) << "'";
+        return std::nullopt;
+    }
+    return terminal;
+}
+
 TEST(InputMethod, AnInputMethodTypesJapaneseIntoTheTerminalWithTheKeyboard) {
     Session s("edge-scroll off\n");
     ASSERT_TRUE(s.started()) << s.compositor().err();
     const std::string typed = s.runtime_dir + "/typed";
-    s.spawn("foot --app-id=ime-target sh -c 'cat > " + typed + "'");
-    const auto terminal = s.wait_bubble("ime-target", 30);
+    const auto terminal = start_terminal(s, "ime-target", typed);
     ASSERT_TRUE(terminal);
-    // The first keyboard (wtype's) brings the keyboard to the terminal: a line of its own.
-    ASSERT_EQ(s.run("wtype -k Return").status, 0);
-    ASSERT_TRUE(wait_until([&] { return read_text(typed) == "\n"; }, 10)) << read_text(typed);
 
     Process& im = s.spawn(tool("INPUT_METHOD", "input-method") + " 日本語");
     // The terminal enables its text input as it has the keyboard: the method is active.
@@ -70,12 +80,8 @@ TEST(InputMethod, AnInputMethodTypesJapaneseIntoTheTerminalWithTheKeyboard) {
 TEST(InputMethod, ItsCandidateWindowShowsUnwarpedBelowTheTextCursor) {
     Session s("edge-scroll off\nlayout off\n");
     ASSERT_TRUE(s.started()) << s.compositor().err();
-    const std::string typed = s.runtime_dir + "/typed";
-    s.spawn("foot --app-id=ime-popup sh -c 'cat > " + typed + "'");
-    const auto terminal = s.wait_bubble("ime-popup", 30);
+    const auto terminal = start_terminal(s, "ime-popup", s.runtime_dir + "/typed");
     ASSERT_TRUE(terminal);
-    ASSERT_EQ(s.run("wtype -k Return").status, 0);
-    ASSERT_TRUE(wait_until([&] { return read_text(typed) == "\n"; }, 10)) << read_text(typed);
     Process& im = s.spawn(tool("INPUT_METHOD", "input-method") + " 日本語 --popup");
     ASSERT_TRUE(wait_until([&] { return im.out().find("rectangle") != std::string::npos; }, 10))
         << im.out() << im.err();
