@@ -303,7 +303,8 @@ std::string ControlServer::stats_json() const {
     if (const auto cursor = server_.seat->input_method().text_cursor()) {
         const auto at = server_.seat->input_method().popup_origin();
         composing = {{"cursor", {cursor->x, cursor->y, cursor->width, cursor->height}},
-                     {"popup_at", at ? json{at->x(), at->y()} : json(nullptr)}};
+                     {"popup_at", at ? json{at->x(), at->y()} : json(nullptr)},
+                     {"grabs_keyboard", server_.seat->input_method().grabs_keyboard()}};
     }
     const json seat = {{"modifiers", modifiers},
                        {"grab", grab ? json(grab) : json(nullptr)},

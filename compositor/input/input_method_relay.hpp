@@ -39,6 +39,8 @@ public:
     void for_each_popup(const std::function<void(wlr_surface*, const warp::Vec2&)>& visit) const;
     // The text cursor of the window composed for (surface-local), if any: bubblectl stats.
     std::optional<wlr_box> text_cursor() const;
+    // The input method takes the keys (it composes them): bubblectl stats.
+    bool grabs_keyboard() const { return grab_ && input_method_; }
     // Where the candidate windows go on the table: below the text cursor.
     std::optional<warp::Vec2> popup_origin() const;
 

@@ -57,7 +57,8 @@ short text, or with *--json* the JSON document the compositor sent.
 	the pointer holds a bubble, else *null*; *pen*, *tablet* or *pointer*: what the
 	window under a pen that is near gets it as, else *null*; and *input_method* while an
 	input method composes for a window: its text *cursor* (surface-local x, y, width,
-	height) and *popup_at*, the table point where the candidate window's corner goes).
+	height), *popup_at*, the table point where the candidate window's corner goes, and
+	*grabs_keyboard*, whether the keys go to the input method).
 
 *repaint* [_frames_]
 	Repaints every output in full for the next _frames_ frames (default 1) and starts the

@@ -58,6 +58,14 @@ std::string read_text(const std::string& path) {
     return s.str();
 }
 
+bool write_text(const std::string& path, const std::string& text) {
+    std::error_code ec;
+    fs::create_directories(fs::path(path).parent_path(), ec);
+    std::ofstream out(path);
+    out << text;
+    return static_cast<bool>(out.flush());
+}
+
 namespace {
 
 int log_counter = 0;

@@ -124,6 +124,8 @@ private:
 std::string artefact_dir();
 // A file's whole text (empty when it cannot be read).
 std::string read_text(const std::string& path);
+// Writes a file, with the directories it goes in; false when it cannot.
+bool write_text(const std::string& path, const std::string& text);
 std::string tool(const char* env_name, const char* fallback);
 
 // Geometry on the table, for checking screenshots against outlines.

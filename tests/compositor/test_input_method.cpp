@@ -77,6 +77,36 @@ TEST(InputMethod, AnInputMethodTypesJapaneseIntoTheTerminalWithTheKeyboard) {
     EXPECT_NE(second.out.find("unavailable"), std::string::npos) << second.out;
 }
 
+// The real thing: fcitx5 with Anthy, active from the start, turns what is typed into kana and
+// converts it; what it commits reaches the terminal, and the keys of the romaji never do.
+TEST(InputMethod, Fcitx5WithAnthyConvertsWhatIsTypedIntoJapaneseForTheTerminal) {
+    Session s("edge-scroll off\n");
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    const std::string typed = s.runtime_dir + "/typed";
+    ASSERT_TRUE(start_terminal(s, "fcitx5-target", typed));
+    const std::string config = s.runtime_dir + "/config-home/fcitx5";
+    ASSERT_TRUE(write_text(config + "/profile",
+                           "[Groups/0]\nName=Default\nDefault Layout=us\n"
+                           "DefaultIM=anthy\n\n[Groups/0/Items/0]\nName=keyboard-us\n\n"
+                           "[Groups/0/Items/1]\nName=anthy\n\n[GroupOrder]\n0=Default\n"));
+    ASSERT_TRUE(write_text(config + "/config", "[Behavior]\nActiveByDefault=True\n"));
+    // Its dictionaries and history stay in the session's directory.
+    Process& fcitx5 = s.spawn("HOME=" + s.runtime_dir + " XDG_DATA_HOME=" + s.runtime_dir +
+                              "/data fcitx5 --disable=dbus,notificationitem");
+    ASSERT_TRUE(s.wait_seat(
+        [](const json& seat) {
+            return seat["input_method"].is_object() && seat["input_method"]["grabs_keyboard"];
+        },
+        20))
+        << fcitx5.err();
+    // Romaji, Space to convert, Return to take the conversion, Return for the line.
+    ASSERT_EQ(s.run("wtype nihongo && wtype -k space && wtype -k Return && wtype -k Return").status,
+              0);
+    EXPECT_TRUE(wait_until([&] { return read_text(typed) == "\n日本語\n"; }, 10))
+        << "typed: '" << read_text(typed) << "'";
+    EXPECT_TRUE(fcitx5.alive()) << fcitx5.err();
+}
+
 TEST(InputMethod, ItsCandidateWindowShowsUnwarpedBelowTheTextCursor) {
     Session s("edge-scroll off\nlayout off\n");
     ASSERT_TRUE(s.started()) << s.compositor().err();
