@@ -58,6 +58,13 @@ std::string read_text(const std::string& path) {
     return s.str();
 }
 
+json list_entry(const json& list, uint32_t id) {
+    for (const auto& b : list)
+        if (b["id"] == id) return b;
+    ADD_FAILURE() << "no bubble " << id << " in " << list.dump();
+    return json::object();
+}
+
 bool write_text(const std::string& path, const std::string& text) {
     std::error_code ec;
     fs::create_directories(fs::path(path).parent_path(), ec);

@@ -124,6 +124,9 @@ private:
 std::string artefact_dir();
 // A file's whole text (empty when it cannot be read).
 std::string read_text(const std::string& path);
+// The entry of bubble `id` in a bubblectl list; a failure, and an empty object, when it is
+// not there.
+json list_entry(const json& list, uint32_t id);
 // Writes a file, with the directories it goes in; false when it cannot.
 bool write_text(const std::string& path, const std::string& text);
 std::string tool(const char* env_name, const char* fallback);

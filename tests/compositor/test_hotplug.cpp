@@ -13,13 +13,6 @@ CommandResult ctl(Session& s, const std::string& args) {
     return s.run(tool("BUBBLECTL", "bubblectl") + " " + args);
 }
 
-json entry_of(const json& list, uint32_t id) {
-    for (const auto& b : list)
-        if (b["id"] == id) return b;
-    ADD_FAILURE() << "no bubble " << id << " in " << list.dump();
-    return json::object();
-}
-
 size_t output_count(Session& s) {
     const json st = s.stats();
     return st.contains("outputs") ? st["outputs"].size() : 0;
@@ -48,7 +41,7 @@ TEST(Hotplug, AnUnpluggedOutputClosesItsPanelsAndItsBubblesComeToTheOutputThatRe
     ASSERT_TRUE(b) << app.err();
     const uint32_t id = (*b)["id"];
     ASSERT_EQ(ctl(s, "move " + std::to_string(id) + " 2880 540").status, 0);
-    ASSERT_GT(centroid_table(entry_of(s.list(), id)).first, 1920);
+    ASSERT_GT(centroid_table(list_entry(s.list(), id)).first, 1920);
 
     // Unplugged: the panel is told it is closed, and the bubble comes to the first output,
     // whole, and shows its window as its map says.
@@ -57,7 +50,7 @@ TEST(Hotplug, AnUnpluggedOutputClosesItsPanelsAndItsBubblesComeToTheOutputThatRe
     ASSERT_TRUE(wait_until([&] { return !panel.alive(); }, 10)) << panel.out();
     EXPECT_NE(panel.out().find("closed"), std::string::npos) << panel.out();
     EXPECT_EQ(output_count(s), 1u);
-    const json after = entry_of(s.list(), id);
+    const json after = list_entry(s.list(), id);
     ASSERT_TRUE(after["bounds"].is_object()) << after.dump();
     EXPECT_GE(after["bounds"]["x"].get<double>(), -0.5) << after["bounds"].dump();
     EXPECT_LE(after["bounds"]["x"].get<double>() + after["bounds"]["width"].get<double>(), 1920.5)
@@ -72,7 +65,7 @@ TEST(Hotplug, AnUnpluggedOutputClosesItsPanelsAndItsBubblesComeToTheOutputThatRe
     const CommandResult remade = ctl(s, "output create");
     ASSERT_EQ(remade.status, 0) << remade.err;
     ASSERT_TRUE(wait_until([&] { return output_count(s) == 2; }, 10));
-    EXPECT_EQ(entry_of(s.list(), id)["pose"], after["pose"]);
+    EXPECT_EQ(list_entry(s.list(), id)["pose"], after["pose"]);
     EXPECT_TRUE(app.alive());
 }
 

@@ -103,12 +103,6 @@ json wait_rest(Session& s, double seconds = 10) {
     return last;
 }
 
-json entry(const json& list, uint32_t id) {
-    for (const auto& b : list)
-        if (b["id"] == id) return b;
-    return nullptr;
-}
-
 uint32_t start_foot(Session& s, const std::string& app) {
     if (!s.started()) {
         ADD_FAILURE() << "the compositor did not start: " << s.compositor().err();
@@ -155,7 +149,7 @@ TEST(Layout, AnObstacleUnderABubblePushesItOffAndPinningHoldsIt) {
     EXPECT_NE(loaded.out.find("480x270"), std::string::npos) << loaded.out;
     ASSERT_TRUE(frames_pass(s));
     wait_rest(s);
-    EXPECT_TRUE(entry(s.list(), id)["pinned"].get<bool>());
+    EXPECT_TRUE(list_entry(s.list(), id)["pinned"].get<bool>());
     EXPECT_GT(depth_in(mesh_points(s, id), block), 50);
 
     // Let go, it is off the block within a few seconds and stays off.
@@ -170,10 +164,10 @@ TEST(Layout, AnObstacleUnderABubblePushesItOffAndPinningHoldsIt) {
     s.settled_screenshot("layout-off-the-block");
 
     // Cleared, nothing moves it back.
-    const json placed = entry(s.list(), id)["pose"];
+    const json placed = list_entry(s.list(), id)["pose"];
     ASSERT_EQ(ctl(s, "obstacles clear").status, 0);
     const json rest = wait_rest(s);
-    EXPECT_EQ(entry(rest, id)["pose"], placed);
+    EXPECT_EQ(list_entry(rest, id)["pose"], placed);
     // At rest the simulation sleeps: no steps, no timer.
     const auto steps = [&] {
         const json stats = json::parse(ctl(s, "--json stats").out, nullptr, false);
@@ -192,10 +186,10 @@ TEST(Layout, APushedBubbleStopsAtTheTableEdge) {
     const uint32_t id = start_foot(s, "layout-push");
     ASSERT_NE(id, 0u) << s.compositor().err();
     wait_rest(s);
-    const double x0 = entry(s.list(), id)["pose"]["x"].get<double>();
+    const double x0 = list_entry(s.list(), id)["pose"]["x"].get<double>();
     ASSERT_EQ(ctl(s, "push " + std::to_string(id) + " 100000 0").status, 0);
     const json rest = wait_rest(s);
-    EXPECT_GT(entry(rest, id)["pose"]["x"].get<double>(), x0 + 100);
+    EXPECT_GT(list_entry(rest, id)["pose"]["x"].get<double>(), x0 + 100);
     const auto points = mesh_points(s, id);
     ASSERT_FALSE(points.empty());
     double right = 0;
@@ -223,13 +217,13 @@ TEST(Layout, GroupedBubblesGatherWithinTheirBondLength) {
     const CommandResult grouped = ctl(s, "group " + std::to_string(a) + " " + std::to_string(b));
     ASSERT_EQ(grouped.status, 0) << grouped.err;
     const json rest = wait_rest(s, 20);
-    EXPECT_EQ(entry(rest, a)["group"], json::array({b}));
+    EXPECT_EQ(list_entry(rest, a)["group"], json::array({b}));
     const double gap = gap_between(mesh_points(s, a), mesh_points(s, b));
     EXPECT_LE(gap, 40 + 2);
     EXPECT_GT(gap, 0);
     s.settled_screenshot("layout-grouped");
     ASSERT_EQ(ctl(s, "ungroup " + std::to_string(b)).status, 0);
-    EXPECT_TRUE(entry(s.list(), a)["group"].empty());
+    EXPECT_TRUE(list_entry(s.list(), a)["group"].empty());
 }
 
 TEST(Layout, ABubbleAvoidsAnObstacleThatMoves) {
@@ -273,7 +267,7 @@ TEST(Layout, AutoFitShrinksABubbleWithNoRoomAndGrowsItBack) {
         wait_rest(s);
         ASSERT_EQ(ctl(s, "obstacles load " + mask).status, 0);
         const json rest = wait_rest(s, 15);
-        const double scale = entry(rest, id)["pose"]["scale"].get<double>();
+        const double scale = list_entry(rest, id)["pose"]["scale"].get<double>();
         const auto points = mesh_points(s, id);
         const double depth =
             std::max(depth_in(points, blocked_right), depth_in(points, blocked_below));
@@ -289,7 +283,7 @@ TEST(Layout, AutoFitShrinksABubbleWithNoRoomAndGrowsItBack) {
         s.settled_screenshot("layout-auto-fit");
         // The obstacles gone, it has its size back.
         ASSERT_EQ(ctl(s, "obstacles clear").status, 0);
-        EXPECT_NEAR(entry(wait_rest(s), id)["pose"]["scale"].get<double>(), 1.0, 1e-9);
+        EXPECT_NEAR(list_entry(wait_rest(s), id)["pose"]["scale"].get<double>(), 1.0, 1e-9);
     }
 }
 
@@ -298,8 +292,8 @@ TEST(Layout, SuperAndTheLeftButtonDragABubbleThatOthersGiveWayTo) {
     const auto [a, b] = two_bubbles_at(s, "layout-drag", {500, 540}, {1400, 540});
     ASSERT_NE(a, 0u) << s.compositor().err();
     const json before = wait_rest(s);
-    const double ax = entry(before, a)["pose"]["x"].get<double>();
-    const double bx = entry(before, b)["pose"]["x"].get<double>();
+    const double ax = list_entry(before, a)["pose"]["x"].get<double>();
+    const double bx = list_entry(before, b)["pose"]["x"].get<double>();
     // Super held (wtype keeps it down while it sleeps) while the pointer drags bubble a
     // 500 px to the right, into bubble b's place.
     Process& super = s.spawn("wtype -M logo -s 4000 -m logo");
@@ -314,13 +308,13 @@ TEST(Layout, SuperAndTheLeftButtonDragABubbleThatOthersGiveWayTo) {
     super.wait(5);
     // The dragged bubble went where the pointer took it, most of 500 px (the two part once
     // it is let go), and the other made way.
-    EXPECT_GT(entry(after, a)["pose"]["x"].get<double>(), ax + 300);
-    EXPECT_GT(std::abs(entry(after, b)["pose"]["x"].get<double>() - bx) +
-                  std::abs(entry(after, b)["pose"]["y"].get<double>() -
-                           entry(before, b)["pose"]["y"].get<double>()),
+    EXPECT_GT(list_entry(after, a)["pose"]["x"].get<double>(), ax + 300);
+    EXPECT_GT(std::abs(list_entry(after, b)["pose"]["x"].get<double>() - bx) +
+                  std::abs(list_entry(after, b)["pose"]["y"].get<double>() -
+                           list_entry(before, b)["pose"]["y"].get<double>()),
               20);
     // At rest they do not overlap: no point of one is more than a pixel inside the other.
-    const auto outline_b = polygon_of(entry(after, b)["outline"]);
+    const auto outline_b = polygon_of(list_entry(after, b)["outline"]);
     int inside = 0;
     for (const auto& [x, y] : mesh_points(s, a))
         if (polygon_contains(outline_b, x, y) && distance_to_polygon(outline_b, x, y) > 1) ++inside;
@@ -332,7 +326,7 @@ TEST(Layout, BadInputChangesNothing) {
     const uint32_t id = start_foot(s, "layout-bad");
     ASSERT_NE(id, 0u);
     const std::string sid = std::to_string(id);
-    const json before = entry(wait_rest(s), id);
+    const json before = list_entry(wait_rest(s), id);
     const CommandResult missing = ctl(s, "obstacles load /nonexistent/mask.png");
     EXPECT_EQ(missing.status, 1);
     EXPECT_NE(missing.err.find("no such file"), std::string::npos) << missing.err;
@@ -345,7 +339,7 @@ TEST(Layout, BadInputChangesNothing) {
     EXPECT_EQ(ctl(s, "push 999 10 0").status, 1);
     EXPECT_EQ(ctl(s, "pin 999 on").status, 1);
     ASSERT_TRUE(frames_pass(s));
-    const json after = entry(s.list(), id);
+    const json after = list_entry(s.list(), id);
     EXPECT_EQ(after["pose"], before["pose"]);
     EXPECT_FALSE(after["pinned"].get<bool>());
 }
@@ -359,8 +353,8 @@ TEST(Layout, WithTheEngineOffBubblesStayWhereTheyArePut) {
     EXPECT_EQ(ctl(s, "push " + std::to_string(a) + " 100 0").status, 1);
     ASSERT_TRUE(frames_pass(s));
     const json later = s.list();
-    EXPECT_EQ(entry(later, a)["pose"], entry(list, a)["pose"]);
-    EXPECT_EQ(entry(later, b)["pose"], entry(list, b)["pose"]);
+    EXPECT_EQ(list_entry(later, a)["pose"], list_entry(list, a)["pose"]);
+    EXPECT_EQ(list_entry(later, b)["pose"], list_entry(list, b)["pose"]);
 }
 
 } // namespace bubbles::test

@@ -17,12 +17,6 @@ CommandResult ctl(Session& s, const std::string& args) {
     return s.run(tool("BUBBLECTL", "bubblectl") + " " + args);
 }
 
-json bubble(Session& s, uint32_t id) {
-    for (const auto& b : s.list())
-        if (b["id"] == id) return b;
-    return nullptr;
-}
-
 // A bubble, its id, and its list entry: of a foot with text, or of the coordinate client.
 struct Fixture {
     Session s;
@@ -57,7 +51,7 @@ TEST(Operations, AFreeformEditMovesTheOutlineAsEquation5Says) {
          << L0.second - 60;
     const CommandResult r = ctl(f.s, args.str());
     ASSERT_EQ(r.status, 0) << r.err;
-    const json after = bubble(f.s, f.id);
+    const json after = list_entry(f.s.list(), f.id);
     double top_after = 1e9, bottom_before = -1e9, bottom_after = -1e9;
     for (const auto& p : after["shape"]) top_after = std::min(top_after, p[1].get<double>());
     for (const auto& p : shape) bottom_before = std::max(bottom_before, p[1].get<double>());
@@ -74,7 +68,7 @@ TEST(Operations, AFreeformEditMovesTheOutlineAsEquation5Says) {
     const CommandResult refused = ctl(f.s, fold.str());
     EXPECT_EQ(refused.status, 1);
     EXPECT_NE(refused.err.find("refused"), std::string::npos) << refused.err;
-    EXPECT_EQ(bubble(f.s, f.id)["shape"], after["shape"]);
+    EXPECT_EQ(list_entry(f.s.list(), f.id)["shape"], after["shape"]);
 }
 
 TEST(Operations, AShapeFileReplacesSAndBadShapesChangeNothing) {
@@ -87,7 +81,7 @@ TEST(Operations, AShapeFileReplacesSAndBadShapesChangeNothing) {
                         << "],[" << w * 0.7 << "," << h * 0.7 << "],[" << w * 0.3 << "," << h * 0.7
                         << "]]";
     ASSERT_EQ(ctl(f.s, "shape " + f.sid() + " " + file).status, 0);
-    const json after = bubble(f.s, f.id);
+    const json after = list_entry(f.s.list(), f.id);
     ASSERT_EQ(after["shape"].size(), 4u);
     const auto bad = [&](const std::string& name, const std::string& text) {
         const std::string path = f.s.runtime_dir + "/" + name + ".json";
@@ -95,7 +89,8 @@ TEST(Operations, AShapeFileReplacesSAndBadShapesChangeNothing) {
         const CommandResult r = ctl(f.s, "shape " + f.sid() + " " + path);
         EXPECT_NE(r.status, 0) << name;
         EXPECT_FALSE(r.err.empty()) << name;
-        EXPECT_EQ(bubble(f.s, f.id)["shape"], after["shape"]) << name << " changed the shape";
+        EXPECT_EQ(list_entry(f.s.list(), f.id)["shape"], after["shape"])
+            << name << " changed the shape";
     };
     bad("bow-tie", "[[100,100],[300,300],[300,100],[100,300]]");
     bad("two-points", "[[100,100],[300,300]]");
@@ -112,7 +107,7 @@ TEST(Operations, AShapeFileReplacesSAndBadShapesChangeNothing) {
     const CommandResult r = ctl(f.s, "shape " + f.sid() + " " + f.s.runtime_dir + "/million.json");
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find("at most"), std::string::npos) << r.err;
-    EXPECT_EQ(bubble(f.s, f.id)["shape"], after["shape"]);
+    EXPECT_EQ(list_entry(f.s.list(), f.id)["shape"], after["shape"]);
     EXPECT_TRUE(f.s.compositor().alive());
 }
 
@@ -122,7 +117,7 @@ TEST(Operations, PotentialVariationAndModeChangeTheWarp) {
     const double area_before =
         f.before["bounds"]["width"].get<double>() * f.before["bounds"]["height"].get<double>();
     ASSERT_EQ(ctl(f.s, "vdelta " + f.sid() + " 5").status, 0);
-    const json wide = bubble(f.s, f.id);
+    const json wide = list_entry(f.s.list(), f.id);
     EXPECT_DOUBLE_EQ(wide["vdelta"].get<double>(), 5.0);
     EXPECT_TRUE(shows_content_as_mapped(f.s, "op-vdelta", f.id));
     EXPECT_GT(wide["bounds"]["width"].get<double>() * wide["bounds"]["height"].get<double>(),
@@ -130,18 +125,18 @@ TEST(Operations, PotentialVariationAndModeChangeTheWarp) {
         << "a larger V_delta gives back more of the rectangle";
     for (const char* v : {"0", "-1", "1e9", "nan", "inf"}) {
         EXPECT_NE(ctl(f.s, "vdelta " + f.sid() + " " + v).status, 0) << v;
-        EXPECT_EQ(bubble(f.s, f.id)["vdelta"], wide["vdelta"]) << v;
+        EXPECT_EQ(list_entry(f.s.list(), f.id)["vdelta"], wide["vdelta"]) << v;
     }
     ASSERT_EQ(ctl(f.s, "mode " + f.sid() + " distance").status, 0);
     ASSERT_EQ(ctl(f.s, "ddelta " + f.sid() + " 120").status, 0);
-    const json distance = bubble(f.s, f.id);
+    const json distance = list_entry(f.s.list(), f.id);
     EXPECT_EQ(distance["mode"], "distance");
     EXPECT_DOUBLE_EQ(distance["ddelta"].get<double>(), 120.0);
     EXPECT_NE(distance["outline"], wide["outline"]);
     EXPECT_TRUE(shows_content_as_mapped(f.s, "op-distance-mode", f.id));
     EXPECT_EQ(ctl(f.s, "mode " + f.sid() + " sideways").status, 1);
     EXPECT_EQ(ctl(f.s, "ddelta " + f.sid() + " 0").status, 1);
-    EXPECT_EQ(bubble(f.s, f.id)["mode"], "distance");
+    EXPECT_EQ(list_entry(f.s.list(), f.id)["mode"], "distance");
 }
 
 TEST(Operations, MoveRotateAndScaleThePoseAndInputFollows) {
@@ -154,12 +149,12 @@ TEST(Operations, MoveRotateAndScaleThePoseAndInputFollows) {
     const std::string sid = std::to_string(id);
     ASSERT_EQ(ctl(s, "move " + sid + " 900 500").status, 0);
     EXPECT_TRUE(shows_content_as_mapped(s, "op-moved", id));
-    Point c = centroid_table(bubble(s, id));
+    Point c = centroid_table(list_entry(s.list(), id));
     EXPECT_NEAR(c.first, 900, 0.5);
     EXPECT_NEAR(c.second, 500, 0.5);
     ASSERT_EQ(ctl(s, "rotate " + sid + " 30").status, 0);
     ASSERT_EQ(ctl(s, "scale " + sid + " 1.5").status, 0);
-    const json turned = bubble(s, id);
+    const json turned = list_entry(s.list(), id);
     EXPECT_NEAR(turned["pose"]["rotation"].get<double>(), 30 * 3.14159265358979 / 180, 1e-9);
     EXPECT_NEAR(turned["pose"]["scale"].get<double>(), 1.5, 1e-9);
     c = centroid_table(turned);
@@ -203,7 +198,7 @@ TEST(Operations, RectangleAlignmentMovesTheContentUnderAFixedS) {
     EXPECT_TRUE(shows_content_as_mapped(f.s, "op-align-before", f.id));
     ASSERT_NE(f.id, 0u) << f.s.compositor().err();
     ASSERT_EQ(ctl(f.s, "align " + f.sid() + " --dx 60 --zoom 1.2 --angle 10").status, 0);
-    const json after = bubble(f.s, f.id);
+    const json after = list_entry(f.s.list(), f.id);
     // S keeps its place on the table while the content moves, zooms and turns under it: its
     // points in content coordinates change, on the table they stay.
     EXPECT_NE(after["shape"], f.before["shape"]);
@@ -219,7 +214,7 @@ TEST(Operations, RectangleAlignmentMovesTheContentUnderAFixedS) {
     EXPECT_TRUE(shows_content_as_mapped(f.s, "op-align", f.id));
     EXPECT_EQ(ctl(f.s, "align " + f.sid() + " --zoom 0").status, 1);
     EXPECT_EQ(ctl(f.s, "align " + f.sid() + " --spin 3").status, 1);
-    EXPECT_EQ(bubble(f.s, f.id)["shape"], after["shape"]);
+    EXPECT_EQ(list_entry(f.s.list(), f.id)["shape"], after["shape"]);
 }
 
 TEST(Operations, RaiseAndLowerChangeTheStackingOrder) {
@@ -258,7 +253,7 @@ TEST(Operations, ACloneShowsTheSamePixelsAndTakesInputForTheSameClient) {
     ASSERT_EQ(s.list().size(), 2u);
     // Same content, same warp, moved by a whole number of pixels: every pixel of the
     // original's S shows again at the same place of the clone's S.
-    const json o = bubble(s, id), c = bubble(s, copy);
+    const json o = list_entry(s.list(), id), c = list_entry(s.list(), copy);
     const Point oc = centroid_table(o), cc = centroid_table(c);
     EXPECT_NEAR(cc.first, 1300, 0.5);
     EXPECT_NEAR(cc.second, 650, 0.5);
@@ -402,8 +397,8 @@ TEST(Operations, SwapAndCycleGiveBubblesOtherContents) {
     const std::string ia = std::to_string((*a)["id"].get<uint32_t>()),
                       ib = std::to_string((*b)["id"].get<uint32_t>());
     ASSERT_EQ(ctl(s, "swap " + ia + " " + ib).status, 0);
-    json first = bubble(s, (*a)["id"].get<uint32_t>()),
-         second = bubble(s, (*b)["id"].get<uint32_t>());
+    json first = list_entry(s.list(), (*a)["id"].get<uint32_t>()),
+         second = list_entry(s.list(), (*b)["id"].get<uint32_t>());
     EXPECT_EQ(first["app_id"], (*b)["app_id"]);
     EXPECT_EQ(second["app_id"], "left");
     EXPECT_EQ(first["pose"], (*a)["pose"]) << "each bubble keeps its place";
@@ -420,7 +415,7 @@ TEST(Operations, SwapAndCycleGiveBubblesOtherContents) {
     EXPECT_EQ(ctl(s, "swap " + ia).status, 1);
     // Cycling the first bubble shows the next content on the table: the first window again.
     ASSERT_EQ(ctl(s, "cycle " + ia).status, 0);
-    EXPECT_EQ(bubble(s, id_a)["app_id"], "left");
+    EXPECT_EQ(list_entry(s.list(), id_a)["app_id"], "left");
     EXPECT_TRUE(shows_content_as_mapped(s, "op-cycle", id_a, left_marker));
 }
 
@@ -430,11 +425,11 @@ TEST(Operations, UndoRestoresTheStateBeforeTheLastOperation) {
     EXPECT_EQ(ctl(f.s, "undo " + f.sid()).status, 1) << "nothing to undo yet";
     ASSERT_EQ(ctl(f.s, "vdelta " + f.sid() + " 3").status, 0);
     ASSERT_EQ(ctl(f.s, "undo " + f.sid()).status, 0);
-    EXPECT_EQ(bubble(f.s, f.id)["vdelta"], f.before["vdelta"]);
-    EXPECT_EQ(bubble(f.s, f.id)["outline"], f.before["outline"]);
+    EXPECT_EQ(list_entry(f.s.list(), f.id)["vdelta"], f.before["vdelta"]);
+    EXPECT_EQ(list_entry(f.s.list(), f.id)["outline"], f.before["outline"]);
     ASSERT_EQ(ctl(f.s, "move " + f.sid() + " 300 300").status, 0);
     ASSERT_EQ(ctl(f.s, "undo " + f.sid()).status, 0);
-    EXPECT_EQ(bubble(f.s, f.id)["pose"], f.before["pose"]);
+    EXPECT_EQ(list_entry(f.s.list(), f.id)["pose"], f.before["pose"]);
     EXPECT_EQ(ctl(f.s, "undo " + f.sid()).status, 1) << "one level only";
 }
 
@@ -453,7 +448,7 @@ TEST(Operations, AnAnnotationDrawnOnOneBubbleAppearsWarpedOnItsClone) {
     const CommandResult drawn =
         ctl(s, "annotate " + id + " " + stroke + " --width 8 --colour 0x00ff00");
     ASSERT_EQ(drawn.status, 0) << drawn.err;
-    EXPECT_EQ(bubble(s, (*b)["id"].get<uint32_t>())["annotations"], 1);
+    EXPECT_EQ(list_entry(s.list(), (*b)["id"].get<uint32_t>())["annotations"], 1);
     auto img = s.settled_screenshot("op-annotate");
     ASSERT_TRUE(img);
     // In S the warp is the identity: the stroke is where it was drawn, on both bubbles.
