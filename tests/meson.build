@@ -1,3 +1,9 @@
+# The tests themselves are built at -O1: they spend their time waiting on the compositor and
+# the clients, and -O3 doubled the time CI spends compiling them.
+test_build_options = ['optimization=1']
+# GCC's flow analysis at -O1 sees "maybe uninitialized" values and null dereferences inside
+# nlohmann::json and std::optional that -O3 proves cannot happen.
+test_cpp_args = ['-Wno-maybe-uninitialized', '-Wno-null-dereference']
 warp_test_exe = executable('warp-tests',
   'warp/test_shape.cpp',
   'warp/test_warp.cpp',
@@ -5,11 +11,15 @@ warp_test_exe = executable('warp-tests',
   'warp/test_field.cpp',
   'warp/test_field_lines.cpp',
   'warp/test_fold_repair.cpp',
-  dependencies : [warp_dep, gtest_dep])
+  dependencies : [warp_dep, gtest_dep],
+  cpp_args : test_cpp_args,
+  override_options : test_build_options)
 test('warp', warp_test_exe, suite : 'warp', timeout : 300)
 
 warp_cli_test_exe = executable('warp-cli-tests', 'warp/test_cli.cpp',
-  dependencies : [gtest_dep, json_dep])
+  dependencies : [gtest_dep, json_dep],
+  cpp_args : test_cpp_args,
+  override_options : test_build_options)
 test('warp-cli', warp_cli_test_exe, suite : 'warp', timeout : 300,
   env : [
     'WARP_TOOL=' + warp_tool.full_path(),
@@ -24,28 +34,35 @@ compositor_unit_exe = executable('compositor-unit-tests',
   'render/test_mesh_raster.cpp', 'config/test_config.cpp', 'config/test_bindings.cpp',
   'config/test_outputs.cpp',
   'config/test_input_settings.cpp',
-  dependencies : [render_core_dep, config_dep, warp_dep, gtest_dep])
+  dependencies : [render_core_dep, config_dep, warp_dep, gtest_dep],
+  cpp_args : test_cpp_args,
+  override_options : test_build_options)
 test('compositor-units', compositor_unit_exe, suite : 'compositor')
 
 # The layout engine with real warp outlines and obstacle masks read from PNG files.
 layout_test_exe = executable('layout-tests',
   'layout/test_convex_pieces.cpp', 'layout/test_layout_engine.cpp',
-  dependencies : [layout_dep, warp_dep, gtest_dep])
+  dependencies : [layout_dep, warp_dep, gtest_dep],
+  cpp_args : test_cpp_args,
+  override_options : test_build_options)
 test('layout', layout_test_exe, suite : 'layout', timeout : 300)
 
 # The surface scanner on camera images made with known clutter and shadows.
 sensing_test_exe = executable('sensing-tests', 'sensing/test_surface_scanner.cpp',
   'sensing/test_tabletop.cpp', 'sensing/test_sensing_thread.cpp', 'sensing/test_calibration.cpp',
   'sensing/test_lasers.cpp', 'sensing/test_laser_tracking.cpp',
-  cpp_args : ['-DBUBBLES_SCENES="' + meson.current_source_dir() / 'sensing/scenes' + '"',
+  cpp_args : test_cpp_args + ['-DBUBBLES_SCENES="' + meson.current_source_dir() / 'sensing/scenes' + '"',
               '-DBUBBLES_ARTEFACTS="' + meson.current_build_dir() / 'artefacts' + '"'],
-  dependencies : [sensing_dep, gtest_dep])
+  dependencies : [sensing_dep, gtest_dep],
+  override_options : test_build_options)
 test('sensing', sensing_test_exe, suite : 'sensing', timeout : 300,
   env : ['BUBBLES_SENSE=' + bubbles_sense.full_path()], depends : [bubbles_sense])
 
 # The widgets' own logic: reading agendas.
 client_unit_exe = executable('client-unit-tests', 'clients/test_agenda.cpp',
-  dependencies : [agenda_dep, gtest_dep])
+  dependencies : [agenda_dep, gtest_dep],
+  cpp_args : test_cpp_args,
+  override_options : test_build_options)
 test('clients', client_unit_exe, suite : 'clients')
 
 # The GLES2 painter's shaders, checked by the reference GLSL compiler: there is no GPU here.
@@ -89,9 +106,10 @@ compositor_test_exe = executable('compositor-tests',
   'compositor/test_interaction.cpp', 'compositor/test_content_modes.cpp',
   'compositor/test_session_keys.cpp', 'compositor/test_hotplug.cpp', 'compositor/test_touch.cpp', 'compositor/test_privileged.cpp',
   'compositor/test_faults.cpp', 'compositor/test_taskbar.cpp', 'compositor/test_output_power.cpp', 'compositor/test_input_method.cpp', 'compositor/test_portal.cpp', 'compositor/test_tablet.cpp', 'compositor/test_gestures.cpp',
-  cpp_args : ['-DBUBBLES_SCENES="' + meson.current_source_dir() / 'sensing/scenes' + '"',
+  cpp_args : test_cpp_args + ['-DBUBBLES_SCENES="' + meson.current_source_dir() / 'sensing/scenes' + '"',
               '-DBUBBLES_DEFAULT_CONFIG="' + meson.project_source_root() / 'data/config' + '"'],
-  dependencies : [gtest_dep, json_dep, cairo_dep])
+  dependencies : [gtest_dep, json_dep, cairo_dep],
+  override_options : test_build_options)
 test('compositor', compositor_test_exe, suite : 'compositor', timeout : 900, is_parallel : false,
   env : [
     'BUBBLES=' + bubbles_exe.full_path(),

@@ -70,15 +70,16 @@ TEST(Input, PointerReachesTheSurfacePointThatBubblectlPredicts) {
                 sleep_for(0.05);
             }
             ASSERT_TRUE(got) << "no motion reached weston-eventdemo";
+            const Point at = got.value_or(Point{});
             // The compositor hands the client the point of the same mesh that bubblectl
             // maps with; wl_fixed_t has 1/256 px resolution.
-            EXPECT_NEAR(got->first, (*predicted)["x"].get<double>(), 0.01)
+            EXPECT_NEAR(at.first, (*predicted)["x"].get<double>(), 0.01)
                 << region << " at " << x << "," << y;
-            EXPECT_NEAR(got->second, (*predicted)["y"].get<double>(), 0.01)
+            EXPECT_NEAR(at.second, (*predicted)["y"].get<double>(), 0.01)
                 << region << " at " << x << "," << y;
             // And the point maps forward onto where the pointer is: within 1 px in S (the
             // identity there) and within a fraction of a pixel in C.
-            const json back = s.map_surface(id, got->first, got->second).value_or(nullptr);
+            const json back = s.map_surface(id, at.first, at.second).value_or(nullptr);
             ASSERT_TRUE(back.is_object());
             EXPECT_EQ(back["region"], region);
             EXPECT_NEAR(back["x"].get<double>(), x, region == "S" ? 0.02 : 0.5);
