@@ -2,7 +2,7 @@
 BUILD ?= build
 MESON_OPTIONS ?= -Dwerror=true
 
-.PHONY: run test test-asan fuzz soak build deps bench bench-compositor bench-layout bench-sensing bench-vnc viz clean format
+.PHONY: run test test-apps test-asan fuzz soak build deps bench bench-compositor bench-layout bench-sensing bench-vnc viz clean format
 
 deps:
 	@scripts/install-deps
@@ -36,7 +36,13 @@ viz: build
 	$(BUILD)/warp/tools/warp-viz --demo kidney --out out/warp-viz
 
 test: build
-	meson test -C $(BUILD) --print-errorlogs
+	meson test -C $(BUILD) --print-errorlogs --no-suite apps
+
+# The apps probe (docs/apps.md): ordinary apps of Debian 12 started from bubbles, installed
+# first.
+test-apps: build
+	@scripts/install-deps apps
+	meson test -C $(BUILD) --print-errorlogs --suite apps
 
 bench: build
 	$(BUILD)/warp/tools/warp-bench --json

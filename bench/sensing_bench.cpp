@@ -63,9 +63,10 @@ TrackingTimes tracking_times(const sensing::SimScene& scene) {
     TrackingTimes out;
     for (int pass = 0; pass < 3; ++pass) {
         sensing::LaserTracker tracker;
+        sensing::LaserDetector detector;
         for (size_t f = 0; f < frames.size(); ++f) {
             const auto t0 = Clock::now();
-            const auto dots = sensing::find_laser_dots(frames[f]);
+            const auto dots = detector.find(frames[f]);
             const auto t1 = Clock::now();
             const auto tracks = tracker.update(dots, double(f) / scene.fps);
             const auto t2 = Clock::now();

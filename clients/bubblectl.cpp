@@ -156,6 +156,15 @@ void print_sensing(const json& s) {
                     : ("not running: " + s["problem"].get<std::string>()).c_str(),
                 s["frames"].get<unsigned long long>(), s["fps"].get<double>(),
                 s["last_scan_ms"].get<double>(), s["last_mask_age"].get<double>());
+    if (s.contains("laser_colours")) {
+        const json& c = s["laser_colours"];
+        const json &red = c["red"], &green = c["green"];
+        const std::string state = c["calibration"].get<std::string>();
+        std::printf("laser colours: red (%.2f, %.2f, %.2f), green (%.2f, %.2f, %.2f)%s%s\n",
+                    red[0].get<double>(), red[1].get<double>(), red[2].get<double>(),
+                    green[0].get<double>(), green[1].get<double>(), green[2].get<double>(),
+                    state.empty() ? "" : "; ", state.c_str());
+    }
 }
 
 void print_lasers(const json& s) {
@@ -312,6 +321,15 @@ const std::vector<Command>& commands() {
                   "inject a scripted laser path (rows t_ms,laser,x,y,button) through the lasers' "
                   "pointer devices, the camera bypassed",
                   {{"path", 'P'}}, {}, print_playing),
+        operation("laser calibrate", "laser calibrate red|green",
+                  "measure what the laser the camera sees (held on the table for a second) "
+                  "looks like as that colour, and keep it",
+                  {{"colour", 'w'}}, {},
+                  [](const json& a) {
+                      std::printf("measuring %s: hold the laser on the table for a second; "
+                                  "`bubblectl sensing status` says when it is done\n",
+                                  a["calibrating"].get<std::string>().c_str());
+                  }),
         operation("touch play", "touch play FILE.csv",
                   "inject scripted touch points (rows t_ms,touch,x,y,down, table coordinates) "
                   "through a touch screen of the compositor's making",

@@ -25,7 +25,8 @@ void usage(FILE* out) {
 // Desktop sessions started by a display manager read these from the systemd user manager
 // and D-Bus; portals and activated services find the compositor that way.
 void export_environment(const bubbles::Server& server) {
-    const char* const vars = "WAYLAND_DISPLAY XDG_CURRENT_DESKTOP DISPLAY";
+    const char* const vars =
+        "WAYLAND_DISPLAY XDG_CURRENT_DESKTOP XDG_SESSION_TYPE DISPLAY XCURSOR_THEME XCURSOR_SIZE";
     if (std::system("command -v systemctl >/dev/null 2>&1 && systemctl --user show-environment "
                     ">/dev/null 2>&1") == 0)
         server.spawn(std::string("systemctl --user import-environment ") + vars);
@@ -102,6 +103,9 @@ int main(int argc, char** argv) {
 
     wlr_log_init(level, nullptr);
     if (!std::getenv("XDG_CURRENT_DESKTOP")) setenv("XDG_CURRENT_DESKTOP", "bubbles:wlroots", 1);
+    // What bubbles starts runs on its Wayland display, whatever session it was started from
+    // (Qt 5 reads this to choose its platform; without it, Qt apps go to Xwayland).
+    setenv("XDG_SESSION_TYPE", "wayland", 1);
 
     bubbles::Server server(std::move(config));
     std::string error;

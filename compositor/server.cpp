@@ -16,6 +16,7 @@
 #include "output/output.hpp"
 #include "output/output_power.hpp"
 #include "security/privileged_globals.hpp"
+#include "security/session_lock.hpp"
 #include "shell/layer_shell.hpp"
 #include "shell/xdg_shell.hpp"
 #include "shell/xwayland_shell.hpp"
@@ -47,6 +48,7 @@ Server::~Server() {
     // Clients go first, so that their resources are released while the globals exist.
     wl_display_destroy_clients(display);
     privileged.reset();
+    session_lock.reset();
     save_timer_.reset();
     sensing.reset();
     lasers.reset();
@@ -138,6 +140,7 @@ bool Server::start(std::string& error) {
 
     output_manager = wlr_output_manager_v1_create(display);
     output_power = std::make_unique<OutputPower>(*this);
+    session_lock = std::make_unique<SessionLock>(*this);
     const auto apply = [this](void* data, bool test_only) {
         auto* config_in = static_cast<wlr_output_configuration_v1*>(data);
         bool ok = true;
@@ -384,14 +387,15 @@ void Server::restore_lights() {
 }
 
 void Server::reload_config() {
-    Config fresh =
-        Config::load(config.source.empty() ? std::nullopt : std::optional(config.source));
+    // The file -c named, or the XDG search again: a file made since start is found.
+    Config fresh = Config::load(config.requested_path);
     for (const auto& p : fresh.problems)
         wlr_log(WLR_ERROR, "config: %s (line skipped)", p.text().c_str());
     // Autostart commands ran once at start; a reload does not start them again.
     config = std::move(fresh);
     seat->apply_keyboard_config();
     seat->apply_input_config();
+    seat->apply_cursor_theme();
     privileged->allow_only(config.privileged_clients);
     for (const auto& out : outputs) {
         // The outputs as the `output` lines now say (one the file no longer names stays).
@@ -411,7 +415,8 @@ void Server::reload_config() {
     if (sensing) sensing->configure(config.sensing);
     lasers->configure();
     damage_whole();
-    wlr_log(WLR_INFO, "configuration reloaded; %zu bubbles kept", bubbles_.size());
+    wlr_log(WLR_INFO, "configuration reloaded from %s; %zu bubbles kept", config.source.c_str(),
+            bubbles_.size());
 }
 
 void Server::spawn(const std::string& command) const {
@@ -725,6 +730,17 @@ Bubble* Server::bubble_of(const Content& content) const {
     return nullptr;
 }
 
+Bubble* Server::popup_host(const Content& content) const {
+    for (auto it = bubbles_.rbegin(); it != bubbles_.rend(); ++it)
+        if (&(*it)->content() == &content) return it->get();
+    return nullptr;
+}
+
+std::vector<PlacedPopup> Server::popups_of(const Bubble& bubble) const {
+    if (popup_host(bubble.content()) != &bubble) return {};
+    return place_popups(bubble, [this](const warp::Vec2& at) { return output_box_at(at); });
+}
+
 Bubble* Server::bubble_of(const wlr_surface* surface) const {
     for (const auto& b : bubbles_)
         if (b->content().surface() == surface) return b.get();
@@ -768,7 +784,7 @@ void Server::send_outputs(const Content& content) {
             on = on || (t.x0 < box->x + box->width && t.x1 > box->x &&
                         t.y0 < box->y + box->height && t.y1 > box->y);
         }
-        content.for_each_surface([&](wlr_surface* s, double, double) {
+        content.for_each_any_surface([&](wlr_surface* s) {
             if (on)
                 wlr_surface_send_enter(s, out->wlr);
             else
@@ -792,6 +808,21 @@ void Server::content_committed(const Content& content, wlr_surface* surface) {
             continue;
         }
         if (!b->has_warp()) continue;
+        // A popup is drawn 1:1: what it redrew, where it hangs.
+        bool popup = false;
+        for (const PlacedPopup& p : popups_of(*b)) {
+            if (p.surface != surface) continue;
+            popup = true;
+            pixman_region32_t damage;
+            pixman_region32_init(&damage);
+            wlr_surface_get_effective_damage(surface, &damage);
+            const pixman_box32_t* e = pixman_region32_extents(&damage);
+            if (pixman_region32_not_empty(&damage))
+                damage_table({p.table.x0 + e->x1, p.table.y0 + e->y1, p.table.x0 + e->x2,
+                              p.table.y0 + e->y2});
+            pixman_region32_fini(&damage);
+        }
+        if (popup) continue;
         // Only what the client redrew, mapped through the warp.
         double sx = 0, sy = 0;
         bool found = false;
@@ -821,6 +852,7 @@ void Server::damage_table(const warp::Rect& box) {
 
 void Server::damage_bubble(const Bubble& bubble) {
     damage_table(bubble.table_bounds());
+    damage_table(extent_of(popups_of(bubble)));
 }
 
 void Server::damage_whole() {
@@ -829,16 +861,17 @@ void Server::damage_whole() {
 
 void Server::surfaces_sampled(Output& output) {
     for (const auto& b : bubbles_)
-        b->content().for_each_surface([&](wlr_surface* s, double, double) {
+        b->content().for_each_any_surface([&](wlr_surface* s) {
             wlr_presentation_surface_sampled_on_output(presentation, s, output.wlr);
         });
 }
 
 void Server::frame_done(Output& output, const timespec& when) {
     for (const auto& b : bubbles_)
-        b->content().for_each_surface(
-            [&](wlr_surface* s, double, double) { wlr_surface_send_frame_done(s, &when); });
+        b->content().for_each_any_surface(
+            [&](wlr_surface* s) { wlr_surface_send_frame_done(s, &when); });
     layer_shell->frame_done(output, when);
+    session_lock->frame_done(output, when);
     if (wlr_drag_icon* icon = seat->drag_icon(); icon && icon->mapped)
         wlr_surface_send_frame_done(icon->surface, &when);
     seat->input_method().for_each_popup(

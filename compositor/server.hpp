@@ -4,6 +4,7 @@
 #pragma once
 
 #include "bubble/bubble.hpp"
+#include "bubble/popup_placement.hpp"
 #include "config/config.hpp"
 #include "ops/annotations.hpp"
 #include "ops/operations.hpp"
@@ -39,6 +40,7 @@ class LaserPointers;
 class Interaction;
 class PrivilegedGlobals;
 class OutputPower;
+class SessionLock;
 
 class Server {
 public:
@@ -103,6 +105,11 @@ public:
     // The (first) bubble whose content's main surface this is.
     Bubble* bubble_of(const wlr_surface* surface) const;
     Bubble* bubble_at(const warp::Vec2& table, ContentHit* hit = nullptr) const;
+    // The bubble a content's popups hang from: the topmost that shows it (a click brings the
+    // bubble clicked to the front).
+    Bubble* popup_host(const Content& content) const;
+    // The bubble's popups placed on the table, back to front (none unless it is the host).
+    std::vector<PlacedPopup> popups_of(const Bubble& bubble) const;
     void raise(Bubble& bubble);
     void lower(Bubble& bubble);
     // The client's size changed, or its surfaces committed.
@@ -144,6 +151,8 @@ public:
     wlr_foreign_toplevel_manager_v1* foreign_toplevels = nullptr;
     wlr_output_manager_v1* output_manager = nullptr;
     std::unique_ptr<OutputPower> output_power;
+    // ext-session-lock-v1: while locked only the locker's surfaces show and take input.
+    std::unique_ptr<SessionLock> session_lock;
     std::unique_ptr<render::Painter> painter;
     Config config;
 

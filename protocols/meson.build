@@ -10,6 +10,7 @@ server_protocols = {
   'wlr-layer-shell-unstable-v1' : files('wlr-layer-shell-unstable-v1.xml')[0],
   'bubbles-control-unstable-v1' : files('bubbles-control-unstable-v1.xml')[0],
   'wlr-output-power-management-unstable-v1' : files('wlr-output-power-management-unstable-v1.xml')[0],
+  'ext-session-lock-v1' : wl_protocol_dir / 'staging/ext-session-lock/ext-session-lock-v1.xml',
 }
 
 server_protocol_sources = []
@@ -21,9 +22,10 @@ endforeach
 server_protocol_headers = server_protocol_sources
 # Only the protocols bubbles serves itself need their interface code here; wlroots carries
 # the rest.
-foreach name : ['bubbles-control-unstable-v1', 'wlr-output-power-management-unstable-v1']
+foreach name : ['bubbles-control-unstable-v1', 'wlr-output-power-management-unstable-v1',
+                'ext-session-lock-v1']
   server_protocol_sources += custom_target(name + '-server-code',
-    input : name + '.xml', output : name + '-protocol.c',
+    input : server_protocols[name], output : name + '-protocol.c',
     command : [wayland_scanner, 'private-code', '@INPUT@', '@OUTPUT@'])
 endforeach
 
@@ -36,6 +38,7 @@ client_protocols = {
   'keyboard-shortcuts-inhibit-unstable-v1' : wl_protocol_dir / 'unstable/keyboard-shortcuts-inhibit/keyboard-shortcuts-inhibit-unstable-v1.xml',
   'wlr-output-power-management-unstable-v1' : 'wlr-output-power-management-unstable-v1.xml',
   'input-method-unstable-v2' : 'input-method-unstable-v2.xml',
+  'ext-session-lock-v1' : wl_protocol_dir / 'staging/ext-session-lock/ext-session-lock-v1.xml',
 }
 client_protocol_code = {}
 foreach name, xml : client_protocols
@@ -55,3 +58,4 @@ shortcuts_inhibit_client_sources = client_protocol_code['keyboard-shortcuts-inhi
 toolkit_protocol_sources = client_protocol_code['xdg-shell']
 output_power_client_sources = client_protocol_code['wlr-output-power-management-unstable-v1']
 input_method_client_sources = client_protocol_code['input-method-unstable-v2']
+session_lock_client_sources = client_protocol_code['ext-session-lock-v1']

@@ -31,18 +31,22 @@ public:
         , realtime_(realtime)
         , projected_(std::move(projected)) {}
     std::optional<Frame> next(std::string&) override {
-        const double t = realtime_ ? seconds_since(start_) : double(count_) / sim_.scene().fps;
-        pace(realtime_, start_, double(count_) / sim_.scene().fps);
+        // Frame k shows the scene at k / fps, paced to the wall clock when real time: a
+        // machine that falls behind sees the scene late, never with frames left out, so that
+        // a scene plays the same on a loaded machine as on an idle one (a blink of three
+        // frames is three frames).
+        const double t = double(count_) / sim_.scene().fps;
+        pace(realtime_, start_, t);
         ++count_;
         Frame f;
-        SimFrame s = sim_.render(realtime_ ? seconds_since(start_) : t,
-                                 projected_ ? projected_() : cv::Mat());
+        SimFrame s = sim_.render(t, projected_ ? projected_() : cv::Mat());
         f.image = s.camera;
         f.time = s.time;
         f.truth = std::move(s);
         return f;
     }
     std::string name() const override { return "sim:" + path_; }
+    double rate() const override { return sim_.scene().fps; }
 
 private:
     std::string path_;
@@ -86,6 +90,7 @@ public:
         fps_ = rate > 0 ? rate : fps > 0 && fps < 1000 ? fps : 30;
     }
     bool finite() const override { return is_file_; }
+    double rate() const override { return is_file_ ? fps_ : 0; }
     std::optional<Frame> next(std::string& error) override {
         if (is_file_) pace(realtime_, start_, double(count_) / fps_);
         cv::Mat image;

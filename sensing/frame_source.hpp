@@ -28,6 +28,9 @@ public:
     virtual std::string name() const = 0;
     // A file (a video, an image sequence) plays once: its end is final, not a fault.
     virtual bool finite() const { return false; }
+    // The frame rate its frames' times count by (a file's, the simulator's), or 0 for a camera,
+    // whose frames are timed by the clock.
+    virtual double rate() const { return 0; }
 };
 
 // What the projector shows now (the compositor's output with the stripes in it, for the

@@ -7,52 +7,65 @@
 
 namespace bubbles::sensing {
 
+namespace {
+
+constexpr double forbidden = std::numeric_limits<double>::max();
+// Costs are negative log-likelihoods, which the log of a small spread makes negative: this
+// keeps every one above zero.
+constexpr double cost_floor = 40;
+// A tentative track gives way to a confirmed one that explains a dot about as well.
+constexpr double tentative_penalty = 2;
+// A dot coming back to a coasting track may lie this many times farther out in its σ.
+constexpr double rejoin_widening = 2;
+// A core this much longer than wide is two dots merged.
+constexpr double merged_elongation = 1.7;
+
+} // namespace
+
 LaserTracker::LaserTracker(TrackerParams params)
     : params_(params) {}
 
 LaserTracker::Track LaserTracker::make_track(const LaserDot& dot) {
-    Track t;
-    // State (x, y, vx, vy), constant velocity; the measurement is the dot's centre.
-    t.kalman.measurementMatrix = (cv::Mat_<double>(2, 4) << 1, 0, 0, 0, 0, 1, 0, 0);
-    t.kalman.measurementNoiseCov =
-        cv::Mat::eye(2, 2, CV_64F) * (params_.position_noise * params_.position_noise);
-    t.kalman.statePost = (cv::Mat_<double>(4, 1) << dot.at.x(), dot.at.y(), 0, 0);
-    // Unknown speed at first: up to a few hundred pixels a second.
-    t.kalman.errorCovPost = cv::Mat::diag(
-        (cv::Mat_<double>(4, 1) << params_.position_noise * params_.position_noise,
-         params_.position_noise * params_.position_noise, 500.0 * 500.0, 500.0 * 500.0));
+    Track t{MotionFilter(params_.motion, dot.at), {}, 1, false, 1, false, false, {}};
     t.state.at = dot.at;
     t.state.seen = true;
-    t.hits = 1;
-    t.on_run = 1;
     t.colour_held = dot.colour == LaserColour::green;
     if (params_.smoothing) t.smoother.emplace(params_.one_euro);
     return t;
 }
 
-void LaserTracker::predict(Track& t, double dt) {
-    // Piecewise-constant acceleration as the process noise (white acceleration).
-    const double q = params_.acceleration_noise * params_.acceleration_noise;
-    const double dt2 = dt * dt, dt3 = dt2 * dt / 2, dt4 = dt2 * dt2 / 4;
-    t.kalman.transitionMatrix =
-        (cv::Mat_<double>(4, 4) << 1, 0, dt, 0, 0, 1, 0, dt, 0, 0, 1, 0, 0, 0, 0, 1);
-    t.kalman.processNoiseCov =
-        (cv::Mat_<double>(4, 4) << dt4, 0, dt3, 0, 0, dt4, 0, dt3, dt3, 0, dt2, 0, 0, dt3, 0, dt2) *
-        q;
-    const cv::Mat p = t.kalman.predict();
-    t.state.at = {p.at<double>(0), p.at<double>(1)};
+std::optional<double> LaserTracker::cost(const Track& t, const LaserDot& dot, double widen) const {
+    const double d = (t.motion.position() - dot.at).norm();
+    if (d > params_.max_gate) return std::nullopt;
+    const double d2 = t.motion.distance2(dot.at);
+    const double sigmas = params_.gate_sigmas * widen;
+    if (d > params_.min_gate && d2 > sigmas * sigmas) return std::nullopt;
+    return d2 + t.motion.log_spread() + cost_floor + (t.confirmed ? 0 : tentative_penalty);
 }
 
-void LaserTracker::correct(Track& t, const LaserDot& dot) {
-    const cv::Mat m = (cv::Mat_<double>(2, 1) << dot.at.x(), dot.at.y());
-    const cv::Mat s = t.kalman.correct(m);
-    t.state.at = {s.at<double>(0), s.at<double>(1)};
+bool LaserTracker::shares(const Track& t, const LaserDot& dot) const {
+    if (!t.confirmed) return false;
+    if ((t.motion.position() - dot.at).norm() <= params_.merge_radius) return true;
+    // Two dots that overlap only in part make one long blob, its centre between theirs:
+    // farther from each prediction, but within reach of both.
+    return dot.elongation >= merged_elongation && cost(t, dot, rejoin_widening).has_value();
 }
 
-void LaserTracker::decode_trigger(Track& t, const LaserDot* dot) {
+std::vector<int> LaserTracker::shared_dots(const std::vector<LaserDot>& dots) const {
+    std::vector<int> near(dots.size(), 0);
+    for (size_t k = 0; k < dots.size(); ++k)
+        for (const Track& t : tracks_)
+            if (shares(t, dots[k])) ++near[k];
+    return near;
+}
+
+void LaserTracker::decode_trigger(Track& t, const LaserDot* dot, bool hidden) {
     const int off = params_.blink_off, on = params_.blink_on;
     const bool blink = params_.trigger != LaserTrigger::colour;
     const bool colour = params_.trigger != LaserTrigger::blink;
+    // Hidden by a shared dot while already away, it is counted as away still; else as on,
+    // its colour as it was (a merged dot's is both pointers').
+    if (hidden && t.state.missed > 0) dot = nullptr;
     if (dot) {
         // The dot is back after a gap shaped like a blink's off phase: the button is held.
         if (blink && t.state.missed >= 2 && t.state.missed <= off + 1) t.blink_held = true;
@@ -60,7 +73,7 @@ void LaserTracker::decode_trigger(Track& t, const LaserDot* dot) {
         t.on_run = t.state.missed >= 2 ? 1 : t.on_run + 1;
         // On for longer than a blink's on phase (and a frame's slack): let go.
         if (t.blink_held && t.on_run > on + 1) t.blink_held = false;
-        if (colour) t.colour_held = dot->colour == LaserColour::green;
+        if (colour && !hidden) t.colour_held = dot->colour == LaserColour::green;
         t.state.missed = 0;
     } else {
         ++t.state.missed;
@@ -73,51 +86,69 @@ void LaserTracker::decode_trigger(Track& t, const LaserDot* dot) {
 }
 
 std::vector<LaserTrack> LaserTracker::update(const std::vector<LaserDot>& dots, double time) {
-    double dt = 1 / params_.rate;
-    if (last_time_ && time > *last_time_) dt = time - *last_time_;
+    // The motion model is stated per frame, for a camera of the model's own rate: what a
+    // filter can tell apart (a stroke from the tremor on it) is what happens between two
+    // frames, and frames whose rate is only declared (a file's) track alike at any rate. A
+    // frame late by its time (one dropped) counts for as many frames as it stands for.
+    double frames = 1;
+    if (last_time_ && time > *last_time_) frames = (time - *last_time_) * params_.rate;
     last_time_ = time;
-    for (Track& t : tracks_) predict(t, dt);
+    for (Track& t : tracks_) t.motion.predict(frames / params_.motion.frame_rate);
 
-    // Dots to tracks: least total distance to the predictions, none beyond the gate. A
-    // confirmed track is preferred to a tentative one at the same distance.
-    const double forbidden = std::numeric_limits<double>::max();
-    std::vector<std::vector<double>> cost(tracks_.size(), std::vector<double>(dots.size()));
+    // Dots to tracks: the least total cost, none beyond a gate.
+    std::vector<std::vector<double>> costs(tracks_.size(), std::vector<double>(dots.size()));
     for (size_t i = 0; i < tracks_.size(); ++i)
-        for (size_t k = 0; k < dots.size(); ++k) {
-            const double d = (tracks_[i].state.at - dots[k].at).norm();
-            cost[i][k] = d > params_.gate ? forbidden : d + (tracks_[i].confirmed ? 0 : 1);
-        }
-    const std::vector<int> given = assign_min_cost(cost, forbidden);
+        for (size_t k = 0; k < dots.size(); ++k)
+            costs[i][k] = cost(tracks_[i], dots[k], 1).value_or(forbidden);
+    std::vector<int> given = assign_min_cost(costs, forbidden);
     std::vector<bool> taken(dots.size(), false);
-    // Two dots that cross merge into one for a frame or two: every confirmed track whose
-    // prediction lies on such a dot is hidden by it, not lost (its miss would read as a
-    // blink), and none of them is pulled to the merged centre: they coast through.
-    std::vector<int> near_dot(dots.size(), 0);
+    for (int k : given)
+        if (k >= 0) taken[size_t(k)] = true;
+    // A dot nobody claimed near a confirmed track that got none (a blink on a curve, where
+    // the coast ran wide; a sudden turn): that track's, rather than a new pointer's while the
+    // old one is lost.
+    std::vector<size_t> coasting, loose;
+    for (size_t i = 0; i < tracks_.size(); ++i)
+        if (given[i] < 0 && tracks_[i].confirmed) coasting.push_back(i);
     for (size_t k = 0; k < dots.size(); ++k)
-        for (const Track& t : tracks_)
-            if (t.confirmed && (t.state.at - dots[k].at).norm() <= params_.merge_radius)
-                ++near_dot[k];
+        if (!taken[k]) loose.push_back(k);
+    if (!coasting.empty() && !loose.empty()) {
+        std::vector<std::vector<double>> back(coasting.size(), std::vector<double>(loose.size()));
+        for (size_t i = 0; i < coasting.size(); ++i)
+            for (size_t k = 0; k < loose.size(); ++k)
+                back[i][k] =
+                    cost(tracks_[coasting[i]], dots[loose[k]], rejoin_widening).value_or(forbidden);
+        const std::vector<int> rejoined = assign_min_cost(back, forbidden);
+        for (size_t i = 0; i < coasting.size(); ++i)
+            if (rejoined[i] >= 0) {
+                given[coasting[i]] = int(loose[size_t(rejoined[i])]);
+                taken[loose[size_t(rejoined[i])]] = true;
+            }
+    }
+    // Every confirmed track whose prediction lies on a shared dot is hidden by it, not lost
+    // (its miss would read as a blink), and none of them is pulled to the merged centre: they
+    // coast through.
+    const std::vector<int> near = shared_dots(dots);
     for (size_t i = 0; i < tracks_.size(); ++i) {
         Track& t = tracks_[i];
         const LaserDot* dot = given[i] >= 0 ? &dots[size_t(given[i])] : nullptr;
-        if (dot) taken[size_t(given[i])] = true;
         const LaserDot* hiding = nullptr;
-        if (t.confirmed)
-            for (size_t k = 0; k < dots.size() && !hiding; ++k)
-                if (near_dot[k] > 1 && (t.state.at - dots[k].at).norm() <= params_.merge_radius)
-                    hiding = &dots[k];
+        for (size_t k = 0; k < dots.size() && !hiding; ++k)
+            if (near[k] > 1 && shares(t, dots[k])) hiding = &dots[k];
         if (hiding) {
             taken[size_t(hiding - dots.data())] = true;
-            t.state.seen = true;
-            decode_trigger(t, hiding);
+            decode_trigger(t, hiding, true);
+            t.state.seen = t.state.missed == 0; // seen, unless it was away and still counts so
+            t.state.at = t.motion.position();
             continue;
         }
         t.state.seen = dot != nullptr;
         if (dot) {
-            correct(t, *dot);
+            t.motion.correct(dot->at);
             ++t.hits;
         }
-        decode_trigger(t, dot);
+        t.state.at = t.motion.position();
+        decode_trigger(t, dot, false);
         if (!t.confirmed && t.hits >= params_.confirm_frames) {
             t.confirmed = true;
             t.state.id = next_id_++;

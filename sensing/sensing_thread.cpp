@@ -4,6 +4,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include <poll.h>
+
+#include <cmath>
 #include <sys/eventfd.h>
 #include <unistd.h>
 
@@ -20,6 +22,7 @@ SensingThread::SensingThread(SensingConfig config, Report report, ProjectedImage
     , report_(std::move(report))
     , projected_(std::move(projected))
     , scanner_(config_.scan)
+    , detector_(config_.lasers)
     , tracker_(config_.tracking) {
     notify_fd_ = eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
     if (notify_fd_ < 0) throw std::runtime_error("cannot make an eventfd");
@@ -46,6 +49,20 @@ std::optional<Frame> SensingThread::take_requested_frame() {
     return std::exchange(requested_, std::nullopt);
 }
 
+void SensingThread::calibrate_laser_colour(LaserColour colour) {
+    // A second of frames with the dot; given up after five without.
+    const int second = int(std::lround(config_.tracking.rate));
+    std::lock_guard lock(mutex_);
+    colour_sampler_.emplace(colour, second, 5 * second);
+    colour_measured_.reset();
+    status_.laser_colour = colour_sampler_->state();
+}
+
+std::optional<LaserColourMeasurement> SensingThread::take_laser_colour() {
+    std::lock_guard lock(mutex_);
+    return std::exchange(colour_measured_, std::nullopt);
+}
+
 std::vector<LaserSample> SensingThread::take_laser_samples() {
     std::lock_guard lock(mutex_);
     std::vector<LaserSample> out(std::make_move_iterator(lasers_.begin()),
@@ -68,6 +85,27 @@ bool SensingThread::wait_unless_stopped(double seconds) {
     while (!stopping_ && steady::now() < until)
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     return !stopping_;
+}
+
+void SensingThread::measure_colour(const std::vector<LaserDot>& dots) {
+    std::lock_guard lock(mutex_);
+    if (!colour_sampler_) return;
+    const bool done = colour_sampler_->add(dots);
+    status_.laser_colour = colour_sampler_->state();
+    if (!done) return;
+    LaserColourMeasurement m{colour_sampler_->colour(), colour_sampler_->result(),
+                             colour_sampler_->state()};
+    if (m.direction) {
+        LaserColours colours = detector_.params().colours;
+        colours.of(m.colour) = *m.direction;
+        detector_.set_colours(colours);
+    }
+    colour_measured_ = m;
+    colour_sampler_.reset();
+    status_.laser_colour.clear();
+    // Said at once, even with no dot on the table to bring a sample.
+    const uint64_t one = 1;
+    (void)!write(notify_fd_, &one, sizeof one);
 }
 
 void SensingThread::run() {
@@ -141,7 +179,8 @@ void SensingThread::run() {
         // tracking dots takes a fraction of what a scan does.
         if (config_.find_lasers) {
             const auto started = steady::now();
-            std::vector<LaserDot> dots = find_laser_dots(frame->image, config_.lasers);
+            std::vector<LaserDot> dots = detector_.find(frame->image);
+            measure_colour(dots);
             if (config_.calibration && !dots.empty()) {
                 std::vector<cv::Point2d> points, mapped;
                 for (const LaserDot& d : dots) points.emplace_back(d.at.x(), d.at.y());

@@ -70,6 +70,14 @@ struct SensingStatus {
     double last_mask_age = -1;   // seconds since the newest mask was published, -1 for none
     double last_frame_time = -1; // the newest frame's time in its source (seconds since open)
     uint64_t laser_samples = 0, laser_samples_dropped = 0;
+    std::string laser_colour; // a colour being measured, how far along (empty: none)
+};
+
+// A laser colour measured (calibrate_laser_colour), or why not.
+struct LaserColourMeasurement {
+    LaserColour colour = LaserColour::red;
+    std::optional<cv::Vec3f> direction; // RGB, now in use
+    std::string state;
 };
 
 class SensingThread {
@@ -94,15 +102,23 @@ public:
     // Keeps the next frame's picture as it came from the camera (for a calibration).
     void request_frame() { frame_requested_ = true; }
     std::optional<Frame> take_requested_frame();
+    // Measures a laser colour from the dots of the next second of frames (one laser held on
+    // the table), and uses it from then on; take_laser_colour() has the result once done (the
+    // eventfd says so).
+    void calibrate_laser_colour(LaserColour colour);
+    std::optional<LaserColourMeasurement> take_laser_colour();
 
 private:
     void run();
+    // A frame's dots for the laser colour being measured, if one is.
+    void measure_colour(const std::vector<LaserDot>& dots);
     bool wait_unless_stopped(double seconds);
 
     SensingConfig config_;
     Report report_;
     ProjectedImage projected_;
     SurfaceScanner scanner_;
+    LaserDetector detector_;
     LaserTracker tracker_;
     int notify_fd_ = -1;
     std::atomic<bool> stopping_{false};
@@ -112,6 +128,8 @@ private:
     std::optional<MaskUpdate> newest_;
     std::deque<LaserSample> lasers_;
     std::optional<Frame> requested_;
+    std::optional<ColourSampler> colour_sampler_;
+    std::optional<LaserColourMeasurement> colour_measured_;
     SensingStatus status_;
     std::chrono::steady_clock::time_point published_{};
     std::chrono::steady_clock::time_point fps_window_start_{};

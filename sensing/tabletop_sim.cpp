@@ -80,6 +80,19 @@ public:
         if (!v.is_array()) fail(where + " must be [[from, to], ...] seconds with from < to");
         return out;
     }
+    // [r, g, b], each from 0 to 1.
+    cv::Vec3f colour(const json& j, const char* key, cv::Vec3f fallback, const std::string& where) {
+        if (!j.contains(key)) return fallback;
+        const json& k = j[key];
+        bool ok = k.is_array() && k.size() == 3;
+        cv::Vec3f out;
+        for (size_t ch = 0; ok && ch < 3; ++ch) {
+            ok = k[ch].is_number() && k[ch].get<double>() >= 0 && k[ch].get<double>() <= 1;
+            if (ok) out[int(ch)] = k[ch].get<float>();
+        }
+        if (!ok) fail(where + "." + key + " must be [r, g, b], each from 0 to 1");
+        return ok ? out : fallback;
+    }
     void fail(std::string message) {
         if (error.empty()) error = std::move(message);
     }
@@ -138,14 +151,33 @@ const std::pair<double, double>* span_at(const std::vector<std::pair<double, dou
     return nullptr;
 }
 
+// The velocity a smooth path has at its way point i: the slope between its neighbours.
+warp::Vec2 path_tangent(const std::vector<std::pair<double, warp::Vec2>>& path, size_t i) {
+    const size_t a = i ? i - 1 : 0, b = std::min(i + 1, path.size() - 1);
+    return (path[b].second - path[a].second) / (path[b].first - path[a].first);
+}
+
 warp::Vec2 laser_position(const SimLaser& l, double t) {
+    if (l.lissajous) {
+        const SimLaser::Lissajous& c = *l.lissajous;
+        return {
+            c.centre.x() + c.radius.x() * std::sin(2 * CV_PI * c.frequency.x() * t + c.phase.x()),
+            c.centre.y() + c.radius.y() * std::sin(2 * CV_PI * c.frequency.y() * t + c.phase.y())};
+    }
     if (l.path.empty()) return l.at + l.velocity * (t - l.appears);
     if (t <= l.path.front().first) return l.path.front().second;
     for (size_t i = 1; i < l.path.size(); ++i)
         if (t < l.path[i].first) {
             const auto& [t0, p0] = l.path[i - 1];
             const auto& [t1, p1] = l.path[i];
-            return p0 + (p1 - p0) * ((t - t0) / (t1 - t0));
+            const double u = (t - t0) / (t1 - t0);
+            if (!l.smooth) return p0 + (p1 - p0) * u;
+            // Cubic Hermite through the way points (Catmull-Rom tangents): the velocity runs
+            // on without a jump from one stretch to the next, as a hand's does.
+            const double h = t1 - t0, u2 = u * u, u3 = u2 * u;
+            return p0 * (2 * u3 - 3 * u2 + 1) +
+                   path_tangent(l.path, i - 1) * (h * (u3 - 2 * u2 + u)) + p1 * (3 * u2 - 2 * u3) +
+                   path_tangent(l.path, i) * (h * (u3 - u2));
         }
     return l.path.back().second;
 }
@@ -292,6 +324,55 @@ std::optional<SimScene> parse_scene(const std::string& text, std::string& error)
                 if (laser.path.empty())
                     r.fail(where + ".path must be [[t, x, y], ...] in time order");
             }
+            if (l.contains("smooth")) {
+                if (l["smooth"].is_boolean())
+                    laser.smooth = l["smooth"].get<bool>();
+                else
+                    r.fail(where + ".smooth must be true or false");
+            }
+            if (l.contains("lissajous")) {
+                const json& c = l["lissajous"];
+                const std::string at = where + ".lissajous";
+                if (!c.is_object()) r.fail(at + " must be an object");
+                SimLaser::Lissajous figure;
+                figure.centre = r.pair(c, "centre", {0, 0}, at);
+                figure.radius = r.pair(c, "radius", {0, 0}, at);
+                figure.frequency = r.pair(c, "frequency", {0, 0}, at);
+                figure.phase = r.pair(c, "phase", {0, 0}, at);
+                laser.lissajous = figure;
+            }
+            if (l.contains("tremor")) {
+                const json& k = l["tremor"];
+                const bool ok = k.is_array() && k.size() == 3 && k[0].is_number() &&
+                                k[1].is_number() && k[2].is_number() && k[0].get<double>() >= 0 &&
+                                k[0].get<double>() <= 50 && k[1].get<double>() > 0 &&
+                                k[2].get<double>() >= k[1].get<double>() &&
+                                k[2].get<double>() <= 100;
+                if (ok) {
+                    laser.tremor = k[0].get<double>();
+                    laser.tremor_low = k[1].get<double>();
+                    laser.tremor_high = k[2].get<double>();
+                } else {
+                    r.fail(where + ".tremor must be [amplitude 0 to 50 px, low, high Hz] with "
+                                   "0 < low <= high <= 100");
+                }
+            }
+            laser.colour = r.colour(l, "colour", laser.colour, where);
+            laser.held_colour = r.colour(l, "held_colour", laser.held_colour, where);
+            laser.level = r.number(l, "level", laser.level, where, 1, 1e6);
+            laser.spot = r.number(l, "spot", laser.spot, where, 0.3, 20);
+            if (l.contains("bloom")) {
+                const json& b = l["bloom"];
+                if (b.is_array() && b.size() == 2 && b[0].is_number() && b[1].is_number() &&
+                    b[0].get<double>() >= 0.3 && b[0].get<double>() <= 50 &&
+                    b[1].get<double>() >= 0 && b[1].get<double>() <= 1) {
+                    laser.bloom = b[0].get<double>();
+                    laser.bloom_share = b[1].get<double>();
+                } else {
+                    r.fail(where +
+                           ".bloom must be [sigma 0.3 to 50 px, share of the level 0 to 1]");
+                }
+            }
             if (l.contains("trigger")) {
                 if (l["trigger"] == "blink")
                     laser.trigger = SimLaser::Trigger::blink;
@@ -322,15 +403,7 @@ std::optional<SimScene> parse_scene(const std::string& text, std::string& error)
             SimContent content;
             content.corner = box->first;
             content.size = box->second;
-            if (c.contains("colour")) {
-                const json& k = c["colour"];
-                bool ok = k.is_array() && k.size() == 3;
-                for (size_t ch = 0; ok && ch < 3; ++ch) {
-                    ok = k[ch].is_number() && k[ch].get<double>() >= 0 && k[ch].get<double>() <= 1;
-                    if (ok) content.colour[int(ch)] = k[ch].get<float>();
-                }
-                if (!ok) r.fail(where + ".colour must be [r, g, b], each from 0 to 1");
-            }
+            content.colour = r.colour(c, "colour", content.colour, where);
             s.content.push_back(content);
         }
     }
@@ -368,6 +441,18 @@ TabletopSimulator::TabletopSimulator(SimScene scene)
         cv::resize(coarse, fine, table, 0, 0, cv::INTER_CUBIC);
         roughness_.push_back(fine * float(o.unevenness));
     }
+    // The hands' tremor, drawn apart from the unevenness so that adding a laser changes no
+    // object.
+    std::mt19937 tremble(scene_.seed * 7u + 3u);
+    std::uniform_real_distribution<double> unit(0, 1);
+    for (const SimLaser& l : scene_.lasers) {
+        Tremor t;
+        for (int i = 0; i < 4; ++i) {
+            t.frequency[i] = l.tremor_low + (l.tremor_high - l.tremor_low) * unit(tremble);
+            t.phase[i] = 2 * CV_PI * unit(tremble);
+        }
+        tremors_.push_back(t);
+    }
     // The stripes do not change: made once, not every frame.
     stripes().convertTo(stripe_light_, CV_32F, 1.0 / 255);
 }
@@ -392,6 +477,13 @@ std::vector<SimPointer> TabletopSimulator::pointers_at(double t) const {
         SimPointer p;
         p.laser = int(i);
         p.at = laser_position(l, t);
+        if (l.tremor > 0) {
+            const Tremor& k = tremors_[i];
+            double d[4];
+            for (int n = 0; n < 4; ++n)
+                d[n] = l.tremor / 2 * std::sin(2 * CV_PI * k.frequency[n] * t + k.phase[n]);
+            p.at += warp::Vec2(d[0] + d[1], d[2] + d[3]);
+        }
         const auto* press = span_at(l.presses, t);
         p.button = press != nullptr;
         p.visible = span_at(l.dropouts, t) == nullptr;
@@ -532,15 +624,18 @@ SimFrame TabletopSimulator::render(double t, const cv::Mat& projected) const {
         frame.lasers.push_back(at);
         const cv::Vec3d h = scene_.table_to_camera * cv::Vec3d(at.x(), at.y(), 1);
         const cv::Point2d c(h[0] / h[2], h[1] / h[2]);
-        // A laser dot: a small bright spot, its core saturating the sensor, its halo the
-        // laser's colour.
-        const cv::Vec3f glow = green ? cv::Vec3f(60, 400, 60) : cv::Vec3f(60, 60, 400);
-        for (int y = int(c.y) - 6; y <= int(c.y) + 6; ++y)
-            for (int x = int(c.x) - 6; x <= int(c.x) + 6; ++x) {
+        // A laser dot: a bright spot, its core saturating the sensor, and its bloom, both in
+        // the laser's colour (BGR, as the picture).
+        const cv::Vec3f& rgb = green ? l.held_colour : l.colour;
+        const cv::Vec3f glow = cv::Vec3f(rgb[2], rgb[1], rgb[0]) * float(l.level);
+        const int reach = int(std::ceil(3 * std::max(l.spot, l.bloom)));
+        for (int y = int(c.y) - reach; y <= int(c.y) + reach; ++y)
+            for (int x = int(c.x) - reach; x <= int(c.x) + reach; ++x) {
                 if (x < 0 || y < 0 || x >= colour.cols || y >= colour.rows) continue;
                 const double d2 = (x - c.x) * (x - c.x) + (y - c.y) * (y - c.y);
-                const float w = float(std::exp(-d2 / (2 * 2.0 * 2.0)));
-                colour(y, x) += glow * w;
+                double w = std::exp(-d2 / (2 * l.spot * l.spot));
+                if (l.bloom_share > 0) w += l.bloom_share * std::exp(-d2 / (2 * l.bloom * l.bloom));
+                colour(y, x) += glow * float(w);
             }
     }
     k.noise.create(colour.size());

@@ -35,17 +35,37 @@ struct SimObject {
     std::string name;
 };
 
-// A scripted laser pointer: where it points (a straight run, or a path of timed way
-// points followed piecewise linearly), when its trigger is held and how that shows (its dot
-// blinking, or turning green), and dropouts, when the camera loses its dot.
+// A scripted laser pointer: where it points (a straight run; a path of timed way points
+// followed piecewise linearly, or as a smooth curve through them; or a Lissajous figure),
+// the hand's tremor on top, when its trigger is held and how that shows (its dot blinking,
+// or turning green), and dropouts, when the camera loses its dot.
+//
+// How its dot looks to the camera: a Gaussian spot of the laser's colour whose centre
+// reaches `level` (8-bit levels, in the colour's strongest channel) and a wider, fainter
+// bloom. A real laser is far brighter than the sensor's range: its core saturates every
+// channel (a red laser looks white at its centre to a colour camera), and the colour shows
+// only in the unsaturated halo, with some leakage into the other channels. The defaults are
+// a dot that saturates red alone.
 struct SimLaser {
     warp::Vec2 at{0, 0}, velocity{0, 0};
     std::vector<std::pair<double, warp::Vec2>> path; // (seconds, table point), in time order
+    bool smooth = false; // the path as a curve through its points, its velocity continuous
+    struct Lissajous {
+        warp::Vec2 centre{0, 0}, radius{0, 0}, frequency{0, 0}, phase{0, 0}; // px, Hz, radians
+    };
+    std::optional<Lissajous> lissajous;
+    // Tremor: on each axis two sines of frequencies within [low, high] Hz, each of half the
+    // amplitude (table pixels), their frequencies and phases drawn from the scene's seed.
+    double tremor = 0, tremor_low = 8, tremor_high = 12;
     double appears = 0, vanishes = 1e300;
     enum class Trigger { blink, colour } trigger = Trigger::blink;
     int blink_off = 3, blink_on = 3;                 // frames at the scene's rate
     std::vector<std::pair<double, double>> presses;  // [from, to) seconds: trigger held
     std::vector<std::pair<double, double>> dropouts; // [from, to) seconds: no dot seen
+    cv::Vec3f colour{1, 0.15f, 0.15f};               // RGB, what each channel takes of the light
+    cv::Vec3f held_colour{0.15f, 1, 0.15f};          // a colour trigger held
+    double level = 400, spot = 2;                    // the spot's peak and σ (camera pixels)
+    double bloom = 0, bloom_share = 0;               // the bloom's σ, its peak as a share of level
 };
 
 // Projected content: the projector shows this colour (0 to 1 a channel, RGB) on a box of
@@ -111,6 +131,10 @@ public:
 
 private:
     SimScene scene_;
+    struct Tremor {
+        double frequency[4], phase[4]; // x twice, then y twice
+    };
+    std::vector<Tremor> tremors_;      // per laser
     std::vector<cv::Mat1f> roughness_; // per object: its height noise over the table
     cv::Mat1f stripe_light_;           // the stripe pattern as light, 0 to 1
     struct Scratch {

@@ -77,6 +77,8 @@ endforeach
 gtk_dep = dependency('gtk+-3.0', include_type : 'system')
 gtk_buttons = executable('gtk-buttons', 'clients/gtk_buttons.c', dependencies : [gtk_dep],
   c_args : ['-Wno-pedantic'])
+gtk_dialog = executable('gtk-dialog', 'clients/gtk_dialog.c', dependencies : [gtk_dep],
+  c_args : ['-Wno-pedantic'])
 pointer_script = executable('pointer-script', 'clients/pointer_script.c', 'clients/client_util.c', virtual_pointer_client_sources,
   dependencies : [wayland_client_dep])
 layer_panel = executable('layer-panel', 'clients/layer_panel.c', 'clients/client_util.c', layer_shell_client_sources,
@@ -96,6 +98,12 @@ portal_screenshot = executable('portal-screenshot', 'clients/portal_screenshot.c
   c_args : ['-Wno-pedantic'])
 coordinate_client = executable('coordinate-client', 'clients/coordinate_client.c', 'clients/client_util.c', xdg_shell_client_sources,
   dependencies : [wayland_client_dep])
+popup_client = executable('popup-client', 'clients/popup_client.c', 'clients/client_util.c', 'clients/simple_window.c', xdg_shell_client_sources,
+  dependencies : [wayland_client_dep])
+session_locker = executable('session-locker', 'clients/session_locker.c', 'clients/client_util.c', session_lock_client_sources,
+  dependencies : [wayland_client_dep])
+xcb_client_dep = dependency('xcb')
+x_window = executable('x-window', 'clients/x_window.c', dependencies : [xcb_client_dep])
 
 compositor_test_exe = executable('compositor-tests',
   'compositor/harness.cpp', 'compositor/picture_checks.cpp', 'compositor/interaction_helpers.cpp',
@@ -105,31 +113,48 @@ compositor_test_exe = executable('compositor-tests',
   'compositor/test_widgets.cpp', 'compositor/test_laser_pointers.cpp',
   'compositor/test_interaction.cpp', 'compositor/test_content_modes.cpp',
   'compositor/test_session_keys.cpp', 'compositor/test_hotplug.cpp', 'compositor/test_touch.cpp', 'compositor/test_privileged.cpp',
-  'compositor/test_faults.cpp', 'compositor/test_taskbar.cpp', 'compositor/test_output_power.cpp', 'compositor/test_input_method.cpp', 'compositor/test_portal.cpp', 'compositor/test_tablet.cpp', 'compositor/test_gestures.cpp',
+  'compositor/test_faults.cpp', 'compositor/test_taskbar.cpp', 'compositor/test_output_power.cpp', 'compositor/test_input_method.cpp', 'compositor/test_portal.cpp', 'compositor/test_tablet.cpp', 'compositor/test_gestures.cpp', 'compositor/test_apps.cpp',
   cpp_args : test_cpp_args + ['-DBUBBLES_SCENES="' + meson.current_source_dir() / 'sensing/scenes' + '"',
               '-DBUBBLES_DEFAULT_CONFIG="' + meson.project_source_root() / 'data/config' + '"'],
   dependencies : [gtest_dep, json_dep, cairo_dep],
   override_options : test_build_options)
+compositor_test_env = [
+  'BUBBLES=' + bubbles_exe.full_path(),
+  'BUBBLECTL=' + bubblectl.full_path(),
+  'GTK_BUTTONS=' + gtk_buttons.full_path(),
+  'GTK_DIALOG=' + gtk_dialog.full_path(),
+  'POINTER_SCRIPT=' + pointer_script.full_path(),
+  'LAYER_PANEL=' + layer_panel.full_path(),
+  'OUTPUT_POWER=' + output_power.full_path(),
+  'INPUT_METHOD=' + input_method.full_path(),
+  'PORTAL_SCREENSHOT=' + portal_screenshot.full_path(),
+  'BAD_CLIENT=' + bad_client.full_path(),
+  'COORDINATE_CLIENT=' + coordinate_client.full_path(),
+  'POPUP_CLIENT=' + popup_client.full_path(),
+  'X_WINDOW=' + x_window.full_path(),
+  'SESSION_LOCKER=' + session_locker.full_path(),
+  'SHORTCUTS_CLIENT=' + shortcuts_client.full_path(),
+  'DRAG_CLIENT=' + drag_client.full_path(),
+  'BUBBLE_VNC=' + bubble_vnc.full_path(),
+  'BUBBLE_CLOCK=' + bubble_clock.full_path(),
+  'BUBBLE_AGENDA=' + bubble_agenda.full_path(),
+  'BAD_VNC_SERVER=' + meson.current_source_dir() / 'clients/bad_vnc_server.py',
+  'BUBBLES_ARTEFACTS=' + meson.current_build_dir() / 'artefacts',
+]
+compositor_test_depends = [bubbles_exe, bubblectl, gtk_buttons, gtk_dialog, pointer_script, layer_panel, bad_client,
+             coordinate_client, popup_client, x_window, session_locker, shortcuts_client, drag_client,
+             bubble_vnc, bubble_clock, bubble_agenda]
 test('compositor', compositor_test_exe, suite : 'compositor', timeout : 900, is_parallel : false,
-  env : [
-    'BUBBLES=' + bubbles_exe.full_path(),
-    'BUBBLECTL=' + bubblectl.full_path(),
-    'GTK_BUTTONS=' + gtk_buttons.full_path(),
-    'POINTER_SCRIPT=' + pointer_script.full_path(),
-    'LAYER_PANEL=' + layer_panel.full_path(),
-    'OUTPUT_POWER=' + output_power.full_path(),
-    'INPUT_METHOD=' + input_method.full_path(),
-    'PORTAL_SCREENSHOT=' + portal_screenshot.full_path(),
-    'BAD_CLIENT=' + bad_client.full_path(),
-    'COORDINATE_CLIENT=' + coordinate_client.full_path(),
-    'SHORTCUTS_CLIENT=' + shortcuts_client.full_path(),
-    'DRAG_CLIENT=' + drag_client.full_path(),
-    'BUBBLE_VNC=' + bubble_vnc.full_path(),
-    'BUBBLE_CLOCK=' + bubble_clock.full_path(),
-    'BUBBLE_AGENDA=' + bubble_agenda.full_path(),
-    'BAD_VNC_SERVER=' + meson.current_source_dir() / 'clients/bad_vnc_server.py',
-    'BUBBLES_ARTEFACTS=' + meson.current_build_dir() / 'artefacts',
-  ],
-  depends : [bubbles_exe, bubblectl, gtk_buttons, pointer_script, layer_panel, bad_client,
-             coordinate_client, shortcuts_client, drag_client,
-             bubble_vnc, bubble_clock, bubble_agenda])
+  env : compositor_test_env,
+  depends : compositor_test_depends)
+
+# The apps probe: real apps of Debian 12 started from bubbles (slow; `make test-apps`, which
+# installs them first). Not in the default run: `meson test --suite apps`.
+apps_probe_exe = executable('apps-probe',
+  'compositor/harness.cpp', 'compositor/picture_checks.cpp', 'compositor/apps_probe.cpp',
+  cpp_args : test_cpp_args,
+  dependencies : [gtest_dep, json_dep, cairo_dep],
+  override_options : test_build_options)
+test('apps', apps_probe_exe, suite : 'apps', timeout : 900, is_parallel : false,
+  env : compositor_test_env,
+  depends : compositor_test_depends)

@@ -4,11 +4,23 @@
 #pragma once
 
 #include "compositor/wlr.hpp"
+#include "warp/geometry.hpp"
 
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace bubbles {
+
+// One popup tree of a window: a menu and the submenus it opened, or a tooltip. Popups are
+// not warped: the tree is drawn upright, one surface pixel to a table pixel, hanging from the
+// table point where the bubble shows its anchor (see bubble/popup_placement.hpp).
+struct PopupTree {
+    warp::Vec2 anchor = warp::Vec2::Zero(); // content coordinates
+    // Every surface of the tree back to front, with the content coordinates of its corner.
+    std::vector<std::pair<wlr_surface*, warp::Vec2>> surfaces;
+};
 
 class Content {
 public:
@@ -23,13 +35,24 @@ public:
     // the bubble warps (client-side shadows lie outside it).
     virtual wlr_box geometry() const = 0;
 
-    // Every surface of the window (main, subsurfaces, popups) back to front, with the
-    // content coordinates of its top-left corner.
+    // Every surface of the window that the bubble warps (main and subsurfaces; not its
+    // popups) back to front, with the content coordinates of its top-left corner.
     using SurfaceVisitor = std::function<void(wlr_surface*, double x, double y)>;
     virtual void for_each_surface(const SurfaceVisitor& visit) const = 0;
-    // The surface under a content point and the point in that surface's coordinates.
+    // The surface of those under a content point and the point in that surface's coordinates.
     virtual wlr_surface* surface_at(double x, double y, double& sx, double& sy) const = 0;
+    // The window's mapped popups, back to front (menus of an X client too).
+    virtual std::vector<PopupTree> popups() const { return {}; }
+    // Every surface of the window: those it warps, then its popups' (frame callbacks and
+    // presentation feedback go to all of them).
+    void for_each_any_surface(const std::function<void(wlr_surface*)>& visit) const {
+        for_each_surface([&](wlr_surface* s, double, double) { visit(s); });
+        for (const PopupTree& tree : popups())
+            for (const auto& entry : tree.surfaces) visit(entry.first);
+    }
 
+    // The main surface of the window this one belongs to (a dialog's parent), or null.
+    virtual wlr_surface* parent_surface() const { return nullptr; }
     virtual void set_activated(bool activated) = 0;
     // Asks the client to close the window.
     virtual void close() = 0;

@@ -129,6 +129,22 @@ Directive one_of(Enum SensingSettings::*field, std::vector<std::pair<std::string
     };
 }
 
+// A colour #rrggbb, opaque.
+Directive colour(uint32_t Config::*field, const char* name) {
+    return [field, name](Config& c, const Words& w, const std::string&) {
+        if (auto e = want_args(w, 1); !e.empty()) return e;
+        const std::string& v = w[1];
+        const std::string wants =
+            std::string("'") + name + "' wants a colour #rrggbb, not '" + v + "'";
+        if (v.size() != 7 || v[0] != '#') return wants;
+        uint32_t value = 0;
+        auto [p, ec] = std::from_chars(v.data() + 1, v.data() + v.size(), value, 16);
+        if (ec != std::errc() || p != v.data() + v.size()) return wants;
+        c.*field = 0xff000000u | value;
+        return std::string();
+    };
+}
+
 Directive on_off(bool Config::*field) {
     return either([field](Config& c) -> bool& { return c.*field; }, "on", "off");
 }
@@ -285,19 +301,8 @@ const std::map<std::string, Directive>& directives() {
              return "unknown focus shape '" + w[1] + "' (blob, kidney, star or rect)";
          }},
         {"vdelta", number_in([](Config& c) -> double& { return c.V_delta; }, 1e-4, 1e6)},
-        {"background",
-         [](Config& c, const Words& w, const std::string&) {
-             if (auto e = want_args(w, 1); !e.empty()) return e;
-             const std::string& v = w[1];
-             if (v.size() != 7 || v[0] != '#')
-                 return "'background' wants a colour #rrggbb, not '" + v + "'";
-             uint32_t value = 0;
-             auto [p, ec] = std::from_chars(v.data() + 1, v.data() + v.size(), value, 16);
-             if (ec != std::errc() || p != v.data() + v.size())
-                 return "'background' wants a colour #rrggbb, not '" + v + "'";
-             c.background = 0xff000000u | value;
-             return std::string();
-         }},
+        {"background", colour(&Config::background, "background")},
+        {"lock-colour", colour(&Config::lock_colour, "lock-colour")},
         {"headless-size",
          [](Config& c, const Words& w, const std::string&) {
              if (auto e = want_args(w, 1); !e.empty()) return e;
@@ -316,6 +321,20 @@ const std::map<std::string, Directive>& directives() {
         {"bond-stiffness", number_in(&LayoutConfig::bond_frequency, 0.05, 20)},
         {"bond-damping", number_in(&LayoutConfig::bond_damping, 0, 10)},
         {"edge-scroll", on_off(&Config::edge_scroll)},
+        {"edge-scroll-dwell", number_in([](Config& c) -> double& { return c.edge_scroll_dwell; }, 0, 10)},
+        {"edge-scroll-speed", number_in([](Config& c) -> double& { return c.edge_scroll_speed; }, 1, 20000)},
+        {"cursor-theme",
+         [](Config& c, const Words& w, const std::string&) {
+             if (w.size() < 2 || w.size() > 3) return std::string("'cursor-theme' wants NAME [SIZE]");
+             c.cursor_theme = w[1];
+             if (w.size() == 3) {
+                 const auto size = parse_number<int>(w[2]);
+                 if (!size || *size < 8 || *size > 256)
+                     return "'cursor-theme' wants a size from 8 to 256, not '" + w[2] + "'";
+                 c.cursor_size = *size;
+             }
+             return std::string();
+         }},
         {"sensing-camera",
          [](Config& c, const Words& w, const std::string&) {
              if (auto e = want_args(w, 1); !e.empty()) return e;
@@ -489,16 +508,18 @@ Config Config::defaults() {
 
 Config Config::load(const std::optional<std::string>& explicit_path) {
     const std::optional<std::string> path = explicit_path ? explicit_path : find_file();
-    if (!path) return defaults();
-    std::ifstream in(*path);
-    if (!in) {
-        Config c = defaults();
-        c.problems.push_back({*path, 0, "cannot be read; the built-in defaults apply"});
-        return c;
+    Config c = defaults();
+    if (path) {
+        if (std::ifstream in(*path); in) {
+            std::stringstream text;
+            text << in.rdbuf();
+            c = parse(text.str(), *path);
+        } else {
+            c.problems.push_back({*path, 0, "cannot be read; the built-in defaults apply"});
+        }
     }
-    std::stringstream text;
-    text << in.rdbuf();
-    return parse(text.str(), *path);
+    c.requested_path = explicit_path;
+    return c;
 }
 
 } // namespace bubbles

@@ -73,6 +73,9 @@ struct Config {
     std::string focus_shape = "blob"; // a demo shape name or `rect`
     double V_delta = 0.12;
     uint32_t background = 0xff202830; // ARGB
+    // What a locked output shows where the locker draws nothing (it went, or has no surface
+    // there yet).
+    uint32_t lock_colour = 0xff000000;
     int headless_width = 1920, headless_height = 1080;
     bool xwayland = true;
     // When the last bubble of a client is deleted: ask the client to close, or keep it
@@ -81,8 +84,14 @@ struct Config {
     // Which saved layout a returning app gets: the one of the same app_id and title, or of
     // the same app_id whatever its title now (terminals put their directory in the title).
     bool restore_by_title = true;
-    // A pointer resting at a bubble's outer edge scrolls its content (paper 6.4).
+    // A pointer resting at a bubble's outer edge scrolls its content (paper 6.4): after
+    // dwelling there this long, easing in to this many content pixels a second.
     bool edge_scroll = true;
+    double edge_scroll_dwell = 0.8;
+    double edge_scroll_speed = 400;
+    // The cursor theme and its size (empty: XCURSOR_THEME, else the default theme).
+    std::string cursor_theme;
+    int cursor_size = 24;
     LayoutConfig layout;
     SensingSettings sensing;
     // Each laser a pointer of the one seat, or a wl_seat of its own (several people clicking
@@ -107,7 +116,10 @@ struct Config {
         std::string text() const;
     };
     std::vector<Problem> problems; // lines that were skipped
-    std::string source;            // the file read, empty for the defaults
+    std::string source;            // the file read, or "built-in defaults"
+    // The file `-c` named (nullopt: found by the XDG search): a reload reads the same one,
+    // or searches again, so that a file written after start is found.
+    std::optional<std::string> requested_path;
 
     // Parses text as if it were the file `name`.
     static Config parse(const std::string& text, const std::string& name);

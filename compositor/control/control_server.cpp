@@ -9,6 +9,7 @@
 #include "bubbles-control-unstable-v1-protocol.h"
 #include "compositor/input/seat.hpp"
 #include "compositor/output/output.hpp"
+#include "compositor/security/session_lock.hpp"
 #include "compositor/sensing/sensing_feed.hpp"
 #include "compositor/server.hpp"
 
@@ -181,6 +182,14 @@ json ControlServer::bubble_json(const Bubble& b) const {
                             {"scale", s->current.scale}});
     });
     entry["surfaces"] = std::move(surfaces);
+    // Its popups where they show: upright, 1:1, table coordinates.
+    json popups = json::array();
+    for (const PlacedPopup& p : server_.popups_of(b))
+        popups.push_back({{"x", p.table.x0},
+                          {"y", p.table.y0},
+                          {"width", p.table.width()},
+                          {"height", p.table.height()}});
+    entry["popups"] = std::move(popups);
     if (b.has_warp()) {
         const warp::BubbleGeometry& g = b.geometry();
         entry["content"] = {{"width", g.content_w}, {"height", g.content_h}};
@@ -309,13 +318,18 @@ std::string ControlServer::stats_json() const {
     const json seat = {{"modifiers", modifiers},
                        {"grab", grab ? json(grab) : json(nullptr)},
                        {"pen", pen ? json(pen) : json(nullptr)},
+                       {"edge_scroll", server_.seat->edge_scroll_state()},
                        {"input_method", composing}};
+    const SessionLock& lock = *server_.session_lock;
+    const json session_lock = {
+        {"locked", lock.locked()}, {"abandoned", lock.abandoned()}, {"surfaces", lock.surfaces()}};
     return json{{"painter", server_.painter->name()},
                 {"bubbles", server_.bubbles().size()},
                 {"outputs", outputs},
                 {"layout", layout},
                 {"state_file", state_file},
-                {"seat", seat}}
+                {"seat", seat},
+                {"session_lock", session_lock}}
         .dump();
 }
 

@@ -203,6 +203,18 @@ void laser_play(OpCall& c) {
     c.answer = json{{"playing", path}, {"rows", s["script_rows"]}, {"ms", s["script_ms"]}}.dump();
 }
 
+void laser_calibrate(OpCall& c) {
+    const std::string name = c.doc.contains("colour") ? c.args.word("colour") : "";
+    c.run([&]() -> OpError {
+        const auto colour = sensing::colour_named(name);
+        if (!colour) return "laser calibrate wants red or green, not '" + name + "'";
+        if (!c.server.sensing) return "sensing is off: there is no camera to see the laser";
+        if (std::string e = c.server.sensing->calibrate_laser(*colour); !e.empty()) return e;
+        return std::nullopt;
+    });
+    if (!c.error) c.answer = json{{"calibrating", name}}.dump();
+}
+
 void clone(OpCall& c) {
     c.id = c.args.id();
     const std::optional<warp::Vec2> at = optional_place(c);
@@ -479,6 +491,7 @@ OpHandler find_operation(std::string_view name) {
         {"laser status", laser_status},
         {"interaction status", interaction_status},
         {"laser play", laser_play},
+        {"laser calibrate", laser_calibrate},
         {"touch play", touch_play},
         {"tablet play", tablet_play},
         {"gesture swipe", gesture_swipe},

@@ -6,11 +6,14 @@
 #include "compositor/input/shortcuts_inhibitors.hpp"
 #include "compositor/input/tablets.hpp"
 #include "compositor/interact/interaction.hpp"
+#include "compositor/security/session_lock.hpp"
 #include "compositor/server.hpp"
 #include "compositor/shell/layer_shell.hpp"
+#include "compositor/shell/xwayland_shell.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <linux/input-event-codes.h>
 
 namespace bubbles {
@@ -35,6 +38,14 @@ struct Seat::Keyboard {
         });
         key.connect(&kb->events.key,
                     [this](void* data) { handle_key(static_cast<wlr_event_keyboard_key*>(data)); });
+        // A virtual keyboard that sets its keymap is about to type: it becomes the seat's
+        // now, so that clients have the keymap (and the window its enter) before the first
+        // key rather than with it (Xwayland drops a key that comes with a new keymap).
+        keymap.connect(&kb->events.keymap, [this](void*) {
+            if (!virtual_device || !device->keyboard->keymap) return;
+            wlr_seat_set_keyboard(seat.wlr, device);
+            seat.keyboard_ready();
+        });
     }
 
     void handle_key(wlr_event_keyboard_key* event) {
@@ -76,19 +87,18 @@ struct Seat::Keyboard {
     Seat& seat;
     wlr_input_device* device;
     bool virtual_device;
-    Listener modifiers, key, destroy;
+    Listener modifiers, key, keymap, destroy;
 };
 
 Seat::Seat(Server& server)
     : wlr(wlr_seat_create(server.display, "seat0"))
     , cursor(wlr_cursor_create())
     , server_(server)
-    , xcursor_(wlr_xcursor_manager_create(nullptr, 24))
     , relative_(wlr_relative_pointer_manager_v1_create(server.display))
     , constraints_(wlr_pointer_constraints_v1_create(server.display))
     , edge_scroll_(server) {
     wlr_cursor_attach_output_layout(cursor, server.output_layout);
-    wlr_xcursor_manager_load(xcursor_, 1);
+    apply_cursor_theme();
 
     new_input_.connect(&server.backend->events.new_input,
                        [this](void* data) { add_input(static_cast<wlr_input_device*>(data)); });
@@ -404,12 +414,42 @@ void Seat::update_capabilities() {
 }
 
 bool Seat::inhibited() const {
-    return inhibit_->active_client != nullptr;
+    return inhibit_->active_client != nullptr ||
+           (server_.session_lock && server_.session_lock->locked());
 }
 
 bool Seat::allowed(wlr_surface* surface) const {
+    if (server_.session_lock && server_.session_lock->locked())
+        return server_.session_lock->allows(surface);
     return !inhibit_->active_client ||
            (surface && wl_resource_get_client(surface->resource) == inhibit_->active_client);
+}
+
+void Seat::lock_changed() {
+    const SessionLock& lock = *server_.session_lock;
+    if (lock.locked()) {
+        end_grab();
+        wlr_seat_pointer_notify_clear_focus(wlr);
+        // The keyboard to the lock surface of the output under the pointer, else to any.
+        wlr_output* under =
+            wlr_output_layout_output_at(server_.output_layout, cursor->x, cursor->y);
+        wlr_surface* target = lock.surface_on(under);
+        if (!target) target = lock.any_surface();
+        if (target) {
+            if (wlr->keyboard_state.focused_surface != target) keyboard_enter(target);
+        } else {
+            keyboard_target_ = nullptr;
+            keyboard_target_destroy_.disconnect();
+            wlr_seat_keyboard_clear_focus(wlr);
+        }
+        pointer_moved(nullptr, 0);
+        return;
+    }
+    // Unlocked: the keyboard goes back to the bubble that had it.
+    Bubble* back = focused_;
+    focused_ = nullptr;
+    focus(back);
+    pointer_moved(nullptr, 0);
 }
 
 InputTarget Seat::target_at(const warp::Vec2& table) const {
@@ -420,8 +460,24 @@ InputTarget Seat::target_at(const warp::Vec2& table) const {
 
 InputTarget Seat::unfiltered_target_at(const warp::Vec2& table) const {
     InputTarget t;
+    // Locked: the locker's surfaces are all there is.
+    if (server_.session_lock && server_.session_lock->locked()) {
+        t.surface = server_.session_lock->surface_at(table, t.sx, t.sy);
+        return t;
+    }
     if ((t.surface = server_.layer_shell->surface_at(table, LayerShell::Band::above, t.sx, t.sy)))
         return t;
+    // Popups lie over every bubble, unwarped: the point goes to them as it is.
+    const auto& bubbles = server_.bubbles();
+    for (auto it = bubbles.rbegin(); it != bubbles.rend(); ++it) {
+        const std::vector<PlacedPopup> placed = server_.popups_of(**it);
+        if (const PlacedPopup* p = popup_at(placed, table, t.sx, t.sy)) {
+            t.bubble = it->get();
+            t.surface = p->surface;
+            t.on_popup = true;
+            return t;
+        }
+    }
     if (Bubble* b = server_.bubble_at(table, &t.hit)) {
         t.bubble = b;
         t.surface = b->content().surface_at(t.hit.surface.x(), t.hit.surface.y(), t.sx, t.sy);
@@ -553,14 +609,48 @@ void Seat::show_cursor(const char* name) {
 void Seat::output_scale(float scale) {
     // wlr_cursor draws an output the theme's image for its scale when there is one; else a
     // scale-1 image at half the size it should have on a scale-2 output.
+    cursor_scales_.insert(scale);
     if (!wlr_xcursor_manager_load(xcursor_, scale))
         wlr_log(WLR_ERROR, "no cursor theme at scale %.2f", static_cast<double>(scale));
     if (cursor_image_) show_cursor(cursor_image_);
 }
 
+void Seat::apply_cursor_theme() {
+    const Config& c = server_.config;
+    const char* theme =
+        c.cursor_theme.empty() ? std::getenv("XCURSOR_THEME") : c.cursor_theme.c_str();
+    const std::string name = theme ? theme : "";
+    if (xcursor_ && name == cursor_theme_ && c.cursor_size == cursor_size_) return;
+    cursor_theme_ = name;
+    cursor_size_ = c.cursor_size;
+    if (xcursor_) wlr_xcursor_manager_destroy(xcursor_);
+    xcursor_ = wlr_xcursor_manager_create(name.empty() ? nullptr : name.c_str(),
+                                          static_cast<uint32_t>(cursor_size_));
+    // Clients that draw their own cursors (GTK, Qt, Xwayland's) read the same theme, as in
+    // sway.
+    if (!name.empty()) setenv("XCURSOR_THEME", name.c_str(), 1);
+    setenv("XCURSOR_SIZE", std::to_string(cursor_size_).c_str(), 1);
+    cursor_scales_.insert(1.0f);
+    for (float scale : cursor_scales_)
+        if (!wlr_xcursor_manager_load(xcursor_, scale))
+            wlr_log(WLR_ERROR, "cursor theme '%s' has no images at scale %.2f",
+                    name.empty() ? "default" : name.c_str(), static_cast<double>(scale));
+    if (cursor_image_) show_cursor(cursor_image_);
+    if (server_.xwayland) server_.xwayland->give_default_cursor();
+}
+
+const wlr_xcursor_image* Seat::theme_image(const char* name) const {
+    wlr_xcursor* x = wlr_xcursor_manager_get_xcursor(xcursor_, name, 1);
+    return x && x->image_count > 0 ? x->images[0] : nullptr;
+}
+
 const char* Seat::grab_name() const {
     if (!grab_) return nullptr;
     return grab_->kind() == PointerGrab::Kind::move ? "move" : "resize";
+}
+
+const char* Seat::edge_scroll_state() const {
+    return edge_scroll_.state();
 }
 
 const char* Seat::pen_path() const {
@@ -583,7 +673,7 @@ void Seat::pointer_moved(wlr_input_device* device, uint32_t time_msec) {
     if (server_.interaction->motion(device, {cursor->x, cursor->y}, time_msec)) return;
     const InputTarget t = target_at({cursor->x, cursor->y});
     pointer_bubble_ = t.bubble;
-    edge_scroll_.pointer_at({cursor->x, cursor->y}, t.bubble, t.hit);
+    edge_scroll_.pointer_at({cursor->x, cursor->y}, t.on_popup ? nullptr : t.bubble, t.hit);
     if (!t.surface) {
         show_cursor("left_ptr");
         wlr_seat_pointer_clear_focus(wlr);
@@ -599,6 +689,7 @@ void Seat::pointer_moved(wlr_input_device* device, uint32_t time_msec) {
 void Seat::pointer_button(wlr_input_device* device, uint32_t time_msec, uint32_t button,
                           wlr_button_state state) {
     wlr_idle_notify_activity(server_.idle, wlr);
+    edge_scroll_.button(state == WLR_BUTTON_PRESSED);
     if (grab_) {
         // Other buttons go nowhere while a bubble is held; the one that holds it lets go.
         if (button != grab_->button() || state != WLR_BUTTON_RELEASED) return;
@@ -734,10 +825,14 @@ void Seat::bubble_going(Bubble& bubble) {
         if (b == &bubble) b = nullptr;
     if (focused_ != &bubble) return;
     focused_ = nullptr;
-    // The next bubble down takes the keyboard, as in a stacking window manager.
+    // A dialog hands the keyboard back to its window at once; otherwise the next bubble
+    // down takes it, as in a stacking window manager.
     Bubble* next = nullptr;
-    for (const auto& b : server_.bubbles())
-        if (b.get() != &bubble && &b->content() != &bubble.content()) next = b.get();
+    if (wlr_surface* parent = bubble.content().parent_surface()) next = server_.bubble_of(parent);
+    if (next == &bubble) next = nullptr;
+    if (!next)
+        for (const auto& b : server_.bubbles())
+            if (b.get() != &bubble && &b->content() != &bubble.content()) next = b.get();
     focus(next);
 }
 

@@ -16,6 +16,7 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <string>
 #include <vector>
 
 namespace bubbles {
@@ -31,6 +32,7 @@ struct InputTarget {
     wlr_surface* surface = nullptr;
     double sx = 0, sy = 0; // surface-local
     ContentHit hit;        // where on the bubble, when there is one
+    bool on_popup = false; // the surface is one of the bubble's popups (hit says nothing)
 };
 
 class Seat {
@@ -54,8 +56,11 @@ public:
     // What takes input at a table point; nothing but the inhibiting client's surfaces while
     // one inhibits input.
     InputTarget target_at(const warp::Vec2& table) const;
-    // A client holds wlr-input-inhibitor (a lock screen is up).
+    // A client holds wlr-input-inhibitor, or the session is locked (a lock screen is up).
     bool inhibited() const;
+    // The session was locked or unlocked, or its locker's surfaces changed: the pointer and
+    // the keyboard go to a lock surface, or back to the session.
+    void lock_changed();
     // Whether input may reach the surface now.
     bool allowed(wlr_surface* surface) const;
     // A client's title bar or border was pressed and it asks for its window to follow the
@@ -69,6 +74,8 @@ public:
     // What the pointer is doing with a bubble ("move", "resize"), or null; the keyboard's
     // modifiers (wlr_keyboard_modifier bits). bubblectl stats shows both.
     const char* grab_name() const;
+    // What edge scrolling is doing ("idle", "dwelling", "scrolling").
+    const char* edge_scroll_state() const;
     // What the window under the last pen gets it as ("tablet", "pointer"), null: none near.
     const char* pen_path() const;
     const InputMethodRelay& input_method() const { return *input_method_; }
@@ -80,6 +87,11 @@ public:
     // An output has this scale now: the cursor theme is loaded at it, so that the pointer
     // shows there, sharp.
     void output_scale(float scale);
+    // The configuration's cursor theme and size (at start and on reload), Xwayland's
+    // default cursor with it.
+    void apply_cursor_theme();
+    // An image of the theme at scale 1 (null when the theme has none of that name).
+    const wlr_xcursor_image* theme_image(const char* name) const;
     // A device of the seat's: from the backend, a virtual-pointer client, or the compositor's
     // own making (a laser).
     void add_input(wlr_input_device* device);
@@ -101,7 +113,10 @@ private:
     void activate_constraint();
 
     Server& server_;
-    wlr_xcursor_manager* xcursor_;
+    wlr_xcursor_manager* xcursor_ = nullptr;
+    std::string cursor_theme_;
+    int cursor_size_ = 0;
+    std::set<float> cursor_scales_; // the output scales the theme is loaded at
     // The theme's image shown now (null while a client's surface is the cursor): set again
     // when a scale is loaded.
     const char* cursor_image_ = nullptr;

@@ -63,6 +63,23 @@ wlr_texture* make_badge(wlr_renderer* renderer, const char* text) {
     return t;
 }
 
+// A traced curve as the loop it closes: up to where it first crosses itself (a hand goes on
+// past where it began), or the whole curve, closed by the way back to its start.
+std::vector<warp::Vec2> closed_loop(const std::vector<warp::Vec2>& curve) {
+    for (size_t i = 2; i + 1 < curve.size(); ++i)
+        for (size_t j = 0; j + 1 < i; ++j) {
+            const warp::Vec2 &a = curve[j], &b = curve[j + 1], &c = curve[i], &d = curve[i + 1];
+            if (!warp::segments_intersect(a, b, c, d)) continue;
+            // Where they cross, on cd.
+            const double den = warp::cross(b - a, d - c);
+            const double u = den != 0 ? warp::cross(b - a, a - c) / den : 0;
+            std::vector<warp::Vec2> loop = {c + (d - c) * std::clamp(u, 0.0, 1.0)};
+            loop.insert(loop.end(), curve.begin() + long(j) + 1, curve.begin() + long(i) + 1);
+            return loop;
+        }
+    return curve;
+}
+
 } // namespace
 
 Interaction::Interaction(Server& server)
@@ -127,6 +144,7 @@ void Interaction::arm_show(Pointer& p) {
 void Interaction::close(Pointer& p) {
     if (p.menu) server_.damage_table(p.menu->bounds());
     p.menu.reset();
+    p.pending_trace.reset();
     p.menu_shown = false;
     p.menu_button.reset();
     p.show_timer.reset();
@@ -172,6 +190,7 @@ bool Interaction::handle_button(Pointer& p, std::optional<uint32_t> menu_button,
     p.at = at;
     const double t = time_msec / 1000.0;
     if (!pressed) {
+        p.pending_trace.reset(); // released within the marking radius: the menu's
         if (!p.swallowed.erase(button)) return false;
         if (p.menu && p.menu_button == button) {
             p.menu_button.reset();
@@ -209,16 +228,19 @@ bool Interaction::handle_button(Pointer& p, std::optional<uint32_t> menu_button,
     const bool empty = !target.bubble && !target.surface;
     // A press at empty table ends the group being made (the bonds stay).
     if (empty && !p.marked.empty()) clear_marks(p);
+    // Tracing on empty table: in trace mode, and in navigate mode whenever the table is bare
+    // (there is nothing else a click there could do).
+    const bool traces =
+        empty && (p.mode == Mode::trace || (p.mode == Mode::navigate && server_.bubbles().empty()));
     if (empty && menu_button == button) {
         p.swallowed.insert(button);
         open(p, at, button);
+        // The mouse traces with its other button; a laser's one button traces if it moves.
+        if (traces && !is_mouse) p.pending_trace = std::vector<warp::Vec2>{at};
         return true;
     }
     if (button != BTN_LEFT) return false;
-    // Tracing on empty table: in trace mode, and for the mouse whenever the table is bare
-    // (there is nothing else a click there could do).
-    if (empty && (p.mode == Mode::trace ||
-                  (p.mode == Mode::navigate && server_.bubbles().empty() && is_mouse))) {
+    if (traces && (p.mode == Mode::trace || is_mouse)) {
         p.swallowed.insert(button);
         p.stroke = std::vector<warp::Vec2>{at};
         p.stroke_on = 0;
@@ -268,6 +290,7 @@ void Interaction::end_stroke(Pointer& p) {
         return;
     }
     // A traced curve closes on itself; a scribble too small to be a shape is dropped.
+    curve = closed_loop(curve);
     warp::Rect box{curve[0].x(), curve[0].y(), curve[0].x(), curve[0].y()};
     for (const auto& q : curve)
         box = {std::min(box.x0, q.x()), std::min(box.y0, q.y()), std::max(box.x1, q.x()),
@@ -378,6 +401,20 @@ bool Interaction::handle_motion(Pointer& p, const warp::Vec2& at, uint32_t time_
     if (p.mode != Mode::navigate) damage_badge(p);
     p.at = at;
     if (p.mode != Mode::navigate) damage_badge(p);
+    if (p.pending_trace && p.menu && p.menu_button && !p.menu_shown) {
+        std::vector<warp::Vec2>& curve = *p.pending_trace;
+        if ((at - curve.back()).norm() >= 3) curve.push_back(at);
+        if ((at - curve.front()).norm() >= PieMenu::inner_radius) {
+            // Beyond the marking radius where a laser can trace: a curve, not a mark. Its
+            // press stays taken, so that its release ends the stroke.
+            std::vector<warp::Vec2> traced = std::move(curve);
+            close(p);
+            p.stroke = std::move(traced);
+            p.stroke_on = 0;
+            damage_trace(*p.stroke, 0);
+        }
+        return true;
+    }
     if (p.menu && p.menu_button && !p.menu_shown &&
         (at - p.menu->centre()).norm() >= mark_segment) {
         // A compound mark (Kurtenbach and Buxton): a stroke toward a submenu goes into it,

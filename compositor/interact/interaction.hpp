@@ -8,7 +8,9 @@
 // The menu opens at empty table: a right click (mouse), the trigger (laser), Super+m. A
 // press moved beyond the inner ring and released chooses the item in that direction (a
 // marking gesture; the menu is drawn only if the press is held for a moment); a click opens
-// it for pointing; a click outside it or on its centre closes it and does nothing else.
+// it for pointing; a click outside it or on its centre closes it and does nothing else. Where
+// a laser could trace (a bare table, or trace mode) its trigger moved beyond the inner ring
+// traces instead of marking, since a laser has no other button to trace with.
 #pragma once
 
 #include "compositor/interact/mode.hpp"
@@ -79,6 +81,9 @@ private:
         std::unique_ptr<Timer> show_timer;   // a held press shows the menu
         std::optional<Gesture> gesture;
         std::optional<std::vector<warp::Vec2>> stroke; // the curve being traced or drawn
+        // A laser's press that opened the menu where it could also trace (a bare table, trace
+        // mode): where it has gone so far, a trace once it leaves the marking radius.
+        std::optional<std::vector<warp::Vec2>> pending_trace;
         uint32_t stroke_on = 0;       // the bubble an annotation is drawn on; 0: a traced curve
         std::vector<uint32_t> marked; // group mode: the bubbles of the group being made
         std::set<uint32_t> swallowed; // buttons whose release is not the apps'
@@ -92,7 +97,8 @@ private:
     Pointer& pointer(wlr_input_device* device);
     Pointer& touch_point(int32_t id);
     // A press or release of any pointer: the menu button (none for touch) at empty table opens
-    // the menu; the mouse alone traces on a bare table in navigate mode.
+    // the menu; on a bare table in navigate mode the mouse's left button traces, and so does a
+    // laser's trigger once it moves beyond the marking radius (held still, it is the menu's).
     bool handle_button(Pointer& p, std::optional<uint32_t> menu_button, bool is_mouse,
                        const warp::Vec2& at, uint32_t button, bool pressed, uint32_t time_msec);
     bool handle_motion(Pointer& p, const warp::Vec2& at, uint32_t time_msec);

@@ -7,6 +7,7 @@
 #include "compositor/interact/interaction.hpp"
 #include "compositor/render/occlusion.hpp"
 #include "compositor/render/surface_blit.hpp"
+#include "compositor/security/session_lock.hpp"
 #include "compositor/sensing/sensing_feed.hpp"
 #include "compositor/server.hpp"
 #include "compositor/shell/layer_shell.hpp"
@@ -328,7 +329,10 @@ void Output::render() {
     wlr_renderer_begin(r, static_cast<uint32_t>(wlr->width), static_cast<uint32_t>(wlr->height));
     server_.painter->begin_frame(wlr);
 
-    const uint32_t bg = server_.config.background;
+    // Locked, the output shows the locker's surface for it, or the lock colour, and nothing
+    // of the session.
+    const bool locked = server_.session_lock->locked();
+    const uint32_t bg = locked ? server_.config.lock_colour : server_.config.background;
     const float background[4] = {((bg >> 16) & 0xff) / 255.0f, ((bg >> 8) & 0xff) / 255.0f,
                                  (bg & 0xff) / 255.0f, 1.0f};
     pixman_region32_t buffer_damage;
@@ -343,24 +347,10 @@ void Output::render() {
         wlr_renderer_clear(r, background);
     }
     wlr_renderer_scissor(r, nullptr);
-    server_.layer_shell->render(*this, LayerShell::Band::below, buffer_damage);
-
-    draw_bubbles(buffer_damage);
-
-    server_.layer_shell->render(*this, LayerShell::Band::above, buffer_damage);
-    // The drag icon at the pointer, and an input method's candidate windows under the text
-    // cursor: upright and unwarped, above everything.
-    const warp::Similarity to_output = table_to_output();
-    const auto draw_unwarped = [&](wlr_surface* surface, const warp::Vec2& table_at) {
-        render::SurfaceBlit blit{r, wlr, to_output.apply(table_at), to_output.scale,
-                                 &buffer_damage};
-        wlr_surface_for_each_surface(surface, &render::SurfaceBlit::draw, &blit);
-    };
-    if (wlr_drag_icon* icon = server_.seat->drag_icon(); icon && icon->mapped)
-        draw_unwarped(icon->surface, server_.seat->drag_icon_origin());
-    server_.seat->input_method().for_each_popup(draw_unwarped);
-    server_.interaction->render(*this, buffer_damage);
-    server_.lasers->render(*this, buffer_damage);
+    if (locked)
+        draw_lock(buffer_damage);
+    else
+        draw_session(buffer_damage);
     pixman_region32_fini(&buffer_damage);
     // wlroots takes the cursors' damage in the transformed space.
     wlr_output_render_software_cursors(wlr, &damage);
@@ -393,6 +383,47 @@ void Output::render() {
     stats_.total_cpu_ms += cpu;
     if (full_frames_ > 0) damage_whole();
     server_.frame_done(*this, now);
+}
+
+void Output::draw_session(const pixman_region32_t& damage) {
+    wlr_renderer* r = server_.renderer;
+    server_.layer_shell->render(*this, LayerShell::Band::below, damage);
+
+    draw_bubbles(damage);
+
+    // The drag icon at the pointer, an input method's candidate windows under the text
+    // cursor, and the windows' popups: upright and unwarped.
+    const warp::Similarity to_output = table_to_output();
+    const auto draw_unwarped = [&](wlr_surface* surface, const warp::Vec2& table_at) {
+        render::SurfaceBlit blit{r, wlr, to_output.apply(table_at), to_output.scale, &damage};
+        wlr_surface_for_each_surface(surface, &render::SurfaceBlit::draw, &blit);
+    };
+    // Popups lie over every bubble (a menu is above its window, and its window is in front
+    // once clicked), below the panels above.
+    for (const auto& bubble : server_.bubbles())
+        for (const PlacedPopup& p : server_.popups_of(*bubble)) {
+            render::SurfaceBlit blit{r, wlr, to_output.apply({p.table.x0, p.table.y0}),
+                                     to_output.scale, &damage};
+            render::SurfaceBlit::draw(p.surface, 0, 0, &blit);
+        }
+    server_.layer_shell->render(*this, LayerShell::Band::above, damage);
+    if (wlr_drag_icon* icon = server_.seat->drag_icon(); icon && icon->mapped)
+        draw_unwarped(icon->surface, server_.seat->drag_icon_origin());
+    server_.seat->input_method().for_each_popup(draw_unwarped);
+    server_.interaction->render(*this, damage);
+    server_.lasers->render(*this, damage);
+}
+
+void Output::draw_lock(const pixman_region32_t& damage) {
+    wlr_surface* surface = server_.session_lock->surface_on(wlr);
+    if (!surface) return;
+    const wlr_box* box = wlr_output_layout_get_box(server_.output_layout, wlr);
+    if (!box) return;
+    const warp::Similarity to_output = table_to_output();
+    render::SurfaceBlit blit{server_.renderer, wlr,
+                             to_output.apply({double(box->x), double(box->y)}), to_output.scale,
+                             &damage};
+    wlr_surface_for_each_surface(surface, &render::SurfaceBlit::draw, &blit);
 }
 
 } // namespace bubbles

@@ -60,6 +60,10 @@ private:
     wlr_output_damage* damage_;
     Listener frame_, destroy_, mode_, commit_;
     void draw_bubbles(const pixman_region32_t& damage);
+    // What the session shows over the background: panels, bubbles, popups, overlays.
+    void draw_session(const pixman_region32_t& damage);
+    // Locked: the locker's surface for this output (over the lock colour), and nothing else.
+    void draw_lock(const pixman_region32_t& damage);
     // The bubble's main surface is opaque and covers its content rectangle.
     bool covers_its_content(const Bubble& bubble, wlr_surface* surface) const;
     // The surface's texture has no alpha, or the client declared the whole surface opaque.
@@ -74,8 +78,7 @@ private:
         render::DrawMesh mesh;
         render::PixelBox solid, inscribed; // see occlusion.hpp
     };
-    const PlacedBubble& placed(size_t k, const Bubble& bubble,
-                               const warp::Affine& table_to_out);
+    const PlacedBubble& placed(size_t k, const Bubble& bubble, const warp::Affine& table_to_out);
     std::vector<PlacedBubble> placed_; // in stacking order, storage kept between frames
     std::vector<render::SurfaceTexture> textures_;
     FrameStats stats_;

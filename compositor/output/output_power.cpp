@@ -2,6 +2,7 @@
 
 #include "compositor/output/output.hpp"
 #include "compositor/server.hpp"
+#include "compositor/util/protocol_resource.hpp"
 #include "wlr-output-power-management-unstable-v1-protocol.h"
 
 namespace bubbles {
@@ -24,14 +25,6 @@ std::optional<std::string> set_output_power(Server& server, const std::string& n
     return std::nullopt;
 }
 
-namespace {
-
-void destroy_resource(wl_client*, wl_resource* resource) {
-    wl_resource_destroy(resource);
-}
-
-} // namespace
-
 OutputPower::OutputPower(Server& server)
     : server_(server)
     , global_(wl_global_create(server.display, &zwlr_output_power_manager_v1_interface, 1, this,
@@ -48,13 +41,8 @@ void OutputPower::bind(wl_client* client, void* data, uint32_t version, uint32_t
         .get_output_power = &OutputPower::get_output_power,
         .destroy = destroy_resource,
     };
-    wl_resource* resource =
-        wl_resource_create(client, &zwlr_output_power_manager_v1_interface, int(version), id);
-    if (!resource) {
-        wl_client_post_no_memory(client);
-        return;
-    }
-    wl_resource_set_implementation(resource, &manager_impl, data, nullptr);
+    make_resource(client, &zwlr_output_power_manager_v1_interface, int(version), id, &manager_impl,
+                  data);
 }
 
 void OutputPower::get_output_power(wl_client* client, wl_resource* manager, uint32_t id,
@@ -64,13 +52,10 @@ void OutputPower::get_output_power(wl_client* client, wl_resource* manager, uint
         .destroy = destroy_resource,
     };
     auto* self = static_cast<OutputPower*>(wl_resource_get_user_data(manager));
-    wl_resource* resource = wl_resource_create(client, &zwlr_output_power_v1_interface,
-                                               wl_resource_get_version(manager), id);
-    if (!resource) {
-        wl_client_post_no_memory(client);
-        return;
-    }
-    wl_resource_set_implementation(resource, &power_impl, nullptr, nullptr);
+    wl_resource* resource =
+        make_resource(client, &zwlr_output_power_v1_interface, wl_resource_get_version(manager), id,
+                      &power_impl, nullptr);
+    if (!resource) return;
     wlr_output* output = wlr_output_from_resource(output_resource);
     bool taken = false;
     for (const auto& c : self->controls_) taken = taken || (output && c->output == output);

@@ -12,7 +12,7 @@ namespace bubbles {
 
 namespace {
 
-constexpr std::array<std::string_view, 12> privileged_interfaces = {
+constexpr std::array<std::string_view, 13> privileged_interfaces = {
     "zbubbles_control_v1",
     "zwlr_screencopy_manager_v1",
     "zwlr_export_dmabuf_manager_v1",
@@ -25,6 +25,7 @@ constexpr std::array<std::string_view, 12> privileged_interfaces = {
     "zwlr_output_power_manager_v1",
     "zwlr_gamma_control_manager_v1",
     "zwlr_input_inhibit_manager_v1",
+    "ext_session_lock_manager_v1",
 };
 
 std::string proc_path(pid_t pid, const char* entry) {

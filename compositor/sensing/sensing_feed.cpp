@@ -3,6 +3,7 @@
 #include "compositor/input/laser_pointers.hpp"
 #include "compositor/layout/table_layout.hpp"
 #include "compositor/server.hpp"
+#include "compositor/util/state_dir.hpp"
 #include "compositor/wlr.hpp"
 
 #include <opencv2/core.hpp>
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <drm_fourcc.h>
+#include <filesystem>
 #include <vector>
 
 namespace bubbles {
@@ -28,7 +30,8 @@ SensingFeed::SensingFeed(Server& server)
     ,
     // Made once and only disarmed: a calibration's last step restarts the thread from
     // within this timer's handler, which must not destroy the timer running it.
-    calibration_timer_(std::make_unique<Timer>(server.loop, [this] { step_calibration(); })) {}
+    calibration_timer_(std::make_unique<Timer>(server.loop, [this] { step_calibration(); }))
+    , laser_colours_path_(state_dir() + "/laser-colours") {}
 
 SensingFeed::~SensingFeed() {
     calibration_timer_.reset();
@@ -100,6 +103,21 @@ void SensingFeed::restart(bool had_camera) {
     config.tracking.max_missed = std::max(settings.laser_lost_frames, settings.laser_blink_off + 1);
     config.tracking.rate = settings.camera_rate;
     config.tracking.smoothing = settings.laser_smoothing;
+    // Laser colours measured before; a bad file is said once and the defaults are used.
+    std::error_code missing;
+    laser_colours_ = {};
+    laser_colours_state_.clear();
+    if (std::filesystem::exists(laser_colours_path_, missing)) {
+        std::string error;
+        if (auto colours = sensing::load_laser_colours(laser_colours_path_, error)) {
+            laser_colours_ = *colours;
+        } else {
+            std::fprintf(stderr, "bubbles: sensing: %s; the default laser colours are used\n",
+                         error.c_str());
+            laser_colours_state_ = error;
+        }
+    }
+    config.lasers.colours = laser_colours_;
     config.tracking.one_euro.min_cutoff = settings.laser_min_cutoff;
     config.tracking.one_euro.beta = settings.laser_beta;
     // The projector's picture goes to the frame source whenever the compositor draws one:
@@ -126,6 +144,7 @@ void SensingFeed::take() {
     if (thread_) {
         // Laser dots and tracks, on the table: the sensing picture (the camera's, or the
         // calibrated table's) stretched over it, as the masks are.
+        if (auto measured = thread_->take_laser_colour()) laser_colour_measured(*measured);
         const auto samples = thread_->take_laser_samples();
         laser_samples_ += samples.size();
         if (update && !update->mask.empty()) sensed_size_ = update->mask.size();
@@ -162,6 +181,33 @@ void SensingFeed::take() {
     last_latency_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
                                                                  update->arrived)
                            .count();
+}
+
+std::string SensingFeed::calibrate_laser(sensing::LaserColour colour) {
+    if (!thread_) return "sensing is off: there is no camera to see the laser";
+    thread_->calibrate_laser_colour(colour);
+    laser_colours_state_.clear();
+    return {};
+}
+
+void SensingFeed::laser_colour_measured(const sensing::LaserColourMeasurement& m) {
+    if (!m.direction) {
+        laser_colours_state_ = m.state;
+    } else {
+        laser_colours_.of(m.colour) = *m.direction;
+        std::error_code ec;
+        std::filesystem::create_directories(state_dir(), ec);
+        std::string error;
+        const cv::Vec3f& d = *m.direction;
+        char measured[96];
+        std::snprintf(measured, sizeof measured, "%s: measured (%.2f, %.2f, %.2f)",
+                      sensing::colour_name(m.colour), double(d[0]), double(d[1]), double(d[2]));
+        laser_colours_state_ =
+            sensing::save_laser_colours(laser_colours_, laser_colours_path_, error)
+                ? std::string(measured) + ", written to " + laser_colours_path_
+                : std::string(measured) + ", not kept: " + error;
+    }
+    std::fprintf(stderr, "bubbles: sensing: laser colour %s\n", laser_colours_state_.c_str());
 }
 
 std::string SensingFeed::calibrate(const std::string& path) {
@@ -295,6 +341,14 @@ nlohmann::json SensingFeed::status() const {
     for (const auto& d : last_lasers_) dots.push_back({d.x(), d.y()});
     out["last_lasers"] = dots;
     const sensing::SensingStatus s = thread_->status();
+    const auto rgb = [](const cv::Vec3f& c) {
+        return nlohmann::json::array({double(c[0]), double(c[1]), double(c[2])});
+    };
+    out["laser_colours"] = {
+        {"file", laser_colours_path_},
+        {"red", rgb(laser_colours_.red)},
+        {"green", rgb(laser_colours_.green)},
+        {"calibration", s.laser_colour.empty() ? laser_colours_state_ : s.laser_colour}};
     out["source"] = s.source;
     out["running"] = s.running;
     out["problem"] = s.problem;

@@ -52,6 +52,10 @@ public:
     // patterns, the camera's pictures are decoded, the result is written to path and used
     // from then on. Empty, or why it cannot start.
     std::string calibrate(const std::string& path);
+    // Measures a laser colour (bubblectl laser calibrate red|green): the halo of the dot the
+    // camera sees for the next second, used from then on and kept in the laser-colours file
+    // of the state directory. Empty, or why it cannot start.
+    std::string calibrate_laser(sensing::LaserColour colour);
     // The stripes at the output's size (made once per size and period).
     wlr_texture* pattern_texture(wlr_renderer* renderer, int width, int height);
     // The output's pixels of the pattern frame just drawn (XRGB8888), on the main loop.
@@ -61,6 +65,8 @@ private:
     void take();
     void restart(bool had_camera);
     void step_calibration();
+    // A laser colour measured: kept, and written to the laser-colours file.
+    void laser_colour_measured(const sensing::LaserColourMeasurement& m);
     // What the projector shows for the camera, from the sensing thread.
     cv::Mat projected_picture();
     Server& server_;
@@ -87,7 +93,10 @@ private:
     wlr_texture* calibration_texture_ = nullptr;
     size_t calibration_texture_index_ = 0;
     cv::Size calibration_texture_size_;
-    std::mutex projected_mutex_; // guards projected_, which the sensing thread reads
+    std::string laser_colours_path_; // the laser-colours file
+    sensing::LaserColours laser_colours_;
+    std::string laser_colours_state_; // the last measurement's outcome, or the file's problem
+    std::mutex projected_mutex_;      // guards projected_, which the sensing thread reads
     cv::Mat projected_;
 };
 

@@ -1,7 +1,12 @@
 #include "xdg_shell.hpp"
 
+#include "compositor/bubble/popup_placement.hpp"
 #include "compositor/input/seat.hpp"
 #include "compositor/server.hpp"
+#include "compositor/shell/surface_tree.hpp"
+
+#include <algorithm>
+#include <cmath>
 
 namespace bubbles {
 
@@ -87,24 +92,64 @@ wlr_box XdgToplevel::geometry() const {
     return box;
 }
 
+namespace {
+
+// The point of [lo, lo + len] nearest [plo, plo + plen]: the middle of their overlap, or the
+// end that faces it.
+double nearest_on(double lo, double len, double plo, double plen) {
+    const double a = std::max(lo, plo), b = std::min(lo + len, plo + plen);
+    if (a <= b) return (a + b) / 2;
+    return plo > lo ? lo + len : lo;
+}
+
+} // namespace
+
 void XdgToplevel::for_each_surface(const SurfaceVisitor& visit) const {
+    // The window and its subsurfaces: its popups are drawn unwarped (popups()).
     const wlr_box geo = geometry();
-    struct Context {
-        const SurfaceVisitor* visit;
-        wlr_box geo;
-    } ctx{&visit, geo};
-    wlr_xdg_surface_for_each_surface(
-        xdg_,
-        [](wlr_surface* s, int sx, int sy, void* data) {
-            auto* c = static_cast<Context*>(data);
-            (*c->visit)(s, sx - c->geo.x, sy - c->geo.y);
-        },
-        &ctx);
+    visit_surface_tree(xdg_->surface, warp::Vec2(-geo.x, -geo.y),
+                       [&](wlr_surface* s, const warp::Vec2& at) { visit(s, at.x(), at.y()); });
 }
 
 wlr_surface* XdgToplevel::surface_at(double x, double y, double& sx, double& sy) const {
     const wlr_box geo = geometry();
-    return wlr_xdg_surface_surface_at(xdg_, x + geo.x, y + geo.y, &sx, &sy);
+    return wlr_surface_surface_at(xdg_->surface, x + geo.x, y + geo.y, &sx, &sy);
+}
+
+warp::Vec2 XdgToplevel::anchor_of(const wlr_xdg_popup& root) const {
+    // The positioner placed the popup beside its anchor rectangle (both relative to the
+    // window geometry, which is the content's frame); it hangs from the rectangle's point
+    // nearest to it, so that a flipped menu still touches its button.
+    const wlr_box& a = root.positioner.anchor_rect;
+    const wlr_box& p = root.geometry;
+    return {nearest_on(a.x, a.width, p.x, p.width), nearest_on(a.y, a.height, p.y, p.height)};
+}
+
+std::vector<PopupTree> XdgToplevel::popups() const {
+    std::vector<PopupTree> trees;
+    const wlr_box geo = geometry();
+    wlr_xdg_popup* popup;
+    wl_list_for_each(popup, &xdg_->popups, link) {
+        if (!popup->base->mapped) continue;
+        PopupTree tree;
+        tree.anchor = anchor_of(*popup);
+        double px = 0, py = 0;
+        wlr_xdg_popup_get_position(popup, &px, &py);
+        struct Context {
+            PopupTree* tree;
+            warp::Vec2 origin;
+        } ctx{&tree, warp::Vec2(px - geo.x, py - geo.y)};
+        // The popup, its subsurfaces and the popups it opened, in drawing order.
+        wlr_xdg_surface_for_each_surface(
+            popup->base,
+            [](wlr_surface* s, int sx, int sy, void* data) {
+                auto* c = static_cast<Context*>(data);
+                c->tree->surfaces.emplace_back(s, c->origin + warp::Vec2(sx, sy));
+            },
+            &ctx);
+        trees.push_back(std::move(tree));
+    }
+    return trees;
 }
 
 void XdgToplevel::set_activated(bool activated) {
@@ -146,9 +191,26 @@ void XdgToplevel::apply_requested_state() {
 
 // new_popup hands over the wlr_xdg_popup; its base is the popup's xdg surface.
 void XdgToplevel::add_popup(wlr_xdg_popup* popup) {
-    // Keep the popup inside the content rectangle, which is all the bubble shows.
+    // The tree hangs from its root's anchor; it is kept on the output there, in the content
+    // coordinates that placement gives the table (table = content + offset).
     const wlr_box geo = geometry();
     wlr_box box{geo.x, geo.y, geo.width, geo.height};
+    const wlr_xdg_popup* root = popup;
+    while (root->parent && wlr_surface_is_xdg_surface(root->parent)) {
+        const wlr_xdg_surface* parent = wlr_xdg_surface_from_wlr_surface(root->parent);
+        if (parent->role != WLR_XDG_SURFACE_ROLE_POPUP) break;
+        root = parent->popup;
+    }
+    if (const Bubble* host = server_.popup_host(*this)) {
+        const warp::Vec2 anchor = anchor_of(*root);
+        if (const auto offset = popup_offset(*host, anchor)) {
+            const warp::Rect area = server_.output_box_at(anchor + *offset);
+            box = {static_cast<int>(std::lround(area.x0 - offset->x())) + geo.x,
+                   static_cast<int>(std::lround(area.y0 - offset->y())) + geo.y,
+                   static_cast<int>(std::lround(area.width())),
+                   static_cast<int>(std::lround(area.height()))};
+        }
+    }
     wlr_xdg_popup_unconstrain_from_box(popup, &box);
     popups_.push_back(std::make_unique<Popup>(*this, popup->base));
 }

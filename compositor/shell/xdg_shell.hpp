@@ -27,6 +27,10 @@ public:
     wlr_box geometry() const override;
     void for_each_surface(const SurfaceVisitor& visit) const override;
     wlr_surface* surface_at(double x, double y, double& sx, double& sy) const override;
+    std::vector<PopupTree> popups() const override;
+    wlr_surface* parent_surface() const override {
+        return xdg_->toplevel && xdg_->toplevel->parent ? xdg_->toplevel->parent->surface : nullptr;
+    }
     void set_activated(bool activated) override;
     void close() override;
     void configure(int width, int height) override;
@@ -37,6 +41,8 @@ public:
 private:
     struct Popup;
     void add_popup(wlr_xdg_popup* popup);
+    // Where a popup that hangs from the toplevel hangs from, in content coordinates.
+    warp::Vec2 anchor_of(const wlr_xdg_popup& root) const;
     void handle_map();
     void handle_unmap();
     // What the client asks for (before or after it maps): full screen, maximised, or back.

@@ -2,6 +2,7 @@
 
 #include "compositor/input/seat.hpp"
 #include "compositor/server.hpp"
+#include "compositor/shell/surface_tree.hpp"
 
 #include <cstdlib>
 
@@ -63,36 +64,32 @@ wlr_box XwaylandWindow::geometry() const {
 
 void XwaylandWindow::for_each_surface(const SurfaceVisitor& visit) const {
     if (!xsurface_->surface) return;
-    const auto visit_tree = [&](wlr_surface* root, double ox, double oy) {
-        struct Ctx {
-            const SurfaceVisitor* visit;
-            double ox, oy;
-        } ctx{&visit, ox, oy};
-        wlr_surface_for_each_surface(
-            root,
-            [](wlr_surface* s, int sx, int sy, void* data) {
-                auto* c = static_cast<Ctx*>(data);
-                (*c->visit)(s, c->ox + sx, c->oy + sy);
-            },
-            &ctx);
-    };
-    visit_tree(xsurface_->surface, 0, 0);
-    for (const auto& w : shell_.windows)
-        if (w->owner == this && w->mapped() && w->surface())
-            visit_tree(w->surface(), w->xsurface()->x - xsurface_->x,
-                       w->xsurface()->y - xsurface_->y);
+    visit_surface_tree(xsurface_->surface, warp::Vec2::Zero(),
+                       [&](wlr_surface* s, const warp::Vec2& at) { visit(s, at.x(), at.y()); });
 }
 
 wlr_surface* XwaylandWindow::surface_at(double x, double y, double& sx, double& sy) const {
-    for (auto it = shell_.windows.rbegin(); it != shell_.windows.rend(); ++it) {
-        const XwaylandWindow& w = **it;
-        if (w.owner != this || !w.mapped() || !w.surface()) continue;
-        const double ox = w.xsurface()->x - xsurface_->x, oy = w.xsurface()->y - xsurface_->y;
-        if (wlr_surface* s = wlr_surface_surface_at(w.surface(), x - ox, y - oy, &sx, &sy))
-            return s;
-    }
     return xsurface_->surface ? wlr_surface_surface_at(xsurface_->surface, x, y, &sx, &sy)
                               : nullptr;
+}
+
+std::vector<PopupTree> XwaylandWindow::popups() const {
+    // The X client placed its menus itself, relative to one another (a submenu beside its
+    // menu): they are one tree, hanging from the first one's corner where the bubble shows it.
+    PopupTree tree;
+    bool first = true;
+    const wlr_box geo = geometry();
+    for (const auto& w : shell_.windows) {
+        if (w->owner != this || !w->mapped() || !w->surface()) continue;
+        const warp::Vec2 corner(w->xsurface()->x - xsurface_->x, w->xsurface()->y - xsurface_->y);
+        if (first) tree.anchor = warp::Rect::from_size(geo.width, geo.height).clamp(corner);
+        first = false;
+        visit_surface_tree(w->surface(), corner, [&](wlr_surface* s, const warp::Vec2& at) {
+            tree.surfaces.emplace_back(s, at);
+        });
+    }
+    if (tree.surfaces.empty()) return {};
+    return {std::move(tree)};
 }
 
 void XwaylandWindow::set_activated(bool activated) {
@@ -193,8 +190,11 @@ XwaylandShell::XwaylandShell(Server& srv)
         return;
     }
     setenv("DISPLAY", xwayland_->display_name, 1);
-    ready_.connect(&xwayland_->events.ready,
-                   [this](void*) { wlr_xwayland_set_seat(xwayland_, server.seat->wlr); });
+    ready_.connect(&xwayland_->events.ready, [this](void*) {
+        wlr_xwayland_set_seat(xwayland_, server.seat->wlr);
+        ready_seen_ = true;
+        give_default_cursor();
+    });
     new_surface_.connect(&xwayland_->events.new_surface, [this](void* data) {
         auto* xs = static_cast<wlr_xwayland_surface*>(data);
         windows.push_back(std::make_unique<XwaylandWindow>(*this, xs));
@@ -207,6 +207,19 @@ XwaylandShell::XwaylandShell(Server& srv)
             destroy_listeners_.remove_if([l](const auto& x) { return x.get() == l; });
         });
     });
+}
+
+void XwaylandShell::give_default_cursor() {
+    // Before the X server is ready its window manager has no root to set the cursor on.
+    if (!xwayland_ || !ready_seen_) return;
+    const wlr_xcursor_image* image = server.seat->theme_image("left_ptr");
+    if (!image) {
+        wlr_log(WLR_ERROR, "the cursor theme has no left_ptr; X windows keep X's cursor");
+        return;
+    }
+    wlr_xwayland_set_cursor(xwayland_, image->buffer, image->width * 4, image->width, image->height,
+                            static_cast<int32_t>(image->hotspot_x),
+                            static_cast<int32_t>(image->hotspot_y));
 }
 
 XwaylandShell::~XwaylandShell() {

@@ -1,5 +1,5 @@
 // Xwayland: each managed X11 window becomes a bubble; override-redirect windows (menus,
-// tooltips) are drawn inside the bubble of the window they belong to.
+// tooltips) are the popups of the window they belong to, drawn unwarped over its bubble.
 #pragma once
 
 #include "compositor/bubble/content.hpp"
@@ -27,6 +27,10 @@ public:
     wlr_box geometry() const override;
     void for_each_surface(const SurfaceVisitor& visit) const override;
     wlr_surface* surface_at(double x, double y, double& sx, double& sy) const override;
+    std::vector<PopupTree> popups() const override;
+    wlr_surface* parent_surface() const override {
+        return xsurface_->parent ? xsurface_->parent->surface : nullptr;
+    }
     void set_activated(bool activated) override;
     void close() override;
     void configure(int width, int height) override;
@@ -36,7 +40,7 @@ public:
     wlr_xwayland_surface* xsurface() const { return xsurface_; }
     bool override_redirect() const { return xsurface_->override_redirect; }
     bool mapped() const { return mapped_; }
-    // The managed window an override-redirect one is drawn in.
+    // The managed window an override-redirect one is a popup of.
     XwaylandWindow* owner = nullptr;
 
 private:
@@ -60,6 +64,9 @@ public:
     explicit XwaylandShell(Server& server);
     ~XwaylandShell();
     bool ok() const { return xwayland_ != nullptr; }
+    // The theme's arrow as the X root's cursor, which X windows that set none show (X's own
+    // default is a cross). At start, and again when the theme changes.
+    void give_default_cursor();
 
     Server& server;
     std::list<std::unique_ptr<XwaylandWindow>> windows;
@@ -67,6 +74,7 @@ public:
 
 private:
     wlr_xwayland* xwayland_;
+    bool ready_seen_ = false;
     std::list<std::unique_ptr<Listener>> destroy_listeners_;
     Listener ready_, new_surface_;
 };

@@ -1,5 +1,7 @@
 #include "layout_store.hpp"
 
+#include "compositor/util/state_dir.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -41,14 +43,6 @@ warp::Similarity similarity_of(const json& j) {
     s.angle = j.at("angle").get<double>();
     s.translation = {j.at("x").get<double>(), j.at("y").get<double>()};
     return s;
-}
-
-std::string state_dir() {
-    if (const char* xdg = std::getenv("XDG_STATE_HOME"); xdg && *xdg)
-        return std::string(xdg) + "/bubbles";
-    if (const char* home = std::getenv("HOME"); home && *home)
-        return std::string(home) + "/.local/state/bubbles";
-    return "/tmp/bubbles-state";
 }
 
 } // namespace

@@ -28,7 +28,10 @@ short text, or with *--json* the JSON document the compositor sent.
 	other bubbles in its group), *outline* (the warped border ∂C₂ in table coordinates),
 	*bounds* (its bounding box), *grid* (the warping grid shown, columns and rows) and
 	*previewing* (true while a freeform drag shows its preview on a reduced grid), *plain*
-	and *fill* (see *plain* and *fullscreen*).
+	and *fill* (see *plain* and *fullscreen*), *surfaces* (the window's surfaces the bubble
+	warps, in content coordinates) and *popups* (its menus and tooltips where they show:
+	*x*, *y*, *width*, *height* in table coordinates, upright and one surface pixel to a
+	table pixel).
 
 *map* _id_ _x_ _y_
 	The client surface point under table point (_x_, _y_) of bubble _id_: an object with
@@ -58,7 +61,10 @@ short text, or with *--json* the JSON document the compositor sent.
 	window under a pen that is near gets it as, else *null*; and *input_method* while an
 	input method composes for a window: its text *cursor* (surface-local x, y, width,
 	height), *popup_at*, the table point where the candidate window's corner goes, and
-	*grabs_keyboard*, whether the keys go to the input method).
+	*grabs_keyboard*, whether the keys go to the input method; and *edge_scroll*: *idle*,
+	*dwelling* while the pointer rests at a bubble's edge before it scrolls, or
+	*scrolling*); and the session lock (*session_lock*: *locked*, *abandoned* while it is
+	locked and its locker went without unlocking, and the locker's *surfaces*).
 
 *repaint* [_frames_]
 	Repaints every output in full for the next _frames_ frames (default 1) and starts the
@@ -190,7 +196,9 @@ shape that would intersect itself or leave R) changes nothing.
 	Asks the window of bubble _id_, or of the focused bubble, to close.
 
 *reload*
-	Reads the configuration again, as *SIGHUP* does, and prints each line it skipped.
+	Reads the configuration again, as *SIGHUP* does: the file *-c* named, or else the search
+	of *bubbles*(5) anew (a file written since the start is found). Prints the file it read
+	(*config*, or *built-in defaults*) and each line it skipped (*problems*).
 
 *exit*
 	Ends the session: the compositor answers, then quits.
@@ -225,6 +233,13 @@ shape that would intersect itself or leave R) changes nothing.
 	Every laser pointer: its number, whether it comes from the camera or a script, where it
 	points on the table, its button, and the latency from a camera frame's arrival to the
 	pointer events injected for it (median, 95th percentile, over the last 1024 frames).
+
+*laser calibrate* *red*|*green*
+	Measures what the laser the camera sees now looks like as that colour (the first
+	colour of a dual pointer, or its second, which holds the trigger): hold one laser on
+	the table for a second. Its halo's colour is used from then on and kept in the
+	*laser-colours* file (*bubbles*(5)); *sensing status* says how far along it is, and
+	what was measured or why nothing was (no single dot in five seconds).
 
 *laser play* _file.csv_
 	Plays a scripted laser path through the lasers' pointer devices, the camera bypassed

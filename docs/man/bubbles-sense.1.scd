@@ -14,7 +14,7 @@ bubbles-sense - the table's sensing, offline: scan, simulate, calibrate
 
 *bubbles-sense calibrate* *--input* sim:_scene.json_|_dir_ *--table* _w_x_h_ *--out* _calibration.json_
 
-*bubbles-sense track* *--input* _source_ [*--calibration* _file_] [*--rate* _fps_] [*--frames* _n_] *--out* _track.csv_
+*bubbles-sense track* *--input* _source_ [*--calibration* _file_] [*--colours* _file_] [*--rate* _fps_] [*--frames* _n_] *--out* _track.csv_
 
 # DESCRIPTION
 
@@ -43,12 +43,16 @@ not a plane, a per-pixel map goes beside it as _calibration.json_.map.
 
 *track* follows the laser pointers in _source_ (an image sequence such as
 _dir/f%04d.png_, a video file, a camera device, or *sim:*_scene.json_) as the compositor
-does: dots found where the sensor saturates, mapped to the table through *--calibration*,
-tracked with a Kalman filter per pointer, their triggers decoded (blink or colour, see
-*bubbles*(5)). It writes one row per live track per frame, under the header
-*frame,track,x,y,button* (x and y in table pixels, the camera's without a calibration;
-button 0 or 1). Files play at *--rate* frames a second (30 unless the file says); a
-simulated scene or a camera for *--frames* frames (300 by default).
+does: dots found where the sensor saturates, their colour read from the halo (with
+*--colours*, against the colours of a *laser-colours* file, see *bubbles*(5)), mapped to
+the table through *--calibration*, tracked with Kalman filters per pointer, their triggers
+decoded (blink or colour, see *bubbles*(5)). It writes one row per live track per frame,
+under the header *frame,track,x,y,button* (x and y in table pixels, the camera's without a
+calibration; button 0 or 1). Every frame of a file is tracked, in order, however long that
+takes, its frames *--rate* apart (30 a second unless the file says), to its end or for
+*--frames* frames; a simulated scene or a camera for *--frames* frames (300 by default).
+The tracker's motion model counts in frames, so a file gives the same tracks at any
+*--rate*; the rate only says how far apart they are in time.
 
 # SCENES
 
@@ -61,10 +65,18 @@ of height, [_x_, _y_]); *camera* {*size*, *homography* (table to camera, 3 rows 
 (false for what the truth leaves out); *content*, boxes the projector shows in a colour of
 their own, each a *box* [_x_, _y_, _w_, _h_] and a *colour* [_r_, _g_, _b_] from 0 to 1 (a
 saturated red widget, a white window); *lasers*, each with *at* and *velocity*, or a *path*
-of timed way points [[_t_, _x_, _y_], ...] followed piecewise linearly, *appears*,
-*vanishes*, a *trigger* (*blink* or *colour*), *blink_off* and *blink_on* (frames),
-*presses* [[_from_, _to_], ...] (seconds the trigger is held) and *dropouts* (seconds the
-camera loses the dot).
+of timed way points [[_t_, _x_, _y_], ...] followed piecewise linearly (or, with *smooth*
+true, as a curve through them whose velocity has no jumps), or a *lissajous* figure
+{*centre*, *radius*, *frequency* (Hz), *phase* (radians), each [_x_, _y_]}; a *tremor*
+of [_amplitude_, _low_, _high_] (a hand's shake, on each axis two sines of frequencies
+between _low_ and _high_ Hz, together at most _amplitude_ pixels); *appears*, *vanishes*, a
+*trigger* (*blink* or *colour*), *blink_off* and *blink_on* (frames), the seconds the
+trigger is held as *presses* [[_from_, _to_], ...] and those the camera loses the dot as
+*dropouts*; and how its dot looks to the camera: *colour* and *held_colour* [_r_, _g_, _b_] (what
+each channel takes of its light, and of the second colour a colour trigger turns it),
+*level* (the spot's peak in 8-bit levels: far above 255, a core that saturates every
+channel), *spot* (its σ in camera pixels) and *bloom* [_σ_, _share_] (a wider halo, its
+peak a share of the level). The defaults are a dot that saturates red alone.
 
 # EXIT STATUS
 

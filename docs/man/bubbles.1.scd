@@ -20,8 +20,13 @@ Started from a text console it runs on DRM through libseat; inside a Wayland or 
 it opens a window; with *WLR_BACKENDS=headless* it runs without any display.
 
 When it is up, *bubbles* prints *WAYLAND_DISPLAY=*_name_ (and *DISPLAY=*_name_ when Xwayland
-is on) on standard output, and exports *WAYLAND_DISPLAY* and *XDG_CURRENT_DESKTOP* to the
-systemd user manager and the D-Bus activation environment where they exist.
+is on) on standard output, and exports *WAYLAND_DISPLAY*, *XDG_CURRENT_DESKTOP*,
+*XDG_SESSION_TYPE*, *DISPLAY*, *XCURSOR_THEME* and *XCURSOR_SIZE* to the systemd user
+manager and the D-Bus activation environment where they exist.
+
+Menus, popovers and tooltips of a window are not warped: they show upright, one pixel to a
+pixel, above the bubbles, hanging from the place where the bubble shows what opened them (a
+button, the pointer), kept on the output there, and take clicks where they show.
 
 # OPTIONS
 
@@ -73,8 +78,9 @@ its whole window, unwarped, until pressed again, *Super+m* opens the pie menu,
 *Super+[* and *Super+]* turn the focused bubble, *Super+=* and *Super+-* scale it,
 *Super+z* undoes its last operation, *Super+Delete* deletes it, *Super+c* clones it,
 *Super+Tab* shows the next content in it, *Super+Shift+c* reads the configuration again and
-*Super+Shift+e* ends the session, *Super+l* locks it (swaylock; while it runs, input reaches
-it alone and no binding runs). A launcher or panel on the layer shell that asks for the
+*Super+Shift+e* ends the session, *Super+l* locks it (swaylock, through ext-session-lock-v1:
+input reaches the locker alone, no binding runs, and the session stays locked, showing the
+*lock-colour*, should the locker die, until a new locker unlocks it). A launcher or panel on the layer shell that asks for the
 keyboard gets it when it shows (or, on demand, when clicked), and the keyboard goes back to
 the focused bubble when it goes.
 
@@ -127,8 +133,11 @@ small badge beside the pointer (none in *navigate*).
 
 *Shape ▸ Trace*
 	Draw a closed curve on empty table: it becomes a new bubble with that focus shape,
-	showing content that waits for a bubble, or a light. On a table with no bubble at all
-	the mouse traces without the menu, in navigate mode.
+	showing content that waits for a bubble, or a light (a curve that goes on past where it
+	began is closed where it first crosses itself). On a table with no bubble at all every
+	pointer traces without the menu, in navigate mode: the mouse with its left button, a
+	laser with its trigger held and moved beyond the menu's inner ring; a laser's trigger
+	pulled without moving still opens the menu. In trace mode a laser traces the same way.
 
 *Shape ▸ Freeform*
 	Drag a point of a bubble's focus outline: the outline follows (the paper's equation 5),
@@ -156,7 +165,8 @@ small badge beside the pointer (none in *navigate*).
 
 # SIGNALS
 
-*SIGHUP* re-reads the configuration; every bubble stays. *SIGINT* and *SIGTERM* end the
+*SIGHUP* re-reads the configuration (the file *-c* named, or the search of *bubbles*(5)
+anew, so that a file written since the start is found); every bubble stays. *SIGINT* and *SIGTERM* end the
 compositor. Ctrl+Alt+BackSpace ends it too; Ctrl+Alt+F1...F12 switch virtual terminals on a
 DRM session.
 
@@ -169,11 +179,24 @@ DRM session.
 *XDG_CONFIG_HOME*, *XDG_CONFIG_DIRS*
 	Where the configuration is looked for (see *bubbles*(5)).
 
+*XDG_SESSION_TYPE*
+	Set to *wayland* for everything *bubbles* starts, whatever session it was started
+	from: Qt 5 reads it to choose its Wayland platform (Qt's *qtwayland5*), where it would
+	otherwise go to Xwayland.
+
+*XCURSOR_THEME*, *XCURSOR_SIZE*
+	The cursor theme the compositor draws, unless *cursor-theme* names one; set for what it
+	starts to the theme and size in use.
+
 # FILES
 
 _$XDG_CONFIG_HOME/bubbles/config_, _$XDG_CONFIG_DIRS/bubbles/config_
 	The configuration; the one installed is _$sysconfdir/xdg/bubbles/config_, and it is
 	built into the program for when there is no file at all.
+
+_$XDG_STATE_HOME/bubbles/laser-colours_
+	The laser colours measured by *bubblectl laser calibrate* (see *bubbles*(5)), read when
+	sensing starts.
 
 _$XDG_STATE_HOME/bubbles/layout.json_ (_~/.local/state/bubbles/layout.json_)
 	Every bubble's shape, warp and pose, its content's annotations, whether it is pinned,

@@ -55,10 +55,33 @@ starting. *SIGHUP* reloads the file and keeps every bubble.
 	What happens to a client when its last bubble is deleted: it is asked to close, or it
 	keeps running without a bubble. Default: close.
 
+*lock-colour* _#rrggbb_
+	What a locked output shows where the locker draws nothing: where it has no surface yet,
+	or once it died without unlocking. Default: #000000.
+
 *edge-scroll* *on*|*off*
-	A pointer resting for a moment in the outer edge of a bubble's context ring (the
-	last 16 pixels inside its outline) scrolls the content towards it, as the focus-change
-	operation does, until it moves away or the content ends. Default: on.
+	A pointer brought toward the outer edge of a bubble's context ring (the last 16
+	pixels inside its outline) and resting there scrolls the content into S, as the
+	focus-change operation does, easing in, until it moves away or the content's edge
+	reaches S's edge (the content keeps covering S). Nothing scrolls while a button is
+	held, while a menu or tooltip of the window is open, or while the pointer rests where
+	it clicked: header bars, menu bars and toolbars there stay put. One scroll is one
+	step for *undo*. Default: on.
+
+*edge-scroll-dwell* _seconds_
+	How long the pointer rests at the edge before the scroll starts (0 to 10). Default:
+	0.8.
+
+*edge-scroll-speed* _pixels_
+	How fast the content slides at full speed, in content pixels a second (1 to 20000).
+	Default: 400.
+
+*cursor-theme* _name_ [_size_]
+	The cursor theme (an XCursor theme, as in _/usr/share/icons_) and its size in pixels
+	(8 to 256, default 24). The compositor draws it, gives its arrow to Xwayland for X
+	windows that set no cursor of their own, and sets *XCURSOR_THEME* and *XCURSOR_SIZE*
+	for the programs it starts. Applied again on reload. Default: *XCURSOR_THEME*, else
+	the default theme.
 
 *restore-match* *app-id-and-title*|*app-id*
 	Which saved layout a returning app gets (layouts are kept in
@@ -156,7 +179,7 @@ starting. *SIGHUP* reloads the file and keeps every bubble.
 
 # LASER POINTERS
 
-Every laser dot the camera sees is tracked (a Kalman filter per track, dots assigned to
+Every laser dot the camera sees is tracked (Kalman filters per track, dots assigned to
 tracks optimally, a track born after 2 frames, coasting through lost frames) and becomes a
 pointer device of the compositor: it moves the pointer, its trigger is the left button, and
 apps get its events through the bubble's inverse warp like a mouse's. Each laser's spot is
@@ -164,8 +187,13 @@ drawn on the table in a colour of its own; *bubblectl laser status* lists them.
 
 The camera: set its exposure so that the projector's brightest white stays below
 saturation. Then a laser's core is the only thing in the picture that saturates, and a
-saturated red widget on the table is never taken for a dot. Red and green lasers both work;
-the dot's colour is read from its halo.
+saturated red widget on the table is never taken for a dot. A real laser saturates every
+channel at its core (a red one looks white there), so the dot's colour is read from its
+halo, where no channel saturates: what each channel rose by there against what the table
+showed before the dot came. Red and green lasers work as they are, over red, white or grey
+content; a laser of another hue is measured with *bubblectl laser calibrate red*|*green*
+(hold it on the table for a second) and the measurement kept in the *laser-colours* file
+(below).
 
 The trigger: a dual-mode pointer's second button shows in one of two ways. *Blink*: while
 it is held the dot goes off and on at a steady rhythm (*laser-blink*, 3 frames off and 3 on
@@ -216,6 +244,13 @@ sensing calibrate* makes one).
 	that connect from then on. Without the directive every client that is not sandboxed
 	is offered them. A sandboxed client (a Flatpak app: _/.flatpak-info_ in its root) is
 	never offered them, listed or not.
+
+The file *laser-colours* in *$XDG_STATE_HOME*/bubbles (*~/.local/state/bubbles*) keeps
+the measured colours, one line each: *red*|*green* _r_ _g_ _b_, what the laser adds to the
+camera's red, green and blue (a direction: three numbers from 0 up, not all 0); lines
+starting with *#* are comments, and a colour the file does not name keeps its default (red
+1 0.28 0.2, green 0.2 1 0.35). It is read when sensing starts; a bad line is named with the
+file and its line on standard error, and the default colours are used.
 
 # POINTING DEVICES
 

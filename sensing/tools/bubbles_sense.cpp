@@ -5,7 +5,8 @@
 //   bubbles-sense simulate --scene SCENE.json --out DIR [--frames N]
 //   bubbles-sense patterns --table WxH --out DIR
 //   bubbles-sense track --input DIR/f%04d.png|VIDEO|DEVICE|sim:SCENE.json
-//                       [--calibration FILE] [--rate FPS] [--frames N] --out TRACK.csv
+//                       [--calibration FILE] [--colours FILE] [--rate FPS] [--frames N]
+//                       --out TRACK.csv
 //   bubbles-sense calibrate --input sim:SCENE.json|DIR --table WxH --out CALIB.json
 // Without a calibration the camera image is taken as table space; the stripes' period and
 // orientation are in camera pixels and degrees (0: the intensity varies along x). The mask
@@ -252,16 +253,18 @@ int scan(const std::map<std::string, std::string>& options) {
 }
 
 // track --input ... --out TRACK.csv: the laser tracks of every frame, one row per live track
-// (frame,track,x,y,button), in table pixels (the camera's without a calibration). Files play
-// at --rate frames a second (30 unless the file says); the simulator for --frames frames.
+// (frame,track,x,y,button), in table pixels (the camera's without a calibration). Every frame
+// of a file is tracked, in order, however long that takes: its frames are --rate apart (30 a
+// second unless the file says); the simulator's for --frames frames. --colours reads a
+// laser-colours file.
 int track(const std::map<std::string, std::string>& options) {
     for (const auto& [key, value] : options)
         if (key != "--input" && key != "--calibration" && key != "--rate" && key != "--out" &&
-            key != "--frames")
+            key != "--frames" && key != "--colours")
             return fail("track does not know " + key);
     for (const char* required : {"--input", "--out"})
         if (!options.count(required)) return fail(std::string("track needs ") + required);
-    double rate = 0, frames = 300;
+    double rate = 0, frames = 0;
     if (options.count("--rate") && (!number(options.at("--rate"), rate) || rate < 1 || rate > 1000))
         return fail("--rate wants frames a second from 1 to 1000, not '" + options.at("--rate") +
                     "'");
@@ -275,21 +278,31 @@ int track(const std::map<std::string, std::string>& options) {
         calibration = bubbles::sensing::load_calibration(options.at("--calibration"), error);
         if (!calibration) return fail(error);
     }
+    bubbles::sensing::LaserParams lasers;
+    if (options.count("--colours")) {
+        const auto colours = bubbles::sensing::load_laser_colours(options.at("--colours"), error);
+        if (!colours) return fail(error);
+        lasers.colours = *colours;
+    }
     const std::string input = options.at("--input");
     auto source = bubbles::sensing::open_frame_source(input, false, error, {}, rate);
     if (!source) return fail(error);
+    // A file to its end; the simulator, or a camera, for --frames (300 unless given).
+    if (frames == 0) frames = source->finite() ? 1e9 : 300;
     FILE* out = std::fopen(options.at("--out").c_str(), "w");
     if (!out) return fail(options.at("--out") + ": cannot be written");
     std::fprintf(out, "frame,track,x,y,button\n");
+    // The tracker counts frames by the rate their times are at (a camera's: its own).
     bubbles::sensing::TrackerParams params;
-    if (rate > 0) params.rate = rate;
+    if (source->rate() > 0) params.rate = source->rate();
     bubbles::sensing::LaserTracker tracker(params);
+    bubbles::sensing::LaserDetector detector(lasers);
     long frame = 0, rows = 0;
     std::set<int> ids;
-    for (; frame < long(frames); ++frame) {
+    for (; double(frame) < frames; ++frame) {
         auto f = source->next(error);
         if (!f) break;
-        auto dots = bubbles::sensing::find_laser_dots(f->image);
+        auto dots = detector.find(f->image);
         if (calibration && !dots.empty()) {
             std::vector<cv::Point2d> points;
             for (const auto& d : dots) points.emplace_back(d.at.x(), d.at.y());
@@ -321,7 +334,7 @@ int main(int argc, char** argv) {
         "simulate --scene SCENE.json --out DIR [--frames N] | bubbles-sense calibrate --input "
         "sim:SCENE.json|DIR --table WxH --out CALIB.json | bubbles-sense patterns --table WxH "
         "--out DIR | bubbles-sense track --input DIR/f%04d.png|VIDEO|DEVICE|sim:SCENE.json "
-        "[--calibration FILE] [--rate FPS] [--frames N] --out TRACK.csv";
+        "[--calibration FILE] [--colours FILE] [--rate FPS] [--frames N] --out TRACK.csv";
     if (argc < 2) return fail(usage);
     const std::string command = argv[1];
     if (command == "--help" || command == "-h") {

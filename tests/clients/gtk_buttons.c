@@ -1,7 +1,8 @@
 /* A GTK 3 window with a grid of buttons and a menu button, for the input tests: on start it
  * prints where each button is (window coordinates of its centre), each click prints the
- * button's name, and the menu's item prints when it is activated. With --fullscreen it asks
- * to be fullscreen. */
+ * button's name, and the menu's item prints when it is activated. A right click anywhere
+ * opens a context menu of eight items at the pointer ("context" when it is shown, "activated
+ * item-N" for each). With --fullscreen it asks to be fullscreen. */
 #include <gtk/gtk.h>
 #include <stdio.h>
 
@@ -19,6 +20,23 @@ static void on_activate(GtkMenuItem* item, gpointer data) {
     (void)item;
     printf("activated %s\n", (const char*)data);
     fflush(stdout);
+}
+
+static GtkWidget* context_menu;
+
+static void on_context_shown(GtkWidget* menu, gpointer data) {
+    (void)menu;
+    (void)data;
+    printf("context\n");
+    fflush(stdout);
+}
+
+static gboolean on_button_press(GtkWidget* widget, GdkEventButton* event, gpointer data) {
+    (void)widget;
+    (void)data;
+    if (event->type != GDK_BUTTON_PRESS || event->button != GDK_BUTTON_SECONDARY) return FALSE;
+    gtk_menu_popup_at_pointer(GTK_MENU(context_menu), (GdkEvent*)event);
+    return TRUE;
 }
 
 static void report(GtkWidget* widget, const char* name, GtkWidget* window) {
@@ -66,6 +84,20 @@ int main(int argc, char** argv) {
     gtk_menu_button_set_popup(GTK_MENU_BUTTON(menu_button), menu);
     gtk_grid_attach(GTK_GRID(grid), menu_button, 0, rows, columns, 1);
     gtk_container_add(GTK_CONTAINER(window), grid);
+    context_menu = gtk_menu_new();
+    for (int i = 1; i <= 8; ++i) {
+        char* label = g_strdup_printf("context item number %d", i);
+        GtkWidget* entry = gtk_menu_item_new_with_label(label);
+        g_signal_connect(entry, "activate", G_CALLBACK(on_activate), g_strdup_printf("item-%d", i));
+        gtk_menu_shell_append(GTK_MENU_SHELL(context_menu), entry);
+        g_free(label);
+    }
+    gtk_widget_show_all(context_menu);
+    gtk_menu_attach_to_widget(GTK_MENU(context_menu), window, NULL);
+    g_signal_connect(context_menu, "show", G_CALLBACK(on_context_shown), NULL);
+    /* Right presses on the buttons reach the window too: the buttons do not take them. */
+    gtk_widget_add_events(window, GDK_BUTTON_PRESS_MASK);
+    g_signal_connect(window, "button-press-event", G_CALLBACK(on_button_press), NULL);
     /* --fullscreen: the window asks to be fullscreen before it is first shown. */
     if (argc > 1 && g_strcmp0(argv[1], "--fullscreen") == 0)
         gtk_window_fullscreen(GTK_WINDOW(window));

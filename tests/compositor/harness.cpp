@@ -457,6 +457,16 @@ Point shown_at(Session& s, uint32_t id, double x, double y) {
     return {(*p)["x"].get<double>(), (*p)["y"].get<double>()};
 }
 
+std::string path_steps(Point from, Point to, int steps) {
+    std::ostringstream out;
+    for (int i = 0; i <= steps; ++i) {
+        const double t = static_cast<double>(i) / steps;
+        out << "move " << std::lround(from.first + (to.first - from.first) * t) << " "
+            << std::lround(from.second + (to.second - from.second) * t) << " ";
+    }
+    return out.str();
+}
+
 std::optional<Point> last_eventdemo_motion(const std::string& log) {
     static const std::regex re(R"(motion time: \d+, x: ([-0-9.]+), y: ([-0-9.]+))");
     std::optional<Point> last;

@@ -148,6 +148,10 @@ void sleep_for(double seconds);
 // Polls pred every 20 ms until it holds (true) or the time is up (false).
 bool wait_until(const std::function<bool()>& pred, double seconds);
 
+// pointer-script steps that move the pointer from one table point to another in `steps`
+// even motions, as a hand does ("move X Y move X Y ...").
+std::string path_steps(Point from, Point to, int steps);
+
 // The last pointer motion weston-eventdemo (--log-motion) printed in the log as it is.
 std::optional<Point> last_eventdemo_motion(const std::string& log);
 

@@ -173,4 +173,13 @@ Point shape_centre(const json& bubble) {
     return {x / n, y / n};
 }
 
+double polygon_area(const json& points) {
+    double a = 0;
+    for (size_t i = 0, n = points.size(); i < n; ++i) {
+        const auto &p = points[i], &q = points[(i + 1) % n];
+        a += p[0].get<double>() * q[1].get<double>() - q[0].get<double>() * p[1].get<double>();
+    }
+    return std::abs(a) / 2;
+}
+
 } // namespace bubbles::test

@@ -54,5 +54,7 @@ Point right_of_shape(const json& bubble);
 std::pair<json, json> foot_and_gtk(Table& t);
 // The mean of the bubble's S on the table.
 Point shape_centre(const json& bubble);
+// The area of a polygon given as [[x, y], ...].
+double polygon_area(const json& points);
 
 } // namespace bubbles::test

@@ -128,8 +128,9 @@ void laser_script(Table& t, const std::vector<std::tuple<int, Point, bool>>& row
 }
 
 TEST(ContentModes, ALaserReachesEveryModeByItsMarkAndByItsMenuPath) {
+    // A bubble on the table: on a bare one a laser's trigger moved that far traces instead.
     Table t;
-    ASSERT_TRUE(t.s.started()) << t.s.compositor().err();
+    start_foot(t);
     // Near the top edge: the laser's menu faces that edge, up pointing down the table.
     const Point e{1500, 120};
     const double up = M_PI / 2;
@@ -144,6 +145,22 @@ TEST(ContentModes, ALaserReachesEveryModeByItsMarkAndByItsMenuPath) {
         }
         rows.push_back({160, end, false});
         rows.push_back({3000, end, false}); // the laser stays, so that its mode can be read
+        // In trace mode a laser's trigger moved away traces: out of it first by pointing (a
+        // pull let go at once opens the menu drawn, a pull on Navigate, straight up, chooses).
+        if (mode_of(t.s, "laser-1") == "trace") {
+            const Point navigate = step(e, toward(up, 0, 8), 100);
+            laser_script(t,
+                         {{0, e, false},
+                          {40, e, true},
+                          {80, e, false},
+                          {300, navigate, false},
+                          {340, navigate, true},
+                          {380, navigate, false},
+                          {3000, navigate, false}},
+                         "out-of-trace");
+            ASSERT_TRUE(wait_until([&] { return mode_of(t.s, "laser-1") == "navigate"; }, 10))
+                << interaction(t.s).dump();
+        }
         const int marks = interaction(t.s)["marks"];
         laser_script(t, rows, "mark-" + leaf.mode);
         ASSERT_TRUE(wait_until(

@@ -137,7 +137,7 @@ TEST(Input, AClickPressesTheGtkButtonUnderTheWarpedPointer) {
     EXPECT_GE(regions_clicked["C"], 1);
 }
 
-TEST(Input, APopupMenuOpensInsideTheBubbleAndTakesInputThere) {
+TEST(Input, APopupMenuOpensUnwarpedBesideItsButtonAndTakesInputThere) {
     Session s;
     ASSERT_TRUE(s.started()) << s.compositor().err();
     Process& app = s.spawn(tool("GTK_BUTTONS", "gtk-buttons"));
@@ -147,24 +147,28 @@ TEST(Input, APopupMenuOpensInsideTheBubbleAndTakesInputThere) {
     const auto buttons = gtk_buttons_of(app.out());
     ASSERT_TRUE(buttons.count("menu")) << app.out();
     const uint32_t id = (*b)["id"].get<uint32_t>();
-    const auto click_surface_point = [&](double sx, double sy) {
-        const json where = s.map_surface(id, sx, sy).value_or(nullptr);
-        ASSERT_TRUE(where.is_object()) << sx << "," << sy << " is not on the bubble";
-        ASSERT_EQ(s.click_at(where["x"].get<double>(), where["y"].get<double>()).status, 0);
-    };
-    click_surface_point(buttons.at("menu").x, buttons.at("menu").y);
-    // The menu is a second surface of the same bubble, not a bubble of its own.
+    const GtkButtonBox& menu = buttons.at("menu");
+    const Point button = shown_at(s, id, menu.x, menu.y);
+    ASSERT_EQ(s.click_at(button.first, button.second).status, 0);
+    // The menu is a popup of the bubble, not a bubble of its own, nor a warped surface of it.
     const std::optional<json> with_popup = s.wait_list([&](const json& l) {
-        return l.size() == 1 && l[0]["id"] == id && l[0]["surfaces"].size() >= 2;
+        return l.size() == 1 && l[0]["id"] == id && l[0]["popups"].size() == 1;
     });
-    ASSERT_TRUE(with_popup) << "no popup surface appeared in the bubble: " << s.list().dump();
-    const json& popup = (*with_popup)[0]["surfaces"].back();
-    const json& geo = (*with_popup)[0]["geometry"];
+    ASSERT_TRUE(with_popup) << "no popup appeared: " << s.list().dump();
+    EXPECT_EQ((*with_popup)[0]["surfaces"].size(), 1u);
+    const json& popup = (*with_popup)[0]["popups"][0];
+    // It hangs from the button's lower edge where the bubble shows it (its surface begins
+    // above that by the width of its shadow).
+    const Point lower_edge = shown_at(s, id, menu.x, menu.y + menu.h / 2);
+    EXPECT_LE(popup["y"].get<double>(), lower_edge.second + 1) << popup.dump();
+    EXPECT_GE(popup["y"].get<double>() + popup["height"].get<double>(), lower_edge.second + 20)
+        << popup.dump();
     s.settled_screenshot("gtk-popup", 2);
-    // Its one item fills it: a click at its centre (content → main-surface coordinates).
-    click_surface_point(
-        popup["x"].get<double>() + popup["width"].get<double>() / 2 + geo["x"].get<double>(),
-        popup["y"].get<double>() + popup["height"].get<double>() / 2 + geo["y"].get<double>());
+    // Its one item fills it: a click at its centre, on the table as it shows.
+    ASSERT_EQ(s.click_at(popup["x"].get<double>() + popup["width"].get<double>() / 2,
+                         popup["y"].get<double>() + popup["height"].get<double>() / 2)
+                  .status,
+              0);
     for (int i = 0; i < 60 && app.out().find("activated menu-item") == std::string::npos; ++i)
         sleep_for(0.05);
     EXPECT_NE(app.out().find("activated menu-item"), std::string::npos) << app.out();
@@ -248,8 +252,6 @@ TEST(Input, CopyAndPasteBetweenClients) {
 
 namespace bubbles::test {
 
-// Paper 6.4: the pointer resting at a bubble's outer edge scrolls the content towards it;
-// moved into S it stops. With edge-scroll off nothing scrolls.
 // Whether the drag icon (40 × 40 magenta) shows with its corner at table point (x, y): read
 // beyond the pointer's arrow, which covers the corner.
 bool icon_at(const Image& img, int x, int y) {
@@ -309,6 +311,8 @@ TEST(Input, ADragShowsItsIconAtThePointerUntilItEnds) {
         << "the icon stayed after the drag";
 }
 
+// Paper 6.4: the pointer brought to a bubble's outer edge and resting there scrolls the
+// content towards it; moved into S it stops. With edge-scroll off nothing scrolls.
 TEST(Input, APointerRestingAtABubblesEdgeScrollsItsContent) {
     double scroll_took = 1.5; // measured with edge-scroll on, then the wait with it off
     for (const bool on : {true, false}) {
@@ -339,7 +343,9 @@ TEST(Input, APointerRestingAtABubblesEdgeScrollsItsContent) {
         };
         const double before = focus_x();
         const auto started = std::chrono::steady_clock::now();
-        s.move_pointer(edge.first, edge.second);
+        // Brought there from S, as a hand does (landing there from off the bubble, or by a
+        // click, scrolls nothing).
+        ASSERT_EQ(s.pointer(path_steps(centre, edge, 12)).status, 0);
         if (!on) {
             // Three times as long as it took to scroll 50 px with edge-scroll on.
             sleep_for(3 * scroll_took);

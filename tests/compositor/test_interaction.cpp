@@ -321,15 +321,6 @@ TEST(Modes, TwoPointersInTwoModesWorkOnTwoBubblesAtOnce) {
     EXPECT_EQ(shot->at(int(g.first) - 60, int(g.second) - 40), 0x202830u);
 }
 
-double polygon_area(const json& points) {
-    double a = 0;
-    for (size_t i = 0, n = points.size(); i < n; ++i) {
-        const auto &p = points[i], &q = points[(i + 1) % n];
-        a += p[0].get<double>() * q[1].get<double>() - q[0].get<double>() * p[1].get<double>();
-    }
-    return std::abs(a) / 2;
-}
-
 TEST(Modes, AClosedCurveTracedOnABareTableBecomesABubbleOfThatArea) {
     Table t;
     ASSERT_TRUE(t.s.started()) << t.s.compositor().err();

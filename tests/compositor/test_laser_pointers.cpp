@@ -3,10 +3,14 @@
 // sensing-camera, its laser placed where the test wants to point), or as a script through
 // `bubblectl laser play`.
 #include "harness.hpp"
+#include "interaction_helpers.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -24,7 +28,14 @@ struct ScriptedLaser {
     double appears = 0.2, vanishes = 3.0;           // seconds after the camera opens
     std::vector<std::pair<double, double>> presses; // trigger held, seconds
     std::string trigger = "blink";
+    std::string more = ""; // more of the scene's laser object (its motion, how its dot looks)
 };
+
+// A dot as a camera sees it: a core that saturates every channel, bloom, leakage (the JSON
+// members of a scene's laser), of a red laser unless another colour is given.
+std::string camera_dot(const std::string& colour = "[1, 0.28, 0.2]") {
+    return "\"colour\": " + colour + ", \"level\": 3000, \"spot\": 1.5, \"bloom\": [4, 0.05]";
+}
 
 // A scene of a bare table with the lasers, and the compositor switched over to it.
 void point_lasers(Session& s, const std::vector<ScriptedLaser>& lasers,
@@ -37,8 +48,8 @@ void point_lasers(Session& s, const std::vector<ScriptedLaser>& lasers,
         const ScriptedLaser& l = lasers[i];
         out << (i ? "," : "") << "{\"at\": [" << l.at.first * camera_per_table_x << ", "
             << l.at.second * camera_per_table_y << "], \"appears\": " << l.appears
-            << ", \"vanishes\": " << l.vanishes << ", \"trigger\": \"" << l.trigger
-            << "\", \"presses\": [";
+            << ", \"vanishes\": " << l.vanishes << ", \"trigger\": \"" << l.trigger << "\", "
+            << (l.more.empty() ? "" : l.more + ", ") << "\"presses\": [";
         for (size_t k = 0; k < l.presses.size(); ++k)
             out << (k ? "," : "") << "[" << l.presses[k].first << ", " << l.presses[k].second
                 << "]";
@@ -315,6 +326,115 @@ TEST(LaserPointers, AScriptPlaysThroughTheSameDevicesAndItsSpotShows) {
     ASSERT_TRUE(after);
     EXPECT_EQ(spot_pixels(*after, centre, true), 0);
     EXPECT_EQ(spot_pixels(*after, {100, 100}, false), 0);
+    EXPECT_TRUE(s.compositor().alive());
+}
+
+// On a bare table a laser traces a bubble as the mouse does, its trigger held (blinking) as
+// it circles: a circle of radius 150 about the table's middle, which the camera sees as an
+// ellipse (its 640×480 picture is stretched over 1920×1080), gone round a little more than
+// once.
+TEST(LaserPointers, OnABareTableALasersTracedCircleBecomesABubbleOfItsArea) {
+    Session s("layout off\n");
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    ScriptedLaser circle{{960, 540}, 0.3, 4.8, {{1.0, 3.5}}};
+    std::ostringstream motion;
+    motion << "\"lissajous\": {\"centre\": [320, 240], \"radius\": [" << 150 * camera_per_table_x
+           << ", " << 150 * camera_per_table_y
+           << "], \"frequency\": [0.5, 0.5], \"phase\": [1.5707963, 0]}, " << camera_dot();
+    circle.more = motion.str();
+    point_lasers(s, {circle}, "");
+    const auto made = s.wait_list([](const json& l) { return l.size() == 1; }, 20);
+    ASSERT_TRUE(made) << s.compositor().err() << interaction(s).dump();
+    const double area = polygon_area((*made)[0]["shape_table"]);
+    std::printf("traced: %.0f px² of the circle's %.0f (%.1f %%), %zu points\n", area,
+                M_PI * 150 * 150, 100 * area / (M_PI * 150 * 150),
+                (*made)[0]["shape_table"].size());
+    EXPECT_NEAR(area / (M_PI * 150 * 150), 1.0, 0.05) << (*made)[0]["shape_table"].dump();
+    const Point c = shape_centre((*made)[0]);
+    EXPECT_NEAR(c.first, 960, 10);
+    EXPECT_NEAR(c.second, 540, 10);
+    const json laser = pointer_state(s, "laser-1");
+    ASSERT_TRUE(laser.is_object()) << interaction(s).dump();
+    EXPECT_FALSE(laser.contains("menu")) << "the trace left a menu behind: " << laser.dump();
+    EXPECT_EQ(laser["mode"], "navigate");
+    EXPECT_TRUE(s.compositor().alive());
+}
+
+// The same trigger held still for a blink opens the menu there, drawn, to be pointed at; it
+// traces nothing.
+TEST(LaserPointers, OnABareTableATriggerWithoutMotionOpensTheMenu) {
+    Session s("layout off\n");
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    ScriptedLaser still{{1500, 800}, 0.3, 3.0, {{1.0, 1.3}}};
+    still.more = camera_dot();
+    point_lasers(s, {still}, "");
+    ASSERT_TRUE(wait_until(
+        [&] {
+            const json p = pointer_state(s, "laser-1");
+            return p.is_object() && p.contains("menu") && p["menu"]["shown"].get<bool>();
+        },
+        15))
+        << interaction(s).dump() << s.compositor().err();
+    const json menu = pointer_state(s, "laser-1")["menu"];
+    EXPECT_NEAR(menu["x"].get<double>(), 1500, 6);
+    EXPECT_NEAR(menu["y"].get<double>(), 800, 6);
+    EXPECT_EQ(pointer_state(s, "laser-1")["stroke"], 0);
+    EXPECT_TRUE(s.list().empty()) << s.list().dump();
+}
+
+// A laser of another hue (a yellow second colour of a dual pointer, which the default colours
+// take for red) is measured by `bubblectl laser calibrate green`, kept in the state directory's
+// laser-colours file and used at once; a bad file is named with its line when sensing starts.
+TEST(LaserPointers, ALaserColourIsMeasuredByBubblectlKeptAndUsed) {
+    Session s("layout off\n");
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    const std::string ctl = tool("BUBBLECTL", "bubblectl");
+    ScriptedLaser yellow{{960, 540}, 0.2, 60, {}, "colour", camera_dot("[1, 0.85, 0.1]")};
+    point_lasers(s, {yellow}, "laser-trigger colour\n");
+    const auto laser_1 = [&] {
+        const json st = laser_status(s);
+        return st.is_object() && !st["lasers"].empty() ? st["lasers"][0] : json();
+    };
+    ASSERT_TRUE(wait_until([&] { return laser_1().is_object() && laser_1()["present"]; }, 15))
+        << laser_status(s).dump();
+    EXPECT_FALSE(laser_1()["button"].get<bool>()) << "yellow is read as red at first";
+    const CommandResult mauve = s.run(ctl + " laser calibrate mauve");
+    EXPECT_NE(mauve.status, 0);
+    EXPECT_NE(mauve.err.find("red or green"), std::string::npos) << mauve.err;
+    EXPECT_EQ(std::count(mauve.err.begin(), mauve.err.end(), '\n'), 1) << mauve.err;
+    const CommandResult started = s.run(ctl + " laser calibrate green");
+    ASSERT_EQ(started.status, 0) << started.err;
+    const auto sensing = [&] {
+        const CommandResult r = s.run(ctl + " --json sensing status");
+        return r.status == 0 ? json::parse(r.out) : json();
+    };
+    ASSERT_TRUE(wait_until(
+        [&] {
+            return sensing()["laser_colours"]["calibration"].get<std::string>().find(
+                       "written to") != std::string::npos;
+        },
+        15))
+        << sensing().dump();
+    const json colours = sensing()["laser_colours"];
+    EXPECT_GT(colours["green"][1].get<double>(), 0.6) << colours.dump();
+    EXPECT_LT(colours["green"][2].get<double>(), 0.3) << colours.dump();
+    const std::string file = s.state_home + "/bubbles/laser-colours";
+    EXPECT_EQ(colours["file"], file);
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    EXPECT_NE(text.str().find("\ngreen 1.0000 0."), std::string::npos) << text.str();
+    ASSERT_TRUE(wait_until([&] { return laser_1()["button"].get<bool>(); }, 10))
+        << "the yellow dot is not read as green: " << laser_status(s).dump();
+    // A bad laser-colours file: named with its line when sensing starts again, the defaults
+    // used.
+    std::ofstream(file) << "red 1 0.2 0.1\ngreen 1 0.85\n";
+    point_lasers(s, {yellow}, "laser-trigger colour\nlaser-lost-frames 12\n");
+    ASSERT_TRUE(wait_until(
+        [&] { return s.compositor().err().find(file + ":2:") != std::string::npos; }, 10))
+        << s.compositor().err();
+    EXPECT_NE(sensing()["laser_colours"]["calibration"].get<std::string>().find(file + ":2:"),
+              std::string::npos);
     EXPECT_TRUE(s.compositor().alive());
 }
 

@@ -158,7 +158,13 @@ TEST(SessionKeys, SuperDOpensTheLauncherWhichTakesTheKeyboardAndStartsWhatIsType
     EXPECT_TRUE(wait_until([&] { return read_file(typed) == "foot\n"; }, 10)) << read_file(typed);
 }
 
-TEST(SessionKeys, SwaylockTakesEveryInputAndCoversTheOutputUntilItGoes) {
+json session_lock(Session& s) {
+    return s.stats()["session_lock"];
+}
+
+// swaylock 1.7 locks through ext-session-lock-v1: the session stays locked when it dies, and
+// only a locker's unlock opens it again.
+TEST(SessionKeys, SwaylockLocksTheSessionAndItStaysLockedWhenSwaylockIsKilled) {
     Session s(shipped_config());
     ASSERT_TRUE(s.started()) << s.compositor().err();
     const std::string typed = s.runtime_dir + "/typed";
@@ -175,30 +181,86 @@ TEST(SessionKeys, SwaylockTakesEveryInputAndCoversTheOutputUntilItGoes) {
         15))
         << "swaylock does not cover the output: " << lock.err();
     EXPECT_TRUE(lock.alive()) << lock.err();
+    const json locked = session_lock(s);
+    EXPECT_EQ(locked["locked"], true) << locked.dump();
+    EXPECT_EQ(locked["abandoned"], false) << locked.dump();
     // ...keys typed go to it, not to the terminal, and no binding runs (Super+Return would
     // open a terminal), nor does a right click open the menu.
-    ASSERT_EQ(s.run("wtype foot").status, 0);
-    ASSERT_EQ(s.run("wtype -k Return").status, 0);
-    ASSERT_EQ(keys(s, {"logo"}, "Return").status, 0);
-    ASSERT_EQ(s.pointer("move 300 700 press 273 release 273").status, 0);
-    // Unlocked (the lock screen killed: no password here): input comes back to the terminal.
+    const auto nothing_gets_through = [&](const std::string& when) {
+        SCOPED_TRACE(when);
+        ASSERT_EQ(s.run("wtype foot").status, 0);
+        ASSERT_EQ(s.run("wtype -k Return").status, 0);
+        ASSERT_EQ(keys(s, {"logo"}, "Return").status, 0);
+        ASSERT_EQ(s.pointer("move 300 700 press 273 release 273").status, 0);
+        EXPECT_EQ(read_file(typed), "") << "the terminal got keys typed into the lock";
+        EXPECT_EQ(s.list().size(), 1u) << "a binding ran while locked";
+        const CommandResult status =
+            s.run(tool("BUBBLECTL", "bubblectl") + " --json interaction status");
+        ASSERT_EQ(status.status, 0);
+        EXPECT_EQ(json::parse(status.out)["menus_opened"], 0) << "the menu opened while locked";
+    };
+    nothing_gets_through("swaylock up");
+    // Killed: the session stays locked, in the solid lock colour, and still takes nothing.
     lock.signal(SIGKILL);
     ASSERT_TRUE(wait_until([&] { return !lock.alive(); }, 10));
+    ASSERT_TRUE(wait_until([&] { return session_lock(s)["abandoned"] == true; }, 10))
+        << session_lock(s).dump();
+    EXPECT_EQ(session_lock(s)["locked"], true);
+    ASSERT_TRUE(wait_until(
+        [&] {
+            shot = s.screenshot("locker-killed");
+            return shot && shot->at(shot->width / 2, shot->height / 2) == 0x000000u &&
+                   shot->at(shot->width - 5, shot->height - 5) == 0x000000u;
+        },
+        10))
+        << "the session shows after its locker died";
+    nothing_gets_through("swaylock killed");
+    // A new locker locks the abandoned session and unlocks it: input comes back.
+    Process& locker = s.spawn(tool("SESSION_LOCKER", "session-locker") + " 00ff00 1500");
+    ASSERT_TRUE(wait_until([&] { return locker.out().find("locked") != std::string::npos; }, 10))
+        << locker.err();
+    ASSERT_TRUE(wait_until([&] { return locker.out().find("unlocked") != std::string::npos; }, 10))
+        << locker.out() << locker.err();
+    EXPECT_EQ(session_lock(s)["locked"], false);
     ASSERT_TRUE(wait_until(
         [&] {
             const auto after = s.screenshot("unlocked");
             return after && after->at(5, 5) == 0x202830u;
         },
         10));
-    EXPECT_EQ(read_file(typed), "") << "the terminal got keys typed into the lock screen";
-    EXPECT_EQ(s.list().size(), 1u) << "a binding ran while locked";
-    const CommandResult status =
-        s.run(tool("BUBBLECTL", "bubblectl") + " --json interaction status");
-    ASSERT_EQ(status.status, 0);
-    EXPECT_EQ(json::parse(status.out)["menus_opened"], 0) << "the menu opened while locked";
     ASSERT_EQ(s.run("wtype back").status, 0);
     ASSERT_EQ(s.run("wtype -k Return").status, 0);
     EXPECT_TRUE(wait_until([&] { return read_file(typed) == "back\n"; }, 10)) << read_file(typed);
+}
+
+TEST(SessionKeys, OneLockerAtATimeAndAnOutputWithoutALockSurfaceShowsTheLockColour) {
+    Session s("lock-colour #0000ff\n");
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    Process& first = s.spawn(tool("SESSION_LOCKER", "session-locker") + " 00ff00");
+    ASSERT_TRUE(wait_until([&] { return first.out().find("shown") != std::string::npos; }, 10))
+        << first.err();
+    // A second locker is refused while the first one lives.
+    Process& second = s.spawn(tool("SESSION_LOCKER", "session-locker") + " ff00ff 100");
+    EXPECT_TRUE(wait_until([&] { return second.out().find("finished") != std::string::npos; }, 10))
+        << second.out() << second.err();
+    std::optional<Image> shot;
+    EXPECT_TRUE(wait_until(
+        [&] {
+            shot = s.screenshot("first-locker");
+            return shot && shot->at(shot->width / 2, shot->height / 2) == 0x00ff00u;
+        },
+        10));
+    // A new output while locked shows the lock colour until the locker covers it.
+    ASSERT_EQ(s.run(tool("BUBBLECTL", "bubblectl") + " output create").status, 0);
+    EXPECT_TRUE(wait_until(
+        [&] {
+            shot = s.screenshot("new-output-while-locked");
+            return shot && shot->width > 1920 && shot->at(1920 + 960, 540) == 0x0000ffu &&
+                   shot->at(960, 540) == 0x00ff00u;
+        },
+        10))
+        << "the new output shows the session";
+    EXPECT_EQ(session_lock(s)["locked"], true);
 }
 
 TEST(SessionKeys, SwayidleWaitsWhileKeysAreTypedAndFiresOnceTheyStop) {

@@ -6,6 +6,8 @@
 
 #include <climits>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 namespace bubbles {
 namespace {
@@ -103,6 +105,43 @@ TEST(Config, AnUnreadableFileIsAProblemNotACrash) {
     const Config c = Config::load(std::string("/nonexistent/bubbles/config"));
     ASSERT_EQ(c.problems.size(), 1u);
     EXPECT_NE(c.problems[0].text().find("cannot be read"), std::string::npos);
+    EXPECT_EQ(c.requested_path, std::string("/nonexistent/bubbles/config"));
+}
+
+TEST(Config, EdgeScrollAndCursorSettingsApplyAndBadOnesAreNamed) {
+    const Config c = Config::parse("edge-scroll-dwell 1.5\nedge-scroll-speed 900\n"
+                                   "cursor-theme Adwaita 32\n"
+                                   "edge-scroll-dwell -1\nedge-scroll-speed 0\n"
+                                   "cursor-theme\ncursor-theme Adwaita 4\n",
+                                   "cfg");
+    EXPECT_DOUBLE_EQ(c.edge_scroll_dwell, 1.5);
+    EXPECT_DOUBLE_EQ(c.edge_scroll_speed, 900);
+    EXPECT_EQ(c.cursor_theme, "Adwaita");
+    EXPECT_EQ(c.cursor_size, 32);
+    ASSERT_EQ(c.problems.size(), 4u);
+    for (size_t i = 0; i < 4; ++i) EXPECT_EQ(c.problems[i].line, static_cast<int>(i) + 4);
+    EXPECT_EQ(c.problems[3].message, "'cursor-theme' wants a size from 8 to 256, not '4'");
+}
+
+// Started with no file, the XDG search runs again on reload: a file written since is found.
+TEST(Config, WithNoFileNamedTheSearchRunsAgainAndFindsAFileWrittenLater) {
+    char dir[] = "/tmp/bubbles-config-XXXXXX";
+    ASSERT_TRUE(mkdtemp(dir));
+    const std::string home = std::string(dir) + "/home";
+    setenv("XDG_CONFIG_HOME", home.c_str(), 1);
+    setenv("XDG_CONFIG_DIRS", (std::string(dir) + "/none").c_str(), 1);
+    const Config first = Config::load(std::nullopt);
+    EXPECT_FALSE(first.requested_path);
+    EXPECT_EQ(first.source, "built-in defaults");
+    std::filesystem::create_directories(home + "/bubbles");
+    std::ofstream(home + "/bubbles/config") << "background #010203\n";
+    const Config again = Config::load(first.requested_path);
+    EXPECT_TRUE(again.problems.empty()) << again.problems[0].text();
+    EXPECT_EQ(again.source, home + "/bubbles/config");
+    EXPECT_EQ(again.background, 0xff010203u);
+    std::filesystem::remove_all(dir);
+    unsetenv("XDG_CONFIG_HOME");
+    unsetenv("XDG_CONFIG_DIRS");
 }
 
 } // namespace

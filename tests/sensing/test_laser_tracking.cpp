@@ -1,7 +1,9 @@
 // Laser tracking on simulated camera sequences at 640×480: saturated red and white content on
-// the table, one and two pointers, pointers that cross, dropouts, blink and colour triggers.
-// Scored against the simulator's truth (track_scoring.hpp), directly and through
-// `bubbles-sense track`.
+// the table, one and two pointers, pointers that cross, dropouts, blink and colour triggers;
+// and scenes of dots as cameras see them (cores that saturate every channel, bloom, leakage
+// into the other channels) on fast curving strokes, with a hand's tremor, blinks during fast
+// motion and two dots crossing while one blinks. Scored against the simulator's truth
+// (track_scoring.hpp), directly and through `bubbles-sense track`.
 #include "sensing/assignment.hpp"
 #include "sensing/laser_detector.hpp"
 #include "sensing/laser_tracker.hpp"
@@ -22,19 +24,29 @@ namespace {
 
 using test::scene;
 
+// The frames of a scene through the detector and tracker, as the sensing thread has them.
 std::vector<test::TrackRow> track_directly(const TabletopSimulator& sim, long frames,
                                            TrackerParams params = {}) {
+    LaserDetector detector;
     LaserTracker tracker(params);
     std::vector<test::TrackRow> rows;
     for (long f = 0; f < frames; ++f) {
         const double t = double(f) / sim.scene().fps;
-        for (const LaserTrack& k : tracker.update(find_laser_dots(sim.render(t).camera), t))
+        for (const LaserTrack& k : tracker.update(detector.find(sim.render(t).camera), t))
             rows.push_back({f, k.id, k.at.x(), k.at.y(), k.button});
     }
     return rows;
 }
 
-void expect_meets_the_marks(const test::TrackScore& s, size_t pointers) {
+// What a scene's tracks must reach: the project's first scenes (dots that saturate red alone,
+// slow straight strokes) keep their first marks; the camera-like ones have stricter marks.
+struct Marks {
+    double tracked = 0.99, rms = 1.0, far = 0.005;
+};
+constexpr Marks first_marks{};
+constexpr Marks camera_marks{0.995, 0.5, 0.005};
+
+void expect_meets_the_marks(const test::TrackScore& s, size_t pointers, Marks marks = first_marks) {
     std::string problems;
     for (const auto& p : s.problems) problems += "\n  " + p;
     std::printf("tracking: %ld of %ld dot frames tracked (%.2f %%), RMS %.3f px, %ld of %ld rows "
@@ -43,27 +55,114 @@ void expect_meets_the_marks(const test::TrackScore& s, size_t pointers) {
                 s.rows, 100 * s.far_share(), s.presses_ok, s.presses_expected, s.releases_ok,
                 s.stray_presses);
     EXPECT_GT(s.dot_frames, 100);
-    EXPECT_GE(s.tracked_share(), 0.99);
-    EXPECT_LE(s.rms, 1.0);
-    EXPECT_LE(s.far_share(), 0.005);
+    EXPECT_GE(s.tracked_share(), marks.tracked);
+    EXPECT_LE(s.rms, marks.rms);
+    EXPECT_LE(s.far_share(), marks.far);
     ASSERT_EQ(s.id_switches.size(), pointers);
-    for (size_t i = 0; i < pointers; ++i) EXPECT_LE(s.id_switches[i], 1) << "pointer " << i;
-    EXPECT_GT(s.presses_expected, 0);
+    for (size_t i = 0; i < pointers; ++i) EXPECT_EQ(s.id_switches[i], 0) << "pointer " << i;
     EXPECT_EQ(s.presses_ok, s.presses_expected) << problems;
     EXPECT_EQ(s.releases_ok, s.presses_expected) << problems;
     EXPECT_EQ(s.stray_presses, 0) << problems;
 }
 
+// A scene's frames, how many the scene runs.
+long frames_of(const TabletopSimulator& sim, double seconds) {
+    return long(seconds * sim.scene().fps);
+}
+
 TEST(LaserTracking, OnePointerOverRedAndWhiteContentWithBlinksAndDropouts) {
     const TabletopSimulator sim(scene("laser-one.json"));
-    const long frames = long(6.6 * sim.scene().fps);
+    const long frames = frames_of(sim, 6.6);
     expect_meets_the_marks(test::score_tracks(sim, frames, track_directly(sim, frames)), 1);
 }
 
 TEST(LaserTracking, TwoPointersThatCrossKeepTheirIdsAndTriggers) {
     const TabletopSimulator sim(scene("laser-two.json"));
-    const long frames = long(4.6 * sim.scene().fps);
+    const long frames = frames_of(sim, 4.6);
     expect_meets_the_marks(test::score_tracks(sim, frames, track_directly(sim, frames)), 2);
+}
+
+// The camera-like scenes, each with how long it runs.
+struct CameraScene {
+    const char* name;
+    double seconds;
+    size_t pointers;
+};
+constexpr CameraScene fast_strokes{"laser-fast.json", 10, 1};
+constexpr CameraScene stroke_blinks{"laser-stroke-blinks.json", 10, 1};
+constexpr CameraScene crossing_blinks{"laser-cross-blinks.json", 12, 2};
+constexpr CameraScene trembling_blinks{"laser-tremor.json", 10, 1};
+
+void expect_scene_meets_the_marks(const CameraScene& c, TrackerParams params = {}) {
+    const TabletopSimulator sim(scene(c.name));
+    const long frames = frames_of(sim, c.seconds);
+    expect_meets_the_marks(test::score_tracks(sim, frames, track_directly(sim, frames, params)),
+                           c.pointers, camera_marks);
+}
+
+TEST(LaserTracking, FastCurvingStrokesUpTo1500PixelsASecondAreFollowed) {
+    expect_scene_meets_the_marks(fast_strokes);
+}
+
+TEST(LaserTracking, BlinksDuringFastCurvingStrokesAreEachOnePressAndOneRelease) {
+    expect_scene_meets_the_marks(stroke_blinks);
+}
+
+TEST(LaserTracking, TwoDotsThatCrossWhileOneBlinksKeepTheirIdsAndTriggers) {
+    expect_scene_meets_the_marks(crossing_blinks);
+}
+
+TEST(LaserTracking, ATremblingHandBlinksWithoutItsCoastRunningOff) {
+    expect_scene_meets_the_marks(trembling_blinks);
+}
+
+// Why the tracker mixes two models: alone, a hand sweeping a curve (a constant acceleration
+// free to change fast) follows the tremor of a hand held still and coasts off with it through
+// a blink, and a gliding hand (constant velocity) coasts off the curve of a fast stroke.
+TEST(LaserTracking, EachModelAloneCoastsOffWhereTheMixOfTwoHolds) {
+    const auto far_share = [](const CameraScene& c, MotionModel model) {
+        const TabletopSimulator sim(scene(c.name));
+        const long frames = frames_of(sim, c.seconds);
+        TrackerParams params;
+        params.motion.model = model;
+        const auto s = test::score_tracks(sim, frames, track_directly(sim, frames, params));
+        std::printf("%s, model %d: %.2f %% of the rows far\n", c.name, int(model),
+                    100 * s.far_share());
+        return s.far_share();
+    };
+    EXPECT_GT(far_share(trembling_blinks, MotionModel::constant_acceleration), 0.03);
+    EXPECT_GT(far_share(stroke_blinks, MotionModel::constant_velocity), 0.03);
+    EXPECT_LE(far_share(trembling_blinks, MotionModel::interacting), 0.005);
+    EXPECT_LE(far_share(stroke_blinks, MotionModel::interacting), 0.005);
+}
+
+// A dot on a fast curve blinks off for three frames: a straight coast runs tens of pixels
+// off the curve (the 48 px), yet the dot that comes back is the same pointer, and its
+// blink presses.
+TEST(LaserTracking, ADotBackFromABlinkFarFromItsCoastRejoinsItsTrackAndPresses) {
+    LaserTracker tracker;
+    const double rate = 30, radius = 60, speed = 900; // px, px/s
+    int id = 0;
+    bool pressed = false;
+    long frame_pressed = -1;
+    for (long f = 0; f < 40; ++f) {
+        const double a = speed / radius * double(f) / rate;
+        const bool off = f >= 20 && f < 23;
+        std::vector<LaserDot> dots;
+        if (!off)
+            dots.push_back({{320 + radius * std::cos(a), 240 + radius * std::sin(a)},
+                            40,
+                            LaserColour::red,
+                            {}});
+        const auto tracks = tracker.update(dots, double(f) / rate);
+        ASSERT_LE(tracks.size(), 1u) << "frame " << f;
+        if (tracks.empty()) continue;
+        if (!id) id = tracks[0].id;
+        EXPECT_EQ(tracks[0].id, id) << "frame " << f;
+        if (tracks[0].button && !pressed) frame_pressed = f;
+        pressed = pressed || tracks[0].button;
+    }
+    EXPECT_EQ(frame_pressed, 23) << "the blink's press";
 }
 
 TEST(LaserTracking, RedContentIsNoDot) {
@@ -181,15 +280,59 @@ TEST(BubblesSenseTrack, MeetsTheMarksOnASimulatedSceneAndOnItsFramesAsFiles) {
                            2);
 }
 
+// Every frame of an image sequence is tracked in order, its frames 1/rate apart, however long
+// the tracking takes: the camera-like scenes as files meet their marks at 15, 30 and 60 frames
+// a second, with the very same tracks.
+TEST(BubblesSenseTrack, EveryFrameOfAnImageSequenceIsTrackedTheSameAtAnyRate) {
+    const char* tool = std::getenv("BUBBLES_SENSE");
+    ASSERT_TRUE(tool);
+    for (const CameraScene& c : {fast_strokes, stroke_blinks, crossing_blinks, trembling_blinks}) {
+        SCOPED_TRACE(c.name);
+        const TabletopSimulator sim(scene(c.name));
+        const long frames = frames_of(sim, c.seconds);
+        const std::string dir = std::string(BUBBLES_ARTEFACTS) + "/track-" + c.name;
+        ASSERT_EQ(run(std::string(tool) + " simulate --scene " + test::scene_path(c.name) +
+                      " --frames " + std::to_string(frames) + " --out " + dir + " > /dev/null"),
+                  0);
+        std::vector<test::TrackRow> first;
+        for (int rate : {15, 30, 60}) {
+            const std::string csv = dir + "-" + std::to_string(rate) + ".csv";
+            ASSERT_EQ(run(std::string(tool) + " track --input " + dir + "/camera_%04d.png --rate " +
+                          std::to_string(rate) + " --out " + csv + " > " + csv + ".out"),
+                      0);
+            std::ifstream said(csv + ".out");
+            std::string line;
+            std::getline(said, line);
+            EXPECT_NE(line.find(": " + std::to_string(frames) + " frames,"), std::string::npos)
+                << line;
+            std::string header;
+            const auto rows = read_csv(csv, header);
+            std::printf("--rate %d: ", rate);
+            expect_meets_the_marks(test::score_tracks(sim, frames, rows), c.pointers, camera_marks);
+            if (first.empty()) first = rows;
+            ASSERT_EQ(rows.size(), first.size()) << "--rate " << rate;
+            for (size_t i = 0; i < rows.size(); ++i) {
+                EXPECT_EQ(rows[i].frame, first[i].frame);
+                EXPECT_NEAR(rows[i].x, first[i].x, 1e-3);
+                EXPECT_NEAR(rows[i].y, first[i].y, 1e-3);
+                EXPECT_EQ(rows[i].button, first[i].button);
+            }
+        }
+    }
+}
+
 TEST(BubblesSenseTrack, BadInputIsOneLineAndExitTwo) {
     const char* tool = std::getenv("BUBBLES_SENSE");
     ASSERT_TRUE(tool);
     const std::string err = std::string(BUBBLES_ARTEFACTS) + "/track-bad.txt";
-    const std::vector<std::string> bad = {"track --input /no/such/file.png --out /dev/null",
-                                          "track --input sim:" + std::string(BUBBLES_SCENES) +
-                                              "/laser-one.json --rate zero --out /dev/null",
-                                          "track --out /dev/null",
-                                          "track --input x --out /dev/null --colour mauve"};
+    const std::string colours = std::string(BUBBLES_ARTEFACTS) + "/bad-laser-colours";
+    std::ofstream(colours) << "# a comment\nred 1 0.2 0.1\ngreen 0.2 one 0.3\n";
+    const std::vector<std::string> bad = {
+        "track --input /no/such/file.png --out /dev/null",
+        "track --input sim:" + test::scene_path("laser-one.json") + " --rate zero --out /dev/null",
+        "track --out /dev/null", "track --input x --out /dev/null --colour mauve",
+        "track --input sim:" + test::scene_path("laser-one.json") + " --colours " + colours +
+            " --out /dev/null"};
     for (const std::string& args : bad) {
         EXPECT_EQ(run(std::string(tool) + " " + args + " 2> " + err), 2) << args;
         std::ifstream in(err);
@@ -197,6 +340,9 @@ TEST(BubblesSenseTrack, BadInputIsOneLineAndExitTwo) {
         text << in.rdbuf();
         const std::string said = text.str();
         EXPECT_EQ(std::count(said.begin(), said.end(), '\n'), 1) << said;
+        if (args.find("--colours") != std::string::npos) {
+            EXPECT_NE(said.find(colours + ":3:"), std::string::npos) << said;
+        }
     }
 }
 

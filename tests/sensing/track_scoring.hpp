@@ -1,9 +1,11 @@
 // Scores laser tracks against the simulator's truth, frame by frame, with the figures the
 // tracking must meet: how many frames with a dot give a track near it, how close, how many
-// rows are far from every pointer, id switches, and each trigger span decoded as one press
-// and one release at the right time.
+// rows are far from their pointer, id switches, and each trigger span decoded as one press
+// and one release at the right time. Tracks and pointers are paired each frame by least total
+// distance, where pointers cross too: nothing is left out of the score.
 #pragma once
 
+#include "sensing/assignment.hpp"
 #include "sensing/laser_tracker.hpp"
 #include "sensing/tabletop_sim.hpp"
 
@@ -22,9 +24,9 @@ struct TrackRow {
 };
 
 struct TrackScore {
-    long dot_frames = 0, dot_frames_tracked = 0; // pointer-frames with a dot; with a track ≤ 4 px
+    long dot_frames = 0, dot_frames_tracked = 0; // pointer-frames with a dot; its track ≤ 4 px
     double rms = 0;                              // of those tracked, px
-    long rows = 0, far_rows = 0;                 // rows; farther than 8 px from every pointer
+    long rows = 0, far_rows = 0;                 // rows; farther than 8 px from their pointer
     std::vector<int> id_switches;                // per pointer
     long presses_expected = 0, presses_ok = 0, releases_ok = 0;
     long stray_presses = 0; // presses outside any span's window, or more than one in one
@@ -46,7 +48,7 @@ inline TrackScore score_tracks(const TabletopSimulator& sim, long frames,
     std::vector<int> last_id(lasers, 0);
     s.id_switches.assign(lasers, 0);
     double sum2 = 0;
-    // Button changes per track, kept with the pointer nearest the track at that frame.
+    // Button changes per track, kept with the pointer the track was matched with at that frame.
     std::map<int, bool> button_of;
     struct Change {
         long frame;
@@ -57,42 +59,55 @@ inline TrackScore score_tracks(const TabletopSimulator& sim, long frames,
     for (long f = 0; f < frames; ++f) {
         const std::vector<SimPointer> truth = sim.pointers_at(double(f) / fps);
         const auto& here = by_frame[f];
-        for (const SimPointer& p : truth) {
-            if (!p.visible) continue;
+        // Which track is whose: the pairing of pointers (seen or not, so that a blinked-off
+        // pointer keeps its coasting track) and rows of least total distance, crossings
+        // included: two tracks that swap pointers where the dots meet count as switches.
+        // Where two pointers are at one point either pairing fits: a pointer keeps its last
+        // track unless another fits better by more than a margin.
+        constexpr double keep_margin = 2; // px
+        std::vector<std::vector<double>> distance(truth.size(), std::vector<double>(here.size()));
+        std::vector<std::vector<double>> cost = distance;
+        for (size_t p = 0; p < truth.size(); ++p)
+            for (size_t r = 0; r < here.size(); ++r) {
+                distance[p][r] =
+                    std::hypot(here[r].x - truth[p].at.x(), here[r].y - truth[p].at.y());
+                const int last = last_id[size_t(truth[p].laser)];
+                cost[p][r] = distance[p][r] + (last && here[r].track != last ? keep_margin : 0);
+            }
+        const std::vector<int> row_of = assign_min_cost(cost, 1e300);
+        std::vector<int> pointer_of(here.size(), -1);
+        for (size_t p = 0; p < truth.size(); ++p)
+            if (row_of[p] >= 0) pointer_of[size_t(row_of[p])] = int(p);
+        for (size_t p = 0; p < truth.size(); ++p) {
+            if (!truth[p].visible) continue;
             ++s.dot_frames;
-            double best = 1e9;
-            int id = 0;
-            for (const TrackRow& r : here) {
-                const double d = std::hypot(r.x - p.at.x(), r.y - p.at.y());
-                if (d < best) best = d, id = r.track;
-            }
-            // Where two pointers meet, which track is whose is undecided: ids are compared
-            // before and after such frames.
-            bool crowded = false;
-            for (const SimPointer& q : truth)
-                if (q.laser != p.laser && (q.at - p.at).norm() < 8) crowded = true;
-            if (best <= 4) {
-                ++s.dot_frames_tracked;
-                sum2 += best * best;
-                int& last = last_id[size_t(p.laser)];
-                if (!crowded) {
-                    if (last && id != last) ++s.id_switches[size_t(p.laser)];
-                    last = id;
-                }
-            }
+            if (row_of[p] < 0) continue;
+            const double d = distance[p][size_t(row_of[p])];
+            if (d > 4) continue;
+            ++s.dot_frames_tracked;
+            sum2 += d * d;
+            const int id = here[size_t(row_of[p])].track;
+            int& last = last_id[size_t(truth[p].laser)];
+            if (last && id != last) ++s.id_switches[size_t(truth[p].laser)];
+            last = id;
         }
-        for (const TrackRow& r : here) {
+        for (size_t r = 0; r < here.size(); ++r) {
+            const TrackRow& row = here[r];
             ++s.rows;
-            double best = 1e9;
-            int nearest = -1;
-            for (const SimPointer& p : truth) {
-                const double d = std::hypot(r.x - p.at.x(), r.y - p.at.y());
-                if (d < best) best = d, nearest = p.laser;
+            // Far: from its own pointer, or (a row no pointer took) from every pointer.
+            int pointer = -1;
+            double d = 1e9;
+            if (pointer_of[r] >= 0) {
+                pointer = truth[size_t(pointer_of[r])].laser;
+                d = distance[size_t(pointer_of[r])][r];
+            } else {
+                for (size_t p = 0; p < truth.size(); ++p)
+                    if (distance[p][r] < d) d = distance[p][r], pointer = truth[p].laser;
             }
-            if (best > 8) ++s.far_rows;
-            const bool was = button_of.count(r.track) && button_of[r.track];
-            if (r.button != was) changes.push_back({f, nearest, r.button});
-            button_of[r.track] = r.button;
+            if (d > 8) ++s.far_rows;
+            const bool was = button_of.count(row.track) && button_of[row.track];
+            if (row.button != was) changes.push_back({f, pointer, row.button});
+            button_of[row.track] = row.button;
         }
     }
     s.rms = s.dot_frames_tracked ? std::sqrt(sum2 / double(s.dot_frames_tracked)) : 1e9;
