@@ -174,7 +174,11 @@ TEST(AppsProbe, XtermOverXwaylandRunsWhatIsTyped) {
     Session s;
     ASSERT_TRUE(s.started()) << s.compositor().err();
     ASSERT_FALSE(s.x_display.empty()) << "Xwayland did not start";
-    const auto b = start(s, "xterm -fa Monospace -fs 12", "XTerm", "xwayland");
+    // A plain shell: a login shell's startup files are the user's, and may take their time.
+    const auto b = start(s,
+                         "xterm -fa Monospace -fs 12 -e sh -c \"echo an xterm over Xwayland, "
+                         "ready for a command; exec sh\"",
+                         "XTerm", "xwayland");
     ASSERT_TRUE(b);
     const uint32_t id = (*b)["id"].get<uint32_t>();
     expect_a_picture(s, id, "probe-xterm", 0.001);
