@@ -691,9 +691,9 @@ std::vector<std::unique_ptr<Bubble>>::iterator Server::slot_of(const Bubble& bub
 // Takes a bubble off the table (its pixels repainted, the seat told) and hands it over.
 std::unique_ptr<Bubble> Server::take_off_table(std::vector<std::unique_ptr<Bubble>>::iterator it,
                                                const char* why) {
+    damage_bubble(**it); // its popups too, while it hangs them
     std::unique_ptr<Bubble> b = std::move(*it);
     bubbles_.erase(it);
-    damage_bubble(*b);
     seat->bubble_going(*b);
     if (table_layout) table_layout->wake();
     wlr_log(WLR_INFO, "bubble %u: %s", b->id(), why);
@@ -741,6 +741,16 @@ std::vector<PlacedPopup> Server::popups_of(const Bubble& bubble) const {
     return place_popups(bubble, [this](const warp::Vec2& at) { return output_box_at(at); });
 }
 
+void Server::popups_changed(const Content& content) {
+    const Bubble* host = popup_host(content);
+    const warp::Rect now = host ? extent_of(popups_of(*host)) : warp::Rect{};
+    warp::Rect& last = popup_extents_[&content];
+    damage_table(last);
+    damage_table(now);
+    last = now;
+    if (!now.valid()) popup_extents_.erase(&content);
+}
+
 Bubble* Server::bubble_of(const wlr_surface* surface) const {
     for (const auto& b : bubbles_)
         if (b->content().surface() == surface) return b.get();
@@ -760,6 +770,8 @@ Bubble* Server::bubble_at(const warp::Vec2& table, ContentHit* hit) const {
 void Server::raise(Bubble& bubble) {
     auto it = slot_of(bubble);
     if (it == bubbles_.end() || it + 1 == bubbles_.end()) return;
+    // A clone above showed the content's popups: they come to this one.
+    if (Bubble* host = popup_host(bubble.content()); host && host != &bubble) damage_bubble(*host);
     std::rotate(it, it + 1, bubbles_.end());
     damage_bubble(bubble);
 }
@@ -799,7 +811,7 @@ void Server::content_committed(const Content& content, wlr_surface* surface) {
     for (const auto& b : bubbles_) {
         if (&b->content() != &content) continue;
         const wlr_box geo = content.geometry();
-        const warp::Rect before = b->table_bounds();
+        const warp::Rect before = damage_extent(*b);
         if (b->update_size(geo.width, geo.height)) {
             damage_table(before);
             seat->content_resized(*b);
@@ -808,21 +820,14 @@ void Server::content_committed(const Content& content, wlr_surface* surface) {
             continue;
         }
         if (!b->has_warp()) continue;
-        // A popup is drawn 1:1: what it redrew, where it hangs.
+        // A popup is drawn 1:1, and may have moved or grown its tree: the tree's old and new
+        // places.
         bool popup = false;
-        for (const PlacedPopup& p : popups_of(*b)) {
-            if (p.surface != surface) continue;
-            popup = true;
-            pixman_region32_t damage;
-            pixman_region32_init(&damage);
-            wlr_surface_get_effective_damage(surface, &damage);
-            const pixman_box32_t* e = pixman_region32_extents(&damage);
-            if (pixman_region32_not_empty(&damage))
-                damage_table({p.table.x0 + e->x1, p.table.y0 + e->y1, p.table.x0 + e->x2,
-                              p.table.y0 + e->y2});
-            pixman_region32_fini(&damage);
+        for (const PlacedPopup& p : popups_of(*b)) popup = popup || p.surface == surface;
+        if (popup) {
+            popups_changed(content);
+            continue;
         }
-        if (popup) continue;
         // Only what the client redrew, mapped through the warp.
         double sx = 0, sy = 0;
         bool found = false;
@@ -850,9 +855,17 @@ void Server::damage_table(const warp::Rect& box) {
     for (const auto& out : outputs) out->damage_table(box);
 }
 
+warp::Rect Server::damage_extent(const Bubble& bubble) const {
+    const warp::Rect bounds = bubble.table_bounds();
+    const warp::Rect popups = extent_of(popups_of(bubble));
+    if (!popups.valid()) return bounds;
+    if (!bounds.valid()) return popups;
+    return {std::min(bounds.x0, popups.x0), std::min(bounds.y0, popups.y0),
+            std::max(bounds.x1, popups.x1), std::max(bounds.y1, popups.y1)};
+}
+
 void Server::damage_bubble(const Bubble& bubble) {
-    damage_table(bubble.table_bounds());
-    damage_table(extent_of(popups_of(bubble)));
+    damage_table(damage_extent(bubble));
 }
 
 void Server::damage_whole() {

@@ -110,6 +110,9 @@ public:
     Bubble* popup_host(const Content& content) const;
     // The bubble's popups placed on the table, back to front (none unless it is the host).
     std::vector<PlacedPopup> popups_of(const Bubble& bubble) const;
+    // A content's popups changed (one mapped, went, moved or drew): where they were and where
+    // they are now are drawn again (a tree slides whole when a submenu reaches an edge).
+    void popups_changed(const Content& content);
     void raise(Bubble& bubble);
     void lower(Bubble& bubble);
     // The client's size changed, or its surfaces committed.
@@ -119,6 +122,9 @@ public:
     // Damage, in table coordinates.
     void damage_table(const warp::Rect& box);
     void damage_bubble(const Bubble& bubble);
+    // What a bubble covers on the table: its outline's bounds and, where it hangs its
+    // content's popups, theirs (taken before a change, damaged after it).
+    warp::Rect damage_extent(const Bubble& bubble) const;
     void damage_whole();
     // The bounding box of every output, in table coordinates.
     warp::Rect table_box() const;
@@ -197,6 +203,8 @@ private:
     std::vector<std::unique_ptr<Light>> lights_;
     uint32_t next_light_ = 1;
     std::map<const Content*, std::unique_ptr<Annotations>> annotations_;
+    // Where each content's popups were last drawn (a key only: never dereferenced).
+    std::map<const Content*, warp::Rect> popup_extents_;
     // Saved layouts: of the bubbles on the table, and of apps that are gone for now.
     LayoutStore layout_store_;
     std::vector<SavedBubble> saved_;

@@ -326,13 +326,13 @@ const std::map<std::string, Directive>& directives() {
         {"cursor-theme",
          [](Config& c, const Words& w, const std::string&) {
              if (w.size() < 2 || w.size() > 3) return std::string("'cursor-theme' wants NAME [SIZE]");
-             c.cursor_theme = w[1];
              if (w.size() == 3) {
                  const auto size = parse_number<int>(w[2]);
                  if (!size || *size < 8 || *size > 256)
                      return "'cursor-theme' wants a size from 8 to 256, not '" + w[2] + "'";
                  c.cursor_size = *size;
              }
+             c.cursor_theme = w[1];
              return std::string();
          }},
         {"sensing-camera",

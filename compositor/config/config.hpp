@@ -89,9 +89,10 @@ struct Config {
     bool edge_scroll = true;
     double edge_scroll_dwell = 0.8;
     double edge_scroll_speed = 400;
-    // The cursor theme and its size (empty: XCURSOR_THEME, else the default theme).
+    // The cursor theme and its size (empty, none: XCURSOR_THEME and XCURSOR_SIZE as bubbles
+    // was started with, else the default theme at 24).
     std::string cursor_theme;
-    int cursor_size = 24;
+    std::optional<int> cursor_size;
     LayoutConfig layout;
     SensingSettings sensing;
     // Each laser a pointer of the one seat, or a wl_seat of its own (several people clicking

@@ -66,6 +66,8 @@ void EdgeScroll::pointer_at(const warp::Vec2& table, const Bubble* bubble, const
         stop();
         return;
     }
+    // Onto the edge of another bubble: what was under way on the first one ends there.
+    if (target_ && *target_ != bubble->id()) stop();
     const auto now = std::chrono::steady_clock::now();
     if (target_ == bubble->id()) {
         // Once scrolling, the pointer may wander along the edge; before, it must rest.

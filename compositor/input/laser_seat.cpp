@@ -28,6 +28,9 @@ LaserSeat::LaserSeat(Server& server, const std::string& name, wlr_input_device* 
         if (server_.interaction->button(ev->device, {cursor_->x, cursor_->y}, ev->button,
                                         ev->state == WLR_BUTTON_PRESSED, ev->time_msec))
             return;
+        // The session locked since the laser last moved: its focus is taken again first, so
+        // that the press reaches the locker or nothing.
+        if (!server_.seat->allowed(seat_->pointer_state.focused_surface)) moved(ev->time_msec);
         if (ev->state == WLR_BUTTON_PRESSED) {
             const InputTarget t = server_.seat->target_at({cursor_->x, cursor_->y});
             if (t.bubble) {

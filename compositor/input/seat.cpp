@@ -28,6 +28,7 @@ struct Seat::Keyboard {
             if (!device->keyboard->keymap) return;
             wlr_seat_set_keyboard(seat.wlr, device);
             seat.keyboard_ready();
+            if (!seat.keyboard_may_reach()) return;
             if (auto* grab = seat.input_method_->grab_for(device)) {
                 wlr_input_method_keyboard_grab_v2_set_keyboard(grab, device->keyboard);
                 wlr_input_method_keyboard_grab_v2_send_modifiers(grab,
@@ -43,6 +44,10 @@ struct Seat::Keyboard {
         // key rather than with it (Xwayland drops a key that comes with a new keymap).
         keymap.connect(&kb->events.keymap, [this](void*) {
             if (!virtual_device || !device->keyboard->keymap) return;
+            // Not from a real keyboard in use: its next key would come with a keymap change.
+            if (wlr_input_device* current = seat.current_keyboard_device();
+                current && current != device && !seat.is_virtual(current))
+                return;
             wlr_seat_set_keyboard(seat.wlr, device);
             seat.keyboard_ready();
         });
@@ -74,6 +79,8 @@ struct Seat::Keyboard {
         if (handled) return;
         wlr_seat_set_keyboard(seat.wlr, device);
         seat.keyboard_ready();
+        // Locked, no key reaches anything but the locker, whatever holds the keyboard.
+        if (!seat.keyboard_may_reach()) return;
         // An input method composing text takes the keys (bindings have had theirs).
         if (auto* grab = seat.input_method_->grab_for(device)) {
             wlr_input_method_keyboard_grab_v2_set_keyboard(grab, kb);
@@ -390,6 +397,19 @@ void Seat::add_keyboard(wlr_input_device* device, bool virtual_device) {
     update_capabilities();
 }
 
+wlr_input_device* Seat::current_keyboard_device() const {
+    wlr_keyboard* kb = wlr_seat_get_keyboard(wlr);
+    for (const auto& k : keyboards_)
+        if (k->device->keyboard == kb) return k->device;
+    return nullptr;
+}
+
+bool Seat::is_virtual(const wlr_input_device* device) const {
+    for (const auto& k : keyboards_)
+        if (k->device == device) return k->virtual_device;
+    return false;
+}
+
 void Seat::apply_input_config() {
     for (wlr_input_device* device : pointing_devices_)
         apply_input_settings(device, server_.config.inputs);
@@ -425,10 +445,32 @@ bool Seat::allowed(wlr_surface* surface) const {
            (surface && wl_resource_get_client(surface->resource) == inhibit_->active_client);
 }
 
+bool Seat::keyboard_may_reach() const {
+    return !(server_.session_lock && server_.session_lock->locked()) ||
+           allowed(wlr->keyboard_state.focused_surface);
+}
+
 void Seat::lock_changed() {
     const SessionLock& lock = *server_.session_lock;
     if (lock.locked()) {
         end_grab();
+        // A client's grab (an open menu's) would keep the keyboard and pointer from the
+        // locker: the grabs end (the menu is told to close), touches are cancelled.
+        wlr_seat_pointer_end_grab(wlr);
+        wlr_seat_keyboard_end_grab(wlr);
+        wlr_seat_touch_end_grab(wlr);
+        for (bool cancelled = true; cancelled;) {
+            cancelled = false;
+            wlr_touch_point* point;
+            wl_list_for_each(point, &wlr->touch_state.touch_points, link) {
+                if (point->surface && !allowed(point->surface)) {
+                    wlr_seat_touch_notify_cancel(wlr, point->surface);
+                    cancelled = true;
+                    break;
+                }
+            }
+        }
+        touch_bubbles_.clear();
         wlr_seat_pointer_notify_clear_focus(wlr);
         // The keyboard to the lock surface of the output under the pointer, else to any.
         wlr_output* under =
@@ -495,7 +537,7 @@ bool Seat::start_modifier_grab(const InputTarget& t, uint32_t button) {
     // resizes its window by the corner nearest the pointer, whatever the client under the
     // pointer would have done with the click.
     wlr_keyboard* keyboard = wlr_seat_get_keyboard(wlr);
-    if (!t.bubble || (button != BTN_LEFT && button != BTN_RIGHT) || !keyboard ||
+    if (!t.bubble || t.on_popup || (button != BTN_LEFT && button != BTN_RIGHT) || !keyboard ||
         !(wlr_keyboard_get_modifiers(keyboard) & WLR_MODIFIER_LOGO))
         return false;
     const warp::Vec2 at(cursor->x, cursor->y);
@@ -616,20 +658,32 @@ void Seat::output_scale(float scale) {
 }
 
 void Seat::apply_cursor_theme() {
+    // The environment bubbles was started with is the default, kept apart from what this
+    // sets, so that a theme dropped from the configuration goes back to it.
+    if (!started_env_) {
+        const char* theme = std::getenv("XCURSOR_THEME");
+        const char* size = std::getenv("XCURSOR_SIZE");
+        started_env_ =
+            std::pair{theme ? std::string(theme) : std::string(), size ? std::atoi(size) : 0};
+    }
     const Config& c = server_.config;
-    const char* theme =
-        c.cursor_theme.empty() ? std::getenv("XCURSOR_THEME") : c.cursor_theme.c_str();
-    const std::string name = theme ? theme : "";
-    if (xcursor_ && name == cursor_theme_ && c.cursor_size == cursor_size_) return;
+    const std::string name = c.cursor_theme.empty() ? started_env_->first : c.cursor_theme;
+    const int size = c.cursor_size               ? *c.cursor_size
+                     : started_env_->second >= 8 ? started_env_->second
+                                                 : 24;
+    if (xcursor_ && name == cursor_theme_ && size == cursor_size_) return;
     cursor_theme_ = name;
-    cursor_size_ = c.cursor_size;
+    cursor_size_ = size;
     if (xcursor_) wlr_xcursor_manager_destroy(xcursor_);
     xcursor_ = wlr_xcursor_manager_create(name.empty() ? nullptr : name.c_str(),
-                                          static_cast<uint32_t>(cursor_size_));
+                                          static_cast<uint32_t>(size));
     // Clients that draw their own cursors (GTK, Qt, Xwayland's) read the same theme, as in
     // sway.
-    if (!name.empty()) setenv("XCURSOR_THEME", name.c_str(), 1);
-    setenv("XCURSOR_SIZE", std::to_string(cursor_size_).c_str(), 1);
+    if (name.empty())
+        unsetenv("XCURSOR_THEME");
+    else
+        setenv("XCURSOR_THEME", name.c_str(), 1);
+    setenv("XCURSOR_SIZE", std::to_string(size).c_str(), 1);
     cursor_scales_.insert(1.0f);
     for (float scale : cursor_scales_)
         if (!wlr_xcursor_manager_load(xcursor_, scale))
@@ -847,7 +901,9 @@ bool Seat::handle_binding(xkb_keysym_t sym, uint32_t modifiers) {
         return false;
     }
     const uint32_t ctrl_alt = WLR_MODIFIER_CTRL | WLR_MODIFIER_ALT;
-    if ((modifiers & ctrl_alt) == ctrl_alt && sym == XKB_KEY_BackSpace) {
+    // Not while locked: ending the compositor would open what the lock keeps shut.
+    const bool locked = server_.session_lock && server_.session_lock->locked();
+    if (!locked && (modifiers & ctrl_alt) == ctrl_alt && sym == XKB_KEY_BackSpace) {
         server_.terminate();
         return true;
     }

@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <set>
 #include <string>
 #include <vector>
@@ -61,6 +62,9 @@ public:
     // The session was locked or unlocked, or its locker's surfaces changed: the pointer and
     // the keyboard go to a lock surface, or back to the session.
     void lock_changed();
+    // Whether a key may go to the surface with the keyboard now (not while locked, unless
+    // it is the locker's).
+    bool keyboard_may_reach() const;
     // Whether input may reach the surface now.
     bool allowed(wlr_surface* surface) const;
     // A client's title bar or border was pressed and it asks for its window to follow the
@@ -102,6 +106,9 @@ public:
 private:
     struct Keyboard;
     void add_keyboard(wlr_input_device* device, bool virtual_device);
+    // The seat's keyboard now (null: none), and whether a device is a virtual keyboard.
+    wlr_input_device* current_keyboard_device() const;
+    bool is_virtual(const wlr_input_device* device) const;
     void pointer_moved(wlr_input_device* device, uint32_t time_msec);
     // A button of any pointing device (a pen's tip too): grabs, modes, focus, the client.
     void pointer_button(wlr_input_device* device, uint32_t time_msec, uint32_t button,
@@ -117,6 +124,7 @@ private:
     std::string cursor_theme_;
     int cursor_size_ = 0;
     std::set<float> cursor_scales_; // the output scales the theme is loaded at
+    std::optional<std::pair<std::string, int>> started_env_; // XCURSOR_THEME, _SIZE at start
     // The theme's image shown now (null while a client's surface is the cursor): set again
     // when a scale is loaded.
     const char* cursor_image_ = nullptr;

@@ -225,6 +225,8 @@ bool Interaction::handle_button(Pointer& p, std::optional<uint32_t> menu_button,
         return true;
     }
     const InputTarget target = server_.seat->target_at(at);
+    // A menu or tooltip of a window is the window's: a press there is never a mode's.
+    if (target.on_popup) return false;
     const bool empty = !target.bubble && !target.surface;
     // A press at empty table ends the group being made (the bonds stay).
     if (empty && !p.marked.empty()) clear_marks(p);

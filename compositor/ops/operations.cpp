@@ -49,7 +49,7 @@ template <typename F> OpError Operations::on(uint32_t id, F&& operation) {
 }
 
 OpError Operations::reshape(Bubble& b, const warp::BubbleGeometry& g, const warp::WarpParams& p) {
-    const warp::Rect before = b.table_bounds();
+    const warp::Rect before = server_.damage_extent(b);
     Bubble::State state = b.state();
     if (auto err = b.reshape(g, p)) return err->message;
     b.remember(std::move(state));
@@ -60,7 +60,7 @@ OpError Operations::reshape(Bubble& b, const warp::BubbleGeometry& g, const warp
 }
 
 OpError Operations::repose(Bubble& b, const warp::Similarity& pose) {
-    const warp::Rect before = b.table_bounds();
+    const warp::Rect before = server_.damage_extent(b);
     b.remember(b.state());
     b.set_pose(pose);
     server_.layout_changed();
@@ -96,7 +96,7 @@ OpError Operations::edit_preview(uint32_t id, const warp::Vec2& L0, const warp::
         reduced.field_N = std::max(reduced.field_N / 2, 15);
         reduced.grid_W = std::max(reduced.grid_W / 2, 8);
         reduced.grid_H = std::max(reduced.grid_H / 2, 6);
-        const warp::Rect before = b.table_bounds();
+        const warp::Rect before = server_.damage_extent(b);
         if (auto err = b.preview(*S, reduced)) return err->message;
         server_.damage_table(before);
         server_.damage_bubble(b);
@@ -107,7 +107,7 @@ OpError Operations::edit_preview(uint32_t id, const warp::Vec2& L0, const warp::
 void Operations::end_preview(uint32_t id) {
     Bubble* b = server_.find_bubble(id);
     if (!b || !b->previewing()) return;
-    const warp::Rect before = b->table_bounds();
+    const warp::Rect before = server_.damage_extent(*b);
     b->end_preview();
     server_.damage_table(before);
     server_.damage_bubble(*b);
@@ -324,7 +324,7 @@ OpError Operations::plain(uint32_t id) {
 }
 
 OpError Operations::toggle_plain(Bubble& b) {
-    const warp::Rect before = b.table_bounds();
+    const warp::Rect before = server_.damage_extent(b);
     if (auto& back = b.plain_before()) {
         Bubble::State state = std::move(*back);
         back.reset();
@@ -370,7 +370,7 @@ OpError Operations::fill(uint32_t id, WindowFill fill) {
         filled->fill = fill;
         if (!b.is_plain())
             if (OpError error = toggle_plain(b)) return error;
-        const warp::Rect before = b.table_bounds();
+        const warp::Rect before = server_.damage_extent(b);
         b.set_pose({1, 0, {box.x0, box.y0}});
         // The layout engine would push it back inside the table, ring and all: it stays.
         if (server_.table_layout) server_.table_layout->set_pinned(b, true);
@@ -517,7 +517,7 @@ OpError Operations::cycle(uint32_t id) {
         if (contents.size() < 2) return "there is no other content to show";
         const auto it = std::find(contents.begin(), contents.end(), &b.content());
         Content* next = it + 1 == contents.end() ? contents.front() : *(it + 1);
-        const warp::Rect before = b.table_bounds();
+        const warp::Rect before = server_.damage_extent(b);
         b.set_content(*next);
         server_.damage_table(before);
         server_.damage_bubble(b);
@@ -543,7 +543,7 @@ OpError Operations::swap(uint32_t a, uint32_t b) {
 
 OpError Operations::undo(uint32_t id) {
     return on(id, [&](Bubble& b) -> OpError {
-        const warp::Rect before = b.table_bounds();
+        const warp::Rect before = server_.damage_extent(b);
         if (!b.undo()) return "bubble " + std::to_string(id) + " has nothing to undo";
         server_.damage_table(before);
         server_.damage_bubble(b);

@@ -20,16 +20,12 @@ struct XdgToplevel::Popup {
             owner.add_popup(static_cast<wlr_xdg_popup*>(data));
         });
         destroy.connect(&xdg->events.destroy, [&owner, this](void*) {
-            if (Bubble* b = owner.server_.bubble_of(owner)) owner.server_.damage_bubble(*b);
+            owner.server_.popups_changed(owner);
             owner.popups_.remove_if([this](const auto& p) { return p.get() == this; });
         });
         // Map and unmap show or hide it: the whole bubble is redrawn.
-        map.connect(&xdg->events.map, [&owner](void*) {
-            if (Bubble* b = owner.server_.bubble_of(owner)) owner.server_.damage_bubble(*b);
-        });
-        unmap.connect(&xdg->events.unmap, [&owner](void*) {
-            if (Bubble* b = owner.server_.bubble_of(owner)) owner.server_.damage_bubble(*b);
-        });
+        map.connect(&xdg->events.map, [&owner](void*) { owner.server_.popups_changed(owner); });
+        unmap.connect(&xdg->events.unmap, [&owner](void*) { owner.server_.popups_changed(owner); });
     }
     SurfaceTracker tracker;
     Listener new_popup, destroy, map, unmap;

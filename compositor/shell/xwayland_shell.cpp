@@ -47,6 +47,9 @@ XwaylandWindow::XwaylandWindow(XwaylandShell& shell, wlr_xwayland_surface* xsurf
 
 XwaylandWindow::~XwaylandWindow() {
     handle_unmap();
+    // Menus of a window that never mapped (a hidden leader) point at it too.
+    for (const auto& w : shell_.windows)
+        if (w->owner == this) w->owner = nullptr;
 }
 
 std::string XwaylandWindow::app_id() const {
@@ -144,10 +147,9 @@ void XwaylandWindow::handle_map() {
         // Drawn inside the bubble of its parent window, or of the window last focused.
         for (wlr_xwayland_surface* p = xsurface_->parent; p && !owner; p = p->parent)
             for (const auto& w : shell_.windows)
-                if (w->xsurface() == p && !w->override_redirect()) owner = w.get();
+                if (w->xsurface() == p && !w->override_redirect() && w->mapped()) owner = w.get();
         if (!owner) owner = shell_.last_focused;
-        if (owner)
-            if (Bubble* b = server.bubble_of(*owner)) server.damage_bubble(*b);
+        if (owner) server.popups_changed(*owner);
         return;
     }
     handle_ = std::make_unique<ToplevelHandle>(server, *this);
@@ -171,8 +173,7 @@ void XwaylandWindow::handle_unmap() {
     Server& server = shell_.server;
     if (shell_.last_focused == this) shell_.last_focused = nullptr;
     if (override_redirect()) {
-        if (owner)
-            if (Bubble* b = server.bubble_of(*owner)) server.damage_bubble(*b);
+        if (owner) server.popups_changed(*owner);
         owner = nullptr;
         return;
     }
@@ -210,8 +211,10 @@ XwaylandShell::XwaylandShell(Server& srv)
 }
 
 void XwaylandShell::give_default_cursor() {
-    // Before the X server is ready its window manager has no root to set the cursor on.
-    if (!xwayland_ || !ready_seen_) return;
+    // Without its window manager (before X is ready, or while a lazy X server is down)
+    // wlroots would keep the pixels' pointer rather than a copy: the theme's image may be gone
+    // by the time X starts again, which sends ready, and this, again.
+    if (!xwayland_ || !ready_seen_ || !xwayland_->xwm) return;
     const wlr_xcursor_image* image = server.seat->theme_image("left_ptr");
     if (!image) {
         wlr_log(WLR_ERROR, "the cursor theme has no left_ptr; X windows keep X's cursor");

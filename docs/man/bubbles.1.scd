@@ -167,7 +167,7 @@ small badge beside the pointer (none in *navigate*).
 
 *SIGHUP* re-reads the configuration (the file *-c* named, or the search of *bubbles*(5)
 anew, so that a file written since the start is found); every bubble stays. *SIGINT* and *SIGTERM* end the
-compositor. Ctrl+Alt+BackSpace ends it too; Ctrl+Alt+F1...F12 switch virtual terminals on a
+compositor. Ctrl+Alt+BackSpace ends it too (not while the session is locked); Ctrl+Alt+F1...F12 switch virtual terminals on a
 DRM session.
 
 # ENVIRONMENT

@@ -78,10 +78,11 @@ starting. *SIGHUP* reloads the file and keeps every bubble.
 
 *cursor-theme* _name_ [_size_]
 	The cursor theme (an XCursor theme, as in _/usr/share/icons_) and its size in pixels
-	(8 to 256, default 24). The compositor draws it, gives its arrow to Xwayland for X
-	windows that set no cursor of their own, and sets *XCURSOR_THEME* and *XCURSOR_SIZE*
-	for the programs it starts. Applied again on reload. Default: *XCURSOR_THEME*, else
-	the default theme.
+	(8 to 256; else *XCURSOR_SIZE* as bubbles was started with, else 24). The compositor
+	draws it, gives its arrow to Xwayland for X windows that set no cursor of their own,
+	and sets *XCURSOR_THEME* and *XCURSOR_SIZE* for the programs it starts. Applied again
+	on reload. Default: *XCURSOR_THEME* as bubbles was started with, else the default
+	theme.
 
 *restore-match* *app-id-and-title*|*app-id*
 	Which saved layout a returning app gets (layouts are kept in

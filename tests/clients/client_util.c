@@ -125,3 +125,64 @@ void ignore_pointer_axis(void* data, struct wl_pointer* pointer, uint32_t time, 
     (void)axis;
     (void)value;
 }
+
+static void on_keymap(void* data, struct wl_keyboard* keyboard, uint32_t format, int32_t fd,
+                      uint32_t size) {
+    (void)data;
+    (void)keyboard;
+    (void)format;
+    (void)size;
+    close(fd);
+}
+
+static void on_keyboard_enter(void* data, struct wl_keyboard* keyboard, uint32_t serial,
+                              struct wl_surface* surface, struct wl_array* keys) {
+    (void)data;
+    (void)keyboard;
+    (void)serial;
+    (void)surface;
+    (void)keys;
+}
+
+static void on_keyboard_leave(void* data, struct wl_keyboard* keyboard, uint32_t serial,
+                              struct wl_surface* surface) {
+    (void)data;
+    (void)keyboard;
+    (void)serial;
+    (void)surface;
+}
+
+static void on_key(void* data, struct wl_keyboard* keyboard, uint32_t serial, uint32_t time,
+                   uint32_t key, uint32_t state) {
+    (void)data;
+    (void)keyboard;
+    (void)serial;
+    (void)time;
+    if (state != WL_KEYBOARD_KEY_STATE_PRESSED) return;
+    printf("key %u\n", key);
+    fflush(stdout);
+}
+
+static void on_modifiers(void* data, struct wl_keyboard* keyboard, uint32_t serial,
+                         uint32_t depressed, uint32_t latched, uint32_t locked, uint32_t group) {
+    (void)data;
+    (void)keyboard;
+    (void)serial;
+    (void)depressed;
+    (void)latched;
+    (void)locked;
+    (void)group;
+}
+
+/* Bound at version 1, the seat's keyboard sends these events (no repeat_info). */
+static const struct wl_keyboard_listener key_printer = {
+    .keymap = on_keymap,
+    .enter = on_keyboard_enter,
+    .leave = on_keyboard_leave,
+    .key = on_key,
+    .modifiers = on_modifiers,
+};
+
+void print_keys(struct wl_seat* seat) {
+    wl_keyboard_add_listener(wl_seat_get_keyboard(seat), &key_printer, NULL);
+}

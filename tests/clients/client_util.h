@@ -23,6 +23,10 @@ struct wl_buffer* solid_buffer(struct wl_shm* shm, int width, int height, uint32
  * buffer costs the client next to no memory. */
 struct wl_buffer* banded_buffer(struct wl_shm* shm, int width, int height, int rows, uint32_t rgb);
 
+/* The seat's keyboard, printing "key N" (N as the client is sent it) for each key pressed:
+ * for the tests that read where keys went. */
+void print_keys(struct wl_seat* seat);
+
 /* Pointer events a test client may have no use for. */
 void ignore_pointer_enter(void* data, struct wl_pointer* pointer, uint32_t serial,
                           struct wl_surface* surface, wl_fixed_t x, wl_fixed_t y);

@@ -4,7 +4,7 @@
  * 200, so that a screenshot says whether it shows one to one. It prints "popup X Y" where
  * the compositor placed it (relative to the window), "popup press X Y" for each press on
  * it (surface coordinates), "window press X Y" for presses on the window, and
- * "popup done" when the compositor dismisses it. */
+ * "popup done" when the compositor dismisses it, and "key N" for each key it is sent. */
 #include "client_util.h"
 #include "simple_window.h"
 #include "xdg-shell-client-protocol.h"
@@ -153,6 +153,7 @@ int main(int argc, char** argv) {
     if (!compositor || !shm || !wm_base || !seat) return 1;
     struct wl_pointer* pointer = wl_seat_get_pointer(seat);
     wl_pointer_add_listener(pointer, &pointer_listener, NULL);
+    print_keys(seat);
     simple_window_create(&window, display, compositor, wm_base, "popups");
     wl_surface_attach(window.surface, solid_buffer(shm, width, height, 0x808080), 0, 0);
     wl_surface_damage(window.surface, 0, 0, width, height);

@@ -1,8 +1,8 @@
 /* session-locker RRGGBB [UNLOCK_AFTER_MS]: a locker of ext-session-lock-v1, as swaylock is,
  * that needs no password. It asks to lock, prints "locked" or "finished" (refused), shows a
  * surface of that colour on every output, printing "shown WxH" for each configure it
- * answers, and after UNLOCK_AFTER_MS (default: never) unlocks, makes sure the compositor has
- * seen it, prints "unlocked" and exits. */
+ * answers, and "key N" for each key it is sent; after UNLOCK_AFTER_MS (default: never) it
+ * unlocks, makes sure the compositor has seen it, prints "unlocked" and exits. */
 #include "client_util.h"
 #include "ext-session-lock-v1-client-protocol.h"
 
@@ -74,6 +74,8 @@ int main(int argc, char** argv) {
     shm = bind_global(display, &wl_shm_interface, 1);
     struct ext_session_lock_manager_v1* manager =
         bind_global(display, &ext_session_lock_manager_v1_interface, 1);
+    struct wl_seat* seat = bind_global(display, &wl_seat_interface, 1);
+    if (seat) print_keys(seat);
     if (!compositor || !shm || !manager) {
         fprintf(stderr, "session-locker: no ext-session-lock-v1\n");
         return 1;

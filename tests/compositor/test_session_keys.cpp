@@ -233,6 +233,51 @@ TEST(SessionKeys, SwaylockLocksTheSessionAndItStaysLockedWhenSwaylockIsKilled) {
     EXPECT_TRUE(wait_until([&] { return read_file(typed) == "back\n"; }, 10)) << read_file(typed);
 }
 
+// A menu open with its grab when the session locks: the grab ends, and what is typed
+// reaches the locker, not the app (whose menu would take a password, and act on Return).
+TEST(SessionKeys, LockingWhileAMenuHoldsItsGrabSendsNoKeyToTheApp) {
+    Session s;
+    ASSERT_TRUE(s.started()) << s.compositor().err();
+    Process& app = s.spawn(tool("POPUP_CLIENT", "popup-client"));
+    const auto b = s.wait_bubble("popups", 20);
+    ASSERT_TRUE(b) << app.err();
+    // The app has the keyboard (a first key makes the keyboard there is none of headless)...
+    ASSERT_EQ(s.run("wtype x").status, 0);
+    ASSERT_TRUE(wait_until([&] { return app.out().find("key ") != std::string::npos; }, 10))
+        << "the app does not get keys: " << app.out();
+    // ...and keeps it through its menu's grab.
+    const Point middle = centroid_table(*b);
+    ASSERT_EQ(
+        s.pointer(path_steps({middle.first - 20, middle.second}, middle, 2) + "click 273").status,
+        0);
+    ASSERT_TRUE(wait_until([&] { return app.out().find("popup ") != std::string::npos; }, 10))
+        << app.out();
+    const size_t opened = app.out().size();
+    ASSERT_EQ(s.run("wtype a").status, 0);
+    ASSERT_TRUE(wait_until([&] { return app.out().find("key ", opened) != std::string::npos; }, 10))
+        << "the app does not get keys while its menu is open: " << app.out();
+    const size_t before = app.out().size();
+    Process& locker = s.spawn(tool("SESSION_LOCKER", "session-locker") + " 00ff00");
+    ASSERT_TRUE(wait_until([&] { return locker.out().find("shown") != std::string::npos; }, 10))
+        << locker.err();
+    ASSERT_TRUE(
+        wait_until([&] { return app.out().find("popup done", before) != std::string::npos; }, 10))
+        << "the menu's grab outlived the lock: " << app.out();
+    ASSERT_EQ(s.run("wtype secret").status, 0);
+    ASSERT_EQ(s.run("wtype -k Return").status, 0);
+    // The locker gets all seven (wtype numbers the keys of a keymap of its own); the app none.
+    const auto keys_of = [](const std::string& out) {
+        size_t n = 0;
+        for (size_t at = out.find("key "); at != std::string::npos; at = out.find("key ", at + 1))
+            ++n;
+        return n;
+    };
+    EXPECT_TRUE(wait_until([&] { return keys_of(locker.out()) == 7; }, 10))
+        << "the locker did not get the keys: " << locker.out();
+    EXPECT_EQ(app.out().find("key ", before), std::string::npos)
+        << "keys typed into the lock reached the app: " << app.out().substr(before);
+}
+
 TEST(SessionKeys, OneLockerAtATimeAndAnOutputWithoutALockSurfaceShowsTheLockColour) {
     Session s("lock-colour #0000ff\n");
     ASSERT_TRUE(s.started()) << s.compositor().err();

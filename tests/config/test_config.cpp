@@ -118,6 +118,7 @@ TEST(Config, EdgeScrollAndCursorSettingsApplyAndBadOnesAreNamed) {
     EXPECT_DOUBLE_EQ(c.edge_scroll_speed, 900);
     EXPECT_EQ(c.cursor_theme, "Adwaita");
     EXPECT_EQ(c.cursor_size, 32);
+    EXPECT_EQ(Config::parse("cursor-theme Adwaita\n", "cfg").cursor_size, std::nullopt);
     ASSERT_EQ(c.problems.size(), 4u);
     for (size_t i = 0; i < 4; ++i) EXPECT_EQ(c.problems[i].line, static_cast<int>(i) + 4);
     EXPECT_EQ(c.problems[3].message, "'cursor-theme' wants a size from 8 to 256, not '4'");
