@@ -737,8 +737,11 @@ Bubble* Server::popup_host(const Content& content) const {
 }
 
 std::vector<PlacedPopup> Server::popups_of(const Bubble& bubble) const {
-    if (popup_host(bubble.content()) != &bubble) return {};
-    return place_popups(bubble, [this](const warp::Vec2& at) { return output_box_at(at); });
+    // Asked on every motion, commit and frame for every bubble: most windows have no popup,
+    // which is told without the search for the host.
+    std::vector<PopupTree> trees = bubble.content().popups();
+    if (trees.empty() || popup_host(bubble.content()) != &bubble) return {};
+    return place_popups(bubble, trees, [this](const warp::Vec2& at) { return output_box_at(at); });
 }
 
 void Server::popups_changed(const Content& content) {
@@ -860,8 +863,7 @@ warp::Rect Server::damage_extent(const Bubble& bubble) const {
     const warp::Rect popups = extent_of(popups_of(bubble));
     if (!popups.valid()) return bounds;
     if (!bounds.valid()) return popups;
-    return {std::min(bounds.x0, popups.x0), std::min(bounds.y0, popups.y0),
-            std::max(bounds.x1, popups.x1), std::max(bounds.y1, popups.y1)};
+    return bounds.united(popups);
 }
 
 void Server::damage_bubble(const Bubble& bubble) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace bubbles {
 
@@ -31,24 +30,22 @@ double slide_into(double lo, double hi, double area_lo, double area_hi) {
 
 } // namespace
 
-std::vector<PlacedPopup> place_popups(const Bubble& host, const AreaAt& area_at) {
+std::vector<PlacedPopup> place_popups(const Bubble& host, const std::vector<PopupTree>& trees,
+                                      const AreaAt& area_at) {
     std::vector<PlacedPopup> placed;
-    for (const PopupTree& tree : host.content().popups()) {
+    for (const PopupTree& tree : trees) {
         const std::optional<warp::Vec2> offset = popup_offset(host, tree.anchor);
         if (!offset) continue;
         const size_t first = placed.size();
-        warp::Rect box{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
-                       std::numeric_limits<double>::lowest(),
-                       std::numeric_limits<double>::lowest()};
         for (const auto& [surface, corner] : tree.surfaces) {
             const warp::Vec2 at = corner + *offset;
-            const warp::Rect r{at.x(), at.y(), at.x() + surface->current.width,
-                               at.y() + surface->current.height};
-            box = {std::min(box.x0, r.x0), std::min(box.y0, r.y0), std::max(box.x1, r.x1),
-                   std::max(box.y1, r.y1)};
-            placed.push_back({surface, r});
+            placed.push_back({surface,
+                              {at.x(), at.y(), at.x() + surface->current.width,
+                               at.y() + surface->current.height}});
         }
         if (placed.size() == first || !area_at) continue;
+        warp::Rect box = placed[first].table;
+        for (size_t i = first + 1; i < placed.size(); ++i) box = box.united(placed[i].table);
         // An xdg popup was already unconstrained to this area by its positioner (flipped or
         // slid as it allows); an X menu places itself, so it is slid here.
         const warp::Rect area = area_at(tree.anchor + *offset);
@@ -80,9 +77,7 @@ const PlacedPopup* popup_at(const std::vector<PlacedPopup>& placed, const warp::
 warp::Rect extent_of(const std::vector<PlacedPopup>& placed) {
     if (placed.empty()) return {};
     warp::Rect e = placed.front().table;
-    for (const PlacedPopup& p : placed)
-        e = {std::min(e.x0, p.table.x0), std::min(e.y0, p.table.y0), std::max(e.x1, p.table.x1),
-             std::max(e.y1, p.table.y1)};
+    for (const PlacedPopup& p : placed) e = e.united(p.table);
     return e;
 }
 

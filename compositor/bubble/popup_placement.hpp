@@ -25,9 +25,10 @@ std::optional<warp::Vec2> popup_offset(const Bubble& host, const warp::Vec2& anc
 // The part of the table a popup is kept on, by the table point it hangs from.
 using AreaAt = std::function<warp::Rect(const warp::Vec2&)>;
 
-// Every popup surface of the bubble's content, back to front, each tree slid into the area at
-// its anchor.
-std::vector<PlacedPopup> place_popups(const Bubble& host, const AreaAt& area_at);
+// Every surface of the trees (the bubble's content's popups), back to front, each tree slid
+// into the area at its anchor.
+std::vector<PlacedPopup> place_popups(const Bubble& host, const std::vector<PopupTree>& trees,
+                                      const AreaAt& area_at);
 
 // The topmost placed surface that takes input at a table point (its input region), and the
 // point in that surface's coordinates; null when none does.

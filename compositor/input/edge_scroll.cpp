@@ -38,15 +38,9 @@ bool EdgeScroll::held_off(const Bubble& bubble) const {
 warp::Rect EdgeScroll::covering_offsets(const warp::BubbleGeometry& g) {
     // The content covers [f, f + size] of the mesh's frame; S's box is covered while
     // f ≤ S.min and f + size ≥ S.max.
-    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-    for (const warp::Vec2& p : g.S.points()) {
-        x0 = std::min(x0, p.x());
-        y0 = std::min(y0, p.y());
-        x1 = std::max(x1, p.x());
-        y1 = std::max(y1, p.y());
-    }
-    const double ax = x1 - g.content_w, ay = y1 - g.content_h;
-    return {std::min(x0, ax), std::min(y0, ay), std::max(x0, ax), std::max(y0, ay)};
+    const warp::Rect s = warp::bounding_box(g.S.points());
+    const double ax = s.x1 - g.content_w, ay = s.y1 - g.content_h;
+    return {std::min(s.x0, ax), std::min(s.y0, ay), std::max(s.x0, ax), std::max(s.y0, ay)};
 }
 
 void EdgeScroll::pointer_at(const warp::Vec2& table, const Bubble* bubble, const ContentHit& hit) {

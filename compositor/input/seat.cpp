@@ -128,12 +128,7 @@ Seat::Seat(Server& server)
     inhibit_deactivate_.connect(&inhibit_->events.deactivate, [this](void*) {
         // Unlocked. The lock screen's surface hands the keyboard back as it goes (focus_layer
         // on its unmap); a lock that had none gives it back now.
-        if (!layer_focus_) {
-            Bubble* back = focused_;
-            focused_ = nullptr;
-            focus(back);
-        }
-        pointer_moved(nullptr, 0);
+        give_keyboard_back();
     });
     shortcuts_inhibitors_ = std::make_unique<ShortcutsInhibitors>(server.display, wlr, [this] {
         return keyboard_target_ ? keyboard_target_ : wlr->keyboard_state.focused_surface;
@@ -487,10 +482,19 @@ void Seat::lock_changed() {
         pointer_moved(nullptr, 0);
         return;
     }
-    // Unlocked: the keyboard goes back to the bubble that had it.
-    Bubble* back = focused_;
-    focused_ = nullptr;
-    focus(back);
+    give_keyboard_back();
+}
+
+void Seat::give_keyboard_back() {
+    // To the layer surface that had it (a launcher open when the lock came), else to the
+    // bubble that had it; the pointer enters what is under it again.
+    if (layer_focus_) {
+        keyboard_enter(layer_focus_);
+    } else {
+        Bubble* back = focused_;
+        focused_ = nullptr;
+        focus(back);
+    }
     pointer_moved(nullptr, 0);
 }
 

@@ -15,9 +15,9 @@
 #include <map>
 #include <memory>
 #include <optional>
-#include <utility>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace bubbles {
@@ -138,6 +138,8 @@ private:
     // Keyboard focus to a surface, once there is a keyboard with a keymap to send first.
     void keyboard_enter(wlr_surface* surface);
     void keyboard_ready();
+    // A lock (either kind) went: the keyboard and the pointer go back to the session.
+    void give_keyboard_back();
     wlr_surface* keyboard_target_ = nullptr;
     Listener keyboard_target_destroy_;
     InputTarget unfiltered_target_at(const warp::Vec2& table) const;

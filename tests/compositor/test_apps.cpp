@@ -410,7 +410,14 @@ TEST(Apps, AQtAppStartedByBubblesRunsOnWayland) {
     ASSERT_FALSE(s.x_display.empty()) << "Xwayland did not start: an X app would not show";
     // Started by the compositor, with its environment (the test's has no XDG_SESSION_TYPE).
     ASSERT_EQ(s.run(tool("BUBBLECTL", "bubblectl") + " exec featherpad").status, 0);
-    const auto b = s.wait_bubble("featherpad", 40);
+    // Either way it comes (an X window's class is FeatherPad): then its kind tells which.
+    const auto b = s.wait_bubble_where(
+        [](const json& e) {
+            std::string id = e["app_id"].get<std::string>();
+            std::transform(id.begin(), id.end(), id.begin(), ::tolower);
+            return id.find("featherpad") != std::string::npos;
+        },
+        40);
     ASSERT_TRUE(b) << s.compositor().err() << s.list().dump();
     EXPECT_EQ((*b)["kind"], "xdg") << b->dump();
 }
