@@ -1,7 +1,7 @@
 wayland_client_dep = dependency('wayland-client', include_type : 'system')
 
 bubblectl = executable('bubblectl', 'bubblectl.cpp', client_protocol_sources,
-  dependencies : [wayland_client_dep, json_dep],
+  dependencies : [wayland_client_dep, json_dep, operation_schema_dep],
   install : true)
 
 # The small toolkit of bubbles' own Wayland clients: a toplevel with shm buffers and the seat.

@@ -34,14 +34,20 @@ default_config_header = custom_target('default_config',
   command : [embed_text, 'default_config', '@INPUT@', '@OUTPUT@'])
 install_data(meson.project_source_root() / 'data/config',
   install_dir : get_option('sysconfdir') / 'xdg/bubbles')
+# Every operation's name, arguments and help, shared by the control server, the `bind` parser
+# and bubblectl.
+operation_schema_lib = static_library('bubbles-operation-schema', 'control/operation_schema.cpp',
+  include_directories : project_include, dependencies : [json_dep])
+operation_schema_dep = declare_dependency(link_with : operation_schema_lib,
+  include_directories : project_include, dependencies : [json_dep])
 config_lib = static_library('bubbles-config', 'config/config.cpp', 'config/binding.cpp',
   'config/input_settings.cpp',
   default_config_header,
   include_directories : project_include,
   cpp_args : ['-DBUBBLES_SYSCONFDIR="' + (get_option('prefix') / get_option('sysconfdir')) + '"'],
-  dependencies : [xkbcommon_dep])
+  dependencies : [xkbcommon_dep, operation_schema_dep])
 config_dep = declare_dependency(link_with : config_lib, include_directories : project_include,
-  dependencies : [xkbcommon_dep])
+  dependencies : [xkbcommon_dep, operation_schema_dep])
 
 # The layout engine knows nothing of wlroots either: it is tested and measured alone.
 box2d_dep = dependency('box2d', version : '>= 2.4', include_type : 'system')
@@ -64,13 +70,23 @@ timed_rows_lib = static_library('bubbles-timed-rows', 'util/timed_rows.cpp',
 timed_rows_dep = declare_dependency(link_with : timed_rows_lib,
   include_directories : project_include)
 
+# The table model (its bubbles, lights and annotations), tested alone without a compositor.
+table_lib = static_library('bubbles-table',
+  'table/table.cpp', 'bubble/bubble.cpp', 'bubble/light.cpp', 'ops/annotations.cpp',
+  include_directories : project_include,
+  cpp_args : ['-DWLR_USE_UNSTABLE'],
+  dependencies : [wlroots_dep, wayland_server_dep, pixman_dep, warp_dep, cairo_dep])
+table_dep = declare_dependency(link_with : [table_lib, warp_lib],
+  include_directories : project_include,
+  compile_args : ['-DWLR_USE_UNSTABLE'],
+  dependencies : [wlroots_dep, wayland_server_dep, pixman_dep, warp_dep, cairo_dep])
+
 compositor_sources = files(
-  'bubble/bubble.cpp',
-  'bubble/light.cpp',
   'bubble/popup_placement.cpp',
+  'control/bubble_report.cpp',
+  'control/commands.cpp',
   'control/control_server.cpp',
   'control/operation_table.cpp',
-  'ops/annotations.cpp',
   'ops/operations.cpp',
   'input/edge_scroll.cpp',
   'input/idle_inhibitors.cpp',
@@ -117,7 +133,7 @@ compositor_sources = files(
 # compositor in its own process.
 compositor_deps = [wlroots_dep, wayland_server_dep, xkbcommon_dep, pixman_dep, gles2_dep, egl_dep,
                    libinput_dep, xcb_dep, json_dep, render_core_dep, config_dep, warp_dep, cairo_dep,
-                   pangocairo_compositor_dep, layout_dep, layout_store_dep, timed_rows_dep]
+                   pangocairo_compositor_dep, layout_dep, layout_store_dep, timed_rows_dep, table_dep]
 compositor_lib = static_library('bubbles-compositor',
   compositor_sources, server_protocol_sources, shader_headers,
   include_directories : project_include,

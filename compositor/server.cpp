@@ -39,6 +39,7 @@ constexpr int save_retry_ms = 2000;
 
 Server::Server(Config cfg)
     : config(std::move(cfg)) {
+    table_.add_observer(table_events_);
     display = wl_display_create();
     loop = wl_display_get_event_loop(display);
 }
@@ -58,10 +59,8 @@ Server::~Server() {
     xwayland.reset();
     layer_shell.reset();
     xdg_shell.reset();
-    bubbles_.clear();
-    cut_.clear();
-    annotations_.clear();
-    lights_.clear(); // after every bubble that showed one
+    table_.remove_observer(table_events_);
+    table_.clear();
     // The scripted devices go while the seat that holds them is there.
     touch_script.reset();
     tablet_script.reset();
@@ -265,8 +264,8 @@ void Server::save_layout() {
         }
         out.push_back(std::move(s));
     };
-    for (const auto& b : bubbles_) keep(*b, false);
-    for (const auto& b : cut_) keep(*b, true);
+    for (const auto& b : table_.bubbles()) keep(*b, false);
+    for (const auto& b : table_.cut_buffer()) keep(*b, true);
     // Apps that are not on the table now keep their saved layouts for when they come back;
     // a light that is not on the table has been put out.
     for (const auto& old : saved_) {
@@ -339,11 +338,12 @@ const SavedBubble* Server::restore(Bubble& bubble) {
             std::abs(s.content_h - bubble.geometry().content_h) > 0.5)
             continue;
         // Another bubble of the same app already took this layout.
-        const bool taken = std::any_of(bubbles_.begin(), bubbles_.end(), [&](const auto& b) {
-            return b.get() != &bubble && b->has_warp() &&
-                   same_app(b->content().app_id(), b->content().title(), s) &&
-                   b->pose().translation == s.pose.translation;
-        });
+        const bool taken =
+            std::any_of(table_.bubbles().begin(), table_.bubbles().end(), [&](const auto& b) {
+                return b.get() != &bubble && b->has_warp() &&
+                       same_app(b->content().app_id(), b->content().title(), s) &&
+                       b->pose().translation == s.pose.translation;
+            });
         if (taken || !apply_saved(bubble, s)) continue;
         wlr_log(WLR_INFO, "bubble %u: layout restored for '%s'", bubble.id(), app_id.c_str());
         return &s;
@@ -416,7 +416,7 @@ void Server::reload_config() {
     lasers->configure();
     damage_whole();
     wlr_log(WLR_INFO, "configuration reloaded from %s; %zu bubbles kept", config.source.c_str(),
-            bubbles_.size());
+            table_.bubbles().size());
 }
 
 void Server::spawn(const std::string& command) const {
@@ -484,7 +484,7 @@ void Server::remove_output(Output& output) {
 void Server::keep_bubbles_on_table() {
     if (wl_list_empty(&output_layout->outputs)) return; // nowhere to go: they wait
     bool moved = false;
-    for (const auto& b : bubbles_) {
+    for (const auto& b : table_.bubbles()) {
         if (!b->has_warp()) continue;
         const warp::Vec2 centre = b->content_to_table().apply(b->geometry().S.centroid());
         if (wlr_output_layout_output_at(output_layout, centre.x(), centre.y())) continue;
@@ -536,7 +536,7 @@ Bubble* Server::add_bubble(Content& content, bool restore_saved, const SavedBubb
     const wlr_box geo = content.geometry();
     warp::WarpParams params;
     params.V_delta = config.V_delta;
-    auto bubble = std::make_unique<Bubble>(next_bubble_id_++, content, config.focus_shape, params);
+    auto bubble = table_.make_bubble(content, config.focus_shape, params);
     if (!bubble->update_size(geo.width, geo.height))
         wlr_log(WLR_INFO, "bubble %u: waits for a usable size (now %dx%d)", bubble->id(), geo.width,
                 geo.height);
@@ -544,9 +544,7 @@ Bubble* Server::add_bubble(Content& content, bool restore_saved, const SavedBubb
                                : restore_saved ? restore(*bubble)
                                                : nullptr;
     if (!saved) place(*bubble);
-    Bubble* b = bubble.get();
-    bubbles_.push_back(std::move(bubble));
-    damage_bubble(*b);
+    Bubble* b = &table_.put(std::move(bubble));
     if (table_layout) table_layout->wake();
     wlr_log(WLR_INFO, "bubble %u: %s '%s' (%s)", b->id(), content.kind(), content.app_id().c_str(),
             content.title().c_str());
@@ -600,7 +598,7 @@ void Server::place(Bubble& bubble) {
             const warp::Vec2 at(table.x0 + span_x * i / steps, table.y0 + span_y * j / steps);
             const warp::Rect mine{at.x(), at.y(), at.x() + w, at.y() + h};
             double overlap = 0;
-            for (const auto& other : bubbles_) {
+            for (const auto& other : table_.bubbles()) {
                 const warp::Rect o = other->table_bounds();
                 const double ox = std::min(mine.x1, o.x1) - std::max(mine.x0, o.x0);
                 const double oy = std::min(mine.y1, o.y1) - std::max(mine.y0, o.y0);
@@ -620,120 +618,67 @@ void Server::place(Bubble& bubble) {
 }
 
 Annotations& Server::annotations_of(const Content& content) {
-    auto& slot = annotations_[&content];
-    if (!slot) slot = std::make_unique<Annotations>();
-    return *slot;
+    return table_.annotations_of(content);
 }
 
 Annotations* Server::find_annotations(const Content& content) const {
-    const auto it = annotations_.find(&content);
-    return it == annotations_.end() ? nullptr : it->second.get();
+    return table_.find_annotations(content);
 }
 
 void Server::hide_content(Content& content) {
-    if (std::find(hidden_.begin(), hidden_.end(), &content) == hidden_.end())
-        hidden_.push_back(&content);
+    table_.hide_content(content);
 }
 
 Content* Server::take_hidden_content() {
-    if (hidden_.empty()) return nullptr;
-    Content* c = hidden_.front();
-    hidden_.erase(hidden_.begin());
-    return c;
+    return table_.take_hidden_content();
 }
 
 Bubble* Server::add_light(uint32_t rgb, double intensity, const SavedBubble* layout) {
-    lights_.push_back(std::make_unique<Light>(*this, next_light_++, rgb, intensity));
-    Light& light = *lights_.back();
+    Light& light = table_.add_light(rgb, intensity, [this](Light& gone) { remove_light(gone); });
     Bubble* b = add_bubble(light, false, layout);
     if (b && b->has_warp()) return b;
     // A saved light that was in the cut buffer went back there.
-    const bool cut = std::any_of(cut_.begin(), cut_.end(),
-                                 [&](const auto& c) { return &c->content() == &light; });
-    if (!cut) remove_light(light);
+    if (!table_.in_cut_buffer(light)) remove_light(light);
     return nullptr;
 }
 
 void Server::remove_light(Light& light) {
-    remove_bubbles_of(light);
+    table_.remove_light(light);
     save_layout_soon(); // it is put out for good
-    // The light may be the caller (Light::close): nothing of it is touched after this.
-    std::erase_if(lights_, [&](const auto& l) { return l.get() == &light; });
 }
 
 void Server::remove_bubbles_of(const Content& content) {
-    std::erase(hidden_, &content);
-    annotations_.erase(&content);
-    std::erase_if(cut_, [&](const auto& b) { return &b->content() == &content; });
-    for (size_t k = 0; k < bubbles_.size();)
-        if (&bubbles_[k]->content() == &content)
-            take_off_table(bubbles_.begin() + static_cast<std::ptrdiff_t>(k), "removed");
-        else
-            ++k;
+    table_.remove_content(content);
 }
 
 Bubble* Server::clone_bubble(const Bubble& original) {
-    auto bubble = std::make_unique<Bubble>(next_bubble_id_++, original.content(),
-                                           config.focus_shape, original.params());
-    bubble->adopt(original);
-    Bubble* b = bubble.get();
-    bubbles_.push_back(std::move(bubble));
-    damage_bubble(*b);
-    wlr_log(WLR_INFO, "bubble %u: a clone of bubble %u", b->id(), original.id());
-    return b;
-}
-
-std::vector<std::unique_ptr<Bubble>>::iterator Server::slot_of(const Bubble& bubble) {
-    return std::find_if(bubbles_.begin(), bubbles_.end(),
-                        [&](const auto& b) { return b.get() == &bubble; });
-}
-
-// Takes a bubble off the table (its pixels repainted, the seat told) and hands it over.
-std::unique_ptr<Bubble> Server::take_off_table(std::vector<std::unique_ptr<Bubble>>::iterator it,
-                                               const char* why) {
-    damage_bubble(**it); // its popups too, while it hangs them
-    std::unique_ptr<Bubble> b = std::move(*it);
-    bubbles_.erase(it);
-    seat->bubble_going(*b);
-    if (table_layout) table_layout->wake();
-    wlr_log(WLR_INFO, "bubble %u: %s", b->id(), why);
-    return b;
+    Bubble& b = table_.clone(original, config.focus_shape);
+    wlr_log(WLR_INFO, "bubble %u: a clone of bubble %u", b.id(), original.id());
+    return &b;
 }
 
 void Server::remove_bubble(Bubble& bubble) {
-    if (auto it = slot_of(bubble); it != bubbles_.end()) take_off_table(it, "deleted");
+    table_.remove(bubble);
 }
 
 void Server::cut_bubble(Bubble& bubble, bool first) {
-    auto it = slot_of(bubble);
-    if (it == bubbles_.end()) return;
-    if (first) cut_.clear();
-    cut_.push_back(take_off_table(it, "cut"));
-    save_layout_soon();
+    if (table_.cut(bubble, first)) save_layout_soon();
 }
 
 size_t Server::bubbles_showing(const Content& content) const {
-    return static_cast<size_t>(std::count_if(bubbles_.begin(), bubbles_.end(), [&](const auto& b) {
-        return &b->content() == &content;
-    }));
+    return table_.showing(content);
 }
 
 Bubble* Server::find_bubble(uint32_t id) const {
-    for (const auto& b : bubbles_)
-        if (b->id() == id) return b.get();
-    return nullptr;
+    return table_.find(id);
 }
 
 Bubble* Server::bubble_of(const Content& content) const {
-    for (const auto& b : bubbles_)
-        if (&b->content() == &content) return b.get();
-    return nullptr;
+    return table_.bubble_of(content);
 }
 
 Bubble* Server::popup_host(const Content& content) const {
-    for (auto it = bubbles_.rbegin(); it != bubbles_.rend(); ++it)
-        if (&(*it)->content() == &content) return it->get();
-    return nullptr;
+    return table_.topmost_of(content);
 }
 
 std::vector<PlacedPopup> Server::popups_of(const Bubble& bubble) const {
@@ -755,35 +700,41 @@ void Server::popups_changed(const Content& content) {
 }
 
 Bubble* Server::bubble_of(const wlr_surface* surface) const {
-    for (const auto& b : bubbles_)
-        if (b->content().surface() == surface) return b.get();
-    return nullptr;
+    return table_.bubble_of(surface);
 }
 
 Bubble* Server::bubble_at(const warp::Vec2& table, ContentHit* hit) const {
-    for (auto it = bubbles_.rbegin(); it != bubbles_.rend(); ++it) {
-        const ContentHit h = (*it)->hit(table);
-        if (h.region == BubbleRegion::none) continue;
-        if (hit) *hit = h;
-        return it->get();
-    }
-    return nullptr;
+    return table_.bubble_at(table, hit);
 }
 
 void Server::raise(Bubble& bubble) {
-    auto it = slot_of(bubble);
-    if (it == bubbles_.end() || it + 1 == bubbles_.end()) return;
-    // A clone above showed the content's popups: they come to this one.
-    if (Bubble* host = popup_host(bubble.content()); host && host != &bubble) damage_bubble(*host);
-    std::rotate(it, it + 1, bubbles_.end());
-    damage_bubble(bubble);
+    table_.raise(bubble);
 }
 
 void Server::lower(Bubble& bubble) {
-    auto it = slot_of(bubble);
-    if (it == bubbles_.end() || it == bubbles_.begin()) return;
-    std::rotate(bubbles_.begin(), it, it + 1);
-    damage_bubble(bubble);
+    table_.lower(bubble);
+}
+
+void Server::TableEvents::bubble_added(Bubble& bubble) {
+    server.damage_bubble(bubble);
+}
+
+void Server::TableEvents::bubble_leaving(Bubble& bubble) {
+    server.damage_bubble(bubble); // its popups too, while it hangs them
+}
+
+void Server::TableEvents::bubble_left(Bubble& bubble, const char* why) {
+    server.seat->bubble_going(bubble);
+    if (server.table_layout) server.table_layout->wake();
+    wlr_log(WLR_INFO, "bubble %u: %s", bubble.id(), why);
+}
+
+void Server::TableEvents::bubble_restacked(Bubble& bubble) {
+    // The content's popups may have come from a clone that was above it: every bubble of
+    // the content is drawn again.
+    for (const auto& b : server.bubbles())
+        if (&b->content() == &bubble.content()) server.damage_bubble(*b);
+    server.popups_changed(bubble.content());
 }
 
 void Server::send_outputs(const Content& content) {
@@ -793,7 +744,7 @@ void Server::send_outputs(const Content& content) {
         const wlr_box* box = wlr_output_layout_get_box(output_layout, out->wlr);
         if (!box) continue;
         bool on = false;
-        for (const auto& b : bubbles_) {
+        for (const auto& b : table_.bubbles()) {
             if (&b->content() != &content || !b->has_warp()) continue;
             const warp::Rect t = b->table_bounds();
             on = on || (t.x0 < box->x + box->width && t.x1 > box->x &&
@@ -811,7 +762,7 @@ void Server::send_outputs(const Content& content) {
 
 void Server::content_committed(const Content& content, wlr_surface* surface) {
     send_outputs(content);
-    for (const auto& b : bubbles_) {
+    for (const auto& b : table_.bubbles()) {
         if (&b->content() != &content) continue;
         const wlr_box geo = content.geometry();
         const warp::Rect before = damage_extent(*b);
@@ -875,14 +826,14 @@ void Server::damage_whole() {
 }
 
 void Server::surfaces_sampled(Output& output) {
-    for (const auto& b : bubbles_)
+    for (const auto& b : table_.bubbles())
         b->content().for_each_any_surface([&](wlr_surface* s) {
             wlr_presentation_surface_sampled_on_output(presentation, s, output.wlr);
         });
 }
 
 void Server::frame_done(Output& output, const timespec& when) {
-    for (const auto& b : bubbles_)
+    for (const auto& b : table_.bubbles())
         b->content().for_each_any_surface(
             [&](wlr_surface* s) { wlr_surface_send_frame_done(s, &when); });
     layer_shell->frame_done(output, when);

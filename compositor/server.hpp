@@ -11,6 +11,7 @@
 #include "render/draw_mesh.hpp"
 #include "render/painter.hpp"
 #include "state/layout_store.hpp"
+#include "table/table.hpp"
 #include "util/listener.hpp"
 #include "util/timer.hpp"
 #include "wlr.hpp"
@@ -92,7 +93,7 @@ public:
     Content* take_hidden_content();
     // The cut buffer: bubbles taken off the table, their content kept alive and hidden.
     void cut_bubble(Bubble& bubble, bool first);
-    const std::vector<std::unique_ptr<Bubble>>& cut_buffer() const { return cut_; }
+    const std::vector<std::unique_ptr<Bubble>>& cut_buffer() const { return table_.cut_buffer(); }
     // Lights: contents of their own, owned here. A new light gets a bubble (null when the
     // bubble cannot be made); removing one takes its bubbles off the table.
     Bubble* add_light(uint32_t rgb, double intensity, const SavedBubble* layout = nullptr);
@@ -117,7 +118,10 @@ public:
     void lower(Bubble& bubble);
     // The client's size changed, or its surfaces committed.
     void content_committed(const Content& content, wlr_surface* surface);
-    const std::vector<std::unique_ptr<Bubble>>& bubbles() const { return bubbles_; }
+    const std::vector<std::unique_ptr<Bubble>>& bubbles() const { return table_.bubbles(); }
+    // The table model itself: what it announces, parts subscribe to.
+    Table& table() { return table_; }
+    const Table& table() const { return table_; }
 
     // Damage, in table coordinates.
     void damage_table(const warp::Rect& box);
@@ -191,18 +195,21 @@ private:
     // A bubble whose centre lies on no output (its output went) comes to the nearest one.
     void keep_bubbles_on_table();
     void place(Bubble& bubble);
-    std::vector<std::unique_ptr<Bubble>>::iterator slot_of(const Bubble& bubble);
-    std::unique_ptr<Bubble> take_off_table(std::vector<std::unique_ptr<Bubble>>::iterator it,
-                                           const char* why);
+
+    // What the table announces, shown: its pixels repainted, the seat and the layout told.
+    struct TableEvents : TableObserver {
+        explicit TableEvents(Server& s)
+            : server(s) {}
+        void bubble_added(Bubble& bubble) override;
+        void bubble_leaving(Bubble& bubble) override;
+        void bubble_left(Bubble& bubble, const char* why) override;
+        void bubble_restacked(Bubble& bubble) override;
+        Server& server;
+    };
 
     std::string socket_;
-    uint32_t next_bubble_id_ = 1;
-    std::vector<std::unique_ptr<Bubble>> bubbles_; // back to front
-    std::vector<std::unique_ptr<Bubble>> cut_;     // not drawn; pasted as clones
-    std::vector<Content*> hidden_;
-    std::vector<std::unique_ptr<Light>> lights_;
-    uint32_t next_light_ = 1;
-    std::map<const Content*, std::unique_ptr<Annotations>> annotations_;
+    Table table_;
+    TableEvents table_events_{*this};
     // Where each content's popups were last drawn (a key only: never dereferenced).
     std::map<const Content*, warp::Rect> popup_extents_;
     // Saved layouts: of the bubbles on the table, and of apps that are gone for now.

@@ -7,7 +7,7 @@
 // is answered, with the bubble's JSON or an error, and the compositor keeps a sound table.
 // Operations that start programs, read files named in the document or end the session are
 // not sent (exec, exit, reload, vnc connect, laser play, touch play, sensing calibrate,
-// obstacles): what they parse is checked by their own tests.
+// obstacles load): what they parse is checked by their own tests.
 #include "fuzz_target.hpp"
 
 #include "compositor/bubble/bubble.hpp"
@@ -52,8 +52,10 @@ Server& compositor() {
 // changes the one compositor every later input runs on for good.
 bool sent(const std::string& op) {
     static const std::set<std::string> not_sent = {
-        "exec",       "output create", "output unplug",     "exit",     "reload", "vnc connect",
-        "laser play", "touch play",    "sensing calibrate", "obstacles"};
+        "exec",          "output create", "output unplug",
+        "exit",          "reload",        "vnc connect",
+        "laser play",    "touch play",    "sensing calibrate",
+        "obstacles load"};
     return !not_sent.count(op);
 }
 

@@ -32,12 +32,19 @@ test('warp-cli', warp_cli_test_exe, suite : 'warp', timeout : 300,
 # The compositor's parts that need no wlroots: the CPU rasteriser and the config parser.
 compositor_unit_exe = executable('compositor-unit-tests',
   'render/test_mesh_raster.cpp', 'config/test_config.cpp', 'config/test_bindings.cpp',
-  'config/test_outputs.cpp',
+  'config/test_outputs.cpp', 'config/test_operation_schema.cpp',
   'config/test_input_settings.cpp',
   dependencies : [render_core_dep, config_dep, warp_dep, gtest_dep],
-  cpp_args : test_cpp_args,
+  cpp_args : test_cpp_args + ['-DBUBBLES_FUZZ_DIR="' + meson.project_source_root() / 'fuzz' + '"'],
   override_options : test_build_options)
 test('compositor-units', compositor_unit_exe, suite : 'compositor')
+
+# The table model alone: bubbles of plain contents, no compositor.
+table_test_exe = executable('table-tests', 'table/test_table.cpp',
+  dependencies : [table_dep, gtest_dep],
+  cpp_args : test_cpp_args,
+  override_options : test_build_options)
+test('table', table_test_exe, suite : 'compositor')
 
 # The layout engine with real warp outlines and obstacle masks read from PNG files.
 layout_test_exe = executable('layout-tests',
@@ -113,10 +120,10 @@ compositor_test_exe = executable('compositor-tests',
   'compositor/test_widgets.cpp', 'compositor/test_laser_pointers.cpp',
   'compositor/test_interaction.cpp', 'compositor/test_content_modes.cpp',
   'compositor/test_session_keys.cpp', 'compositor/test_hotplug.cpp', 'compositor/test_touch.cpp', 'compositor/test_privileged.cpp',
-  'compositor/test_faults.cpp', 'compositor/test_taskbar.cpp', 'compositor/test_output_power.cpp', 'compositor/test_input_method.cpp', 'compositor/test_portal.cpp', 'compositor/test_tablet.cpp', 'compositor/test_gestures.cpp', 'compositor/test_apps.cpp',
+  'compositor/test_faults.cpp', 'compositor/test_taskbar.cpp', 'compositor/test_output_power.cpp', 'compositor/test_input_method.cpp', 'compositor/test_portal.cpp', 'compositor/test_tablet.cpp', 'compositor/test_gestures.cpp', 'compositor/test_apps.cpp', 'compositor/test_operation_schema.cpp',
   cpp_args : test_cpp_args + ['-DBUBBLES_SCENES="' + meson.current_source_dir() / 'sensing/scenes' + '"',
               '-DBUBBLES_DEFAULT_CONFIG="' + meson.project_source_root() / 'data/config' + '"'],
-  dependencies : [gtest_dep, json_dep, cairo_dep],
+  dependencies : [gtest_dep, json_dep, cairo_dep, operation_schema_dep],
   override_options : test_build_options)
 compositor_test_env = [
   'BUBBLES=' + bubbles_exe.full_path(),

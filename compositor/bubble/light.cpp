@@ -1,6 +1,6 @@
 #include "light.hpp"
 
-#include "compositor/server.hpp"
+#include "compositor/wlr.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -8,8 +8,8 @@
 
 namespace bubbles {
 
-Light::Light(Server& server, uint32_t number, uint32_t rgb, double intensity)
-    : server_(server)
+Light::Light(uint32_t number, uint32_t rgb, double intensity, std::function<void(Light&)> put_out)
+    : put_out_(std::move(put_out))
     , number_(number)
     , rgb_(rgb & 0xffffff)
     , intensity_(std::clamp(intensity, 0.0, 1.0)) {}
@@ -44,7 +44,9 @@ void Light::prepare(wlr_renderer* renderer) {
 }
 
 void Light::close() {
-    server_.remove_light(*this);
+    // The owner destroys this light: the function is moved out first.
+    auto put_out = std::move(put_out_);
+    if (put_out) put_out(*this);
 }
 
 } // namespace bubbles

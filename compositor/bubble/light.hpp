@@ -6,16 +6,16 @@
 #include "content.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace bubbles {
 
-class Server;
-
 class Light : public Content {
 public:
-    // Colour as 0xRRGGBB, intensity from 0 (dark) to 1 (full).
-    Light(Server& server, uint32_t number, uint32_t rgb, double intensity);
+    // Colour as 0xRRGGBB, intensity from 0 (dark) to 1 (full). put_out is how it goes when
+    // it is closed (its owner takes it off the table).
+    Light(uint32_t number, uint32_t rgb, double intensity, std::function<void(Light&)> put_out);
     ~Light() override;
 
     const char* kind() const override { return "light"; }
@@ -41,7 +41,7 @@ public:
     static constexpr int width = 320, height = 240;
 
 private:
-    Server& server_;
+    std::function<void(Light&)> put_out_;
     uint32_t number_;
     uint32_t rgb_;
     double intensity_;

@@ -1,8 +1,9 @@
 #include "binding.hpp"
 
+#include "compositor/control/operation_schema.hpp"
+
 #include <xkbcommon/xkbcommon.h>
 
-#include <charconv>
 #include <cstdlib>
 #include <map>
 
@@ -27,42 +28,7 @@ std::string lower(std::string s) {
     return s;
 }
 
-bool is_number(const std::string& s) {
-    char* end = nullptr;
-    std::strtod(s.c_str(), &end);
-    return !s.empty() && end == s.c_str() + s.size();
-}
-
 } // namespace
-
-const BindableOperation* bindable_operation(const std::string& name) {
-    static const std::vector<BindableOperation> table = {
-        {"rotate", {"degrees"}},
-        {"scale", {"factor"}},
-        {"aspect", {"ratio"}},
-        {"vdelta", {"value"}},
-        {"ddelta", {"value"}},
-        {"move", {"x", "y"}},
-        {"focus", {"dx", "dy"}},
-        {"push", {"vx", "vy"}},
-        {"align", {"dx", "dy", "zoom", "angle"}},
-        {"mode", {"mode"}, false},
-        {"pin", {"state"}, false},
-        {"clone", {}},
-        {"delete", {}},
-        {"cut", {}},
-        {"paste", {}},
-        {"cycle", {}},
-        {"undo", {}},
-        {"raise", {}},
-        {"lower", {}},
-        {"ungroup", {}},
-        {"clear-annotations", {}},
-    };
-    for (const auto& op : table)
-        if (name == op.name) return &op;
-    return nullptr;
-}
 
 std::variant<Binding, std::string> parse_binding(const std::vector<std::string>& words,
                                                  const std::string& action_text) {
@@ -89,52 +55,54 @@ std::variant<Binding, std::string> parse_binding(const std::vector<std::string>&
         b.modifiers |= m->second;
         start = plus + 1;
     }
-    // The action.
+    // The action: one of the schema's operations, some under names of their own.
     using Kind = BindingAction::Kind;
     const std::string& name = words[1];
-    const size_t argc = words.size() - 2;
+    const std::vector<std::string> args(words.begin() + 2, words.end());
     BindingAction& a = b.action;
-    const auto no_args = [&](Kind kind) -> std::optional<std::string> {
-        if (argc) return "'" + name + "' takes no argument";
-        a.kind = kind;
-        return std::nullopt;
+    struct Named {
+        Kind kind;
+        const char* operation;
     };
-    static const std::map<std::string, Kind> plain_actions = {
-        {"close", Kind::close},   {"plain", Kind::plain}, {"menu", Kind::menu},
-        {"reload", Kind::reload}, {"exit", Kind::exit},
+    static const std::map<std::string, Named> named_actions = {
+        {"close", {Kind::close, "close"}}, {"plain", {Kind::plain, "plain"}},
+        {"menu", {Kind::menu, "menu"}},    {"reload", {Kind::reload, "reload"}},
+        {"exit", {Kind::exit, "exit"}},
     };
     if (name == "exec") {
         // The command is the text after the word exec, as written.
         const size_t at = action_text.find("exec");
         const size_t from = action_text.find_first_not_of(" \t", at + 4);
-        if (argc == 0 || from == std::string::npos) return std::string("'exec' wants a command");
+        if (args.empty() || from == std::string::npos) return std::string("'exec' wants a command");
         a.kind = Kind::exec;
         a.command = action_text.substr(from);
+        a.operation = "exec";
+        a.args = {a.command};
         return b;
     }
-    if (const auto it = plain_actions.find(name); it != plain_actions.end()) {
-        if (auto e = no_args(it->second)) return *e;
+    if (const auto it = named_actions.find(name); it != named_actions.end()) {
+        if (!args.empty()) return "'" + name + "' takes no argument";
+        a.kind = it->second.kind;
+        a.operation = it->second.operation;
         return b;
     }
-    if (name == "focus" && argc == 1) {
-        if (words[2] != "next" && words[2] != "prev")
-            return "'focus' wants next or prev (or DX DY, a focus change), not '" + words[2] + "'";
-        a.kind = words[2] == "next" ? Kind::focus_next : Kind::focus_prev;
+    // focus next|prev moves the keyboard; focus DX DY is the focus change.
+    if (name == "focus" && args.size() == 1) {
+        if (args[0] != "next" && args[0] != "prev")
+            return "'focus' wants next or prev (or DX DY, a focus change), not '" + args[0] + "'";
+        a.kind = args[0] == "next" ? Kind::focus_next : Kind::focus_prev;
+        a.operation = "keyboard-focus";
+        a.args = args;
         return b;
     }
-    const BindableOperation* op = bindable_operation(name);
-    if (!op)
+    const OperationSpec* op = find_operation_spec(name);
+    if (!op || op->bind == BindTarget::none || op->bind == BindTarget::session)
         return "unknown action '" + name +
                "' (exec, close, focus next|prev, plain, menu, reload, exit, or an operation)";
-    if (argc != op->keys.size())
-        return "'" + name + "' takes " + std::to_string(op->keys.size()) + " argument" +
-               (op->keys.size() == 1 ? "" : "s") + " after the bubble, not " + std::to_string(argc);
-    for (size_t i = 2; i < words.size(); ++i)
-        if (op->numbers && !is_number(words[i]))
-            return "'" + name + "' wants numbers, not '" + words[i] + "'";
+    if (std::string e = check_binding_words(*op, args); !e.empty()) return e;
     a.kind = Kind::operation;
     a.operation = name;
-    a.args.assign(words.begin() + 2, words.end());
+    a.args = args;
     return b;
 }
 

@@ -23,9 +23,11 @@ struct BindingAction {
         exit,      // end the session
         operation, // a bubble operation by name, on the focused bubble
     } kind = Kind::exec;
-    std::string command;           // exec
-    std::string operation;         // the control protocol's name
-    std::vector<std::string> args; // its arguments, as bubblectl takes them after the id
+    std::string command; // exec
+    // Every action is run as this operation of the schema (control/operation_schema), with
+    // these words for its binding_args(); the bubble or place it acts on is filled in then.
+    std::string operation;
+    std::vector<std::string> args;
 };
 
 struct Binding {
@@ -38,14 +40,5 @@ struct Binding {
 // The words after `bind` and the text of the action: a binding, or what is wrong with it.
 std::variant<Binding, std::string> parse_binding(const std::vector<std::string>& words,
                                                  const std::string& action_text);
-
-// The bubble operations a binding can name: the control document's keys for the arguments
-// it takes after the bubble id, in order.
-struct BindableOperation {
-    const char* name;
-    std::vector<const char*> keys;
-    bool numbers = true; // the arguments are numbers (else words)
-};
-const BindableOperation* bindable_operation(const std::string& name);
 
 } // namespace bubbles

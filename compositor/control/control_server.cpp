@@ -2,7 +2,8 @@
 
 #include "compositor/input/input_method_relay.hpp"
 
-#include "operation_table.hpp"
+#include "bubble_report.hpp"
+#include "commands.hpp"
 
 #include "compositor/layout/table_layout.hpp"
 
@@ -123,12 +124,6 @@ const struct zbubbles_control_v1_interface control_impl = {
 
 } // namespace
 
-nlohmann::json points_json(const warp::Polygon& points) {
-    json out = json::array();
-    for (const auto& p : points) out.push_back({p.x(), p.y()});
-    return out;
-}
-
 ControlServer::ControlServer(Server& server)
     : server_(server)
     , global_(wl_global_create(server.display, &zbubbles_control_v1_interface, 1, this,
@@ -150,81 +145,9 @@ void ControlServer::bind(wl_client* client, void* data, uint32_t version, uint32
                                    [](wl_resource* r) { delete client_of(r); });
 }
 
-json ControlServer::bubble_json(const Bubble& b) const {
-    const Content& c = b.content();
-    json entry = {
-        {"id", b.id()},
-        {"kind", c.kind()},
-        {"app_id", c.app_id()},
-        {"title", c.title()},
-        {"focused", server_.seat->focused() == &b},
-        {"pinned", server_.table_layout && server_.table_layout->pinned(b.id())},
-        {"plain", b.is_plain()},
-        {"fill", b.fill() == WindowFill::output  ? "fullscreen"
-                 : b.fill() == WindowFill::table ? "maximized"
-                                                 : "none"},
-        {"group",
-         server_.table_layout ? server_.table_layout->group_of(b.id()) : std::vector<uint32_t>{}},
-        {"pose",
-         {{"x", b.pose().translation.x()},
-          {"y", b.pose().translation.y()},
-          {"rotation", b.pose().angle},
-          {"scale", b.pose().scale}}},
-    };
-    const wlr_box geo = c.geometry();
-    entry["geometry"] = {{"x", geo.x}, {"y", geo.y}, {"width", geo.width}, {"height", geo.height}};
-    json surfaces = json::array();
-    c.for_each_surface([&](wlr_surface* s, double x, double y) {
-        surfaces.push_back({{"x", x},
-                            {"y", y},
-                            {"width", s->current.width},
-                            {"height", s->current.height},
-                            {"scale", s->current.scale}});
-    });
-    entry["surfaces"] = std::move(surfaces);
-    // Its popups where they show: upright, 1:1, table coordinates.
-    json popups = json::array();
-    for (const PlacedPopup& p : server_.popups_of(b))
-        popups.push_back({{"x", p.table.x0},
-                          {"y", p.table.y0},
-                          {"width", p.table.width()},
-                          {"height", p.table.height()}});
-    entry["popups"] = std::move(popups);
-    if (b.has_warp()) {
-        const warp::BubbleGeometry& g = b.geometry();
-        entry["content"] = {{"width", g.content_w}, {"height", g.content_h}};
-        entry["rect"] = {
-            {"x", g.R.x0}, {"y", g.R.y0}, {"width", g.R.width()}, {"height", g.R.height()}};
-        entry["shape"] = points_json(g.S.points());
-        {
-            warp::Polygon on_table;
-            const warp::Similarity m = b.content_to_table();
-            for (const auto& p : g.S.points()) on_table.push_back(m.apply(p));
-            entry["shape_table"] = points_json(on_table);
-        }
-        entry["focus"] = {g.focus_offset.x(), g.focus_offset.y()};
-        entry["vdelta"] = b.params().V_delta;
-        entry["ddelta"] = b.params().D_delta;
-        entry["mode"] = warp::context_mode_name(b.params().mode);
-        // The warping grid shown: a freeform drag's preview uses a reduced one.
-        entry["grid"] = {b.warp().mesh.width(), b.warp().mesh.height()};
-        entry["previewing"] = b.previewing();
-        entry["outline"] = points_json(b.outline_table());
-        const Annotations* notes = server_.find_annotations(b.content());
-        entry["annotations"] = notes ? notes->size() : 0;
-        const warp::Rect t = b.table_bounds();
-        entry["bounds"] = {{"x", t.x0}, {"y", t.y0}, {"width", t.width()}, {"height", t.height()}};
-    } else {
-        entry["rect"] = nullptr;
-        entry["shape"] = nullptr;
-        entry["outline"] = nullptr;
-    }
-    return entry;
-}
-
 std::string ControlServer::list_json() const {
     json out = json::array();
-    for (const auto& b : server_.bubbles()) out.push_back(bubble_json(*b));
+    for (const auto& b : server_.bubbles()) out.push_back(bubble_json(server_, *b));
     return out.dump();
 }
 
@@ -338,33 +261,30 @@ void ControlServer::repaint(unsigned frames) {
 }
 
 bool ControlServer::run_json(const std::string& request, std::string& out, uint32_t& code) {
-    code = ZBUBBLES_CONTROL_RESULT_V1_ERROR_INVALID_ARGUMENT;
     const json doc = json::parse(request, nullptr, false);
-    if (doc.is_discarded() || !doc.is_object() || !doc.contains("op") || !doc["op"].is_string()) {
-        out = "an operation is a JSON object with an \"op\"";
-        return false;
+    CommandResult r;
+    if (doc.is_discarded()) {
+        r.status = CommandResult::Status::invalid_argument;
+        r.error = "an operation is a JSON object with an \"op\"";
+    } else {
+        r = run_command(server_, doc);
     }
-    const std::string op = doc["op"].get<std::string>();
-    const OpHandler handler = find_operation(op);
-    if (!handler) {
-        out = "unknown operation '" + op + "'";
-        return false;
-    }
-    OpCall call{doc, OpArgs(doc), server_, *this, {}, 0, {}, {}, false};
-    handler(call);
-    if (call.refused || call.error) {
-        out = call.refused ? *call.refused : *call.error;
-        if (call.unknown_bubble || (call.error && call.error->rfind("no bubble", 0) == 0))
-            code = ZBUBBLES_CONTROL_RESULT_V1_ERROR_UNKNOWN_BUBBLE;
-        return false;
-    }
-    if (call.answer) {
-        out = std::move(*call.answer);
+    switch (r.status) {
+    case CommandResult::Status::done:
+        out = r.answer.dump();
         return true;
+    case CommandResult::Status::invalid_argument:
+        code = ZBUBBLES_CONTROL_RESULT_V1_ERROR_INVALID_ARGUMENT;
+        break;
+    case CommandResult::Status::unknown_bubble:
+        code = ZBUBBLES_CONTROL_RESULT_V1_ERROR_UNKNOWN_BUBBLE;
+        break;
+    case CommandResult::Status::failed:
+        code = ZBUBBLES_CONTROL_RESULT_V1_ERROR_FAILED;
+        break;
     }
-    const Bubble* b = server_.find_bubble(call.id);
-    out = b ? bubble_json(*b).dump() : "null";
-    return true;
+    out = std::move(r.error);
+    return false;
 }
 
 } // namespace bubbles

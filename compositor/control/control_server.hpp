@@ -13,9 +13,6 @@ namespace bubbles {
 class Server;
 class Bubble;
 
-// Points as JSON: [[x, y], ...].
-nlohmann::json points_json(const warp::Polygon& points);
-
 class ControlServer {
 public:
     explicit ControlServer(Server& server);
@@ -29,10 +26,10 @@ public:
     // The other direction: a surface-local point to the table.
     bool map_surface_json(uint32_t id, double x, double y, std::string& out) const;
     std::string stats_json() const;
-    // Runs an operation document ({"op": ..., arguments}); true with the bubble's JSON in
-    // out, or false with a one-line error in out and the protocol's error code.
+    // Runs an operation document ({"op": ..., arguments}) as the protocol's run request
+    // does (control/commands); true with the answer in out, or false with a one-line error
+    // in out and the protocol's error code.
     bool run_json(const std::string& request, std::string& out, uint32_t& code);
-    nlohmann::json bubble_json(const Bubble& bubble) const;
     void repaint(unsigned frames);
 
 private:

@@ -1,9 +1,8 @@
 #include "operation_table.hpp"
 
-#include "control_server.hpp"
+#include "bubble_report.hpp"
 
 #include "compositor/bubble/bubble.hpp"
-#include "compositor/input/key_bindings.hpp"
 #include "compositor/input/laser_pointers.hpp"
 #include "compositor/input/seat.hpp"
 #include "compositor/input/tablet_script.hpp"
@@ -110,27 +109,23 @@ void pin(OpCall& c) {
     c.run([&] { return c.server.operations.pin(c.id, state == "on"); });
 }
 
-void obstacles(OpCall& c) {
-    const std::string what = c.args.word("action");
-    if (!c.args.error().empty()) {
-        c.refused = c.args.error();
-        return;
-    }
-    if (what == "load") {
-        const std::string path = c.args.word("path");
-        c.run([&] { return c.server.operations.load_obstacles(path); });
-    } else if (what == "clear") {
-        c.run([&] { return c.server.operations.clear_obstacles(); });
-    } else {
-        c.refused = "obstacles wants load or clear, not '" + what + "'";
-        return;
-    }
+// Loading and clearing answer with the mask the layout engine now has.
+void answer_obstacles(OpCall& c) {
     if (c.error) return;
     const auto& mask = c.server.table_layout->obstacles();
-    c.answer = json{{"obstacles", !mask.empty()},
-                    {"width", mask.pixels.cols},
-                    {"height", mask.pixels.rows}}
-                   .dump();
+    c.answer = json{
+        {"obstacles", !mask.empty()}, {"width", mask.pixels.cols}, {"height", mask.pixels.rows}};
+}
+
+void obstacles_load(OpCall& c) {
+    const std::string path = c.args.word("path");
+    c.run([&] { return c.server.operations.load_obstacles(path); });
+    answer_obstacles(c);
+}
+
+void obstacles_clear(OpCall& c) {
+    c.run([&] { return c.server.operations.clear_obstacles(); });
+    answer_obstacles(c);
 }
 
 void light_new(OpCall& c) {
@@ -169,38 +164,36 @@ void vnc_connect(OpCall& c) {
     const std::string password_file =
         c.doc.contains("password_file") ? c.args.word("password_file") : "";
     c.run([&] { return c.server.operations.vnc_connect(address, password_file); });
-    if (!c.error) c.answer = json{{"vnc", address}, {"started", true}}.dump();
+    if (!c.error) c.answer = json{{"vnc", address}, {"started", true}};
 }
 
 void sensing_calibrate(OpCall& c) {
     const std::string path = c.doc.contains("path") ? c.args.word("path") : "";
     c.run([&] { return c.server.operations.sensing_calibrate(path); });
-    if (!c.error) c.answer = c.server.sensing->status().dump();
+    if (!c.error) c.answer = c.server.sensing->status();
 }
 
 void sensing_status(OpCall& c) {
-    c.answer =
-        c.server.sensing ? c.server.sensing->status().dump() : json{{"enabled", false}}.dump();
+    c.answer = c.server.sensing ? c.server.sensing->status() : json{{"enabled", false}};
 }
 
 void interaction_status(OpCall& c) {
-    c.answer = c.server.interaction->status().dump();
+    c.answer = c.server.interaction->status();
 }
 
 void laser_status(OpCall& c) {
-    c.answer = c.server.lasers->status().dump();
+    c.answer = c.server.lasers->status();
 }
 
 void laser_play(OpCall& c) {
-    const std::string path = c.doc.contains("path") ? c.args.word("path") : "";
+    const std::string path = c.args.word("path");
     c.run([&]() -> OpError {
-        if (path.empty()) return "laser play wants a FILE.csv of rows t_ms,laser,x,y,button";
         if (std::string e = c.server.lasers->play(path); !e.empty()) return e;
         return std::nullopt;
     });
     if (c.error) return;
     const nlohmann::json s = c.server.lasers->status();
-    c.answer = json{{"playing", path}, {"rows", s["script_rows"]}, {"ms", s["script_ms"]}}.dump();
+    c.answer = json{{"playing", path}, {"rows", s["script_rows"]}, {"ms", s["script_ms"]}};
 }
 
 void laser_calibrate(OpCall& c) {
@@ -212,7 +205,7 @@ void laser_calibrate(OpCall& c) {
         if (std::string e = c.server.sensing->calibrate_laser(*colour); !e.empty()) return e;
         return std::nullopt;
     });
-    if (!c.error) c.answer = json{{"calibrating", name}}.dump();
+    if (!c.error) c.answer = json{{"calibrating", name}};
 }
 
 void clone(OpCall& c) {
@@ -255,8 +248,7 @@ void mesh(OpCall& c) {
                     {"height", m.height()},
                     {"content", points_json(m.content_points())},
                     {"table", points_json(table)},
-                    {"flipped_triangles", m.flipped_triangles()}}
-                   .dump();
+                    {"flipped_triangles", m.flipped_triangles()}};
 }
 
 void instantiate(OpCall& c) {
@@ -280,7 +272,7 @@ void swap(OpCall& c) {
 template <bool cut> void take_off(OpCall& c) {
     const std::vector<uint32_t> ids = c.args.ids("ids");
     c.run([&] { return cut ? c.server.operations.cut(ids) : c.server.operations.remove(ids); });
-    if (!c.error) c.answer = json{{cut ? "cut" : "deleted", ids}}.dump();
+    if (!c.error) c.answer = json{{cut ? "cut" : "deleted", ids}};
 }
 
 void paste(OpCall& c) {
@@ -290,28 +282,25 @@ void paste(OpCall& c) {
     if (c.error) return;
     json bubbles = json::array();
     for (uint32_t m : made)
-        if (const Bubble* b = c.server.find_bubble(m)) bubbles.push_back(c.control.bubble_json(*b));
-    c.answer = json{{"pasted", bubbles}}.dump();
+        if (const Bubble* b = c.server.find_bubble(m)) bubbles.push_back(bubble_json(c.server, *b));
+    c.answer = json{{"pasted", bubbles}};
 }
 
 void touch_play(OpCall& c) {
-    const std::string path = c.doc.contains("path") ? c.args.word("path") : "";
+    const std::string path = c.args.word("path");
     c.run([&]() -> OpError {
-        if (path.empty()) return "touch play wants a FILE.csv of rows t_ms,touch,x,y,down";
         if (!c.server.touch_script) c.server.touch_script = std::make_unique<TouchScript>(c.server);
         if (std::string e = c.server.touch_script->play(path); !e.empty()) return e;
         return std::nullopt;
     });
     if (!c.error)
         c.answer = json{{"rows", c.server.touch_script->rows()},
-                        {"ms", c.server.touch_script->duration_ms()}}
-                       .dump();
+                        {"ms", c.server.touch_script->duration_ms()}};
 }
 
 void tablet_play(OpCall& c) {
-    const std::string path = c.doc.contains("path") ? c.args.word("path") : "";
+    const std::string path = c.args.word("path");
     c.run([&]() -> OpError {
-        if (path.empty()) return "tablet play wants a FILE.csv of rows t_ms,x,y,near,tip,pressure";
         if (!c.server.tablet_script)
             c.server.tablet_script = std::make_unique<TabletScript>(c.server);
         if (std::string e = c.server.tablet_script->play(path); !e.empty()) return e;
@@ -319,8 +308,7 @@ void tablet_play(OpCall& c) {
     });
     if (!c.error)
         c.answer = json{{"rows", c.server.tablet_script->rows()},
-                        {"ms", c.server.tablet_script->duration_ms()}}
-                       .dump();
+                        {"ms", c.server.tablet_script->duration_ms()}};
 }
 
 // A gesture's fingers: one to five, as touchpads report.
@@ -343,7 +331,7 @@ void gesture_swipe(OpCall& c) {
         touchpad(c.server).swipe(uint32_t(fingers), by);
         return std::nullopt;
     });
-    if (!c.error) c.answer = json{{"gesture", "swipe"}}.dump();
+    if (!c.error) c.answer = json{{"gesture", "swipe"}};
 }
 
 void gesture_pinch(OpCall& c) {
@@ -355,7 +343,7 @@ void gesture_pinch(OpCall& c) {
         touchpad(c.server).pinch(uint32_t(fingers), scale, turn);
         return std::nullopt;
     });
-    if (!c.error) c.answer = json{{"gesture", "pinch"}}.dump();
+    if (!c.error) c.answer = json{{"gesture", "pinch"}};
 }
 
 void gesture_hold(OpCall& c) {
@@ -365,7 +353,7 @@ void gesture_hold(OpCall& c) {
         touchpad(c.server).hold(uint32_t(fingers));
         return std::nullopt;
     });
-    if (!c.error) c.answer = json{{"gesture", "hold"}}.dump();
+    if (!c.error) c.answer = json{{"gesture", "hold"}};
 }
 
 // Fullscreen or maximised on and off, as the window's own request does.
@@ -387,29 +375,51 @@ void exec(OpCall& c) {
         c.server.spawn(command);
         return std::nullopt;
     });
-    if (!c.error) c.answer = json{{"exec", command}}.dump();
+    if (!c.error) c.answer = json{{"exec", command}};
+}
+
+// The bubble after (or before) the focused one in stacking order, wrapping round; it comes
+// to the front, so that `next` goes through every bubble in turn.
+Bubble* neighbour(Server& server, bool next) {
+    const auto& all = server.bubbles();
+    if (all.empty()) return nullptr;
+    const Bubble* focused = server.seat->focused();
+    size_t at = all.size() - 1;
+    for (size_t i = 0; i < all.size(); ++i)
+        if (all[i].get() == focused) at = i;
+    const size_t to = next ? (at + 1) % all.size() : (at + all.size() - 1) % all.size();
+    return all[to].get();
 }
 
 void keyboard_focus(OpCall& c) {
     const std::string target = c.args.word("target");
     c.run([&]() -> OpError {
+        Bubble* b = nullptr;
         if (target == "next" || target == "prev") {
-            BindingAction a;
-            a.kind = target == "next" ? BindingAction::Kind::focus_next
-                                      : BindingAction::Kind::focus_prev;
-            if (!run_binding(c.server, a)) return "there is no bubble to focus";
+            b = neighbour(c.server, target == "next");
+            if (!b) return "there is no bubble to focus";
         } else {
             char* end = nullptr;
             const unsigned long id = std::strtoul(target.c_str(), &end, 10);
-            Bubble* b =
-                end && !*end && !target.empty() ? c.server.find_bubble(uint32_t(id)) : nullptr;
+            b = end && !*end && !target.empty() ? c.server.find_bubble(uint32_t(id)) : nullptr;
             if (!b) return "focus wants next, prev or a bubble id, not '" + target + "'";
-            c.server.raise(*b);
-            c.server.seat->focus(b);
         }
+        c.server.raise(*b);
+        c.server.seat->focus(b);
         return std::nullopt;
     });
     if (!c.error && c.server.seat->focused()) c.id = c.server.seat->focused()->id();
+}
+
+void menu(OpCall& c) {
+    const std::optional<warp::Vec2> at = optional_place(c);
+    const warp::Vec2 where =
+        at.value_or(warp::Vec2(c.server.seat->cursor->x, c.server.seat->cursor->y));
+    c.run([&]() -> OpError {
+        c.server.interaction->open_menu(nullptr, where);
+        return std::nullopt;
+    });
+    if (!c.error) c.answer = json{{"menu", {where.x(), where.y()}}};
 }
 
 void close(OpCall& c) {
@@ -421,27 +431,27 @@ void close(OpCall& c) {
         b->content().close();
         return std::nullopt;
     });
-    if (!c.error) c.answer = json{{"closing", b->id()}}.dump();
+    if (!c.error) c.answer = json{{"closing", b->id()}};
 }
 
 void reload(OpCall& c) {
     c.server.reload_config();
     json problems = json::array();
     for (const auto& p : c.server.config.problems) problems.push_back(p.text());
-    c.answer = json{{"config", c.server.config.source}, {"problems", problems}}.dump();
+    c.answer = json{{"config", c.server.config.source}, {"problems", problems}};
 }
 
 void exit_session(OpCall& c) {
     // After this answer has gone out: the loop flushes clients before it runs idle work.
     wl_event_loop_add_idle(
         c.server.loop, [](void* server) { static_cast<Server*>(server)->terminate(); }, &c.server);
-    c.answer = json{{"exit", true}}.dump();
+    c.answer = json{{"exit", true}};
 }
 
 void output_create(OpCall& c) {
     std::string name;
     c.run([&]() -> OpError { return create_virtual_output(c.server, name); });
-    if (!c.error) c.answer = json{{"output", name}}.dump();
+    if (!c.error) c.answer = json{{"output", name}};
 }
 
 void output_unplug(OpCall& c) {
@@ -450,7 +460,7 @@ void output_unplug(OpCall& c) {
         if (name.empty()) return "output unplug wants the name of an output";
         return unplug_virtual_output(c.server, name);
     });
-    if (!c.error) c.answer = json{{"unplugged", name}}.dump();
+    if (!c.error) c.answer = json{{"unplugged", name}};
 }
 
 void output_power(OpCall& c) {
@@ -460,7 +470,7 @@ void output_power(OpCall& c) {
         if (state != "on" && state != "off") return "output power wants on or off";
         return set_output_power(c.server, name, state == "on");
     });
-    if (!c.error) c.answer = json{{"output", name}, {"power", state}}.dump();
+    if (!c.error) c.answer = json{{"output", name}, {"power", state}};
 }
 
 } // namespace
@@ -482,7 +492,8 @@ OpHandler find_operation(std::string_view name) {
         {"group", group},
         {"ungroup", id_only<&Operations::ungroup>},
         {"pin", pin},
-        {"obstacles", obstacles},
+        {"obstacles load", obstacles_load},
+        {"obstacles clear", obstacles_clear},
         {"light new", light_new},
         {"light set", light_set},
         {"vnc connect", vnc_connect},
@@ -513,6 +524,7 @@ OpHandler find_operation(std::string_view name) {
         {"plain", id_only<&Operations::plain>},
         {"fullscreen", fill<WindowFill::output>},
         {"maximize", fill<WindowFill::table>},
+        {"menu", menu},
         {"exec", exec},
         {"keyboard-focus", keyboard_focus},
         {"close", close},

@@ -1,6 +1,6 @@
-// The control protocol's operations by name: each reads its arguments from the document
-// and runs the one Operations call that does the work (shared with the laser UI and the
-// menus), so that run_json only dispatches and answers.
+// The operations of the schema (control/operation_schema) by name: each reads its arguments
+// from the document and runs the one Operations call that does the work (shared with the
+// laser UI and the menus), so that control/commands only dispatches and answers.
 #pragma once
 
 #include "op_args.hpp"
@@ -15,25 +15,31 @@
 namespace bubbles {
 
 class Server;
-class ControlServer;
 
-// One operation document being run, and what its handler leaves for the answer.
+// One operation document being run (control/commands), and what its handler leaves for the
+// answer.
 struct OpCall {
+    OpCall(const nlohmann::json& document, Server& to)
+        : doc(document)
+        , args(document)
+        , server(to) {}
+
     const nlohmann::json& doc;
     OpArgs args;
     Server& server;
-    const ControlServer& control;
 
-    OpError error;                      // the operation refused (or an argument was bad)
-    uint32_t id = 0;                    // the bubble whose JSON answers
-    std::optional<std::string> answer;  // a document of its own instead
-    std::optional<std::string> refused; // refused before anything ran
-    bool unknown_bubble = false;        // refused for want of the bubble
+    OpError error;                        // the operation refused (or an argument was bad)
+    bool bad_argument = false;            // the error is an argument's
+    uint32_t id = 0;                      // the bubble whose JSON answers
+    std::optional<nlohmann::json> answer; // a document of its own instead
+    std::optional<std::string> refused;   // refused before anything ran
+    bool unknown_bubble = false;          // refused for want of the bubble
 
     // Runs the operation, unless an argument was bad.
     template <class Operation> void run(Operation&& operation) {
         if (!args.error().empty()) {
             error = args.error();
+            bad_argument = true;
             return;
         }
         error = operation();

@@ -1,6 +1,6 @@
 // The configuration's key bindings at work: the binding a key press matches, and what its
-// action does. Operations go through the control protocol's table (ControlServer::run_json),
-// so a key does exactly what the same bubblectl command does.
+// action does. Every action is an operation document run by control/commands, the way the
+// control protocol runs bubblectl's, so a key does exactly what the same command does.
 #pragma once
 
 #include "compositor/config/binding.hpp"
@@ -19,7 +19,8 @@ const Binding* match_binding(const std::vector<Binding>& bindings, uint32_t modi
                              const xkb_keysym_t* level0, int n0, const xkb_keysym_t* translated,
                              int n);
 
-// Does what the action says; false (and a line in the log) when it could not.
+// Runs the action's operation on the focused bubble (or at the pointer); false (and a line
+// in the log) when it could not.
 bool run_binding(Server& server, const BindingAction& action);
 
 } // namespace bubbles

@@ -1,4 +1,5 @@
 #include "privileged_globals.hpp"
+#include "privileged_interfaces.hpp"
 
 #include <algorithm>
 #include <array>
@@ -11,22 +12,6 @@
 namespace bubbles {
 
 namespace {
-
-constexpr std::array<std::string_view, 13> privileged_interfaces = {
-    "zbubbles_control_v1",
-    "zwlr_screencopy_manager_v1",
-    "zwlr_export_dmabuf_manager_v1",
-    "zwlr_data_control_manager_v1",
-    "zwp_virtual_keyboard_manager_v1",
-    "zwlr_virtual_pointer_manager_v1",
-    "zwlr_foreign_toplevel_manager_v1",
-    "zwp_input_method_manager_v2",
-    "zwlr_output_manager_v1",
-    "zwlr_output_power_manager_v1",
-    "zwlr_gamma_control_manager_v1",
-    "zwlr_input_inhibit_manager_v1",
-    "ext_session_lock_manager_v1",
-};
 
 std::string proc_path(pid_t pid, const char* entry) {
     return "/proc/" + std::to_string(pid) + "/" + entry;

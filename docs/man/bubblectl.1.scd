@@ -203,6 +203,9 @@ shape that would intersect itself or leave R) changes nothing.
 *exit*
 	Ends the session: the compositor answers, then quits.
 
+*menu* [_x_ _y_]
+	Opens the pie menu at table point (_x_, _y_), or at the pointer, as *Super+m* does.
+
 *output create*
 	Adds a headless output of the configured *headless-size* to the right of the others
 	(sway's *create_output*) and prints its name: a table area for a projector not
@@ -307,7 +310,12 @@ shape that would intersect itself or leave R) changes nothing.
 
 0 on success; 1 with a one-line error on standard error otherwise: the compositor refused
 the request (an unknown bubble, a bad value) or cannot be reached, or the command line is
-wrong (an unknown command, a missing argument, a word where a number belongs).
+wrong (an unknown command, a missing argument, a word where a number belongs). With
+*--json*, a refusal of the compositor's is also printed on standard output as
+{"error": _message_, "code": _code_}, where _code_ is *invalid_argument* (the request was
+wrong: a missing or misspelt argument, a value out of range), *unknown_bubble* or *failed*
+(the request was right but could not be carried out: no camera, no such output, a window
+that cannot be fullscreen).
 
 # EXAMPLES
 

@@ -124,8 +124,8 @@ starting. *SIGHUP* reloads the file and keeps every bubble.
 	off the main loop; surface that does not show the projected stripes cleanly (clutter,
 	dark or uneven objects, shadows of hands) becomes obstacles for the layout engine, in
 	place of any mask loaded with *bubblectl obstacles load*. Without
-	*sensing-calibration* the camera's picture is taken as the whole table. The stripes are projected from outside the
-	compositor for now. A camera that is missing or stops is reported once and opened again
+	*sensing-calibration* the camera's picture is taken as the whole table. Who projects the
+	stripes is *sensing-pattern*'s choice. A camera that is missing or stops is reported once and opened again
 	with back-off; the compositor never waits for it. A video file or an image sequence
 	plays once, at *sensing-camera-rate*, and its end is reported once. Without a
 	calibration, a picture of another size than the table is stretched over the whole
@@ -341,9 +341,11 @@ file and its line on standard error, and the default colours are used.
 		A bubble operation on the focused bubble, with the arguments *bubblectl*(1) takes
 		after the bubble's id: *rotate* _degrees_, *scale* _factor_, *aspect* _ratio_,
 		*vdelta* _V_, *ddelta* _D_, *move* _x_ _y_, *focus* _dx_ _dy_, *push* _vx_ _vy_,
-		*align* _dx_ _dy_ _zoom_ _degrees_, *mode* _name_, *pin* *on*|*off*, *clone*,
-		*delete*, *cut*, *paste* (at the pointer), *cycle*, *undo*, *raise*, *lower*,
-		*ungroup*, *clear-annotations*.
+		*align* [_dx_ [_dy_ [_zoom_ [_degrees_]]]], *mode* _name_, *pin* *on*|*off*,
+		*clone* [_x_ _y_], *delete*, *cut*, *paste* (at the pointer), *cycle*, *undo*,
+		*raise*, *lower*, *ungroup*, *clear-annotations*, *fullscreen* *on*|*off*,
+		*maximize* *on*|*off*. A key does exactly what the same *bubblectl* command
+		does: both run the operation the same way.
 
 	A binding with an unknown modifier, key name or action, or the wrong arguments, is
 	reported with its file and line and skipped.

@@ -18,14 +18,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string ctl() {
-    return tool("BUBBLECTL", "bubblectl");
-}
-
 // Started by the compositor; its bubble once it shows, of the kind it must be.
 std::optional<json> start(Session& s, const std::string& command, const std::string& app_id,
                           const std::string& kind) {
-    const CommandResult r = s.run(ctl() + " exec '" + command + "'");
+    const CommandResult r = s.run(bubblectl() + " exec '" + command + "'");
     if (r.status != 0) {
         ADD_FAILURE() << "bubblectl exec failed: " << r.err;
         return std::nullopt;
@@ -75,7 +71,7 @@ void expect_a_picture(Session& s, uint32_t id, const std::string& name, double m
 }
 
 void type(Session& s, uint32_t id, const std::string& wtype_args) {
-    ASSERT_EQ(s.run(ctl() + " focus " + std::to_string(id)).status, 0);
+    ASSERT_EQ(s.run(bubblectl() + " focus " + std::to_string(id)).status, 0);
     ASSERT_TRUE(wait_until(
         [&] {
             const json e = list_entry(s.list(), id);
@@ -87,7 +83,7 @@ void type(Session& s, uint32_t id, const std::string& wtype_args) {
 }
 
 void close_and_wait(Session& s, uint32_t id) {
-    ASSERT_EQ(s.run(ctl() + " close " + std::to_string(id)).status, 0);
+    ASSERT_EQ(s.run(bubblectl() + " close " + std::to_string(id)).status, 0);
     EXPECT_TRUE(s.wait_list(
         [&](const json& l) {
             for (const auto& b : l)

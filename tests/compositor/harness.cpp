@@ -45,6 +45,10 @@ std::string tool(const char* env_name, const char* fallback) {
     return fallback;
 }
 
+std::string bubblectl() {
+    return tool("BUBBLECTL", "bubblectl");
+}
+
 std::string artefact_dir() {
     const std::string dir = tool("BUBBLES_ARTEFACTS", "artefacts");
     fs::create_directories(dir);
@@ -258,7 +262,7 @@ CommandResult Session::run(const std::string& command, double timeout_seconds) {
 }
 
 json Session::stats() {
-    const CommandResult r = run(tool("BUBBLECTL", "bubblectl") + " --json stats", 10);
+    const CommandResult r = run(bubblectl() + " --json stats", 10);
     const json doc = r.status == 0 ? json::parse(r.out, nullptr, false) : json();
     if (!doc.is_object()) {
         ADD_FAILURE() << "bubblectl stats failed (" << r.status << "): " << r.err << r.out
@@ -286,8 +290,12 @@ bool Session::wait_modifier(const std::string& modifier, double seconds) {
         seconds);
 }
 
+CommandResult Session::ctl(const std::string& args, double timeout_seconds) {
+    return run(bubblectl() + " " + args, timeout_seconds);
+}
+
 json Session::list() {
-    const CommandResult r = run(tool("BUBBLECTL", "bubblectl") + " list --json", 10);
+    const CommandResult r = run(bubblectl() + " list --json", 10);
     // A compositor that cannot answer fails the test here: its silence is no empty table.
     if (r.status != 0) {
         ADD_FAILURE() << "bubblectl list failed (" << r.status << "): " << r.err
@@ -347,8 +355,7 @@ std::optional<json> Session::map_surface(uint32_t id, double x, double y) {
 
 std::optional<json> Session::map_query(const char* command, uint32_t id, double x, double y) {
     std::ostringstream cmd;
-    cmd << tool("BUBBLECTL", "bubblectl") << " " << command << " " << id << " " << x << " " << y
-        << " --json";
+    cmd << bubblectl() << " " << command << " " << id << " " << x << " " << y << " --json";
     const CommandResult r = run(cmd.str(), 10);
     if (r.status != 0) return std::nullopt;
     const json doc = json::parse(r.out, nullptr, false);

@@ -77,6 +77,8 @@ public:
     Process& spawn(const std::string& command);
     CommandResult run(const std::string& command, double timeout_seconds = 20);
 
+    // bubblectl with these arguments, in the session.
+    CommandResult ctl(const std::string& args, double timeout_seconds = 20);
     json list();
     // bubblectl stats; a compositor that cannot answer fails the test.
     json stats();
@@ -130,6 +132,8 @@ json list_entry(const json& list, uint32_t id);
 // Writes a file, with the directories it goes in; false when it cannot.
 bool write_text(const std::string& path, const std::string& text);
 std::string tool(const char* env_name, const char* fallback);
+// The bubblectl the tests run (BUBBLECTL, or the one on the PATH).
+std::string bubblectl();
 
 // Geometry on the table, for checking screenshots against outlines.
 using Point = std::pair<double, double>;

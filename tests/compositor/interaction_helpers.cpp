@@ -8,7 +8,7 @@
 namespace bubbles::test {
 
 json interaction(Session& s) {
-    const CommandResult r = s.run(tool("BUBBLECTL", "bubblectl") + " --json interaction status");
+    const CommandResult r = s.run(bubblectl() + " --json interaction status");
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(s.compositor().alive()) << "the compositor died";
     return r.status == 0 ? json::parse(r.out) : json::object();

@@ -145,7 +145,7 @@ TEST(Apps, AGtk4HeaderBarInTheRingStaysPutWhenPressedWithAPopoverOpenAndUnderARe
     EXPECT_GT(scrolled.first, start.first + 10) << b.dump();
     EXPECT_NEAR(scrolled.first, shape_box(b)[0], 1.0) << "it stops where the content meets S";
     EXPECT_TRUE(content_covers_s(b)) << b.dump();
-    ASSERT_EQ(s.run(tool("BUBBLECTL", "bubblectl") + " undo " + std::to_string(id)).status, 0);
+    ASSERT_EQ(s.run(bubblectl() + " undo " + std::to_string(id)).status, 0);
     const Point undone = focus_of(entry_of(s, id));
     EXPECT_NEAR(undone.first, start.first, 0.01);
     EXPECT_NEAR(undone.second, start.second, 0.01);
@@ -213,9 +213,7 @@ TEST(Apps, APopupThatWouldLeaveTheOutputFlipsAsItsPositionerAllows) {
     ASSERT_TRUE(found) << s.compositor().err() << app.err();
     const uint32_t id = (*found)["id"].get<uint32_t>();
     // The bubble low on the table: a menu opened near S's bottom would reach past its edge.
-    ASSERT_EQ(
-        s.run(tool("BUBBLECTL", "bubblectl") + " move " + std::to_string(id) + " 960 900").status,
-        0);
+    ASSERT_EQ(s.run(bubblectl() + " move " + std::to_string(id) + " 960 900").status, 0);
     json b;
     ASSERT_TRUE(wait_until(
         [&] {
@@ -374,7 +372,7 @@ TEST(Apps, AConfigurationWrittenAfterStartIsFoundByReloadAndBySighup) {
     ASSERT_TRUE(s.started()) << s.compositor().err();
     const std::string path = s.runtime_dir + "/config-home/bubbles/config";
     ASSERT_TRUE(write_text(path, "background #123456\nnonsense here\n"));
-    const CommandResult r = s.run(tool("BUBBLECTL", "bubblectl") + " --json reload");
+    const CommandResult r = s.run(bubblectl() + " --json reload");
     ASSERT_EQ(r.status, 0) << r.err;
     const json answer = json::parse(r.out, nullptr, false);
     ASSERT_TRUE(answer.is_object()) << r.out;
@@ -409,7 +407,7 @@ TEST(Apps, AQtAppStartedByBubblesRunsOnWayland) {
     ASSERT_TRUE(s.started()) << s.compositor().err();
     ASSERT_FALSE(s.x_display.empty()) << "Xwayland did not start: an X app would not show";
     // Started by the compositor, with its environment (the test's has no XDG_SESSION_TYPE).
-    ASSERT_EQ(s.run(tool("BUBBLECTL", "bubblectl") + " exec featherpad").status, 0);
+    ASSERT_EQ(s.run(bubblectl() + " exec featherpad").status, 0);
     // Either way it comes (an X window's class is FeatherPad): then its kind tells which.
     const auto b = s.wait_bubble_where(
         [](const json& e) {
@@ -481,7 +479,7 @@ TEST(Apps, ADialogThatClosesHandsTheKeyboardBackToItsWindowAtOnce) {
     ASSERT_TRUE(wait_until([&] { return app.out().find("dialog shown") != std::string::npos; }, 30))
         << app.err();
     // Another window above both: the keyboard must still go back to the dialog's own.
-    ASSERT_EQ(s.run(tool("BUBBLECTL", "bubblectl") + " exec foot").status, 0);
+    ASSERT_EQ(s.run(bubblectl() + " exec foot").status, 0);
     uint32_t dialog = 0, window = 0;
     ASSERT_TRUE(s.wait_list(
         [&](const json& l) {

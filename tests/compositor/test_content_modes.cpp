@@ -123,7 +123,7 @@ void laser_script(Table& t, const std::vector<std::tuple<int, Point, bool>>& row
     for (const auto& [ms, at, held] : rows)
         out << ms << ",1," << at.first << "," << at.second << "," << (held ? 1 : 0) << "\n";
     out.close();
-    const CommandResult played = t.s.run(tool("BUBBLECTL", "bubblectl") + " laser play " + path);
+    const CommandResult played = t.s.run(bubblectl() + " laser play " + path);
     ASSERT_EQ(played.status, 0) << played.err;
 }
 
@@ -416,9 +416,8 @@ TEST(ContentModes, AnnotateDrawsAStrokeThatShowsOnEveryBubbleOfTheContent) {
     ASSERT_TRUE(after);
     EXPECT_GT(count_colour(*after, ink, t.bubble) - already, 200) << "the stroke does not show";
     // A clone of the bubble shows the stroke too.
-    const CommandResult cloned =
-        t.s.run(tool("BUBBLECTL", "bubblectl") + " clone " + std::to_string(t.id) + " " +
-                std::to_string(int(c.first > 960 ? 480 : 1440)) + " 540");
+    const CommandResult cloned = t.s.run(bubblectl() + " clone " + std::to_string(t.id) + " " +
+                                         std::to_string(int(c.first > 960 ? 480 : 1440)) + " 540");
     ASSERT_EQ(cloned.status, 0) << cloned.err;
     const auto two = t.s.wait_list([](const json& l) { return l.size() == 2; }, 10);
     ASSERT_TRUE(two);

@@ -35,10 +35,8 @@ std::optional<Witness> start_witness(Session& s) {
 void expect_witness_answers(Session& s, const Witness& w, const std::string& text) {
     const auto before = s.settled_screenshot("witness-before-" + text);
     ASSERT_TRUE(before);
-    ASSERT_EQ(s.run(tool("BUBBLECTL", "bubblectl") + " focus " +
-                    std::to_string(w.bubble["id"].get<uint32_t>()))
-                  .status,
-              0);
+    ASSERT_EQ(
+        s.run(bubblectl() + " focus " + std::to_string(w.bubble["id"].get<uint32_t>())).status, 0);
     const CommandResult typed = s.run("wtype '" + text + "' && wtype -k Return");
     ASSERT_EQ(typed.status, 0) << typed.err;
     EXPECT_TRUE(
@@ -88,7 +86,7 @@ TEST_F(Faults, AClientCommittingTenThousandTimesASecondHarmsNoOther) {
     Process& flood = s.spawn(tool("BAD_CLIENT", "bad-client") + " flood");
     ASSERT_TRUE(wait_said(flood, "mapped", 15)) << flood.err();
     // While it floods, the compositor answers.
-    const CommandResult during = s.run(tool("BUBBLECTL", "bubblectl") + " list", 10);
+    const CommandResult during = s.run(bubblectl() + " list", 10);
     EXPECT_EQ(during.status, 0) << "no answer during the flood: " << during.err;
     const auto flooded = wait_said(flood, "flooded ", 20);
     ASSERT_TRUE(flooded) << flood.out() << flood.err();
@@ -120,7 +118,7 @@ TEST_F(Faults, A16kBufferIsShownWithoutHarm) {
 }
 
 TEST_F(Faults, AFloodOfControlRequestsIsAnsweredAndHarmsNothing) {
-    const std::string ctl = tool("BUBBLECTL", "bubblectl");
+    const std::string ctl = bubblectl();
     const std::string id = std::to_string(witness->bubble["id"].get<uint32_t>());
     // Four at once, 200 requests each: lists, maps and operations that change nothing
     // in the end (a turn there and back).
@@ -153,7 +151,7 @@ TEST(StalledCamera, ACameraThatNeverDeliversBlocksNothingElse) {
     ASSERT_TRUE(s.started()) << s.compositor().err();
     const auto witness = start_witness(s);
     ASSERT_TRUE(witness);
-    const CommandResult status = s.run(tool("BUBBLECTL", "bubblectl") + " sensing status", 10);
+    const CommandResult status = s.run(bubblectl() + " sensing status", 10);
     EXPECT_EQ(status.status, 0) << "the sensing status waited for the camera: " << status.err;
     EXPECT_NE(status.out.find("0 frames"), std::string::npos) << status.out;
     expect_witness_answers(s, *witness, "while the camera stalls");

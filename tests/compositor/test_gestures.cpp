@@ -25,7 +25,7 @@ TEST(Gestures, SwipesAndPinchesGoToTheWindowUnderThePointer) {
                    app.err().find(".enter(") != std::string::npos;
         },
         10));
-    const std::string ctl = tool("BUBBLECTL", "bubblectl");
+    const std::string ctl = bubblectl();
     const CommandResult pinched = s.run(ctl + " gesture pinch 2 1.5 30");
     ASSERT_EQ(pinched.status, 0) << pinched.err;
     EXPECT_EQ(pinched.out, "pinch played\n");

@@ -9,10 +9,6 @@
 namespace bubbles::test {
 namespace {
 
-CommandResult ctl(Session& s, const std::string& args) {
-    return s.run(tool("BUBBLECTL", "bubblectl") + " " + args);
-}
-
 size_t output_count(Session& s) {
     const json st = s.stats();
     return st.contains("outputs") ? st["outputs"].size() : 0;
@@ -21,7 +17,7 @@ size_t output_count(Session& s) {
 TEST(Hotplug, AnUnpluggedOutputClosesItsPanelsAndItsBubblesComeToTheOutputThatRemains) {
     Session s("layout off\nedge-scroll off\n");
     ASSERT_TRUE(s.started()) << s.compositor().err();
-    const CommandResult made = ctl(s, "output create");
+    const CommandResult made = s.ctl("output create");
     ASSERT_EQ(made.status, 0) << made.err;
     EXPECT_EQ(made.out, "HEADLESS-2\n");
     ASSERT_TRUE(wait_until([&] { return output_count(s) == 2; }, 10)) << s.stats().dump();
@@ -40,12 +36,12 @@ TEST(Hotplug, AnUnpluggedOutputClosesItsPanelsAndItsBubblesComeToTheOutputThatRe
     const auto b = s.wait_bubble("on-the-second");
     ASSERT_TRUE(b) << app.err();
     const uint32_t id = (*b)["id"];
-    ASSERT_EQ(ctl(s, "move " + std::to_string(id) + " 2880 540").status, 0);
+    ASSERT_EQ(s.ctl("move " + std::to_string(id) + " 2880 540").status, 0);
     ASSERT_GT(centroid_table(list_entry(s.list(), id)).first, 1920);
 
     // Unplugged: the panel is told it is closed, and the bubble comes to the first output,
     // whole, and shows its window as its map says.
-    const CommandResult unplugged = ctl(s, "output unplug HEADLESS-2");
+    const CommandResult unplugged = s.ctl("output unplug HEADLESS-2");
     ASSERT_EQ(unplugged.status, 0) << unplugged.err;
     ASSERT_TRUE(wait_until([&] { return !panel.alive(); }, 10)) << panel.out();
     EXPECT_NE(panel.out().find("closed"), std::string::npos) << panel.out();
@@ -58,11 +54,11 @@ TEST(Hotplug, AnUnpluggedOutputClosesItsPanelsAndItsBubblesComeToTheOutputThatRe
     EXPECT_TRUE(shows_content_as_mapped(s, "hotplug-unplugged", id));
 
     // Only an output of the compositor's own making can be unplugged, and only once.
-    const CommandResult again = ctl(s, "output unplug HEADLESS-2");
+    const CommandResult again = s.ctl("output unplug HEADLESS-2");
     EXPECT_EQ(again.status, 1);
     EXPECT_NE(again.err.find("no output 'HEADLESS-2'"), std::string::npos) << again.err;
     // Plugged in again, the table grows back and the bubble stays where it came to.
-    const CommandResult remade = ctl(s, "output create");
+    const CommandResult remade = s.ctl("output create");
     ASSERT_EQ(remade.status, 0) << remade.err;
     ASSERT_TRUE(wait_until([&] { return output_count(s) == 2; }, 10));
     EXPECT_EQ(list_entry(s.list(), id)["pose"], after["pose"]);

@@ -60,7 +60,7 @@ TEST(InputMethod, AnInputMethodTypesJapaneseIntoTheTerminalWithTheKeyboard) {
     EXPECT_TRUE(wait_until([&] { return im.out().find("deactivate") != std::string::npos; }, 10))
         << im.out();
     const std::string id = std::to_string((*terminal)["id"].get<uint32_t>());
-    ASSERT_EQ(s.run(tool("BUBBLECTL", "bubblectl") + " focus " + id).status, 0);
+    ASSERT_EQ(s.run(bubblectl() + " focus " + id).status, 0);
     // Each wtype's keyboard goes with it: a key brings one, and with it the keyboard's focus.
     ASSERT_EQ(s.run("wtype -k Shift_L").status, 0);
     EXPECT_TRUE(wait_until(

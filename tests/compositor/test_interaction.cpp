@@ -136,7 +136,7 @@ TEST(PieMenu, ALaserHasAMenuAndAModeOfItsOwnBesideTheMouse) {
                           << toward.first << "," << toward.second << ",1\n120,1," << toward.first
                           << "," << toward.second << ",0\n2000,1," << toward.first << ","
                           << toward.second << ",0\n";
-    const CommandResult played = t.s.run(tool("BUBBLECTL", "bubblectl") + " laser play " + script);
+    const CommandResult played = t.s.run(bubblectl() + " laser play " + script);
     ASSERT_EQ(played.status, 0) << played.err;
     ASSERT_TRUE(wait_until([&] { return mode_of(t.s, "laser-1") == "delete"; }, 10))
         << interaction(t.s).dump();
@@ -166,8 +166,7 @@ TEST(Modes, RotateTurnsTheBubbleByTheAngleTheDragSweeps) {
     ASSERT_TRUE(before && after);
     EXPECT_GT(changed_share(*before, *after, t.bubble), 0.3);
     // Undo takes back the whole drag, not just its last motion.
-    const CommandResult undone =
-        t.s.run(tool("BUBBLECTL", "bubblectl") + " undo " + std::to_string(t.id));
+    const CommandResult undone = t.s.run(bubblectl() + " undo " + std::to_string(t.id));
     ASSERT_EQ(undone.status, 0) << undone.err;
     const auto back = t.s.wait_list(
         [&](const json& l) {
@@ -300,7 +299,7 @@ TEST(Modes, TwoPointersInTwoModesWorkOnTwoBubblesAtOnce) {
                           << "," << toward.second << ",0\n200,1," << g.first << "," << g.second
                           << ",0\n240,1," << g.first << "," << g.second << ",1\n280,1," << g.first
                           << "," << g.second << ",0\n";
-    ASSERT_EQ(t.s.run(tool("BUBBLECTL", "bubblectl") + " laser play " + script).status, 0);
+    ASSERT_EQ(t.s.run(bubblectl() + " laser play " + script).status, 0);
     ASSERT_TRUE(t.s.wait_list([](const json& l) { return l.size() == 1; }, 10))
         << t.s.list().dump() << interaction(t.s).dump();
     EXPECT_EQ(mode_of(t.s, "laser-1"), "delete");
@@ -363,7 +362,7 @@ TEST(Modes, AFreeformDragCommitsWhatBubblectlEditDoesWithTheSamePoints) {
     ASSERT_TRUE(before && after);
     EXPECT_GT(changed_share(*before, *after, t.bubble), 0.01);
     // Undone, and done again by bubblectl with the same two points: the same shape.
-    const std::string ctl = tool("BUBBLECTL", "bubblectl"), id = std::to_string(t.id);
+    const std::string ctl = bubblectl(), id = std::to_string(t.id);
     ASSERT_EQ(t.s.run(ctl + " undo " + id).status, 0);
     ASSERT_TRUE(
         t.s.wait_list([&](const json& l) { return l[0]["shape"] == t.bubble["shape"]; }, 10));

@@ -64,7 +64,7 @@ void point_lasers(Session& s, const std::vector<ScriptedLaser>& lasers,
 }
 
 json laser_status(Session& s) {
-    const CommandResult r = s.run(tool("BUBBLECTL", "bubblectl") + " --json laser status");
+    const CommandResult r = s.run(bubblectl() + " --json laser status");
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(s.compositor().alive()) << "the compositor died";
     return r.status == 0 ? json::parse(r.out) : json();
@@ -265,7 +265,7 @@ TEST(LaserPointers, AScriptPlaysThroughTheSameDevicesAndItsSpotShows) {
     const json* b = &started.bubble;
     const uint32_t id = (*b)["id"].get<uint32_t>();
     const Point centre = centroid_table(*b);
-    const std::string ctl = tool("BUBBLECTL", "bubblectl");
+    const std::string ctl = bubblectl();
     // A bad row: refused with its line, and nothing played.
     const std::string bad = s.runtime_dir + "/bad.csv";
     std::ofstream(bad) << "t_ms,laser,x,y,button\n0,1,100,100,0\n40,1,120,abc,0\n";
@@ -388,7 +388,7 @@ TEST(LaserPointers, OnABareTableATriggerWithoutMotionOpensTheMenu) {
 TEST(LaserPointers, ALaserColourIsMeasuredByBubblectlKeptAndUsed) {
     Session s("layout off\n");
     ASSERT_TRUE(s.started()) << s.compositor().err();
-    const std::string ctl = tool("BUBBLECTL", "bubblectl");
+    const std::string ctl = bubblectl();
     ScriptedLaser yellow{{960, 540}, 0.2, 60, {}, "colour", camera_dot("[1, 0.85, 0.1]")};
     point_lasers(s, {yellow}, "laser-trigger colour\n");
     const auto laser_1 = [&] {

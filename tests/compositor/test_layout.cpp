@@ -20,10 +20,6 @@ struct Box {
     double x0, y0, x1, y1;
 };
 
-CommandResult ctl(Session& s, const std::string& args) {
-    return s.run(tool("BUBBLECTL", "bubblectl") + " " + args);
-}
-
 // A mask the size of the table at a quarter of its resolution, white on the boxes.
 std::string write_mask(const std::string& name, const std::vector<Box>& boxes) {
     const int w = 480, h = 270;
@@ -45,7 +41,7 @@ std::string write_mask(const std::string& name, const std::vector<Box>& boxes) {
 // The bubble's warping grid on the table: its vertices cover the bubble, its border is the
 // outline.
 std::vector<Point> mesh_points(Session& s, uint32_t id) {
-    const CommandResult r = ctl(s, "--json mesh " + std::to_string(id));
+    const CommandResult r = s.ctl("--json mesh " + std::to_string(id));
     const json doc = json::parse(r.out, nullptr, false);
     if (doc.is_discarded() || !doc.contains("table")) return {};
     return polygon_of(doc["table"]);
@@ -71,10 +67,10 @@ double gap_between(const std::vector<Point>& a, const std::vector<Point>& b) {
 // (`bubblectl repaint`), in which whatever was going to move would have moved; false when
 // they never come.
 bool frames_pass(Session& s, int frames = 30) {
-    if (ctl(s, "repaint " + std::to_string(frames)).status != 0) return false;
+    if (s.ctl("repaint " + std::to_string(frames)).status != 0) return false;
     return wait_until(
         [&] {
-            const json stats = json::parse(ctl(s, "--json stats").out, nullptr, false);
+            const json stats = json::parse(s.ctl("--json stats").out, nullptr, false);
             return stats.is_object() && !stats["outputs"].empty() &&
                    stats["outputs"][0]["frames"].get<int>() >= frames;
         },
@@ -119,8 +115,8 @@ std::pair<uint32_t, uint32_t> two_bubbles_at(Session& s, const std::string& app,
     const uint32_t a = start_foot(s, app + "1"), b = start_foot(s, app + "2");
     if (!a || !b) return {0, 0};
     for (const auto& [id, at] : {std::pair(a, first), std::pair(b, second)})
-        if (ctl(s, "move " + std::to_string(id) + " " + std::to_string(at.first) + " " +
-                       std::to_string(at.second))
+        if (s.ctl("move " + std::to_string(id) + " " + std::to_string(at.first) + " " +
+                  std::to_string(at.second))
                 .status != 0)
             return {0, 0};
     return {a, b};
@@ -143,8 +139,8 @@ TEST(Layout, AnObstacleUnderABubblePushesItOffAndPinningHoldsIt) {
     ASSERT_GT(depth_in(before, block), 50);
 
     // Pinned, the bubble stays on it.
-    ASSERT_EQ(ctl(s, "pin " + std::to_string(id) + " on").status, 0);
-    const CommandResult loaded = ctl(s, "obstacles load " + write_mask("layout-block", {block}));
+    ASSERT_EQ(s.ctl("pin " + std::to_string(id) + " on").status, 0);
+    const CommandResult loaded = s.ctl("obstacles load " + write_mask("layout-block", {block}));
     ASSERT_EQ(loaded.status, 0) << loaded.err;
     EXPECT_NE(loaded.out.find("480x270"), std::string::npos) << loaded.out;
     ASSERT_TRUE(frames_pass(s));
@@ -153,7 +149,7 @@ TEST(Layout, AnObstacleUnderABubblePushesItOffAndPinningHoldsIt) {
     EXPECT_GT(depth_in(mesh_points(s, id), block), 50);
 
     // Let go, it is off the block within a few seconds and stays off.
-    ASSERT_EQ(ctl(s, "pin " + std::to_string(id) + " off").status, 0);
+    ASSERT_EQ(s.ctl("pin " + std::to_string(id) + " off").status, 0);
     wait_rest(s);
     const std::vector<Point> after = mesh_points(s, id);
     EXPECT_LE(depth_in(after, block), 1.0);
@@ -165,12 +161,12 @@ TEST(Layout, AnObstacleUnderABubblePushesItOffAndPinningHoldsIt) {
 
     // Cleared, nothing moves it back.
     const json placed = list_entry(s.list(), id)["pose"];
-    ASSERT_EQ(ctl(s, "obstacles clear").status, 0);
+    ASSERT_EQ(s.ctl("obstacles clear").status, 0);
     const json rest = wait_rest(s);
     EXPECT_EQ(list_entry(rest, id)["pose"], placed);
     // At rest the simulation sleeps: no steps, no timer.
     const auto steps = [&] {
-        const json stats = json::parse(ctl(s, "--json stats").out, nullptr, false);
+        const json stats = json::parse(s.ctl("--json stats").out, nullptr, false);
         return stats.is_discarded() ? json() : stats["layout"];
     };
     const json before_sleep = steps();
@@ -187,7 +183,7 @@ TEST(Layout, APushedBubbleStopsAtTheTableEdge) {
     ASSERT_NE(id, 0u) << s.compositor().err();
     wait_rest(s);
     const double x0 = list_entry(s.list(), id)["pose"]["x"].get<double>();
-    ASSERT_EQ(ctl(s, "push " + std::to_string(id) + " 100000 0").status, 0);
+    ASSERT_EQ(s.ctl("push " + std::to_string(id) + " 100000 0").status, 0);
     const json rest = wait_rest(s);
     EXPECT_GT(list_entry(rest, id)["pose"]["x"].get<double>(), x0 + 100);
     const auto points = mesh_points(s, id);
@@ -203,18 +199,18 @@ TEST(Layout, GroupedBubblesGatherWithinTheirBondLength) {
     Session s("bond-length 40\n");
     const auto [a, b] = two_bubbles_at(s, "layout-g", {300, 300}, {1600, 800});
     ASSERT_NE(a, 0u) << s.compositor().err();
-    ASSERT_EQ(ctl(s, "scale " + std::to_string(a) + " 0.5").status, 0);
-    ASSERT_EQ(ctl(s, "scale " + std::to_string(b) + " 0.5").status, 0);
+    ASSERT_EQ(s.ctl("scale " + std::to_string(a) + " 0.5").status, 0);
+    ASSERT_EQ(s.ctl("scale " + std::to_string(b) + " 0.5").status, 0);
     wait_rest(s);
     ASSERT_GT(gap_between(mesh_points(s, a), mesh_points(s, b)), 500);
 
     // Bad groups change nothing.
-    EXPECT_EQ(ctl(s, "group " + std::to_string(a)).status, 1);
-    EXPECT_EQ(ctl(s, "group " + std::to_string(a) + " 999").status, 1);
-    EXPECT_EQ(ctl(s, "group " + std::to_string(a) + " " + std::to_string(a)).status, 1);
-    EXPECT_EQ(ctl(s, "ungroup " + std::to_string(a)).status, 1);
+    EXPECT_EQ(s.ctl("group " + std::to_string(a)).status, 1);
+    EXPECT_EQ(s.ctl("group " + std::to_string(a) + " 999").status, 1);
+    EXPECT_EQ(s.ctl("group " + std::to_string(a) + " " + std::to_string(a)).status, 1);
+    EXPECT_EQ(s.ctl("ungroup " + std::to_string(a)).status, 1);
 
-    const CommandResult grouped = ctl(s, "group " + std::to_string(a) + " " + std::to_string(b));
+    const CommandResult grouped = s.ctl("group " + std::to_string(a) + " " + std::to_string(b));
     ASSERT_EQ(grouped.status, 0) << grouped.err;
     const json rest = wait_rest(s, 20);
     EXPECT_EQ(list_entry(rest, a)["group"], json::array({b}));
@@ -222,7 +218,7 @@ TEST(Layout, GroupedBubblesGatherWithinTheirBondLength) {
     EXPECT_LE(gap, 40 + 2);
     EXPECT_GT(gap, 0);
     s.settled_screenshot("layout-grouped");
-    ASSERT_EQ(ctl(s, "ungroup " + std::to_string(b)).status, 0);
+    ASSERT_EQ(s.ctl("ungroup " + std::to_string(b)).status, 0);
     EXPECT_TRUE(list_entry(s.list(), a)["group"].empty());
 }
 
@@ -236,7 +232,7 @@ TEST(Layout, ABubbleAvoidsAnObstacleThatMoves) {
         const double x = 150.0 * k;
         const Box shadow{x, 250, x + 300, 830};
         const std::string name = "layout-avoid-" + std::to_string(k);
-        const CommandResult r = ctl(s, "obstacles load " + write_mask(name + "-mask", {shadow}));
+        const CommandResult r = s.ctl("obstacles load " + write_mask(name + "-mask", {shadow}));
         ASSERT_EQ(r.status, 0) << r.err;
         wait_rest(s);
         EXPECT_LE(depth_in(mesh_points(s, id), shadow), 1.0) << "step " << k;
@@ -265,7 +261,7 @@ TEST(Layout, AutoFitShrinksABubbleWithNoRoomAndGrowsItBack) {
         const uint32_t id = start_foot(s, fit ? "layout-fit" : "layout-nofit");
         ASSERT_NE(id, 0u) << s.compositor().err();
         wait_rest(s);
-        ASSERT_EQ(ctl(s, "obstacles load " + mask).status, 0);
+        ASSERT_EQ(s.ctl("obstacles load " + mask).status, 0);
         const json rest = wait_rest(s, 15);
         const double scale = list_entry(rest, id)["pose"]["scale"].get<double>();
         const auto points = mesh_points(s, id);
@@ -282,7 +278,7 @@ TEST(Layout, AutoFitShrinksABubbleWithNoRoomAndGrowsItBack) {
         EXPECT_LE(depth, 1.0);
         s.settled_screenshot("layout-auto-fit");
         // The obstacles gone, it has its size back.
-        ASSERT_EQ(ctl(s, "obstacles clear").status, 0);
+        ASSERT_EQ(s.ctl("obstacles clear").status, 0);
         EXPECT_NEAR(list_entry(wait_rest(s), id)["pose"]["scale"].get<double>(), 1.0, 1e-9);
     }
 }
@@ -327,17 +323,17 @@ TEST(Layout, BadInputChangesNothing) {
     ASSERT_NE(id, 0u);
     const std::string sid = std::to_string(id);
     const json before = list_entry(wait_rest(s), id);
-    const CommandResult missing = ctl(s, "obstacles load /nonexistent/mask.png");
+    const CommandResult missing = s.ctl("obstacles load /nonexistent/mask.png");
     EXPECT_EQ(missing.status, 1);
     EXPECT_NE(missing.err.find("no such file"), std::string::npos) << missing.err;
     const std::string not_png = artefact_dir() + "/layout-not-an-image.png";
     { std::ofstream(not_png) << "not an image"; }
-    EXPECT_EQ(ctl(s, "obstacles load " + not_png).status, 1);
-    EXPECT_EQ(ctl(s, "obstacles shake").status, 1);
-    EXPECT_EQ(ctl(s, "pin " + sid + " maybe").status, 1);
-    EXPECT_EQ(ctl(s, "push " + sid + " nan 0").status, 1); // refused by bubblectl itself
-    EXPECT_EQ(ctl(s, "push 999 10 0").status, 1);
-    EXPECT_EQ(ctl(s, "pin 999 on").status, 1);
+    EXPECT_EQ(s.ctl("obstacles load " + not_png).status, 1);
+    EXPECT_EQ(s.ctl("obstacles shake").status, 1);
+    EXPECT_EQ(s.ctl("pin " + sid + " maybe").status, 1);
+    EXPECT_EQ(s.ctl("push " + sid + " nan 0").status, 1); // refused by bubblectl itself
+    EXPECT_EQ(s.ctl("push 999 10 0").status, 1);
+    EXPECT_EQ(s.ctl("pin 999 on").status, 1);
     ASSERT_TRUE(frames_pass(s));
     const json after = list_entry(s.list(), id);
     EXPECT_EQ(after["pose"], before["pose"]);
@@ -350,7 +346,7 @@ TEST(Layout, WithTheEngineOffBubblesStayWhereTheyArePut) {
     const auto [a, b] = two_bubbles_at(s, "layout-off", {1000, 560}, {960, 540});
     ASSERT_NE(a, 0u) << s.compositor().err();
     const json list = s.list();
-    EXPECT_EQ(ctl(s, "push " + std::to_string(a) + " 100 0").status, 1);
+    EXPECT_EQ(s.ctl("push " + std::to_string(a) + " 100 0").status, 1);
     ASSERT_TRUE(frames_pass(s));
     const json later = s.list();
     EXPECT_EQ(list_entry(later, a)["pose"], list_entry(list, a)["pose"]);
@@ -375,7 +371,7 @@ void write_scene(const std::string& path, const Box& box, double appears,
 }
 
 json sensing_status(Session& s) {
-    const json doc = json::parse(ctl(s, "--json sensing status").out, nullptr, false);
+    const json doc = json::parse(s.ctl("--json sensing status").out, nullptr, false);
     return doc.is_discarded() ? json::object() : doc;
 }
 
@@ -490,7 +486,7 @@ TEST(Sensing, InScanModeTheOutputShowsTheStripesAndTheCameraSeesThem) {
             // A bubble moved while the table is scanned is not drawn over the stripes.
             for (int k = 0; k < 4; ++k) {
                 const std::string to = std::to_string(860 + 60 * k) + " 540";
-                ASSERT_EQ(ctl(s, "move " + std::to_string(id) + " " + to).status, 0);
+                ASSERT_EQ(s.ctl("move " + std::to_string(id) + " " + to).status, 0);
                 const auto shot = s.screenshot("sensing-scan-moved-" + std::to_string(k));
                 ASSERT_TRUE(shot);
                 stripes_alone(*shot, "moved to " + to);
@@ -511,9 +507,9 @@ TEST(Sensing, TheCompositorCalibratesTheCameraByShowingThePatterns) {
     Session s("sensing-camera sim:" + scene + "\n");
     ASSERT_TRUE(s.started()) << s.compositor().err();
     for (int i = 0; i < 100 && !sensing_status(s).value("running", false); ++i) sleep_for(0.05);
-    const CommandResult started = ctl(s, "sensing calibrate " + file);
+    const CommandResult started = s.ctl("sensing calibrate " + file);
     ASSERT_EQ(started.status, 0) << started.err;
-    EXPECT_EQ(ctl(s, "sensing calibrate " + file).status, 1) << "a second one while running";
+    EXPECT_EQ(s.ctl("sensing calibrate " + file).status, 1) << "a second one while running";
     json st;
     for (int i = 0; i < 300; ++i) {
         st = sensing_status(s);
@@ -589,7 +585,7 @@ TEST(Sensing, ACameraThatEndsIsReportedOnceAndTheCompositorKeepsDrawing) {
     EXPECT_EQ(count("has ended"), 1u) << err;
     EXPECT_EQ(count("gives frames again"), 0u) << err;
     EXPECT_EQ(sensing_status(s).value("frames", 0), 3) << "not played exactly once";
-    EXPECT_EQ(ctl(s, "move " + std::to_string(id) + " 700 500").status, 0);
+    EXPECT_EQ(s.ctl("move " + std::to_string(id) + " 700 500").status, 0);
     EXPECT_TRUE(s.screenshot("sensing-camera-ended"));
     EXPECT_TRUE(s.compositor().alive());
     std::filesystem::remove_all(dir);

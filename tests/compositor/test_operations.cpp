@@ -13,10 +13,6 @@
 namespace bubbles::test {
 namespace {
 
-CommandResult ctl(Session& s, const std::string& args) {
-    return s.run(tool("BUBBLECTL", "bubblectl") + " " + args);
-}
-
 // A bubble, its id, and its list entry: of a foot with text, or of the coordinate client.
 struct Fixture {
     Session s;
@@ -49,7 +45,7 @@ TEST(Operations, AFreeformEditMovesTheOutlineAsEquation5Says) {
     std::ostringstream args;
     args << "edit " << f.id << " " << L0.first << " " << L0.second << " " << L0.first << " "
          << L0.second - 60;
-    const CommandResult r = ctl(f.s, args.str());
+    const CommandResult r = f.s.ctl(args.str());
     ASSERT_EQ(r.status, 0) << r.err;
     const json after = list_entry(f.s.list(), f.id);
     double top_after = 1e9, bottom_before = -1e9, bottom_after = -1e9;
@@ -65,7 +61,7 @@ TEST(Operations, AFreeformEditMovesTheOutlineAsEquation5Says) {
     std::ostringstream fold;
     fold << "edit " << f.id << " " << L0.first << " " << L0.second << " " << L0.first << " "
          << L0.second + 2000;
-    const CommandResult refused = ctl(f.s, fold.str());
+    const CommandResult refused = f.s.ctl(fold.str());
     EXPECT_EQ(refused.status, 1);
     EXPECT_NE(refused.err.find("refused"), std::string::npos) << refused.err;
     EXPECT_EQ(list_entry(f.s.list(), f.id)["shape"], after["shape"]);
@@ -80,13 +76,13 @@ TEST(Operations, AShapeFileReplacesSAndBadShapesChangeNothing) {
     std::ofstream(file) << "[[" << w * 0.3 << "," << h * 0.3 << "],[" << w * 0.7 << "," << h * 0.3
                         << "],[" << w * 0.7 << "," << h * 0.7 << "],[" << w * 0.3 << "," << h * 0.7
                         << "]]";
-    ASSERT_EQ(ctl(f.s, "shape " + f.sid() + " " + file).status, 0);
+    ASSERT_EQ(f.s.ctl("shape " + f.sid() + " " + file).status, 0);
     const json after = list_entry(f.s.list(), f.id);
     ASSERT_EQ(after["shape"].size(), 4u);
     const auto bad = [&](const std::string& name, const std::string& text) {
         const std::string path = f.s.runtime_dir + "/" + name + ".json";
         std::ofstream(path) << text;
-        const CommandResult r = ctl(f.s, "shape " + f.sid() + " " + path);
+        const CommandResult r = f.s.ctl("shape " + f.sid() + " " + path);
         EXPECT_NE(r.status, 0) << name;
         EXPECT_FALSE(r.err.empty()) << name;
         EXPECT_EQ(list_entry(f.s.list(), f.id)["shape"], after["shape"])
@@ -104,7 +100,7 @@ TEST(Operations, AShapeFileReplacesSAndBadShapesChangeNothing) {
             big << (k ? "," : "") << "[" << 100 + (k % 100) << "," << 100 + k / 10000 << "]";
         big << "]";
     }
-    const CommandResult r = ctl(f.s, "shape " + f.sid() + " " + f.s.runtime_dir + "/million.json");
+    const CommandResult r = f.s.ctl("shape " + f.sid() + " " + f.s.runtime_dir + "/million.json");
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find("at most"), std::string::npos) << r.err;
     EXPECT_EQ(list_entry(f.s.list(), f.id)["shape"], after["shape"]);
@@ -116,7 +112,7 @@ TEST(Operations, PotentialVariationAndModeChangeTheWarp) {
     ASSERT_NE(f.id, 0u) << f.s.compositor().err();
     const double area_before =
         f.before["bounds"]["width"].get<double>() * f.before["bounds"]["height"].get<double>();
-    ASSERT_EQ(ctl(f.s, "vdelta " + f.sid() + " 5").status, 0);
+    ASSERT_EQ(f.s.ctl("vdelta " + f.sid() + " 5").status, 0);
     const json wide = list_entry(f.s.list(), f.id);
     EXPECT_DOUBLE_EQ(wide["vdelta"].get<double>(), 5.0);
     EXPECT_TRUE(shows_content_as_mapped(f.s, "op-vdelta", f.id));
@@ -124,18 +120,18 @@ TEST(Operations, PotentialVariationAndModeChangeTheWarp) {
               area_before * 1.05)
         << "a larger V_delta gives back more of the rectangle";
     for (const char* v : {"0", "-1", "1e9", "nan", "inf"}) {
-        EXPECT_NE(ctl(f.s, "vdelta " + f.sid() + " " + v).status, 0) << v;
+        EXPECT_NE(f.s.ctl("vdelta " + f.sid() + " " + v).status, 0) << v;
         EXPECT_EQ(list_entry(f.s.list(), f.id)["vdelta"], wide["vdelta"]) << v;
     }
-    ASSERT_EQ(ctl(f.s, "mode " + f.sid() + " distance").status, 0);
-    ASSERT_EQ(ctl(f.s, "ddelta " + f.sid() + " 120").status, 0);
+    ASSERT_EQ(f.s.ctl("mode " + f.sid() + " distance").status, 0);
+    ASSERT_EQ(f.s.ctl("ddelta " + f.sid() + " 120").status, 0);
     const json distance = list_entry(f.s.list(), f.id);
     EXPECT_EQ(distance["mode"], "distance");
     EXPECT_DOUBLE_EQ(distance["ddelta"].get<double>(), 120.0);
     EXPECT_NE(distance["outline"], wide["outline"]);
     EXPECT_TRUE(shows_content_as_mapped(f.s, "op-distance-mode", f.id));
-    EXPECT_EQ(ctl(f.s, "mode " + f.sid() + " sideways").status, 1);
-    EXPECT_EQ(ctl(f.s, "ddelta " + f.sid() + " 0").status, 1);
+    EXPECT_EQ(f.s.ctl("mode " + f.sid() + " sideways").status, 1);
+    EXPECT_EQ(f.s.ctl("ddelta " + f.sid() + " 0").status, 1);
     EXPECT_EQ(list_entry(f.s.list(), f.id)["mode"], "distance");
 }
 
@@ -147,21 +143,21 @@ TEST(Operations, MoveRotateAndScaleThePoseAndInputFollows) {
     ASSERT_TRUE(b);
     const uint32_t id = (*b)["id"].get<uint32_t>();
     const std::string sid = std::to_string(id);
-    ASSERT_EQ(ctl(s, "move " + sid + " 900 500").status, 0);
+    ASSERT_EQ(s.ctl("move " + sid + " 900 500").status, 0);
     EXPECT_TRUE(shows_content_as_mapped(s, "op-moved", id));
     Point c = centroid_table(list_entry(s.list(), id));
     EXPECT_NEAR(c.first, 900, 0.5);
     EXPECT_NEAR(c.second, 500, 0.5);
-    ASSERT_EQ(ctl(s, "rotate " + sid + " 30").status, 0);
-    ASSERT_EQ(ctl(s, "scale " + sid + " 1.5").status, 0);
+    ASSERT_EQ(s.ctl("rotate " + sid + " 30").status, 0);
+    ASSERT_EQ(s.ctl("scale " + sid + " 1.5").status, 0);
     const json turned = list_entry(s.list(), id);
     EXPECT_NEAR(turned["pose"]["rotation"].get<double>(), 30 * 3.14159265358979 / 180, 1e-9);
     EXPECT_NEAR(turned["pose"]["scale"].get<double>(), 1.5, 1e-9);
     c = centroid_table(turned);
     EXPECT_NEAR(c.first, 900, 0.5) << "rotation and scale turn around the centre of S";
     EXPECT_NEAR(c.second, 500, 0.5);
-    EXPECT_EQ(ctl(s, "scale " + sid + " 100").status, 1);
-    EXPECT_EQ(ctl(s, "rotate " + sid + " inf").status, 1);
+    EXPECT_EQ(s.ctl("scale " + sid + " 100").status, 1);
+    EXPECT_EQ(s.ctl("rotate " + sid + " inf").status, 1);
     // The pointer follows the pose: a point near the centre reaches the point map predicts.
     const auto predicted = s.map(id, 920, 515);
     ASSERT_TRUE(predicted && predicted->is_object());
@@ -173,8 +169,8 @@ TEST(Operations, MoveRotateAndScaleThePoseAndInputFollows) {
     EXPECT_NEAR(got->second, (*predicted)["y"].get<double>(), 0.02);
     EXPECT_TRUE(shows_content_as_mapped(s, "op-rotate-scale", id))
         << "the content shows turned and scaled as the pose says";
-    ASSERT_EQ(ctl(s, "rotate " + sid + " -75").status, 0);
-    ASSERT_EQ(ctl(s, "scale " + sid + " 0.7").status, 0);
+    ASSERT_EQ(s.ctl("rotate " + sid + " -75").status, 0);
+    ASSERT_EQ(s.ctl("scale " + sid + " 0.7").status, 0);
     EXPECT_TRUE(shows_content_as_mapped(s, "op-rotate-scale-back", id));
 }
 
@@ -183,7 +179,7 @@ TEST(Operations, FocusChangeSlidesTheContentUnderS) {
     ASSERT_NE(f.id, 0u) << f.s.compositor().err();
     const Point c = centroid_table(f.before);
     const auto before = f.s.map(f.id, c.first, c.second);
-    ASSERT_EQ(ctl(f.s, "focus " + f.sid() + " 30 40").status, 0);
+    ASSERT_EQ(f.s.ctl("focus " + f.sid() + " 30 40").status, 0);
     const auto after = f.s.map(f.id, c.first, c.second);
     ASSERT_TRUE(before && after && before->is_object() && after->is_object());
     const double moved = std::hypot((*after)["x"].get<double>() - (*before)["x"].get<double>(),
@@ -197,7 +193,7 @@ TEST(Operations, RectangleAlignmentMovesTheContentUnderAFixedS) {
     Fixture f("ops", true);
     EXPECT_TRUE(shows_content_as_mapped(f.s, "op-align-before", f.id));
     ASSERT_NE(f.id, 0u) << f.s.compositor().err();
-    ASSERT_EQ(ctl(f.s, "align " + f.sid() + " --dx 60 --zoom 1.2 --angle 10").status, 0);
+    ASSERT_EQ(f.s.ctl("align " + f.sid() + " --dx 60 --zoom 1.2 --angle 10").status, 0);
     const json after = list_entry(f.s.list(), f.id);
     // S keeps its place on the table while the content moves, zooms and turns under it: its
     // points in content coordinates change, on the table they stay.
@@ -212,8 +208,8 @@ TEST(Operations, RectangleAlignmentMovesTheContentUnderAFixedS) {
     EXPECT_LT(worst, 0.5) << "S moved on the table";
     EXPECT_NE(after["outline"], f.before["outline"]);
     EXPECT_TRUE(shows_content_as_mapped(f.s, "op-align", f.id));
-    EXPECT_EQ(ctl(f.s, "align " + f.sid() + " --zoom 0").status, 1);
-    EXPECT_EQ(ctl(f.s, "align " + f.sid() + " --spin 3").status, 1);
+    EXPECT_EQ(f.s.ctl("align " + f.sid() + " --zoom 0").status, 1);
+    EXPECT_EQ(f.s.ctl("align " + f.sid() + " --spin 3").status, 1);
     EXPECT_EQ(list_entry(f.s.list(), f.id)["shape"], after["shape"]);
 }
 
@@ -231,9 +227,9 @@ TEST(Operations, RaiseAndLowerChangeTheStackingOrder) {
     };
     EXPECT_EQ(order(), "first second ");
     const uint32_t second = s.list()[1]["id"].get<uint32_t>();
-    ASSERT_EQ(ctl(s, "lower " + std::to_string(second)).status, 0);
+    ASSERT_EQ(s.ctl("lower " + std::to_string(second)).status, 0);
     EXPECT_EQ(order(), "second first ");
-    ASSERT_EQ(ctl(s, "raise " + std::to_string(second)).status, 0);
+    ASSERT_EQ(s.ctl("raise " + std::to_string(second)).status, 0);
     EXPECT_EQ(order(), "first second ");
 }
 
@@ -244,8 +240,8 @@ TEST(Operations, ACloneShowsTheSamePixelsAndTakesInputForTheSameClient) {
     const auto original = s.wait_bubble("original", 30);
     ASSERT_TRUE(original);
     const uint32_t id = (*original)["id"].get<uint32_t>();
-    ASSERT_EQ(ctl(s, "move " + std::to_string(id) + " 500 400").status, 0);
-    const CommandResult made = ctl(s, "--json clone " + std::to_string(id) + " 1300 650");
+    ASSERT_EQ(s.ctl("move " + std::to_string(id) + " 500 400").status, 0);
+    const CommandResult made = s.ctl("--json clone " + std::to_string(id) + " 1300 650");
     ASSERT_EQ(made.status, 0) << made.err;
     const json clone = json::parse(made.out);
     const uint32_t copy = clone["id"].get<uint32_t>();
@@ -299,8 +295,8 @@ TEST(Operations, ACloneOfATerminalShowsTheSameTextAfterItRedraws) {
     const auto b = s.wait_bubble("cloned");
     ASSERT_TRUE(b);
     const std::string id = std::to_string((*b)["id"].get<uint32_t>());
-    ASSERT_EQ(ctl(s, "move " + id + " 480 540").status, 0);
-    const CommandResult made = ctl(s, "--json clone " + id + " 1440 540");
+    ASSERT_EQ(s.ctl("move " + id + " 480 540").status, 0);
+    const CommandResult made = s.ctl("--json clone " + id + " 1440 540");
     ASSERT_EQ(made.status, 0) << made.err;
     std::optional<Image> first;
     const auto compare = [&](const std::string& shot) {
@@ -340,20 +336,20 @@ TEST(Operations, ACloneOfATerminalShowsTheSameTextAfterItRedraws) {
 TEST(Operations, ThreePastesOfACutBubbleGiveThreeBubblesOfItsContent) {
     Session s;
     ASSERT_TRUE(s.started()) << s.compositor().err();
-    EXPECT_EQ(ctl(s, "paste").status, 1) << "an empty cut buffer";
+    EXPECT_EQ(s.ctl("paste").status, 1) << "an empty cut buffer";
     Process& term = s.spawn(coordinate_app("pasted", "500x340"));
     const auto b = s.wait_bubble("pasted");
     ASSERT_TRUE(b);
     const std::string id = std::to_string((*b)["id"].get<uint32_t>());
-    EXPECT_EQ(ctl(s, "cut 999").status, 1);
-    ASSERT_EQ(ctl(s, "cut " + id).status, 0);
+    EXPECT_EQ(s.ctl("cut 999").status, 1);
+    ASSERT_EQ(s.ctl("cut " + id).status, 0);
     EXPECT_TRUE(s.list().empty());
     EXPECT_TRUE(term.alive()) << "a cut client keeps running";
     const Point places[3] = {{400, 300}, {1200, 300}, {800, 780}};
     for (const auto& [x, y] : places) {
         std::ostringstream args;
         args << "paste " << x << " " << y;
-        ASSERT_EQ(ctl(s, args.str()).status, 0);
+        ASSERT_EQ(s.ctl(args.str()).status, 0);
     }
     const json l = s.list();
     ASSERT_EQ(l.size(), 3u);
@@ -380,7 +376,7 @@ TEST(Operations, ThreePastesOfACutBubbleGiveThreeBubblesOfItsContent) {
     // The client dies: its bubbles go, and so does its place in the cut buffer.
     term.signal(SIGKILL);
     EXPECT_TRUE(s.wait_list([](const json& x) { return x.empty(); }));
-    EXPECT_EQ(ctl(s, "paste").status, 1);
+    EXPECT_EQ(s.ctl("paste").status, 1);
 }
 
 TEST(Operations, SwapAndCycleGiveBubblesOtherContents) {
@@ -396,7 +392,7 @@ TEST(Operations, SwapAndCycleGiveBubblesOtherContents) {
     ASSERT_TRUE(b);
     const std::string ia = std::to_string((*a)["id"].get<uint32_t>()),
                       ib = std::to_string((*b)["id"].get<uint32_t>());
-    ASSERT_EQ(ctl(s, "swap " + ia + " " + ib).status, 0);
+    ASSERT_EQ(s.ctl("swap " + ia + " " + ib).status, 0);
     json first = list_entry(s.list(), (*a)["id"].get<uint32_t>()),
          second = list_entry(s.list(), (*b)["id"].get<uint32_t>());
     EXPECT_EQ(first["app_id"], (*b)["app_id"]);
@@ -411,10 +407,10 @@ TEST(Operations, SwapAndCycleGiveBubblesOtherContents) {
         << "the first bubble shows the second window";
     EXPECT_TRUE(shows_content_as_mapped(s, *swapped, id_b, left_marker))
         << "the second bubble shows the first window";
-    EXPECT_EQ(ctl(s, "swap " + ia + " " + ia).status, 1);
-    EXPECT_EQ(ctl(s, "swap " + ia).status, 1);
+    EXPECT_EQ(s.ctl("swap " + ia + " " + ia).status, 1);
+    EXPECT_EQ(s.ctl("swap " + ia).status, 1);
     // Cycling the first bubble shows the next content on the table: the first window again.
-    ASSERT_EQ(ctl(s, "cycle " + ia).status, 0);
+    ASSERT_EQ(s.ctl("cycle " + ia).status, 0);
     EXPECT_EQ(list_entry(s.list(), id_a)["app_id"], "left");
     EXPECT_TRUE(shows_content_as_mapped(s, "op-cycle", id_a, left_marker));
 }
@@ -422,15 +418,15 @@ TEST(Operations, SwapAndCycleGiveBubblesOtherContents) {
 TEST(Operations, UndoRestoresTheStateBeforeTheLastOperation) {
     Fixture f;
     ASSERT_NE(f.id, 0u) << f.s.compositor().err();
-    EXPECT_EQ(ctl(f.s, "undo " + f.sid()).status, 1) << "nothing to undo yet";
-    ASSERT_EQ(ctl(f.s, "vdelta " + f.sid() + " 3").status, 0);
-    ASSERT_EQ(ctl(f.s, "undo " + f.sid()).status, 0);
+    EXPECT_EQ(f.s.ctl("undo " + f.sid()).status, 1) << "nothing to undo yet";
+    ASSERT_EQ(f.s.ctl("vdelta " + f.sid() + " 3").status, 0);
+    ASSERT_EQ(f.s.ctl("undo " + f.sid()).status, 0);
     EXPECT_EQ(list_entry(f.s.list(), f.id)["vdelta"], f.before["vdelta"]);
     EXPECT_EQ(list_entry(f.s.list(), f.id)["outline"], f.before["outline"]);
-    ASSERT_EQ(ctl(f.s, "move " + f.sid() + " 300 300").status, 0);
-    ASSERT_EQ(ctl(f.s, "undo " + f.sid()).status, 0);
+    ASSERT_EQ(f.s.ctl("move " + f.sid() + " 300 300").status, 0);
+    ASSERT_EQ(f.s.ctl("undo " + f.sid()).status, 0);
     EXPECT_EQ(list_entry(f.s.list(), f.id)["pose"], f.before["pose"]);
-    EXPECT_EQ(ctl(f.s, "undo " + f.sid()).status, 1) << "one level only";
+    EXPECT_EQ(f.s.ctl("undo " + f.sid()).status, 1) << "one level only";
 }
 
 TEST(Operations, AnAnnotationDrawnOnOneBubbleAppearsWarpedOnItsClone) {
@@ -440,13 +436,13 @@ TEST(Operations, AnAnnotationDrawnOnOneBubbleAppearsWarpedOnItsClone) {
     const auto b = s.wait_bubble("noted");
     ASSERT_TRUE(b);
     const std::string id = std::to_string((*b)["id"].get<uint32_t>());
-    ASSERT_EQ(ctl(s, "move " + id + " 480 540").status, 0);
-    ASSERT_EQ(ctl(s, "--json clone " + id + " 1440 540").status, 0);
+    ASSERT_EQ(s.ctl("move " + id + " 480 540").status, 0);
+    ASSERT_EQ(s.ctl("--json clone " + id + " 1440 540").status, 0);
     // A green stroke across the original's S, from well inside it into its context ring.
     const std::string stroke = s.runtime_dir + "/stroke.json";
     std::ofstream(stroke) << "[[380, 540], [480, 540], [560, 540], [690, 540]]";
     const CommandResult drawn =
-        ctl(s, "annotate " + id + " " + stroke + " --width 8 --colour 0x00ff00");
+        s.ctl("annotate " + id + " " + stroke + " --width 8 --colour 0x00ff00");
     ASSERT_EQ(drawn.status, 0) << drawn.err;
     EXPECT_EQ(list_entry(s.list(), (*b)["id"].get<uint32_t>())["annotations"], 1);
     auto img = s.settled_screenshot("op-annotate");
@@ -463,11 +459,11 @@ TEST(Operations, AnAnnotationDrawnOnOneBubbleAppearsWarpedOnItsClone) {
     for (int x = 1560; x < 1680; ++x) clone += img->at(x, 540) == 0x00ff00u;
     EXPECT_GT(original, 10);
     EXPECT_EQ(original, clone);
-    EXPECT_EQ(ctl(s, "annotate " + id + " " + stroke + " --width 0").status, 1);
+    EXPECT_EQ(s.ctl("annotate " + id + " " + stroke + " --width 0").status, 1);
     std::ofstream(s.runtime_dir + "/off.json") << "[[5, 5], [20, 5]]";
-    EXPECT_EQ(ctl(s, "annotate " + id + " " + s.runtime_dir + "/off.json").status, 1)
+    EXPECT_EQ(s.ctl("annotate " + id + " " + s.runtime_dir + "/off.json").status, 1)
         << "a stroke off the bubble";
-    ASSERT_EQ(ctl(s, "clear-annotations " + id).status, 0);
+    ASSERT_EQ(s.ctl("clear-annotations " + id).status, 0);
     img = s.settled_screenshot("op-annotate-cleared");
     ASSERT_TRUE(img);
     EXPECT_NE(img->at(480, 540), 0x00ff00u);
@@ -481,15 +477,15 @@ TEST(Operations, DeletingTheLastBubbleOfAClientAsksItToClose) {
     const auto b = s.wait_bubble("doomed");
     ASSERT_TRUE(b);
     const std::string id = std::to_string((*b)["id"].get<uint32_t>());
-    const CommandResult made = ctl(s, "--json clone " + id);
+    const CommandResult made = s.ctl("--json clone " + id);
     ASSERT_EQ(made.status, 0) << made.err;
     const std::string copy = std::to_string(json::parse(made.out)["id"].get<uint32_t>());
-    EXPECT_EQ(ctl(s, "delete 999 " + copy).status, 1) << "one unknown id: nothing is deleted";
+    EXPECT_EQ(s.ctl("delete 999 " + copy).status, 1) << "one unknown id: nothing is deleted";
     EXPECT_EQ(s.list().size(), 2u);
-    ASSERT_EQ(ctl(s, "delete " + copy).status, 0);
+    ASSERT_EQ(s.ctl("delete " + copy).status, 0);
     EXPECT_EQ(s.list().size(), 1u);
     EXPECT_TRUE(term.alive()) << "a clone's deletion must not close the client";
-    ASSERT_EQ(ctl(s, "delete " + id).status, 0);
+    ASSERT_EQ(s.ctl("delete " + id).status, 0);
     EXPECT_TRUE(s.list().empty());
     EXPECT_TRUE(term.wait(10)) << "the client was not asked to close";
 }
@@ -500,12 +496,12 @@ TEST(Operations, WithLastBubbleHideTheClientStaysRunning) {
     Process& term = s.spawn("foot --app-id=hidden sh -c 'exec sleep 600'");
     const auto b = s.wait_bubble("hidden");
     ASSERT_TRUE(b);
-    ASSERT_EQ(ctl(s, "delete " + std::to_string((*b)["id"].get<uint32_t>())).status, 0);
+    ASSERT_EQ(s.ctl("delete " + std::to_string((*b)["id"].get<uint32_t>())).status, 0);
     EXPECT_TRUE(s.list().empty());
     // The client is still there to be shown again: a traced curve takes it (not a light).
     const std::string curve = s.runtime_dir + "/curve.json";
     std::ofstream(curve) << "[[800,400],[1100,400],[1100,650],[800,650]]";
-    const CommandResult made = ctl(s, "--json instantiate " + curve);
+    const CommandResult made = s.ctl("--json instantiate " + curve);
     ASSERT_EQ(made.status, 0) << made.err;
     EXPECT_EQ(json::parse(made.out)["app_id"], "hidden");
     EXPECT_TRUE(term.alive());
@@ -514,7 +510,7 @@ TEST(Operations, WithLastBubbleHideTheClientStaysRunning) {
 TEST(Operations, MeshAndUnmapDescribeTheWarpAsDrawn) {
     Fixture f;
     ASSERT_NE(f.id, 0u) << f.s.compositor().err();
-    const CommandResult r = ctl(f.s, "--json mesh " + f.sid());
+    const CommandResult r = f.s.ctl("--json mesh " + f.sid());
     ASSERT_EQ(r.status, 0) << r.err;
     const json mesh = json::parse(r.out);
     const size_t n = static_cast<size_t>(mesh["width"].get<int>() * mesh["height"].get<int>());
@@ -526,7 +522,7 @@ TEST(Operations, MeshAndUnmapDescribeTheWarpAsDrawn) {
     std::ostringstream args;
     args << "--json unmap " << f.id << " " << mesh["content"][k][0].get<double>() << " "
          << mesh["content"][k][1].get<double>();
-    const json back = json::parse(ctl(f.s, args.str()).out);
+    const json back = json::parse(f.s.ctl(args.str()).out);
     EXPECT_NEAR(back["x"].get<double>(), mesh["table"][k][0].get<double>(), 1e-3);
     EXPECT_NEAR(back["y"].get<double>(), mesh["table"][k][1].get<double>(), 1e-3);
 }
@@ -547,21 +543,21 @@ TEST(Operations, ATracedCurveBecomesABubbleOfAnUnassignedContent) {
     }
     // No unassigned content yet: the traced bubble is a light (paper 6.3), and deleted it
     // goes out rather than waiting hidden.
-    const CommandResult light = ctl(s, "--json instantiate " + curve);
+    const CommandResult light = s.ctl("--json instantiate " + curve);
     ASSERT_EQ(light.status, 0) << light.err;
     EXPECT_EQ(json::parse(light.out)["kind"], "light");
     ASSERT_EQ(
-        ctl(s, "delete " + std::to_string(json::parse(light.out)["id"].get<uint32_t>())).status, 0);
+        s.ctl("delete " + std::to_string(json::parse(light.out)["id"].get<uint32_t>())).status, 0);
     s.spawn(coordinate_app("traced"));
     const auto b = s.wait_bubble("traced");
     ASSERT_TRUE(b);
-    ASSERT_EQ(ctl(s, "delete " + std::to_string((*b)["id"].get<uint32_t>())).status, 0);
+    ASSERT_EQ(s.ctl("delete " + std::to_string((*b)["id"].get<uint32_t>())).status, 0);
     ASSERT_TRUE(s.list().empty());
     const std::string bowtie = s.runtime_dir + "/bowtie.json";
     std::ofstream(bowtie) << "[[800,400],[1000,600],[1000,400],[800,600]]";
-    EXPECT_EQ(ctl(s, "instantiate " + bowtie).status, 1);
+    EXPECT_EQ(s.ctl("instantiate " + bowtie).status, 1);
     EXPECT_TRUE(s.list().empty()) << "a refused curve makes no bubble";
-    const CommandResult made = ctl(s, "--json instantiate " + curve);
+    const CommandResult made = s.ctl("--json instantiate " + curve);
     ASSERT_EQ(made.status, 0) << made.err;
     const json n = json::parse(made.out);
     EXPECT_EQ(n["app_id"], "traced");
@@ -574,7 +570,7 @@ TEST(Operations, ATracedCurveBecomesABubbleOfAnUnassignedContent) {
     EXPECT_LT(worst, 2.0) << "S is not the traced curve";
     EXPECT_TRUE(shows_content_as_mapped(s, "op-instantiate", n["id"].get<uint32_t>()))
         << "the traced bubble shows the hidden window";
-    const CommandResult again = ctl(s, "--json instantiate " + curve);
+    const CommandResult again = s.ctl("--json instantiate " + curve);
     ASSERT_EQ(again.status, 0) << again.err;
     EXPECT_EQ(json::parse(again.out)["kind"], "light") << "the only unassigned content is taken";
 }
@@ -611,7 +607,7 @@ TEST(Operations, EveryOperationRefusesAnUnknownBubble) {
                                                             "light set 999 --intensity 1",
                                                             "annotate 999 " + file,
                                                             "clear-annotations 999"}) {
-        const CommandResult r = ctl(s, args);
+        const CommandResult r = s.ctl(args);
         EXPECT_EQ(r.status, 1) << args;
         EXPECT_NE(r.err.find("no bubble 999"), std::string::npos) << args << ": " << r.err;
     }
@@ -628,7 +624,7 @@ namespace bubbles::test {
 TEST(Operations, ALightBubbleShowsItsColourAndIntensity) {
     Session s;
     ASSERT_TRUE(s.started()) << s.compositor().err();
-    const CommandResult made = ctl(s, "--json light new 700 500 --colour 16764006 --intensity 0.8");
+    const CommandResult made = s.ctl("--json light new 700 500 --colour 16764006 --intensity 0.8");
     ASSERT_EQ(made.status, 0) << made.err;
     const json light = json::parse(made.out);
     EXPECT_EQ(light["kind"], "light");
@@ -650,26 +646,25 @@ TEST(Operations, ALightBubbleShowsItsColourAndIntensity) {
     EXPECT_FALSE(polygon_contains(outline, centre.first + 400, centre.second));
     EXPECT_EQ(shot->at(int(centre.first) + 400, int(centre.second)), 0x202830u);
 
-    ASSERT_EQ(ctl(s, "light set " + id + " --colour 255 --intensity 1").status, 0);
+    ASSERT_EQ(s.ctl("light set " + id + " --colour 255 --intensity 1").status, 0);
     shot = s.settled_screenshot("op-light-blue");
     ASSERT_TRUE(shot);
     expect_colour(*shot, 0x0000ff, "set to blue: ");
 
     // Refused, and nothing changes.
-    EXPECT_EQ(ctl(s, "light new --colour 16777216").status, 1);
-    EXPECT_EQ(ctl(s, "light new --intensity 2").status, 1);
-    EXPECT_EQ(ctl(s, "light set " + id + " --intensity -1").status, 1);
-    EXPECT_EQ(ctl(s, "light set 999 --intensity 1").status, 1);
+    EXPECT_EQ(s.ctl("light new --colour 16777216").status, 1);
+    EXPECT_EQ(s.ctl("light new --intensity 2").status, 1);
+    EXPECT_EQ(s.ctl("light set " + id + " --intensity -1").status, 1);
+    EXPECT_EQ(s.ctl("light set 999 --intensity 1").status, 1);
     EXPECT_EQ(s.list().size(), 1u);
     s.spawn("foot --app-id=notlight sh -c 'exec sleep 600'");
     const auto foot = s.wait_bubble("notlight");
     ASSERT_TRUE(foot);
-    EXPECT_EQ(
-        ctl(s, "light set " + std::to_string((*foot)["id"].get<uint32_t>()) + " --intensity 1")
-            .status,
-        1);
+    EXPECT_EQ(s.ctl("light set " + std::to_string((*foot)["id"].get<uint32_t>()) + " --intensity 1")
+                  .status,
+              1);
     // Deleted, it goes out.
-    ASSERT_EQ(ctl(s, "delete " + id).status, 0);
+    ASSERT_EQ(s.ctl("delete " + id).status, 0);
     EXPECT_EQ(s.list().size(), 1u);
     EXPECT_TRUE(s.compositor().alive());
 }
@@ -684,7 +679,7 @@ TEST(Operations, AspectGivesTheWindowAnotherShapeAndTheBubbleFollows) {
     ASSERT_NE(f.id, 0u) << f.s.compositor().err();
     const double w0 = f.before["content"]["width"].get<double>();
     const double h0 = f.before["content"]["height"].get<double>();
-    ASSERT_EQ(ctl(f.s, "aspect " + f.sid() + " 2").status, 0);
+    ASSERT_EQ(f.s.ctl("aspect " + f.sid() + " 2").status, 0);
     const auto wide = f.s.wait_list([&](const json& l) {
         for (const auto& b : l)
             if (b["id"] == f.id && b["content"].is_object())
@@ -703,9 +698,9 @@ TEST(Operations, AspectGivesTheWindowAnotherShapeAndTheBubbleFollows) {
         }
     EXPECT_TRUE(shows_content_as_mapped(f.s, "op-aspect", f.id))
         << "the bubble shows the window at its new shape";
-    EXPECT_EQ(ctl(f.s, "aspect " + f.sid() + " 0").status, 1);
-    EXPECT_EQ(ctl(f.s, "aspect " + f.sid() + " 50").status, 1);
-    EXPECT_EQ(ctl(f.s, "aspect 999 2").status, 1);
+    EXPECT_EQ(f.s.ctl("aspect " + f.sid() + " 0").status, 1);
+    EXPECT_EQ(f.s.ctl("aspect " + f.sid() + " 50").status, 1);
+    EXPECT_EQ(f.s.ctl("aspect 999 2").status, 1);
 }
 
 } // namespace bubbles::test

@@ -63,7 +63,7 @@ TEST(OutputPower, SwayidleBlanksTheOutputAndInputLightsItWithPanelsAndBubblesKep
 TEST(OutputPower, BubblectlTurnsOutputsOffAndOnAndSaysWhatItCannot) {
     Session s;
     ASSERT_TRUE(s.started()) << s.compositor().err();
-    const std::string ctl = tool("BUBBLECTL", "bubblectl");
+    const std::string ctl = bubblectl();
     // A protocol client that holds the output hears of the change.
     Process& watch = s.spawn(tool("OUTPUT_POWER", "output-power") + " watch");
     ASSERT_TRUE(wait_until([&] { return watch.out().find("mode on") != std::string::npos; }, 10))

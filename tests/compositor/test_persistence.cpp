@@ -47,10 +47,6 @@ std::string id_of(const json& bubble) {
     return std::to_string(bubble["id"].get<uint32_t>());
 }
 
-CommandResult ctl(Session& s, const std::string& args) {
-    return s.run(tool("BUBBLECTL", "bubblectl") + " " + args);
-}
-
 TEST(Persistence, ALayoutComesBackAfterTheCompositorIsKilled) {
     const std::string state = temp_dir();
     const std::string file = state + "/bubbles/layout.json";
@@ -60,12 +56,12 @@ TEST(Persistence, ALayoutComesBackAfterTheCompositorIsKilled) {
         const auto b = start_kept(s);
         ASSERT_TRUE(b) << s.compositor().err();
         const std::string id = id_of(*b);
-        ASSERT_EQ(ctl(s, "vdelta " + id + " 0.4").status, 0);
-        ASSERT_EQ(ctl(s, "move " + id + " 700 420").status, 0);
-        ASSERT_EQ(ctl(s, "rotate " + id + " 12").status, 0);
+        ASSERT_EQ(s.ctl("vdelta " + id + " 0.4").status, 0);
+        ASSERT_EQ(s.ctl("move " + id + " 700 420").status, 0);
+        ASSERT_EQ(s.ctl("rotate " + id + " 12").status, 0);
         const std::string stroke = s.runtime_dir + "/stroke.json";
         std::ofstream(stroke) << "[[640, 420], [700, 420], [760, 430]]";
-        ASSERT_EQ(ctl(s, "annotate " + id + " " + stroke).status, 0);
+        ASSERT_EQ(s.ctl("annotate " + id + " " + stroke).status, 0);
         for (int i = 0; i < 100; ++i) {
             const json doc = read_json(file);
             if (doc.is_object() && !doc["bubbles"].empty() && doc["bubbles"][0]["vdelta"] == 0.4 &&
@@ -113,11 +109,11 @@ TEST(Persistence, LightsAreLitAgainAfterARestart) {
         Session s("", {}, state);
         ASSERT_TRUE(s.started()) << s.compositor().err();
         const CommandResult warm =
-            ctl(s, "--json light new 600 400 --colour 16764006 --intensity 0.8");
+            s.ctl("--json light new 600 400 --colour 16764006 --intensity 0.8");
         ASSERT_EQ(warm.status, 0) << warm.err;
         const std::string id = id_of(json::parse(warm.out));
-        ASSERT_EQ(ctl(s, "light new 1300 700 --colour 255").status, 0);
-        ASSERT_EQ(ctl(s, "rotate " + id + " 20").status, 0);
+        ASSERT_EQ(s.ctl("light new 1300 700 --colour 255").status, 0);
+        ASSERT_EQ(s.ctl("rotate " + id + " 20").status, 0);
         for (int i = 0; i < 100 && saved_lights() < 2; ++i) sleep_for(0.05);
         ASSERT_EQ(saved_lights(), 2);
         for (const auto& b : lights(s))
@@ -152,7 +148,7 @@ TEST(Persistence, LightsAreLitAgainAfterARestart) {
         EXPECT_NEAR(int((got >> 16) & 0xff), 0xcc, 2) << std::hex << got;
         EXPECT_NEAR(int((got >> 8) & 0xff), 0xa3, 2) << std::hex << got;
         EXPECT_NEAR(int(got & 0xff), 0x52, 2) << std::hex << got;
-        ASSERT_EQ(ctl(s, "delete " + id_of(*warm)).status, 0);
+        ASSERT_EQ(s.ctl("delete " + id_of(*warm)).status, 0);
         for (int i = 0; i < 100 && saved_lights() != 1; ++i) sleep_for(0.05);
         EXPECT_EQ(saved_lights(), 1);
     }
@@ -180,8 +176,8 @@ TEST(Persistence, GroupsAndPinsComeBackWithTheirBubbles) {
         ASSERT_TRUE(a && b) << s.compositor().err();
         const std::string ia = std::to_string((*a)["id"].get<uint32_t>());
         const std::string ib = std::to_string((*b)["id"].get<uint32_t>());
-        ASSERT_EQ(ctl(s, "group " + ia + " " + ib).status, 0);
-        ASSERT_EQ(ctl(s, "pin " + ib + " on").status, 0);
+        ASSERT_EQ(s.ctl("group " + ia + " " + ib).status, 0);
+        ASSERT_EQ(s.ctl("pin " + ib + " on").status, 0);
         for (int i = 0; i < 100; ++i) {
             const json doc = read_json(file);
             int grouped = 0, pinned = 0;
@@ -236,8 +232,7 @@ TEST(Persistence, TheMatchingRuleDecidesWhetherARenamedAppGetsItsLayout) {
             const auto b = s.wait_bubble("renamed");
             ASSERT_TRUE(b) << s.compositor().err();
             ASSERT_EQ(
-                ctl(s, "move " + std::to_string((*b)["id"].get<uint32_t>()) + " 500 300").status,
-                0);
+                s.ctl("move " + std::to_string((*b)["id"].get<uint32_t>()) + " 500 300").status, 0);
             moved = (*s.wait_bubble("renamed"))["pose"];
             for (int i = 0; i < 100; ++i) {
                 const json doc = read_json(file);
@@ -269,9 +264,9 @@ TEST(Persistence, ACutBubbleGoesBackIntoTheCutBufferAfterARestart) {
         const auto b = start_kept(s);
         ASSERT_TRUE(b) << s.compositor().err();
         const std::string id = id_of(*b);
-        ASSERT_EQ(ctl(s, "edit " + id + " 700 300 700 260").status, 0);
+        ASSERT_EQ(s.ctl("edit " + id + " 700 300 700 260").status, 0);
         shape = (*s.wait_bubble("kept"))["shape"];
-        ASSERT_EQ(ctl(s, "cut " + id).status, 0);
+        ASSERT_EQ(s.ctl("cut " + id).status, 0);
         for (int i = 0; i < 100; ++i) {
             const json doc = read_json(file);
             if (doc.is_object() && doc["bubbles"].size() == 1 && doc["bubbles"][0]["cut"] == true)
@@ -291,7 +286,7 @@ TEST(Persistence, ACutBubbleGoesBackIntoTheCutBufferAfterARestart) {
         [&] { return s.compositor().err().find("xdg 'kept'") != std::string::npos; }, 20))
         << s.compositor().err();
     EXPECT_TRUE(s.list().empty());
-    const CommandResult pasted = ctl(s, "--json paste 900 500");
+    const CommandResult pasted = s.ctl("--json paste 900 500");
     ASSERT_EQ(pasted.status, 0) << pasted.err;
     const auto b = s.wait_bubble("kept");
     ASSERT_TRUE(b);
@@ -305,9 +300,9 @@ TEST(Persistence, ACutLightGoesBackIntoTheCutBufferAfterARestart) {
     {
         Session s("", {}, state);
         ASSERT_TRUE(s.started()) << s.compositor().err();
-        const CommandResult made = ctl(s, "--json light new 600 400 --colour 65280");
+        const CommandResult made = s.ctl("--json light new 600 400 --colour 65280");
         ASSERT_EQ(made.status, 0) << made.err;
-        ASSERT_EQ(ctl(s, "cut " + id_of(json::parse(made.out))).status, 0);
+        ASSERT_EQ(s.ctl("cut " + id_of(json::parse(made.out))).status, 0);
         for (int i = 0; i < 100; ++i) {
             const json doc = read_json(file);
             if (doc.is_object() && doc["bubbles"].size() == 1 && doc["bubbles"][0]["cut"] == true)
@@ -318,7 +313,7 @@ TEST(Persistence, ACutLightGoesBackIntoTheCutBufferAfterARestart) {
     Session s("", {}, state);
     ASSERT_TRUE(s.started()) << s.compositor().err();
     EXPECT_TRUE(s.list().empty()) << "the cut light is not on the table";
-    const CommandResult pasted = ctl(s, "--json paste 900 500");
+    const CommandResult pasted = s.ctl("--json paste 900 500");
     ASSERT_EQ(pasted.status, 0) << pasted.err;
     const json list = s.list();
     ASSERT_EQ(list.size(), 1u);
@@ -336,8 +331,8 @@ TEST(Persistence, AKillDuringAHundredEditsLeavesTheOldOrTheNewLayout) {
         const std::string id = id_of(*b);
         // 0.301 to 0.400: none of them the default (0.12), so a file that kept none of the
         // edits fails below.
-        s.spawn("i=300; while [ $i -lt 400 ]; do i=$((i+1)); " + tool("BUBBLECTL", "bubblectl") +
-                " vdelta " + id + " 0.$i; done");
+        s.spawn("i=300; while [ $i -lt 400 ]; do i=$((i+1)); " + bubblectl() + " vdelta " + id +
+                " 0.$i; done");
         // Somewhere in the middle of the edits (they keep saving), once the first of them is
         // on disk, the compositor dies.
         ASSERT_TRUE(wait_until(
@@ -403,7 +398,7 @@ private:
 };
 
 json state_file_stats(Session& s) {
-    const json stats = json::parse(ctl(s, "--json stats").out, nullptr, false);
+    const json stats = json::parse(s.ctl("--json stats").out, nullptr, false);
     return stats.is_object() ? stats["state_file"] : json();
 }
 
@@ -424,13 +419,13 @@ TEST(Persistence, AFullDiskLosesNothingSavedSaysSoOnceAndSavesWhenThereIsRoom) {
         if (!doc.is_object() || doc["bubbles"].size() != 1) return std::nullopt;
         return doc["bubbles"][0]["vdelta"].get<double>();
     };
-    ASSERT_EQ(ctl(s, "vdelta " + id + " 0.31").status, 0);
+    ASSERT_EQ(s.ctl("vdelta " + id + " 0.31").status, 0);
     ASSERT_TRUE(wait_until([&] { return saved_vdelta() == 0.31; }, 10)) << "saved before";
 
     const std::string filler = disk.dir() + "/filler";
     ASSERT_GT(SmallFilesystem::fill(filler), 100000u);
     for (const char* v : {"0.32", "0.33", "0.34", "0.35", "0.36"})
-        ASSERT_EQ(ctl(s, std::string("vdelta ") + id + " " + v).status, 0) << "still answers";
+        ASSERT_EQ(s.ctl(std::string("vdelta ") + id + " " + v).status, 0) << "still answers";
     // The attempts themselves are the event the "once" below waits for: a first failure and
     // two retries after it.
     ASSERT_TRUE(wait_until([&] { return state_file_stats(s).value("failures", 0) >= 3; }, 20))
@@ -447,7 +442,7 @@ TEST(Persistence, AFullDiskLosesNothingSavedSaysSoOnceAndSavesWhenThereIsRoom) {
     EXPECT_EQ(reports, 1u) << "said once, not once per attempt:\n" << log;
     EXPECT_EQ(saved_vdelta(), 0.31) << "what was saved before the disk filled stays whole";
     EXPECT_FALSE(fs::exists(file + ".tmp")) << "no half-written file holds the space";
-    EXPECT_EQ(ctl(s, "--json list").status, 0) << "the compositor keeps running";
+    EXPECT_EQ(s.ctl("--json list").status, 0) << "the compositor keeps running";
 
     fs::remove(filler);
     EXPECT_TRUE(wait_until([&] { return saved_vdelta() == 0.36; }, 10))

@@ -4,6 +4,8 @@
 // it names.
 #include "harness.hpp"
 
+#include "compositor/security/privileged_interfaces.hpp"
+
 #include <gtest/gtest.h>
 
 #include <climits>
@@ -14,22 +16,11 @@
 namespace bubbles::test {
 namespace {
 
-const char* const privileged_globals[] = {
-    "zbubbles_control_v1",
-    "zwlr_screencopy_manager_v1",
-    "zwlr_data_control_manager_v1",
-    "zwp_virtual_keyboard_manager_v1",
-    "zwlr_virtual_pointer_manager_v1",
-    "zwlr_foreign_toplevel_manager_v1",
-    "zwp_input_method_manager_v2",
-    "zwlr_output_manager_v1",
-    "zwlr_output_power_manager_v1",
-    "zwlr_gamma_control_manager_v1",
-    "zwlr_input_inhibit_manager_v1",
-};
+// The product's own list: a global made privileged is checked here without a word more.
+const auto& privileged_globals = privileged_interfaces;
 
-bool lists(const std::string& wayland_info, const char* global) {
-    return wayland_info.find(std::string("'") + global + "'") != std::string::npos;
+bool lists(const std::string& wayland_info, std::string_view global) {
+    return wayland_info.find("'" + std::string(global) + "'") != std::string::npos;
 }
 
 // The command in a sandbox the way Flatpak makes one: a root of its own holding /usr, the
@@ -51,7 +42,7 @@ TEST(Privileged, ASandboxedClientIsOfferedNoneAndCannotBindThem) {
     ASSERT_TRUE(s.started()) << s.compositor().err();
     const CommandResult outside = s.run("wayland-info");
     ASSERT_EQ(outside.status, 0) << outside.err;
-    for (const char* global : privileged_globals)
+    for (std::string_view global : privileged_globals)
         EXPECT_TRUE(lists(outside.out, global)) << global << " is not offered outside";
 
     const CommandResult inside = s.run(sandboxed(s, "wayland-info"));
@@ -60,40 +51,40 @@ TEST(Privileged, ASandboxedClientIsOfferedNoneAndCannotBindThem) {
     for (const char* global : {"wl_compositor", "xdg_wm_base", "wl_seat", "zwlr_layer_shell_v1"})
         EXPECT_TRUE(lists(inside.out, global)) << global << " is not offered in the sandbox";
     // ...and of none of the privileged ones.
-    for (const char* global : privileged_globals)
+    for (std::string_view global : privileged_globals)
         EXPECT_FALSE(lists(inside.out, global)) << global << " is offered in the sandbox";
 
     // Programs that need them fail inside and work outside, in the same session.
-    const std::string bubblectl = tool("BUBBLECTL", "bubblectl");
-    const CommandResult ctl_inside = s.run(sandboxed(s, bubblectl + " list"));
+    const std::string ctl_path = bubblectl();
+    const CommandResult ctl_inside = s.run(sandboxed(s, ctl_path + " list"));
     EXPECT_NE(ctl_inside.status, 0) << ctl_inside.out;
     const CommandResult grim_inside = s.run(sandboxed(s, "grim -"));
     EXPECT_NE(grim_inside.status, 0) << "grim took a screenshot from the sandbox";
-    const CommandResult ctl_outside = s.run(bubblectl + " list");
+    const CommandResult ctl_outside = s.run(ctl_path + " list");
     EXPECT_EQ(ctl_outside.status, 0) << ctl_outside.err;
     EXPECT_TRUE(s.screenshot("privileged-outside"));
     EXPECT_TRUE(s.compositor().alive());
 }
 
 TEST(Privileged, PrivilegedClientsNamesTheOnlyProgramsOfferedThem) {
-    char bubblectl[PATH_MAX];
-    ASSERT_TRUE(realpath(tool("BUBBLECTL", "bubblectl").c_str(), bubblectl));
-    Session s(std::string("privileged-clients ") + bubblectl + "\n");
+    char real_ctl[PATH_MAX];
+    ASSERT_TRUE(realpath(bubblectl().c_str(), real_ctl));
+    Session s(std::string("privileged-clients ") + real_ctl + "\n");
     ASSERT_TRUE(s.started()) << s.compositor().err();
-    const CommandResult ctl = s.run(std::string(bubblectl) + " list");
+    const CommandResult ctl = s.run(std::string(real_ctl) + " list");
     EXPECT_EQ(ctl.status, 0) << ctl.err;
 
     const CommandResult info = s.run("wayland-info");
     ASSERT_EQ(info.status, 0) << info.err;
     EXPECT_TRUE(lists(info.out, "wl_compositor"));
-    for (const char* global : privileged_globals)
+    for (std::string_view global : privileged_globals)
         EXPECT_FALSE(lists(info.out, global)) << global << " is offered to wayland-info";
     const CommandResult grim = s.run("grim -");
     EXPECT_NE(grim.status, 0) << "grim is not named, yet took a screenshot";
 
     // A reload that names no program gives them back to every unsandboxed client.
     std::ofstream(s.config_path) << "# everyone\n";
-    ASSERT_EQ(s.run(std::string(bubblectl) + " reload").status, 0);
+    ASSERT_EQ(s.run(std::string(real_ctl) + " reload").status, 0);
     const CommandResult after = s.run("wayland-info");
     EXPECT_TRUE(lists(after.out, "zwlr_screencopy_manager_v1")) << after.out;
     EXPECT_TRUE(s.compositor().alive());

@@ -112,7 +112,7 @@ TEST(Protocols, APanelsPopupShowsAboveTheBubblesAndTakesThePointer) {
     const auto b = s.wait_bubble("under-the-menu");
     ASSERT_TRUE(b) << app.err();
     const std::string id = std::to_string((*b)["id"].get<uint32_t>());
-    ASSERT_EQ(s.run(tool("BUBBLECTL", "bubblectl") + " move " + id + " 400 260").status, 0);
+    ASSERT_EQ(s.run(bubblectl() + " move " + id + " 400 260").status, 0);
     Process& panel = s.spawn(tool("LAYER_PANEL", "layer-panel") + " 3366aa --popup");
     ASSERT_TRUE(wait_until([&] { return panel.out().find("configured") != std::string::npos; }, 10))
         << panel.err();

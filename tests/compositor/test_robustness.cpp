@@ -137,13 +137,13 @@ TEST(Robustness, SighupReloadsTheConfigAndKeepsEveryBubble) {
 TEST(Robustness, AFailedControlRequestIsAnAnswerNotADisconnect) {
     Session s;
     ASSERT_TRUE(s.started()) << s.compositor().err();
-    const CommandResult r = s.run(tool("BUBBLECTL", "bubblectl") + " map 999 10 10 --json");
+    const CommandResult r = s.run(bubblectl() + " map 999 10 10 --json");
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find("no bubble 999"), std::string::npos) << r.err;
-    const CommandResult bad = s.run(tool("BUBBLECTL", "bubblectl") + " map one two three");
+    const CommandResult bad = s.run(bubblectl() + " map one two three");
     EXPECT_EQ(bad.status, 1);
     EXPECT_NE(bad.err.find("bubblectl: "), std::string::npos) << bad.err;
-    const CommandResult help = s.run(tool("BUBBLECTL", "bubblectl") + " edit --help");
+    const CommandResult help = s.run(bubblectl() + " edit --help");
     EXPECT_EQ(help.status, 0);
     EXPECT_NE(help.out.find("edit ID X0 Y0 X1 Y1"), std::string::npos) << help.out;
     EXPECT_TRUE(s.compositor().alive());

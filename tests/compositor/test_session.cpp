@@ -49,8 +49,8 @@ TEST(Session, BubblesRunsNestedAsAWindowOfAnotherCompositor) {
     ASSERT_TRUE(window) << "the nested compositor's window is not a bubble of the outer one";
     // A client of the inner compositor appears there, and the outer one shows it, warped,
     // inside the inner one's window: the inner background is green.
-    const CommandResult client_list = outer.run("WAYLAND_DISPLAY=" + inner_display + " " +
-                                                tool("BUBBLECTL", "bubblectl") + " list --json");
+    const CommandResult client_list =
+        outer.run("WAYLAND_DISPLAY=" + inner_display + " " + bubblectl() + " list --json");
     EXPECT_EQ(client_list.status, 0) << client_list.err;
     const auto img = outer.settled_screenshot("nested", 4);
     ASSERT_TRUE(img);

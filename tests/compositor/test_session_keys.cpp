@@ -149,10 +149,8 @@ TEST(SessionKeys, SuperDOpensTheLauncherWhichTakesTheKeyboardAndStartsWhatIsType
     EXPECT_EQ(read_file(typed), "") << "the terminal below got the keys";
     // The launcher gone, the keyboard goes where it is given: the same keys now reach the
     // terminal.
-    ASSERT_EQ(s.run(tool("BUBBLECTL", "bubblectl") + " focus " +
-                    std::to_string((*typist)["id"].get<uint32_t>()))
-                  .status,
-              0);
+    ASSERT_EQ(
+        s.run(bubblectl() + " focus " + std::to_string((*typist)["id"].get<uint32_t>())).status, 0);
     ASSERT_EQ(s.run("wtype foot").status, 0);
     ASSERT_EQ(s.run("wtype -k Return").status, 0);
     EXPECT_TRUE(wait_until([&] { return read_file(typed) == "foot\n"; }, 10)) << read_file(typed);
@@ -194,8 +192,7 @@ TEST(SessionKeys, SwaylockLocksTheSessionAndItStaysLockedWhenSwaylockIsKilled) {
         ASSERT_EQ(s.pointer("move 300 700 press 273 release 273").status, 0);
         EXPECT_EQ(read_file(typed), "") << "the terminal got keys typed into the lock";
         EXPECT_EQ(s.list().size(), 1u) << "a binding ran while locked";
-        const CommandResult status =
-            s.run(tool("BUBBLECTL", "bubblectl") + " --json interaction status");
+        const CommandResult status = s.run(bubblectl() + " --json interaction status");
         ASSERT_EQ(status.status, 0);
         EXPECT_EQ(json::parse(status.out)["menus_opened"], 0) << "the menu opened while locked";
     };
@@ -296,7 +293,7 @@ TEST(SessionKeys, OneLockerAtATimeAndAnOutputWithoutALockSurfaceShowsTheLockColo
         },
         10));
     // A new output while locked shows the lock colour until the locker covers it.
-    ASSERT_EQ(s.run(tool("BUBBLECTL", "bubblectl") + " output create").status, 0);
+    ASSERT_EQ(s.run(bubblectl() + " output create").status, 0);
     EXPECT_TRUE(wait_until(
         [&] {
             shot = s.screenshot("new-output-while-locked");
@@ -402,8 +399,7 @@ TEST(WindowStates, AFullscreenRequestShowsTheWindowUnwarpedOverTheWholeOutput) {
                                std::pair{1917, 1077}, std::pair{960, 540}})
         EXPECT_NE(shot->at(x, y), 0x202830u) << x << "," << y;
     // Off again (as the window's own request would): a bubble of its size, warped.
-    const CommandResult off =
-        s.run(tool("BUBBLECTL", "bubblectl") + " fullscreen " + std::to_string(id) + " off");
+    const CommandResult off = s.run(bubblectl() + " fullscreen " + std::to_string(id) + " off");
     ASSERT_EQ(off.status, 0) << off.err;
     const auto back = s.wait_list(
         [](const json& l) {
@@ -471,8 +467,8 @@ TEST(WindowStates, AClientsTitleBarMovesItsBubbleAndItsCornerResizesIt) {
     const auto b = s.wait_bubble("csd");
     ASSERT_TRUE(b) << app.err();
     const uint32_t id = (*b)["id"];
-    const std::string bubblectl = tool("BUBBLECTL", "bubblectl");
-    ASSERT_EQ(s.run(bubblectl + " plain " + std::to_string(id)).status, 0);
+    const std::string ctl_path = bubblectl();
+    ASSERT_EQ(s.run(ctl_path + " plain " + std::to_string(id)).status, 0);
     ASSERT_TRUE(s.wait_list([](const json& l) { return l.size() == 1 && l[0]["plain"] == true; }));
 
     // A press on the title bar: the client asks to be moved, and the window follows the
@@ -621,9 +617,7 @@ TEST(Outputs, ARotatedOutputShowsTheTableAsANormalOneDoes) {
     ASSERT_TRUE(b);
     const uint32_t id = (*b)["id"].get<uint32_t>();
     // Near the table's corner, where any turn or mirror of the picture would move it.
-    ASSERT_EQ(
-        s.run(tool("BUBBLECTL", "bubblectl") + " move " + std::to_string(id) + " 400 300").status,
-        0);
+    ASSERT_EQ(s.run(bubblectl() + " move " + std::to_string(id) + " 400 300").status, 0);
     const auto normal = s.settled_screenshot("output-normal");
     ASSERT_TRUE(normal);
     ASSERT_EQ(normal->at(540, 24), 0xcc6633u) << "the panel is along the top edge";
@@ -675,7 +669,7 @@ TEST(Outputs, TheOutputDirectiveSetsTheScaleAndABadLineIsReportedWithTheRestAppl
 TEST(SessionKeys, BubblectlStartsFocusesClosesReloadsAndEndsTheSession) {
     Session s(shipped_config());
     ASSERT_TRUE(s.started()) << s.compositor().err();
-    const std::string ctl = tool("BUBBLECTL", "bubblectl");
+    const std::string ctl = bubblectl();
     ASSERT_EQ(s.run(ctl + " exec foot").status, 0);
     ASSERT_TRUE(s.wait_bubble("foot", 30));
     ASSERT_EQ(s.run(ctl + " exec " + tool("GTK_BUTTONS", "gtk-buttons")).status, 0);

@@ -27,7 +27,7 @@ void play_pen(Session& s, const std::vector<PenRow>& rows, const std::string& na
         out << r.t_ms << "," << r.at.first << "," << r.at.second << "," << r.near << "," << r.tip
             << "," << r.pressure << "\n";
     out.close();
-    const CommandResult played = s.run(tool("BUBBLECTL", "bubblectl") + " tablet play " + path);
+    const CommandResult played = s.run(bubblectl() + " tablet play " + path);
     ASSERT_EQ(played.status, 0) << played.err;
 }
 
@@ -95,7 +95,7 @@ TEST(Tablet, APenIsThePointerForAWindowThatKnowsNoTablets) {
     // A bad script is refused with its file and line, and nothing is played.
     const std::string bad = s.runtime_dir + "/bad-pen.csv";
     std::ofstream(bad) << "t_ms,x,y,near,tip,pressure\n0,10,10,1,0,0\n10,10,10,0,1,0.5\n";
-    const CommandResult refused = s.run(tool("BUBBLECTL", "bubblectl") + " tablet play " + bad);
+    const CommandResult refused = s.run(bubblectl() + " tablet play " + bad);
     EXPECT_NE(refused.status, 0);
     EXPECT_NE(refused.err.find(bad + ":3: a pen that touches is near"), std::string::npos)
         << refused.err;

@@ -27,7 +27,7 @@ void play(Table& t, const std::vector<TouchRow>& rows, const std::string& name) 
         out << r.t_ms << "," << r.touch << "," << r.at.first << "," << r.at.second << ","
             << (r.down ? 1 : 0) << "\n";
     out.close();
-    const CommandResult played = t.s.run(tool("BUBBLECTL", "bubblectl") + " touch play " + path);
+    const CommandResult played = t.s.run(bubblectl() + " touch play " + path);
     ASSERT_EQ(played.status, 0) << played.err;
 }
 

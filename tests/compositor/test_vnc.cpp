@@ -166,7 +166,7 @@ TEST(Vnc, TheRemotePictureClicksAndTypedTextReachTheXServer) {
                   .status,
               0);
     const CommandResult started =
-        s.run(tool("BUBBLECTL", "bubblectl") + " vnc connect 127.0.0.1:" + std::to_string(display));
+        s.run(bubblectl() + " vnc connect 127.0.0.1:" + std::to_string(display));
     ASSERT_EQ(started.status, 0) << started.err;
     const auto bubble = vnc_bubble(s, "127.0.0.1:" + std::to_string(5900 + display));
     ASSERT_TRUE(bubble) << s.compositor().err();
@@ -390,8 +390,7 @@ TEST(Vnc, APasswordIsReadFromAFileAndItsLackIsExplained) {
     no_password.wait(5);
 
     const CommandResult started =
-        s.run(tool("BUBBLECTL", "bubblectl") + " vnc connect 127.0.0.1::" + std::to_string(port) +
-              " " + plain);
+        s.run(bubblectl() + " vnc connect 127.0.0.1::" + std::to_string(port) + " " + plain);
     ASSERT_EQ(started.status, 0) << started.err;
     const auto b = vnc_bubble(s, "(127.0.0.1:" + std::to_string(port) + ")");
     ASSERT_TRUE(b) << s.compositor().err();
