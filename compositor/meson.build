@@ -127,6 +127,7 @@ compositor_sources = files(
   'shell/toplevel_handle.cpp',
   'shell/xdg_shell.cpp',
   'shell/xwayland_shell.cpp',
+  'state/layout_keeper.cpp',
 )
 
 # Everything but main(), so that the fuzz target of the control protocol runs the real

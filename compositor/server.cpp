@@ -34,7 +34,6 @@ namespace bubbles {
 
 namespace {
 // How soon a save that failed is tried again: room comes back when someone frees it.
-constexpr int save_retry_ms = 2000;
 } // namespace
 
 Server::Server(Config cfg)
@@ -50,7 +49,7 @@ Server::~Server() {
     wl_display_destroy_clients(display);
     privileged.reset();
     session_lock.reset();
-    save_timer_.reset();
+    layout_keeper_.stop();
     sensing.reset();
     lasers.reset();
     interaction.reset();
@@ -210,17 +209,11 @@ bool Server::start(std::string& error) {
     }
     for (const auto& p : config.problems)
         wlr_log(WLR_ERROR, "config: %s (line skipped)", p.text().c_str());
-    std::string state_error;
-    saved_ = layout_store_.load(state_error);
-    if (!state_error.empty()) {
-        wlr_log(WLR_ERROR, "%s", state_error.c_str());
-        std::fprintf(stderr, "bubbles: %s\n", state_error.c_str());
-    }
-    save_timer_ = std::make_unique<Timer>(loop, [this] { save_layout(); });
+    layout_keeper_.start(loop);
     table_layout = std::make_unique<TableLayout>(*this);
     sensing = std::make_unique<SensingFeed>(*this);
     sensing->configure(config.sensing);
-    restore_lights();
+    layout_keeper_.restore_lights();
     return true;
 }
 
@@ -230,160 +223,22 @@ void Server::layout_changed() {
 }
 
 void Server::save_layout_soon() {
-    if (save_timer_) save_timer_->arm(100);
+    layout_keeper_.save_soon();
 }
 
-void Server::save_layout() {
-    std::vector<SavedBubble> out;
-    const auto keep = [&](const Bubble& b, bool in_cut_buffer) {
-        // A light is saved with its colour: it is lit again at the next start.
-        const auto* light = dynamic_cast<const Light*>(&b.content());
-        if (!b.has_warp() || (!light && !b.content().keeps_without_bubble())) return;
-        const warp::BubbleGeometry& g = b.geometry();
-        SavedBubble s;
-        if (light) s.light = SavedBubble::Light{light->rgb(), light->intensity()};
-        s.app_id = b.content().app_id();
-        s.title = b.content().title();
-        s.content_w = g.content_w;
-        s.content_h = g.content_h;
-        s.shape = g.S.points();
-        s.rect = g.R;
-        s.placement = g.content_to_local;
-        s.focus_offset = g.focus_offset;
-        s.V_delta = b.params().V_delta;
-        s.D_delta = b.params().D_delta;
-        s.mode = std::string(warp::context_mode_name(b.params().mode));
-        s.pose = b.pose();
-        if (const Annotations* notes = find_annotations(b.content()))
-            for (const auto& st : notes->strokes())
-                s.strokes.push_back({st.points, st.rgb, st.width});
-        s.cut = in_cut_buffer;
-        if (table_layout && !in_cut_buffer) {
-            s.pinned = table_layout->pinned(b.id());
-            s.group = group_name(b);
-        }
-        out.push_back(std::move(s));
+LayoutKeeper::Hooks Server::layout_keeper_hooks() {
+    LayoutKeeper::Hooks h;
+    h.arranging = [this] { return table_layout && table_layout->enabled(); };
+    h.pinned = [this](uint32_t id) { return table_layout && table_layout->pinned(id); };
+    h.group_of = [this](uint32_t id) {
+        return table_layout ? table_layout->group_of(id) : std::vector<uint32_t>{};
     };
-    for (const auto& b : table_.bubbles()) keep(*b, false);
-    for (const auto& b : table_.cut_buffer()) keep(*b, true);
-    // Apps that are not on the table now keep their saved layouts for when they come back;
-    // a light that is not on the table has been put out.
-    for (const auto& old : saved_) {
-        if (old.light) continue;
-        const bool present = std::any_of(out.begin(), out.end(), [&](const SavedBubble& s) {
-            return same_app(s.app_id, s.title, old);
-        });
-        if (!present) out.push_back(old);
-    }
-    saved_ = out;
-    std::string error;
-    if (layout_store_.save(saved_, error)) {
-        ++save_status_.saves;
-        if (!save_status_.error.empty())
-            std::fprintf(stderr, "bubbles: layout: saved again in %s\n",
-                         layout_store_.path().c_str());
-        save_status_.error.clear();
-        return;
-    }
-    // A full or read-only disk: the layout stays in memory, the file on disk keeps the last
-    // one saved, and one message says so rather than one per change.
-    ++save_status_.failures;
-    if (save_status_.error.empty())
-        wlr_log(WLR_ERROR, "layout: %s; the layout is kept in memory and saved when it can be",
-                error.c_str());
-    save_status_.error = error;
-    save_timer_->arm(save_retry_ms);
-}
-
-bool Server::same_app(const std::string& app_id, const std::string& title,
-                      const SavedBubble& saved) const {
-    return app_id == saved.app_id && (!config.restore_by_title || title == saved.title);
-}
-
-std::string Server::group_name(const Bubble& bubble) const {
-    std::vector<uint32_t> members = table_layout->group_of(bubble.id());
-    if (members.empty()) return {};
-    members.push_back(bubble.id());
-    std::vector<std::string> names;
-    for (uint32_t id : members)
-        if (const Bubble* m = find_bubble(id))
-            names.push_back(m->content().app_id() + "\x1f" + m->content().title());
-    std::sort(names.begin(), names.end());
-    std::string name;
-    for (const auto& n : names) name += n + "\x1e";
-    return name;
-}
-
-void Server::restore_arrangement(Bubble& bubble, const SavedBubble& saved) {
-    if (!table_layout || !table_layout->enabled()) return;
-    if (saved.pinned) operations.pin(bubble.id(), true);
-    if (saved.group.empty()) return;
-    // The group forms again as its members come back.
-    std::vector<uint32_t>& members = returning_groups_[saved.group];
-    members.erase(std::remove_if(members.begin(), members.end(),
-                                 [&](uint32_t id) { return !find_bubble(id); }),
-                  members.end());
-    members.push_back(bubble.id());
-    if (members.size() >= 2) operations.group(members);
-}
-
-// A bubble of an app that comes back gets the layout it had, when its window has the size it
-// had then.
-const SavedBubble* Server::restore(Bubble& bubble) {
-    if (!bubble.has_warp()) return nullptr;
-    const std::string app_id = bubble.content().app_id(), title = bubble.content().title();
-    for (const SavedBubble& s : saved_) {
-        if (!same_app(app_id, title, s)) continue;
-        if (std::abs(s.content_w - bubble.geometry().content_w) > 0.5 ||
-            std::abs(s.content_h - bubble.geometry().content_h) > 0.5)
-            continue;
-        // Another bubble of the same app already took this layout.
-        const bool taken =
-            std::any_of(table_.bubbles().begin(), table_.bubbles().end(), [&](const auto& b) {
-                return b.get() != &bubble && b->has_warp() &&
-                       same_app(b->content().app_id(), b->content().title(), s) &&
-                       b->pose().translation == s.pose.translation;
-            });
-        if (taken || !apply_saved(bubble, s)) continue;
-        wlr_log(WLR_INFO, "bubble %u: layout restored for '%s'", bubble.id(), app_id.c_str());
-        return &s;
-    }
-    return nullptr;
-}
-
-bool Server::apply_saved(Bubble& bubble, const SavedBubble& s) {
-    if (!bubble.has_warp()) return false;
-    auto S = warp::Shape::make_inside(s.shape, s.rect);
-    const auto mode = warp::parse_context_mode(s.mode);
-    if (!S || !mode) return false;
-    warp::BubbleGeometry g = bubble.geometry();
-    g.S = std::move(*S);
-    g.R = s.rect;
-    g.content_to_local = s.placement;
-    g.focus_offset = s.focus_offset;
-    warp::WarpParams p = bubble.params();
-    p.V_delta = s.V_delta;
-    p.D_delta = s.D_delta;
-    p.mode = *mode;
-    if (bubble.reshape(std::move(g), p)) return false;
-    bubble.set_pose(s.pose);
-    if (const Annotations* had = find_annotations(bubble.content());
-        !s.strokes.empty() && (!had || had->empty())) {
-        Annotations& notes = annotations_of(bubble.content());
-        for (const auto& st : s.strokes) notes.add(st.points, st.rgb, st.width);
-    }
-    return true;
-}
-
-void Server::restore_lights() {
-    // A copy: lighting them schedules saves, which rewrite saved_.
-    std::vector<SavedBubble> lights;
-    for (const SavedBubble& s : saved_)
-        if (s.light) lights.push_back(s);
-    for (const SavedBubble& s : lights) {
-        add_light(s.light->rgb, s.light->intensity, &s);
-        wlr_log(WLR_INFO, "light #%06x at %.2f lit again", s.light->rgb, s.light->intensity);
-    }
+    h.pin = [this](uint32_t id) { operations.pin(id, true); };
+    h.group = [this](const std::vector<uint32_t>& ids) { operations.group(ids); };
+    h.light = [this](uint32_t rgb, double intensity, const SavedBubble& saved) {
+        add_light(rgb, intensity, &saved);
+    };
+    return h;
 }
 
 void Server::reload_config() {
@@ -540,8 +395,8 @@ Bubble* Server::add_bubble(Content& content, bool restore_saved, const SavedBubb
     if (!bubble->update_size(geo.width, geo.height))
         wlr_log(WLR_INFO, "bubble %u: waits for a usable size (now %dx%d)", bubble->id(), geo.width,
                 geo.height);
-    const SavedBubble* saved = layout          ? (apply_saved(*bubble, *layout) ? layout : nullptr)
-                               : restore_saved ? restore(*bubble)
+    const SavedBubble* saved = layout ? (layout_keeper_.apply(*bubble, *layout) ? layout : nullptr)
+                               : restore_saved ? layout_keeper_.restore(*bubble)
                                                : nullptr;
     if (!saved) place(*bubble);
     Bubble* b = &table_.put(std::move(bubble));
@@ -553,7 +408,7 @@ Bubble* Server::add_bubble(Content& content, bool restore_saved, const SavedBubb
         cut_bubble(*b, false);
         return nullptr;
     }
-    if (saved) restore_arrangement(*b, *saved);
+    if (saved) layout_keeper_.restore_arrangement(*b, *saved);
     return b;
 }
 
@@ -662,7 +517,7 @@ void Server::remove_bubble(Bubble& bubble) {
 }
 
 void Server::cut_bubble(Bubble& bubble, bool first) {
-    if (table_.cut(bubble, first)) save_layout_soon();
+    table_.cut(bubble, first); // the layout keeper saves
 }
 
 size_t Server::bubbles_showing(const Content& content) const {
@@ -729,12 +584,16 @@ void Server::TableEvents::bubble_left(Bubble& bubble, const char* why) {
     wlr_log(WLR_INFO, "bubble %u: %s", bubble.id(), why);
 }
 
+// Restacking may move a content's popups from one of its bubbles to another (they hang from
+// the topmost): where they hung and where they hang now are drawn again.
+void Server::TableEvents::bubble_restacking(Bubble& bubble) {
+    if (Bubble* host = server.popup_host(bubble.content())) server.damage_bubble(*host);
+}
+
 void Server::TableEvents::bubble_restacked(Bubble& bubble) {
-    // The content's popups may have come from a clone that was above it: every bubble of
-    // the content is drawn again.
-    for (const auto& b : server.bubbles())
-        if (&b->content() == &bubble.content()) server.damage_bubble(*b);
-    server.popups_changed(bubble.content());
+    server.damage_bubble(bubble);
+    if (Bubble* host = server.popup_host(bubble.content()); host && host != &bubble)
+        server.damage_bubble(*host);
 }
 
 void Server::send_outputs(const Content& content) {

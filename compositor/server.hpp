@@ -10,7 +10,7 @@
 #include "ops/operations.hpp"
 #include "render/draw_mesh.hpp"
 #include "render/painter.hpp"
-#include "state/layout_store.hpp"
+#include "state/layout_keeper.hpp"
 #include "table/table.hpp"
 #include "util/listener.hpp"
 #include "util/timer.hpp"
@@ -66,15 +66,10 @@ public:
     // changes in a row make one write).
     void layout_changed();
     void save_layout_soon();
-    void save_layout();
-    // How saving goes: an error (while it fails, for `bubblectl stats`) is reported once and
-    // the save is tried again until it succeeds.
-    struct SaveStatus {
-        uint64_t saves = 0, failures = 0;
-        std::string error;
-    };
-    const SaveStatus& save_status() const { return save_status_; }
-    const std::string& layout_path() const { return layout_store_.path(); }
+    // How saving goes (for `bubblectl stats`).
+    using SaveStatus = LayoutKeeper::SaveStatus;
+    const SaveStatus& save_status() const { return layout_keeper_.status(); }
+    const std::string& layout_path() const { return layout_keeper_.path(); }
 
     // Bubbles
     // A bubble for the content; null when a saved layout puts it straight into the cut
@@ -203,34 +198,20 @@ private:
         void bubble_added(Bubble& bubble) override;
         void bubble_leaving(Bubble& bubble) override;
         void bubble_left(Bubble& bubble, const char* why) override;
+        void bubble_restacking(Bubble& bubble) override;
         void bubble_restacked(Bubble& bubble) override;
         Server& server;
     };
 
+    LayoutKeeper::Hooks layout_keeper_hooks();
+
     std::string socket_;
     Table table_;
     TableEvents table_events_{*this};
+    // Saved layouts: of the bubbles on the table, and of apps that are gone for now.
+    LayoutKeeper layout_keeper_{table_, config, layout_keeper_hooks()};
     // Where each content's popups were last drawn (a key only: never dereferenced).
     std::map<const Content*, warp::Rect> popup_extents_;
-    // Saved layouts: of the bubbles on the table, and of apps that are gone for now.
-    LayoutStore layout_store_;
-    std::vector<SavedBubble> saved_;
-    std::unique_ptr<Timer> save_timer_;
-    SaveStatus save_status_;
-    const SavedBubble* restore(Bubble& bubble);
-    // Gives the bubble a saved geometry, parameters, pose and annotations; false (and the
-    // bubble as it was) when they do not fit it.
-    bool apply_saved(Bubble& bubble, const SavedBubble& saved);
-    // The lights of the saved layout, lit again at start.
-    void restore_lights();
-    // Whether a saved layout belongs to this app (the config's restore-match).
-    bool same_app(const std::string& app_id, const std::string& title,
-                  const SavedBubble& saved) const;
-    // Pin and group from a saved layout, once the bubble is on the table.
-    void restore_arrangement(Bubble& bubble, const SavedBubble& saved);
-    // The saved name of the bubble's group (empty when it is in none).
-    std::string group_name(const Bubble& bubble) const;
-    std::map<std::string, std::vector<uint32_t>> returning_groups_;
     Listener new_output_, layout_change_, output_apply_, output_test_;
     Listener xdg_activation_request_;
     wlr_xdg_activation_v1* xdg_activation_ = nullptr;

@@ -1,5 +1,5 @@
-// Control-protocol operation documents through ControlServer::run_json, the one place that
-// bubblectl, the key bindings and scripts reach the operations by, on a real compositor
+// Control-protocol operation documents through ControlServer::run_json (parsed, then run by
+// control/commands, where the key bindings' documents go too), on a real compositor
 // (headless, pixman, a small output so that repaints stay cheap under the sanitizers) in
 // this process with lights for bubbles. An input is one document a
 // line. A bubble is named by its place: "id" (and each of "ids") n stands for the n-th

@@ -44,6 +44,8 @@ CommandResult run_command(Server& server, const json& doc) {
         if (key != "op" && !spec->takes(key))
             return refuse(Status::invalid_argument, "'" + name + "' takes no '" + key +
                                                         "' (it takes " + keys_of(*spec) + ")");
+    if (std::string e = check_choices(*spec, doc); !e.empty())
+        return refuse(Status::invalid_argument, e);
     OpCall call(doc, server);
     handler(call);
     if (call.refused || call.error) {

@@ -324,6 +324,38 @@ bool is_choice(const char* choices, const std::string& word) {
     return false;
 }
 
+namespace {
+
+// "a|b|c" as people say it: "a, b or c".
+std::string spoken(const char* choices) {
+    std::string out = choices;
+    const size_t last = out.rfind('|');
+    if (last != std::string::npos) out.replace(last, 1, " or ");
+    for (size_t at; (at = out.find('|')) != std::string::npos;) out.replace(at, 1, ", ");
+    return out;
+}
+
+std::string choice_error(const OperationSpec& op, const OperationArg& a, const std::string& word) {
+    // Appended piece by piece: GCC 12 sees an overlap in the chain of + that is not there.
+    std::string out = "'";
+    out.append(op.name).append("' wants ").append(spoken(a.choices));
+    out.append(", not '").append(word).append("'");
+    return out;
+}
+
+} // namespace
+
+std::string check_choices(const OperationSpec& op, const json& doc) {
+    for (const auto& a : op.positional) {
+        if (a.kind != K::word || !a.choices) continue;
+        const auto it = doc.find(a.key);
+        if (it == doc.end() || !it->is_string()) continue; // the handler says what is missing
+        if (!is_choice(a.choices, it->get<std::string>()))
+            return choice_error(op, a, it->get<std::string>());
+    }
+    return {};
+}
+
 bool OperationSpec::takes(std::string_view key) const {
     for (const auto& a : positional)
         if (key == a.key) return true;
@@ -448,7 +480,8 @@ bool document_from_words(const OperationSpec& op, const std::vector<std::string>
         doc[w.substr(2)] = v;
         next += 2;
     }
-    return true;
+    error = check_choices(op, doc);
+    return error.empty();
 }
 
 std::string check_binding_words(const OperationSpec& op, const std::vector<std::string>& words) {
@@ -463,6 +496,11 @@ std::string check_binding_words(const OperationSpec& op, const std::vector<std::
                (op.bind == T::session || op.bind == T::pointer ? "" : " after the bubble") +
                ", not " + std::to_string(words.size());
     }
+    // A place is two numbers: x without y is no place.
+    for (size_t i = 0; i < words.size(); ++i)
+        if (std::string_view(args[i].key) == "x" &&
+            (i + 1 >= words.size() || std::string_view(args[i + 1].key) != "y"))
+            return "'" + name + "' takes x and y together";
     for (size_t i = 0; i < words.size(); ++i) {
         const OperationArg& a = args[i];
         double v = 0;
@@ -478,8 +516,7 @@ std::string check_binding_words(const OperationSpec& op, const std::vector<std::
             if (!parse_id(words[i], id)) return "'" + words[i] + "' is not a bubble id";
             break;
         case K::word:
-            if (!is_choice(a.choices, words[i]))
-                return "'" + name + "' wants " + a.choices + ", not '" + words[i] + "'";
+            if (!is_choice(a.choices, words[i])) return choice_error(op, a, words[i]);
             break;
         case K::rest:
             break;

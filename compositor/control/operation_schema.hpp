@@ -67,6 +67,10 @@ bool is_optional(ArgKind kind);
 // Whether a word is one of "a|b|c" (any word when there are no choices).
 bool is_choice(const char* choices, const std::string& word);
 
+// Empty when every word argument of the document is one of its choices; otherwise what is
+// wrong ("'pin' wants on or off, not 'maybe'").
+std::string check_choices(const OperationSpec& op, const nlohmann::json& doc);
+
 // A shape or stroke file holds at most this many points (the operations refuse more).
 inline constexpr size_t max_file_points = 10000;
 

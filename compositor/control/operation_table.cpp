@@ -423,15 +423,18 @@ void menu(OpCall& c) {
 }
 
 void close(OpCall& c) {
+    uint32_t closing = 0;
     Bubble* b = c.doc.contains("id") ? c.server.find_bubble(c.args.id()) : c.server.seat->focused();
     c.run([&]() -> OpError {
         if (!b)
             return c.doc.contains("id") ? "no bubble " + std::to_string(c.args.id())
                                         : std::string("no bubble is focused");
+        // A light goes at once, its bubble with it: nothing of either is read after this.
+        closing = b->id();
         b->content().close();
         return std::nullopt;
     });
-    if (!c.error) c.answer = json{{"closing", b->id()}};
+    if (!c.error) c.answer = json{{"closing", closing}};
 }
 
 void reload(OpCall& c) {

@@ -60,10 +60,13 @@ double percentile(std::vector<double> v, double p) {
 LaserPointers::LaserPointers(Server& server)
     : server_(server)
     , own_seats_(server.config.laser_own_seats)
-    , script_timer_(std::make_unique<Timer>(server.loop, [this] { step_script(); })) {}
+    , script_(std::make_unique<ScriptPlayer<Row>>(
+          server.loop, [this](std::span<const Row> rows) { play_frame(rows); },
+          // Each laser keeps its last row until the script ends; then they go.
+          [this] { apply(Source::script, {}); })) {}
 
 LaserPointers::~LaserPointers() {
-    script_timer_.reset();
+    script_.reset();
     for (const auto& l : lasers_)
         if (server_.interaction) server_.interaction->device_going(l->device->device());
     lasers_.clear();
@@ -179,44 +182,25 @@ std::string LaserPointers::play(const std::string& path) {
     }
     // A script that is playing stops; its lasers go.
     apply(Source::script, {});
-    script_ = std::move(rows);
-    script_next_ = 0;
     script_path_ = path;
-    script_start_ = steady::now();
-    step_script();
+    script_->play(std::move(rows));
     return "";
 }
 
-void LaserPointers::step_script() {
-    // Every row that is due; each laser keeps its last row until the script ends.
-    const double elapsed =
-        std::chrono::duration<double, std::milli>(steady::now() - script_start_).count();
-    while (script_next_ < script_.size() && script_[script_next_].t_ms <= elapsed + 0.5) {
-        // Rows of the same time are one frame.
-        const double t = script_[script_next_].t_ms;
-        std::vector<LaserPoint> frame;
-        for (const auto& l : lasers_)
-            if (l->source == Source::script && l->present)
-                frame.push_back({l->track, l->at, l->button});
-        for (; script_next_ < script_.size() && script_[script_next_].t_ms == t; ++script_next_) {
-            const Row& r = script_[script_next_];
-            const auto it = std::find_if(frame.begin(), frame.end(),
-                                         [&](const LaserPoint& p) { return p.track == r.laser; });
-            if (it != frame.end())
-                *it = {r.laser, r.at, r.button};
-            else
-                frame.push_back({r.laser, r.at, r.button});
-        }
-        apply(Source::script, frame);
+void LaserPointers::play_frame(std::span<const Row> rows) {
+    std::vector<LaserPoint> frame;
+    for (const auto& l : lasers_)
+        if (l->source == Source::script && l->present)
+            frame.push_back({l->track, l->at, l->button});
+    for (const Row& r : rows) {
+        const auto it = std::find_if(frame.begin(), frame.end(),
+                                     [&](const LaserPoint& p) { return p.track == r.laser; });
+        if (it != frame.end())
+            *it = {r.laser, r.at, r.button};
+        else
+            frame.push_back({r.laser, r.at, r.button});
     }
-    if (script_next_ >= script_.size()) {
-        if (!script_.empty()) apply(Source::script, {});
-        script_.clear();
-        script_next_ = 0;
-        return;
-    }
-    const double wait = script_[script_next_].t_ms - elapsed;
-    script_timer_->arm(std::max(1, int(std::ceil(wait))));
+    apply(Source::script, frame);
 }
 
 nlohmann::json LaserPointers::status() const {
@@ -234,10 +218,10 @@ nlohmann::json LaserPointers::status() const {
             {"lasers", lasers},
             {"events", events_},
             {"presses", clicks_},
-            {"playing", !script_.empty()},
+            {"playing", script_->playing()},
             {"script", script_path_},
-            {"script_rows", script_.size()},
-            {"script_ms", script_.empty() ? 0.0 : script_.back().t_ms},
+            {"script_rows", script_->rows().size()},
+            {"script_ms", script_->duration_ms()},
             {"latency_ms",
              {{"samples", lat.size()},
               {"median", percentile(lat, 0.5)},

@@ -8,7 +8,7 @@
 
 #include "compositor/input/laser_device.hpp"
 #include "compositor/input/laser_seat.hpp"
-#include "compositor/util/timer.hpp"
+#include "compositor/util/script_player.hpp"
 #include "warp/geometry.hpp"
 
 #include <nlohmann/json.hpp>
@@ -69,25 +69,23 @@ private:
     };
     Laser& laser_for(Source source, int track);
     void damage_spot(const warp::Vec2& at);
-    void step_script();
 
     Server& server_;
     bool own_seats_ = false;
     std::vector<std::unique_ptr<Laser>> lasers_;
     uint64_t events_ = 0, clicks_ = 0;
     std::deque<double> latencies_ms_; // the newest, camera frame to injected event
-    // The script being played: its rows, the next one, when it started.
+    // The script being played.
     struct Row {
         double t_ms;
         int laser;
         warp::Vec2 at;
         bool button;
     };
-    std::vector<Row> script_;
-    size_t script_next_ = 0;
+    // The rows of one time: one frame of the scripted lasers.
+    void play_frame(std::span<const Row> rows);
     std::string script_path_;
-    std::chrono::steady_clock::time_point script_start_;
-    std::unique_ptr<Timer> script_timer_;
+    std::unique_ptr<ScriptPlayer<Row>> script_;
     std::vector<wlr_texture*> spots_; // one per laser colour, made on first use
 };
 

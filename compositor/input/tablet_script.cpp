@@ -12,7 +12,9 @@ namespace bubbles {
 
 TabletScript::TabletScript(Server& server)
     : server_(server)
-    , timer_(std::make_unique<Timer>(server.loop, [this] { step(); })) {
+    , player_(std::make_unique<ScriptPlayer<Row>>(server.loop, [this](std::span<const Row> rows) {
+        for (const Row& r : rows) apply(r, event_time_msec());
+    })) {
     wlr_input_device_init(&parts_.device, WLR_INPUT_DEVICE_TABLET_TOOL, &inert_device_impl,
                           "tablet-script", 0, 0);
     wlr_tablet_init(&parts_.tablet, &inert_tablet_impl);
@@ -25,7 +27,7 @@ TabletScript::TabletScript(Server& server)
 }
 
 TabletScript::~TabletScript() {
-    timer_.reset();
+    player_.reset();
     // The tool goes first: the seat's tablet-v2 tool follows it.
     wl_signal_emit(&parts_.pen.events.destroy, &parts_.pen);
     wlr_input_device_destroy(&parts_.device);
@@ -46,10 +48,7 @@ std::string TabletScript::play(const std::string& path) {
         if (!(v[5] >= 0 && v[5] <= 1)) return where + "pressure must be from 0 to 1";
         rows.push_back({v[0], {v[1], v[2]}, v[3] == 1, v[4] == 1, v[5]});
     }
-    rows_ = std::move(rows);
-    next_ = 0;
-    start_ = std::chrono::steady_clock::now();
-    step();
+    player_->play(std::move(rows));
     return "";
 }
 
@@ -86,15 +85,6 @@ void TabletScript::apply(const Row& row, uint32_t time_msec) {
     }
     near_ = row.near;
     tip_ = row.tip;
-}
-
-void TabletScript::step() {
-    const double elapsed =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_)
-            .count();
-    while (next_ < rows_.size() && rows_[next_].t_ms <= elapsed + 0.5)
-        apply(rows_[next_++], event_time_msec());
-    if (next_ < rows_.size()) timer_->arm(std::max(1, int(std::ceil(rows_[next_].t_ms - elapsed))));
 }
 
 } // namespace bubbles

@@ -5,11 +5,10 @@
 // every pen takes, tablet-v2 to the windows that speak it and the pointer to the rest.
 #pragma once
 
-#include "compositor/util/timer.hpp"
+#include "compositor/util/script_player.hpp"
 #include "compositor/wlr.hpp"
 #include "warp/geometry.hpp"
 
-#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,8 +27,8 @@ public:
     // Plays the file; empty, or its first bad row (file and line) with nothing played. A
     // pen the script leaves near stays there, touching or not, until the next script.
     std::string play(const std::string& path);
-    size_t rows() const { return rows_.size(); }
-    double duration_ms() const { return rows_.empty() ? 0 : rows_.back().t_ms; }
+    size_t rows() const { return player_->rows().size(); }
+    double duration_ms() const { return player_->duration_ms(); }
 
 private:
     struct Row {
@@ -38,7 +37,6 @@ private:
         bool near, tip;
         double pressure;
     };
-    void step();
     void apply(const Row& row, uint32_t time_msec);
 
     Server& server_;
@@ -50,11 +48,8 @@ private:
         wlr_tablet_tool pen;
         char name[20] = "bubbles pen tablet"; // what tablet-v2 tells the windows
     } parts_{};
-    std::vector<Row> rows_;
-    size_t next_ = 0;
-    std::chrono::steady_clock::time_point start_;
     bool near_ = false, tip_ = false;
-    std::unique_ptr<Timer> timer_;
+    std::unique_ptr<ScriptPlayer<Row>> player_;
 };
 
 } // namespace bubbles

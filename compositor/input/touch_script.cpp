@@ -12,7 +12,10 @@ namespace bubbles {
 
 TouchScript::TouchScript(Server& server)
     : server_(server)
-    , timer_(std::make_unique<Timer>(server.loop, [this] { step(); })) {
+    , player_(std::make_unique<ScriptPlayer<Row>>(
+          server.loop, [this](std::span<const Row> rows) { play_frame(rows); },
+          // The script is over: a finger it left down is lifted.
+          [this] { lift_all(event_time_msec()); })) {
     wlr_input_device_init(&parts_.device, WLR_INPUT_DEVICE_TOUCH, &inert_device_impl,
                           "touch-script", 0, 0);
     wlr_touch_init(&parts_.touch, &inert_touch_impl);
@@ -21,7 +24,7 @@ TouchScript::TouchScript(Server& server)
 }
 
 TouchScript::~TouchScript() {
-    timer_.reset();
+    player_.reset();
     wlr_input_device_destroy(&parts_.device);
 }
 
@@ -39,10 +42,7 @@ std::string TouchScript::play(const std::string& path) {
         rows.push_back({v[0], int32_t(v[1]), {v[2], v[3]}, v[4] == 1});
     }
     lift_all(event_time_msec());
-    rows_ = std::move(rows);
-    next_ = 0;
-    start_ = std::chrono::steady_clock::now();
-    step();
+    player_->play(std::move(rows));
     return "";
 }
 
@@ -69,35 +69,20 @@ void TouchScript::lift_all(uint32_t time_msec) {
     wl_signal_emit(&parts_.touch.events.frame, nullptr);
 }
 
-void TouchScript::step() {
-    // Every row that is due; rows of the same time are one frame.
-    const double elapsed =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_)
-            .count();
-    while (next_ < rows_.size() && rows_[next_].t_ms <= elapsed + 0.5) {
-        const double t = rows_[next_].t_ms;
-        const uint32_t time_msec = event_time_msec();
-        for (; next_ < rows_.size() && rows_[next_].t_ms == t; ++next_) {
-            const Row& r = rows_[next_];
-            const bool was_down = down_.count(r.touch) > 0;
-            if (r.down) {
-                emit_down_or_motion(r.touch, r.at, !was_down, time_msec);
-                down_[r.touch] = true;
-            } else if (was_down) {
-                wlr_event_touch_up event{&parts_.device, time_msec, r.touch};
-                wl_signal_emit(&parts_.touch.events.up, &event);
-                down_.erase(r.touch);
-            }
+void TouchScript::play_frame(std::span<const Row> rows) {
+    const uint32_t time_msec = event_time_msec();
+    for (const Row& r : rows) {
+        const bool was_down = down_.count(r.touch) > 0;
+        if (r.down) {
+            emit_down_or_motion(r.touch, r.at, !was_down, time_msec);
+            down_[r.touch] = true;
+        } else if (was_down) {
+            wlr_event_touch_up event{&parts_.device, time_msec, r.touch};
+            wl_signal_emit(&parts_.touch.events.up, &event);
+            down_.erase(r.touch);
         }
-        wl_signal_emit(&parts_.touch.events.frame, nullptr);
     }
-    if (next_ < rows_.size()) {
-        const double wait = rows_[next_].t_ms - elapsed;
-        timer_->arm(std::max(1, int(std::ceil(wait))));
-    } else {
-        // The script is over: a finger it left down is lifted.
-        lift_all(event_time_msec());
-    }
+    wl_signal_emit(&parts_.touch.events.frame, nullptr);
 }
 
 } // namespace bubbles

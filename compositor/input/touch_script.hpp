@@ -4,11 +4,10 @@
 // points take the path every touch takes: the interaction modes first, then the apps.
 #pragma once
 
-#include "compositor/util/timer.hpp"
+#include "compositor/util/script_player.hpp"
 #include "compositor/wlr.hpp"
 #include "warp/geometry.hpp"
 
-#include <chrono>
 #include <map>
 #include <memory>
 #include <string>
@@ -28,8 +27,8 @@ public:
     // Plays the file; empty, or its first bad row (file and line) with nothing played. A
     // script still playing stops first, its fingers lifted.
     std::string play(const std::string& path);
-    size_t rows() const { return rows_.size(); }
-    double duration_ms() const { return rows_.empty() ? 0 : rows_.back().t_ms; }
+    size_t rows() const { return player_->rows().size(); }
+    double duration_ms() const { return player_->duration_ms(); }
 
 private:
     struct Row {
@@ -38,7 +37,8 @@ private:
         warp::Vec2 at;
         bool down;
     };
-    void step();
+    // The rows of one time: one frame of the touch screen.
+    void play_frame(std::span<const Row> rows);
     void lift_all(uint32_t time_msec);
     // Table point to the 0..1 a touch screen gives over the output layout.
     void emit_down_or_motion(int32_t touch, const warp::Vec2& at, bool down, uint32_t time_msec);
@@ -49,11 +49,8 @@ private:
         wlr_input_device device;
         wlr_touch touch;
     } parts_{};
-    std::vector<Row> rows_;
-    size_t next_ = 0;
-    std::chrono::steady_clock::time_point start_;
     std::map<int32_t, bool> down_; // the fingers on the table now
-    std::unique_ptr<Timer> timer_;
+    std::unique_ptr<ScriptPlayer<Row>> player_;
 };
 
 } // namespace bubbles

@@ -236,15 +236,7 @@ XdgShell::XdgShell(Server& server)
     new_surface_.connect(&shell_->events.new_surface, [this](void* data) {
         auto* xdg = static_cast<wlr_xdg_surface*>(data);
         if (xdg->role != WLR_XDG_SURFACE_ROLE_TOPLEVEL) return; // popups follow their parent
-        toplevels_.push_back(std::make_unique<XdgToplevel>(server_, xdg));
-        XdgToplevel* toplevel = toplevels_.back().get();
-        auto destroy = std::make_unique<Listener>();
-        Listener* l = destroy.get();
-        toplevel_destroy_.push_back(std::move(destroy));
-        l->connect(&xdg->events.destroy, [this, toplevel, l](void*) {
-            toplevels_.remove_if([toplevel](const auto& t) { return t.get() == toplevel; });
-            toplevel_destroy_.remove_if([l](const auto& x) { return x.get() == l; });
-        });
+        toplevels_.add(std::make_unique<XdgToplevel>(server_, xdg), &xdg->events.destroy);
     });
     new_decoration_.connect(&decorations_->events.new_toplevel_decoration, [this](void* data) {
         auto* deco = static_cast<wlr_xdg_toplevel_decoration_v1*>(data);
@@ -264,7 +256,6 @@ XdgShell::XdgShell(Server& server)
 }
 
 XdgShell::~XdgShell() {
-    toplevel_destroy_.clear();
     toplevels_.clear();
     decoration_listeners_.clear();
 }

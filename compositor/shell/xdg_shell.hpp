@@ -5,6 +5,7 @@
 
 #include "compositor/bubble/content.hpp"
 #include "compositor/util/listener.hpp"
+#include "compositor/util/owned_list.hpp"
 #include "surface_tracker.hpp"
 #include "toplevel_handle.hpp"
 
@@ -68,8 +69,7 @@ private:
     Server& server_;
     wlr_xdg_shell* shell_;
     wlr_xdg_decoration_manager_v1* decorations_;
-    std::list<std::unique_ptr<XdgToplevel>> toplevels_;
-    std::list<std::unique_ptr<Listener>> toplevel_destroy_;
+    OwnedList<XdgToplevel> toplevels_;
     struct Decoration {
         Listener destroy, request_mode;
     };

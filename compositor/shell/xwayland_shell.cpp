@@ -198,15 +198,7 @@ XwaylandShell::XwaylandShell(Server& srv)
     });
     new_surface_.connect(&xwayland_->events.new_surface, [this](void* data) {
         auto* xs = static_cast<wlr_xwayland_surface*>(data);
-        windows.push_back(std::make_unique<XwaylandWindow>(*this, xs));
-        XwaylandWindow* w = windows.back().get();
-        auto destroy = std::make_unique<Listener>();
-        Listener* l = destroy.get();
-        destroy_listeners_.push_back(std::move(destroy));
-        l->connect(&xs->events.destroy, [this, w, l](void*) {
-            windows.remove_if([w](const auto& x) { return x.get() == w; });
-            destroy_listeners_.remove_if([l](const auto& x) { return x.get() == l; });
-        });
+        windows.add(std::make_unique<XwaylandWindow>(*this, xs), &xs->events.destroy);
     });
 }
 
@@ -226,7 +218,6 @@ void XwaylandShell::give_default_cursor() {
 }
 
 XwaylandShell::~XwaylandShell() {
-    destroy_listeners_.clear();
     windows.clear();
     new_surface_.disconnect();
     ready_.disconnect();

@@ -4,6 +4,7 @@
 
 #include "compositor/bubble/content.hpp"
 #include "compositor/util/listener.hpp"
+#include "compositor/util/owned_list.hpp"
 #include "surface_tracker.hpp"
 #include "toplevel_handle.hpp"
 
@@ -69,13 +70,12 @@ public:
     void give_default_cursor();
 
     Server& server;
-    std::list<std::unique_ptr<XwaylandWindow>> windows;
+    OwnedList<XwaylandWindow> windows;
     XwaylandWindow* last_focused = nullptr;
 
 private:
     wlr_xwayland* xwayland_;
     bool ready_seen_ = false;
-    std::list<std::unique_ptr<Listener>> destroy_listeners_;
     Listener ready_, new_surface_;
 };
 

@@ -67,7 +67,9 @@ void Table::remove(Bubble& bubble) {
 bool Table::cut(Bubble& bubble, bool first) {
     if (slot_of(bubble) == bubbles_.end()) return false;
     if (first) cut_.clear();
-    if (auto taken = take(bubble, "cut")) cut_.push_back(std::move(taken));
+    auto taken = take(bubble, "cut");
+    if (!taken) return false;
+    cut_.push_back(std::move(taken));
     announce([&](TableObserver& o) { o.cut_buffer_changed(); });
     return true;
 }
@@ -134,6 +136,9 @@ bool Table::in_cut_buffer(const Content& content) const {
 void Table::raise(Bubble& bubble) {
     auto it = slot_of(bubble);
     if (it == bubbles_.end() || it + 1 == bubbles_.end()) return;
+    announce([&](TableObserver& o) { o.bubble_restacking(bubble); });
+    it = slot_of(bubble);
+    if (it == bubbles_.end()) return;
     std::rotate(it, it + 1, bubbles_.end());
     announce([&](TableObserver& o) { o.bubble_restacked(bubble); });
 }
@@ -141,6 +146,9 @@ void Table::raise(Bubble& bubble) {
 void Table::lower(Bubble& bubble) {
     auto it = slot_of(bubble);
     if (it == bubbles_.end() || it == bubbles_.begin()) return;
+    announce([&](TableObserver& o) { o.bubble_restacking(bubble); });
+    it = slot_of(bubble);
+    if (it == bubbles_.end()) return;
     std::rotate(bubbles_.begin(), it, it + 1);
     announce([&](TableObserver& o) { o.bubble_restacked(bubble); });
 }

@@ -28,7 +28,8 @@ public:
     virtual void bubble_leaving(Bubble& /*bubble*/) {}
     // Off the table (`why`: deleted, removed, cut); still alive until the call returns.
     virtual void bubble_left(Bubble& /*bubble*/, const char* /*why*/) {}
-    // Raised or lowered: its place in the stacking order changed.
+    // About to be raised or lowered (still in its place), and then raised or lowered.
+    virtual void bubble_restacking(Bubble& /*bubble*/) {}
     virtual void bubble_restacked(Bubble& /*bubble*/) {}
     // Bubbles went into the cut buffer, or the buffer was emptied.
     virtual void cut_buffer_changed() {}
@@ -101,7 +102,8 @@ public:
 private:
     Bubbles::iterator slot_of(const Bubble& bubble);
     template <class Call> void announce(Call&& call) {
-        // A copy: an observer may go while it is told.
+        // A copy: an observer added or removed while the others are told changes the next
+        // announcement, not this one.
         for (TableObserver* o : std::vector<TableObserver*>(observers_)) call(*o);
     }
 

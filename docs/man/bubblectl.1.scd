@@ -313,9 +313,9 @@ the request (an unknown bubble, a bad value) or cannot be reached, or the comman
 wrong (an unknown command, a missing argument, a word where a number belongs). With
 *--json*, a refusal of the compositor's is also printed on standard output as
 {"error": _message_, "code": _code_}, where _code_ is *invalid_argument* (the request was
-wrong: a missing or misspelt argument, a value out of range), *unknown_bubble* or *failed*
-(the request was right but could not be carried out: no camera, no such output, a window
-that cannot be fullscreen).
+wrong: an argument missing, misspelt or of the wrong kind, a word not among those the
+operation takes), *unknown_bubble*, or *failed* (the operation refused what it was asked: a
+value out of its range, no camera, no such output, a window that cannot be fullscreen).
 
 # EXAMPLES
 

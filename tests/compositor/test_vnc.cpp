@@ -394,11 +394,17 @@ TEST(Vnc, APasswordIsReadFromAFileAndItsLackIsExplained) {
     ASSERT_EQ(started.status, 0) << started.err;
     const auto b = vnc_bubble(s, "(127.0.0.1:" + std::to_string(port) + ")");
     ASSERT_TRUE(b) << s.compositor().err();
-    const auto shot = s.settled_screenshot("vnc-x11vnc-password");
-    ASSERT_TRUE(shot);
-    const Samples samples = compare_through_inverse_warp(
-        s, *b, *shot,
-        [](double, double, const std::string&) -> std::optional<uint32_t> { return 0xc08000; }, 29);
+    // The bubble shows once the viewer is in; the first picture follows the password check.
+    Samples samples;
+    for (int i = 0; i < 20 && (samples.total == 0 || samples.matched < samples.total * 97 / 100);
+         ++i) {
+        const auto shot = s.settled_screenshot("vnc-x11vnc-password");
+        ASSERT_TRUE(shot);
+        samples = compare_through_inverse_warp(
+            s, *b, *shot,
+            [](double, double, const std::string&) -> std::optional<uint32_t> { return 0xc08000; },
+            29);
+    }
     EXPECT_GE(samples.total, 30u);
     EXPECT_GE(samples.matched, samples.total * 97 / 100);
     // The password is on no command line.

@@ -99,6 +99,30 @@ TEST(OperationSchema, ACommandLineMissingAnArgumentOrGivingAnUnknownOptionIsRefu
     }
 }
 
+TEST(OperationSchema, AWordNotAmongAnArgumentsChoicesIsRefusedAsItIsRead) {
+    for (const auto& op : operation_schema())
+        for (const auto& a : op.positional) {
+            if (!a.choices) continue;
+            json doc = {{"op", op.name}};
+            doc[a.key] = "sideways";
+            EXPECT_EQ(check_choices(op, doc).rfind("'" + std::string(op.name) + "' wants ", 0), 0u)
+                << op.name;
+            doc[a.key] = test::sample_word(a, test::SampleValues());
+            EXPECT_EQ(check_choices(op, doc), "") << op.name;
+        }
+    json doc;
+    std::string error;
+    EXPECT_FALSE(document_from_words(*find_operation_spec("pin"), {"3", "maybe"}, doc, error));
+    EXPECT_EQ(error, "'pin' wants on or off, not 'maybe'");
+    EXPECT_FALSE(document_from_words(*find_operation_spec("mode"), {"3", "round"}, doc, error));
+    EXPECT_EQ(error, "'mode' wants potential, distance or convex, not 'round'");
+    // A place is x and y: a binding giving x alone is refused when it is read.
+    const Config c = Config::parse("bind Super+c clone 100\nbind Super+v clone 100 200\n", "xy");
+    ASSERT_EQ(c.problems.size(), 1u);
+    EXPECT_EQ(c.problems[0].text(), "xy:1: 'clone' takes x and y together");
+    EXPECT_EQ(c.bindings.size(), 1u);
+}
+
 TEST(OperationSchema, EveryBindableOperationParsesAsABindLineAndRunsAsItsDocument) {
     const test::SampleValues v = samples();
     size_t bindable = 0;

@@ -43,6 +43,9 @@ struct Recorder : TableObserver {
     void bubble_left(Bubble& b, const char* why) override {
         events.push_back(std::string(why) + " " + std::to_string(b.id()));
     }
+    void bubble_restacking(Bubble& b) override {
+        events.push_back("restacking " + std::to_string(b.id()));
+    }
     void bubble_restacked(Bubble& b) override {
         events.push_back("restacked " + std::to_string(b.id()));
     }
@@ -104,7 +107,7 @@ TEST(Table, RaiseAndLowerRestackOnceAndNotAtAllWhenNothingMoves) {
     t.lower(three);
     EXPECT_EQ(order(t), (std::vector<uint32_t>{3, 2, 1}));
     t.lower(three); // at the back already
-    EXPECT_EQ(r.take(), (Events{"restacked 1", "restacked 3"}));
+    EXPECT_EQ(r.take(), (Events{"restacking 1", "restacked 1", "restacking 3", "restacked 3"}));
 }
 
 TEST(Table, ACloneShowsTheSameContentWithTheOriginalsGeometryAndPoseOnTop) {
