@@ -119,6 +119,27 @@ private:
     bool handle_binding(xkb_keysym_t sym, uint32_t modifiers);
     void activate_constraint();
 
+    // Handlers, named after the signals they handle: the seat's own here (seat.cpp), the
+    // keyboards' (seat_keyboard.cpp), the cursor's (seat_cursor.cpp), touch (seat_touch.cpp),
+    // selections and drags (seat_drag.cpp).
+    void handle_new_virtual_pointer(wlr_virtual_pointer_v1_new_pointer_event* event);
+    void handle_new_virtual_keyboard(wlr_virtual_keyboard_v1* keyboard);
+    void handle_inhibit_activate();
+    void handle_inhibit_deactivate();
+    void handle_cursor_motion(wlr_event_pointer_motion* event);
+    void handle_cursor_motion_absolute(wlr_event_pointer_motion_absolute* event);
+    void handle_cursor_button(wlr_event_pointer_button* event);
+    void handle_cursor_axis(wlr_event_pointer_axis* event);
+    void handle_touch_down(wlr_event_touch_down* event);
+    void handle_touch_motion(wlr_event_touch_motion* event);
+    void handle_touch_up(wlr_event_touch_up* event);
+    void handle_touch_cancel();
+    void handle_request_set_cursor(wlr_seat_pointer_request_set_cursor_event* event);
+    void handle_request_set_selection(wlr_seat_request_set_selection_event* event);
+    void handle_request_set_primary_selection(wlr_seat_request_set_primary_selection_event* event);
+    void handle_request_start_drag(wlr_seat_request_start_drag_event* event);
+    void handle_start_drag(wlr_drag* drag);
+
     Server& server_;
     wlr_xcursor_manager* xcursor_ = nullptr;
     std::string cursor_theme_;
