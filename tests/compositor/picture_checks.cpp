@@ -144,6 +144,31 @@ ShownContent compare_with_map(Session& s, const Image& img, const json& b, const
     return ::testing::AssertionSuccess() << r.samples << " points, worst " << r.worst << " px";
 }
 
+::testing::AssertionResult drawn_where_listed(Session& s, const std::string& shot_name, uint32_t id,
+                                              uint32_t background) {
+    const auto img = s.settled_screenshot(shot_name);
+    if (!img) return ::testing::AssertionFailure() << "no screenshot";
+    const json all = s.list();
+    const json b = list_entry(all, id);
+    if (!b.contains("outline") || !b["outline"].is_array())
+        return ::testing::AssertionFailure() << "bubble " << id << " has no outline";
+    const BubblePicture p = check_bubble_picture(*img, b, all, background);
+    if (p.inside_samples < 200)
+        return ::testing::AssertionFailure()
+               << "only " << p.inside_samples << " points inside the outline are on the table";
+    if (p.inside_content < p.inside_samples * 95 / 100)
+        return ::testing::AssertionFailure()
+               << p.inside_samples - p.inside_content << " of " << p.inside_samples
+               << " points inside bubble " << id << "'s outline show the background (" << shot_name
+               << ")";
+    if (p.outside_samples > 0 && p.outside_background < p.outside_samples * 95 / 100)
+        return ::testing::AssertionFailure()
+               << p.outside_samples - p.outside_background << " of " << p.outside_samples
+               << " points of its rectangle outside the outline are not background (" << shot_name
+               << ")";
+    return ::testing::AssertionSuccess();
+}
+
 ::testing::AssertionResult shows_content_as_mapped(Session& s, const std::string& shot_name,
                                                    uint32_t id, uint32_t marker, int min_samples,
                                                    double tolerance) {

@@ -21,6 +21,11 @@ struct BubblePicture {
 BubblePicture check_bubble_picture(const Image& img, const json& bubble, const json& all_bubbles,
                                    uint32_t background, int step = 3, double margin = 2.5);
 
+// A check for EXPECT_TRUE: bubble `id` is drawn where the list says it is, on a screenshot
+// taken now (and settled): its window's pixels inside its outline, the background outside it.
+::testing::AssertionResult drawn_where_listed(Session& s, const std::string& shot_name, uint32_t id,
+                                              uint32_t background = 0x202830);
+
 // What a bubble of tests/clients/coordinate_client.c shows, against where the compositor says
 // each table point lands in its content (`bubblectl map`). Table points on a grid over S (away
 // from its outline and from other bubbles) are read from the screenshot; the content point

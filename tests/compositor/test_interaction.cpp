@@ -78,13 +78,26 @@ TEST(PieMenu, DeleteIsReachedByItsPathAndByItsMarkAndDeletesTheClickedBubble) {
 TEST(PieMenu, ASubmenuOpensInPlaceAndMoveDragsTheBubbleOnScreen) {
     Table t;
     start_foot(t);
+    const auto table_shot = t.s.settled_screenshot("menu-transform-before");
+    ASSERT_TRUE(table_shot);
     const json top = open_menu(t);
+    const auto top_shot = t.s.screenshot("menu-transform-top");
+    ASSERT_TRUE(top_shot);
     choose(t, top, "Transform");
     const json sub = wait_menu_at(t, "Transform");
     ASSERT_TRUE(sub.is_object());
     EXPECT_EQ(sub["items"], json({"Move", "Rotate", "Scale", "Push"}));
     EXPECT_EQ(sub["x"], top["x"]);
-    t.s.screenshot("menu-transform");
+    // Drawn in the same place, with other items: it differs from the table and from the top
+    // level where it shows.
+    const auto sub_shot = t.s.settled_screenshot("menu-transform");
+    ASSERT_TRUE(sub_shot);
+    const Point centre{sub["x"].get<double>(), sub["y"].get<double>()};
+    const double disc = M_PI * 150 * 150;
+    EXPECT_GT(differing(*table_shot, *sub_shot, centre, 150), int(0.6 * disc))
+        << "no submenu drawn";
+    EXPECT_GT(differing(*top_shot, *sub_shot, centre, 150), int(0.01 * disc))
+        << "the submenu shows the top level's items";
     choose(t, sub, "Move");
     ASSERT_TRUE(wait_until([&] { return mode_of(t.s, "mouse") == "move"; }, 10));
     // Drag the bubble 300 px right: its pose follows, and its pixels with it.

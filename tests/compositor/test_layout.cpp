@@ -2,6 +2,7 @@
 // bubblectl push bubbles off them, pushed bubbles stop at the table's edge, grouped bubbles
 // gather, pinned ones stay; a screenshot sequence shows a bubble avoiding a moving obstacle.
 #include "harness.hpp"
+#include "picture_checks.hpp"
 
 #include <cairo.h>
 #include <gtest/gtest.h>
@@ -157,7 +158,7 @@ TEST(Layout, AnObstacleUnderABubblePushesItOffAndPinningHoldsIt) {
         EXPECT_GE(x, -1);
         EXPECT_LE(x, 1921);
     }
-    s.settled_screenshot("layout-off-the-block");
+    EXPECT_TRUE(drawn_where_listed(s, "layout-off-the-block", id));
 
     // Cleared, nothing moves it back.
     const json placed = list_entry(s.list(), id)["pose"];
@@ -192,7 +193,7 @@ TEST(Layout, APushedBubbleStopsAtTheTableEdge) {
     for (const auto& [x, y] : points) right = std::max(right, x);
     EXPECT_LE(right, 1921);
     EXPECT_GT(right, 1900); // it went all the way
-    EXPECT_TRUE(s.settled_screenshot("layout-pushed"));
+    EXPECT_TRUE(drawn_where_listed(s, "layout-pushed", id));
 }
 
 TEST(Layout, GroupedBubblesGatherWithinTheirBondLength) {
@@ -217,7 +218,8 @@ TEST(Layout, GroupedBubblesGatherWithinTheirBondLength) {
     const double gap = gap_between(mesh_points(s, a), mesh_points(s, b));
     EXPECT_LE(gap, 40 + 2);
     EXPECT_GT(gap, 0);
-    s.settled_screenshot("layout-grouped");
+    EXPECT_TRUE(drawn_where_listed(s, "layout-grouped", a));
+    EXPECT_TRUE(drawn_where_listed(s, "layout-grouped", b));
     ASSERT_EQ(s.ctl("ungroup " + std::to_string(b)).status, 0);
     EXPECT_TRUE(list_entry(s.list(), a)["group"].empty());
 }
@@ -276,7 +278,7 @@ TEST(Layout, AutoFitShrinksABubbleWithNoRoomAndGrowsItBack) {
         EXPECT_LT(scale, 1.0);
         EXPECT_GT(scale, 0.5);
         EXPECT_LE(depth, 1.0);
-        s.settled_screenshot("layout-auto-fit");
+        EXPECT_TRUE(drawn_where_listed(s, "layout-auto-fit", id));
         // The obstacles gone, it has its size back.
         ASSERT_EQ(s.ctl("obstacles clear").status, 0);
         EXPECT_NEAR(list_entry(wait_rest(s), id)["pose"]["scale"].get<double>(), 1.0, 1e-9);

@@ -62,7 +62,12 @@ TEST(Privileged, ASandboxedClientIsOfferedNoneAndCannotBindThem) {
     EXPECT_NE(grim_inside.status, 0) << "grim took a screenshot from the sandbox";
     const CommandResult ctl_outside = s.run(ctl_path + " list");
     EXPECT_EQ(ctl_outside.status, 0) << ctl_outside.err;
-    EXPECT_TRUE(s.screenshot("privileged-outside"));
+    // Outside, grim's picture is the table's: its size, its background.
+    const auto shot = s.screenshot("privileged-outside");
+    ASSERT_TRUE(shot);
+    EXPECT_EQ(shot->width, s.table_width);
+    EXPECT_EQ(shot->height, s.table_height);
+    EXPECT_EQ(shot->at(5, 5), 0x202830u);
     EXPECT_TRUE(s.compositor().alive());
 }
 

@@ -2,12 +2,14 @@
 // go without leftovers, a bad config line is reported with file and line and skipped, and a
 // failed control request is an answer, not a disconnect.
 #include "harness.hpp"
+#include "picture_checks.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cerrno>
 #include <csignal>
 #include <fstream>
+#include <set>
 
 namespace bubbles::test {
 namespace {
@@ -17,6 +19,21 @@ size_t count_app(const json& list, const std::string& app_id) {
     for (const auto& b : list)
         if (b["app_id"] == app_id) ++n;
     return n;
+}
+
+constexpr uint32_t background = 0x202830; // the compositor's default
+
+// The survivor shows its window; where the gone bubble was (off the survivor) is table again.
+void expect_drawn_and_gone(const Image& shot, const json& survivor, const json& gone,
+                           const json& now) {
+    const BubblePicture kept = check_bubble_picture(shot, survivor, now, background);
+    ASSERT_GT(kept.inside_samples, 200);
+    EXPECT_GE(kept.inside_content, kept.inside_samples * 95 / 100) << "the survivor is not drawn";
+    const BubblePicture left = check_bubble_picture(shot, gone, now, background);
+    ASSERT_GT(left.inside_samples, 200) << "the two bubbles overlap too much to tell";
+    EXPECT_LE(left.inside_content, left.inside_samples * 5 / 100)
+        << "the killed client's window is still drawn: " << left.inside_content << " of "
+        << left.inside_samples;
 }
 
 TEST(Robustness, AKilledClientTakesOnlyItsOwnBubble) {
@@ -40,7 +57,14 @@ TEST(Robustness, AKilledClientTakesOnlyItsOwnBubble) {
     EXPECT_EQ(survivor["pose"], survivor_before["pose"]);
     EXPECT_EQ(survivor["outline"], survivor_before["outline"]);
     EXPECT_TRUE(s.compositor().alive());
-    EXPECT_TRUE(s.screenshot("after-sigkill")) << "the compositor no longer draws";
+    // The picture says the same: the survivor still shows its window, and where the victim
+    // was is table again.
+    const auto shot = s.settled_screenshot("after-sigkill");
+    ASSERT_TRUE(shot) << "the compositor no longer draws";
+    json victim_before;
+    for (const auto& b : *both)
+        if (b["app_id"] == "victim") victim_before = b;
+    expect_drawn_and_gone(*shot, survivor, victim_before, *after);
 }
 
 TEST(Robustness, AClientThatBreaksTheProtocolIsCutOffAndNothingElse) {
@@ -60,13 +84,17 @@ TEST(Robustness, AClientThatBreaksTheProtocolIsCutOffAndNothingElse) {
     EXPECT_EQ((*after)[0]["app_id"], "innocent");
     EXPECT_EQ((*after)[0]["outline"], (*innocent)["outline"]);
     EXPECT_TRUE(s.compositor().alive());
-    EXPECT_TRUE(s.screenshot("after-protocol-error"));
+    const auto shot = s.settled_screenshot("after-protocol-error");
+    ASSERT_TRUE(shot) << "the compositor no longer draws";
+    const BubblePicture p = check_bubble_picture(*shot, (*after)[0], *after, background);
+    ASSERT_GT(p.inside_samples, 200);
+    EXPECT_GE(p.inside_content, p.inside_samples * 95 / 100) << "the innocent bubble is not drawn";
 }
 
 TEST(Robustness, FiftyClientsOpenAndCloseWithoutLeftovers) {
     Session s;
     ASSERT_TRUE(s.started()) << s.compositor().err();
-    int opened = 0;
+    std::set<uint32_t> ids; // every bubble the compositor made, by its id
     // Ten at a time, half ended politely and half killed.
     for (int round = 0; round < 5; ++round) {
         std::vector<Process*> clients;
@@ -77,13 +105,14 @@ TEST(Robustness, FiftyClientsOpenAndCloseWithoutLeftovers) {
         ASSERT_TRUE(up) << "round " << round << ": only "
                         << count_app(s.list(), "org.freedesktop.weston.simple-shm")
                         << " of 10 clients became bubbles";
-        opened += 10;
+        for (const auto& b : *up) ids.insert(b["id"].get<uint32_t>());
         for (size_t i = 0; i < clients.size(); ++i) clients[i]->signal(i % 2 ? SIGKILL : SIGTERM);
         const auto gone = s.wait_list([](const json& l) { return l.empty(); }, 30);
         ASSERT_TRUE(gone) << "round " << round << ": " << s.list().size() << " bubbles left over";
         ASSERT_TRUE(s.compositor().alive());
     }
-    EXPECT_EQ(opened, 50);
+    // Fifty bubbles were made, none left: an id the compositor gave twice would show fewer.
+    EXPECT_EQ(ids.size(), 50u);
     EXPECT_TRUE(s.list().empty());
 }
 
@@ -147,7 +176,9 @@ TEST(Robustness, AFailedControlRequestIsAnAnswerNotADisconnect) {
     EXPECT_EQ(help.status, 0);
     EXPECT_NE(help.out.find("edit ID X0 Y0 X1 Y1"), std::string::npos) << help.out;
     EXPECT_TRUE(s.compositor().alive());
-    EXPECT_TRUE(s.list().is_array());
+    // The same connection's next requests are answered: nothing was cut off.
+    EXPECT_EQ(s.stats()["bubbles"], 0);
+    EXPECT_TRUE(s.list().empty());
 }
 
 } // namespace

@@ -68,7 +68,17 @@ TEST(SessionKeys, AWindowThatInhibitsShortcutsGetsTheKeysOfTheBindings) {
     ASSERT_TRUE(wait_until(
         [&] { return client.out().find("key Return pressed") != std::string::npos; }, 10))
         << client.out();
-    EXPECT_EQ(s.list().size(), 1u) << "no terminal opened while shortcuts were inhibited";
+    // A terminal started after the key has had time to map shows whether the key started
+    // one too: it would have come first.
+    ASSERT_EQ(s.ctl("exec 'foot --app-id=later'").status, 0);
+    const auto later = s.wait_bubble("later", 30);
+    ASSERT_TRUE(later) << s.compositor().err();
+    for (const auto& b : s.list())
+        EXPECT_NE(b["app_id"], "foot") << "a terminal opened while shortcuts were inhibited";
+    ASSERT_EQ(s.ctl("close " + std::to_string((*later)["id"].get<uint32_t>())).status, 0);
+    ASSERT_TRUE(s.wait_list([](const json& l) { return l.size() == 1; }, 15));
+    // The window that inhibits has the keyboard again.
+    ASSERT_EQ(s.ctl("focus " + std::to_string(s.list()[0]["id"].get<uint32_t>())).status, 0);
     // Escape: the window destroys its inhibitor; Super+Return opens a terminal again.
     ASSERT_EQ(s.run("wtype -k Escape").status, 0);
     ASSERT_TRUE(wait_until(

@@ -200,7 +200,10 @@ TEST(LaserTracking, TheColourTriggerAloneIgnoresBlinks) {
     const TabletopSimulator sim(scene("laser-one.json"));
     TrackerParams params;
     params.trigger = LaserTrigger::colour;
-    for (const auto& r : track_directly(sim, 120, params)) EXPECT_FALSE(r.button);
+    const auto rows = track_directly(sim, 120, params);
+    // Tracked all along (a row a frame, the blinks included), never pressed.
+    ASSERT_GT(rows.size(), 100u);
+    for (const auto& r : rows) EXPECT_FALSE(r.button) << "a press at frame " << r.frame;
 }
 
 TEST(LaserTracking, SmoothingIsOffByDefaultAndStillsATremblingCursor) {
