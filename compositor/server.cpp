@@ -391,6 +391,8 @@ Bubble* Server::add_bubble(Content& content, bool restore_saved, const SavedBubb
     const wlr_box geo = content.geometry();
     warp::WarpParams params;
     params.V_delta = config.V_delta;
+    params.field_M = config.field_columns;
+    params.field_N = config.field_rows;
     auto bubble = table_.make_bubble(content, config.focus_shape, params);
     if (!bubble->update_size(geo.width, geo.height))
         wlr_log(WLR_INFO, "bubble %u: waits for a usable size (now %dx%d)", bubble->id(), geo.width,
@@ -620,6 +622,7 @@ void Server::send_outputs(const Content& content) {
 }
 
 void Server::content_committed(const Content& content, wlr_surface* surface) {
+    ++commits_handled_;
     send_outputs(content);
     for (const auto& b : table_.bubbles()) {
         if (&b->content() != &content) continue;

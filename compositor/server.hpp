@@ -113,6 +113,9 @@ public:
     void lower(Bubble& bubble);
     // The client's size changed, or its surfaces committed.
     void content_committed(const Content& content, wlr_surface* surface);
+    // How many commits of windows' surfaces were handled (bubblectl stats): what a client
+    // sent is seen to arrive.
+    uint64_t commits_handled() const { return commits_handled_; }
     const std::vector<std::unique_ptr<Bubble>>& bubbles() const { return table_.bubbles(); }
     // The table model itself: what it announces, parts subscribe to.
     Table& table() { return table_; }
@@ -212,6 +215,7 @@ private:
     LayoutKeeper layout_keeper_{table_, config, layout_keeper_hooks()};
     // Where each content's popups were last drawn (a key only: never dereferenced).
     std::map<const Content*, warp::Rect> popup_extents_;
+    uint64_t commits_handled_ = 0;
     Listener new_output_, layout_change_, output_apply_, output_test_;
     Listener xdg_activation_request_;
     wlr_xdg_activation_v1* xdg_activation_ = nullptr;

@@ -15,7 +15,7 @@ fuzz_targets = {
   'calibration' : ['calibration.cpp', [sensing_dep]],
   'timed-rows' : ['timed_rows.cpp', [timed_rows_dep]],
   'scene' : ['scene.cpp', [sensing_dep]],
-  'control' : ['control.cpp', [compositor_dep]],
+  'control' : [['control.cpp', 'test_window.cpp'], [compositor_dep]],
   'vnc-stream' : ['vnc_stream.cpp', [vnc_connection_dep]],
 }
 

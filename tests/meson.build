@@ -120,7 +120,7 @@ compositor_test_exe = executable('compositor-tests',
   'compositor/test_widgets.cpp', 'compositor/test_laser_pointers.cpp',
   'compositor/test_interaction.cpp', 'compositor/test_content_modes.cpp',
   'compositor/test_session_keys.cpp', 'compositor/test_hotplug.cpp', 'compositor/test_touch.cpp', 'compositor/test_privileged.cpp',
-  'compositor/test_faults.cpp', 'compositor/test_taskbar.cpp', 'compositor/test_output_power.cpp', 'compositor/test_input_method.cpp', 'compositor/test_portal.cpp', 'compositor/test_tablet.cpp', 'compositor/test_gestures.cpp', 'compositor/test_apps.cpp', 'compositor/test_operation_schema.cpp',
+  'compositor/test_faults.cpp', 'compositor/test_taskbar.cpp', 'compositor/test_output_power.cpp', 'compositor/test_input_method.cpp', 'compositor/test_portal.cpp', 'compositor/test_tablet.cpp', 'compositor/test_gestures.cpp', 'compositor/test_apps.cpp', 'compositor/test_operation_schema.cpp', 'compositor/test_shipped_bindings.cpp', 'compositor/test_window_states.cpp', 'compositor/shipped_config.cpp',
   cpp_args : test_cpp_args + ['-DBUBBLES_SCENES="' + meson.current_source_dir() / 'sensing/scenes' + '"',
               '-DBUBBLES_DEFAULT_CONFIG="' + meson.project_source_root() / 'data/config' + '"'],
   dependencies : [gtest_dep, json_dep, cairo_dep, operation_schema_dep],
@@ -151,9 +151,18 @@ compositor_test_env = [
 compositor_test_depends = [bubbles_exe, bubblectl, gtk_buttons, gtk_dialog, pointer_script, layer_panel, bad_client,
              coordinate_client, popup_client, x_window, session_locker, shortcuts_client, drag_client,
              bubble_vnc, bubble_clock, bubble_agenda]
-test('compositor', compositor_test_exe, suite : 'compositor', timeout : 900, is_parallel : false,
-  env : compositor_test_env,
-  depends : compositor_test_depends)
+# The integration suite in shards that meson runs side by side (a test mostly waits for
+# clients and frames, so two at a time on two cores take little longer than one): gtest deals
+# the tests out round the shards by GTEST_SHARD_INDEX. `meson test --suite integration` runs
+# them all; one shard alone is `meson test compositor-2of4`.
+compositor_shards = 4
+foreach k : range(compositor_shards)
+  test('compositor-@0@of@1@'.format(k + 1, compositor_shards), compositor_test_exe,
+    suite : ['compositor', 'integration'], timeout : 900,
+    env : compositor_test_env + ['GTEST_TOTAL_SHARDS=@0@'.format(compositor_shards),
+                                 'GTEST_SHARD_INDEX=@0@'.format(k)],
+    depends : compositor_test_depends)
+endforeach
 
 # The apps probe: real apps of Debian 12 started from bubbles (slow; `make test-apps`, which
 # installs them first). Not in the default run: `meson test --suite apps`.

@@ -134,7 +134,16 @@ void Bubble::adopt(const Bubble& other) {
     if (other.geometry_) {
         geometry_ = other.geometry_;
         params_ = other.params_;
-        recompute();
+        // The same geometry and parameters make the same warp: a clone (a paste) shows at
+        // once instead of solving the field again. A preview's reduced grid is no finished
+        // warp, so that one is solved.
+        if (other.warp_ && !other.previewing_) {
+            warp_ = other.warp_;
+            inverse_ = std::make_unique<warp::InverseLookup>(warp_->mesh);
+            previewing_ = false;
+        } else {
+            recompute();
+        }
     }
     ++generation_;
 }

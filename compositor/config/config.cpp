@@ -289,6 +289,10 @@ const std::map<std::string, Directive>& directives() {
          [](Config& c, const Words& w, const std::string&) {
              return int_in(w, 1, 10000, c.keyboard.repeat_delay);
          }},
+        {"menu-delay",
+         [](Config& c, const Words& w, const std::string&) {
+             return int_in(w, 0, 10000, c.menu_delay_ms);
+         }},
         {"focus-shape",
          [](Config& c, const Words& w, const std::string&) {
              if (auto e = want_args(w, 1); !e.empty()) return e;
@@ -301,6 +305,17 @@ const std::map<std::string, Directive>& directives() {
              return "unknown focus shape '" + w[1] + "' (blob, kidney, star or rect)";
          }},
         {"vdelta", number_in([](Config& c) -> double& { return c.V_delta; }, 1e-4, 1e6)},
+        {"warp-field",
+         [](Config& c, const Words& w, const std::string&) {
+             if (auto e = want_args(w, 2); !e.empty()) return e;
+             const auto columns = parse_number<int>(w[1]), rows = parse_number<int>(w[2]);
+             if (!columns || !rows || *columns < 16 || *rows < 12 || *columns > 400 || *rows > 300)
+                 return "'warp-field' wants COLUMNS ROWS (16 to 400, 12 to 300), not '" + w[1] +
+                        " " + w[2] + "'";
+             c.field_columns = *columns;
+             c.field_rows = *rows;
+             return std::string();
+         }},
         {"background", colour(&Config::background, "background")},
         {"lock-colour", colour(&Config::lock_colour, "lock-colour")},
         {"headless-size",

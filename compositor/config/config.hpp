@@ -72,6 +72,9 @@ struct Config {
     KeyboardConfig keyboard;
     std::string focus_shape = "blob"; // a demo shape name or `rect`
     double V_delta = 0.12;
+    // The potential field's nodes across and down for each bubble: fewer solve faster and
+    // warp coarser (a slow machine, many bubbles).
+    int field_columns = 100, field_rows = 75;
     uint32_t background = 0xff202830; // ARGB
     // What a locked output shows where the locker draws nothing (it went, or has no surface
     // there yet).
@@ -88,6 +91,8 @@ struct Config {
     // dwelling there this long, easing in to this many content pixels a second.
     bool edge_scroll = true;
     double edge_scroll_dwell = 0.8;
+    // A press held still this long shows the pie menu; a mark made quicker never draws it.
+    int menu_delay_ms = 300;
     double edge_scroll_speed = 400;
     // The cursor theme and its size (empty, none: XCURSOR_THEME and XCURSOR_SIZE as bubbles
     // was started with, else the default theme at 24).

@@ -248,6 +248,7 @@ std::string ControlServer::stats_json() const {
         {"locked", lock.locked()}, {"abandoned", lock.abandoned()}, {"surfaces", lock.surfaces()}};
     return json{{"painter", server_.painter->name()},
                 {"bubbles", server_.bubbles().size()},
+                {"commits", server_.commits_handled()},
                 {"outputs", outputs},
                 {"layout", layout},
                 {"state_file", state_file},

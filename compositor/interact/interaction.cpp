@@ -20,7 +20,6 @@ namespace bubbles {
 namespace {
 
 constexpr double pi = 3.14159265358979323846;
-constexpr int show_after_ms = 300;     // a press held this long shows the menu
 constexpr double mark_segment = 80;    // a mark this long toward a submenu goes into it
 constexpr int long_touch_ms = 500;     // a finger held this long at empty table opens the menu
 constexpr double long_touch_slop = 12; // table pixels it may move and still be held
@@ -138,7 +137,7 @@ void Interaction::arm_show(Pointer& p) {
         ++menus_drawn_;
         server_.damage_table(self->menu->bounds());
     });
-    p.show_timer->arm(show_after_ms);
+    p.show_timer->arm(server_.config.menu_delay_ms);
 }
 
 void Interaction::close(Pointer& p) {

@@ -52,7 +52,8 @@ short text, or with *--json* the JSON document the compositor sent.
 
 *stats*
 	Per output: frames drawn, and the wall and CPU milliseconds a frame took (last and
-	mean), with the painter in use; the layout engine's state (*layout*: *enabled*,
+	mean), with the painter in use; *commits*: the windows' surface commits handled so
+	far; the layout engine's state (*layout*: *enabled*,
 	*running*, and the *steps* simulated so far); and the saved layout (*state_file*: its
 	*path*, the *saves* and *failures* so far, and the *error* while saving fails, say on a
 	full disk, when the layout is kept in memory and tried again every 2 seconds); and the

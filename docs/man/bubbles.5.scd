@@ -41,6 +41,11 @@ starting. *SIGHUP* reloads the file and keeps every bubble.
 	V_Δ of the hyperbolic projection (paper equation 3), 0.0001 to 1000000: small values
 	clip the window to its focus shape, large ones give back the rectangle. Default: 0.12.
 
+*warp-field* _columns_ _rows_
+	The nodes of the potential field solved for each new bubble, 16 to 400 across and 12
+	to 300 down: fewer make warps faster to solve and coarser (a slow machine, many
+	bubbles), more make them finer. Default: 100 75.
+
 *background* *#*_rrggbb_
 	The colour of the table where no bubble is. Default: #202830.
 
@@ -67,6 +72,11 @@ starting. *SIGHUP* reloads the file and keeps every bubble.
 	held, while a menu or tooltip of the window is open, or while the pointer rests where
 	it clicked: header bars, menu bars and toolbars there stay put. One scroll is one
 	step for *undo*. Default: on.
+
+*menu-delay* _milliseconds_
+	How long a press held still at empty table (or on a bubble, in a mode that opens the
+	menu there) waits before the pie menu is drawn, 0 to 10000. A mark, a press moved
+	toward an item before then, chooses without the menu ever showing. Default: 300.
 
 *edge-scroll-dwell* _seconds_
 	How long the pointer rests at the edge before the scroll starts (0 to 10). Default:

@@ -2,7 +2,8 @@
  * prints where each button is (window coordinates of its centre), each click prints the
  * button's name, and the menu's item prints when it is activated. A right click anywhere
  * opens a context menu of eight items at the pointer ("context" when it is shown, "activated
- * item-N" for each). With --fullscreen it asks to be fullscreen. */
+ * item-N" for each). With --fullscreen it asks to be fullscreen, with --maximized to be
+ * maximized. */
 #include <gtk/gtk.h>
 #include <stdio.h>
 
@@ -98,9 +99,11 @@ int main(int argc, char** argv) {
     /* Right presses on the buttons reach the window too: the buttons do not take them. */
     gtk_widget_add_events(window, GDK_BUTTON_PRESS_MASK);
     g_signal_connect(window, "button-press-event", G_CALLBACK(on_button_press), NULL);
-    /* --fullscreen: the window asks to be fullscreen before it is first shown. */
+    /* --fullscreen, --maximized: the window asks before it is first shown. */
     if (argc > 1 && g_strcmp0(argv[1], "--fullscreen") == 0)
         gtk_window_fullscreen(GTK_WINDOW(window));
+    if (argc > 1 && g_strcmp0(argv[1], "--maximized") == 0)
+        gtk_window_maximize(GTK_WINDOW(window));
     gtk_widget_show_all(window);
     /* The allocation is final once the first frame is drawn. */
     g_timeout_add(500, report_layout, window);

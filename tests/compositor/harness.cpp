@@ -50,7 +50,10 @@ std::string bubblectl() {
 }
 
 std::string artefact_dir() {
-    const std::string dir = tool("BUBBLES_ARTEFACTS", "artefacts");
+    std::string dir = tool("BUBBLES_ARTEFACTS", "artefacts");
+    // Shards of the suite run side by side: each keeps its pictures and logs apart, so that
+    // two tests naming a screenshot alike never read each other's.
+    if (const char* shard = std::getenv("GTEST_SHARD_INDEX")) dir.append("/shard-").append(shard);
     fs::create_directories(dir);
     return dir;
 }

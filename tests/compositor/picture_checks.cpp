@@ -178,4 +178,20 @@ ShownContent compare_with_map(Session& s, const Image& img, const json& b, const
            << " (" << shot_name << ")";
 }
 
+::testing::AssertionResult shown_one_to_one(Session& s, uint32_t id, Point origin,
+                                            const std::vector<Point>& window_points) {
+    for (const auto& [x, y] : window_points) {
+        const auto p = s.map_surface(id, x, y);
+        if (!p || !p->is_object())
+            return ::testing::AssertionFailure()
+                   << "window point " << x << "," << y << " shows nowhere";
+        const double tx = (*p)["x"], ty = (*p)["y"];
+        if (std::abs(tx - (origin.first + x)) > 0.5 || std::abs(ty - (origin.second + y)) > 0.5)
+            return ::testing::AssertionFailure()
+                   << "window point " << x << "," << y << " shows at " << tx << "," << ty
+                   << ", not at " << origin.first + x << "," << origin.second + y;
+    }
+    return ::testing::AssertionSuccess();
+}
+
 } // namespace bubbles::test

@@ -26,6 +26,11 @@ BubblePicture check_bubble_picture(const Image& img, const json& bubble, const j
 ::testing::AssertionResult drawn_where_listed(Session& s, const std::string& shot_name, uint32_t id,
                                               uint32_t background = 0x202830);
 
+// A check for EXPECT_TRUE: bubble `id` shows its window unwarped, one to one, with the
+// window's origin at table point `origin`: each of the window points lands where it must.
+::testing::AssertionResult shown_one_to_one(Session& s, uint32_t id, Point origin,
+                                            const std::vector<Point>& window_points);
+
 // What a bubble of tests/clients/coordinate_client.c shows, against where the compositor says
 // each table point lands in its content (`bubblectl map`). Table points on a grid over S (away
 // from its outline and from other bubbles) are read from the screenshot; the content point

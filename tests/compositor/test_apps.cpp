@@ -2,6 +2,7 @@
 // popups drawn one to one where their anchor shows, a configuration written after start,
 // Qt on Wayland, and X windows that set no cursor.
 #include "harness.hpp"
+#include "shipped_config.hpp"
 
 #include <gtest/gtest.h>
 
@@ -251,8 +252,8 @@ TEST(Apps, AnXMenuShowsUnwarpedWhereItOpened) {
     const Point right = *std::max_element(s_table.begin(), s_table.end());
     const Point at{std::round(right.first - 30), std::round(right.second)};
     ASSERT_EQ(s.pointer(path_steps({at.first - 30, at.second}, at, 3)).status, 0);
-    s.spawn("wtype -M ctrl -s 4000 -m ctrl");
-    ASSERT_TRUE(s.wait_modifier("ctrl"));
+    HeldModifier ctrl(s, "ctrl");
+    ASSERT_TRUE(ctrl.held());
     ASSERT_EQ(s.pointer("press 272").status, 0);
     json popup;
     ASSERT_TRUE(wait_until(

@@ -67,7 +67,8 @@ TEST(Clients, WestonTerminalIsAWarpedBubble) {
     std::ofstream(script) << "#!/bin/sh\n" << text_lines << "\n";
     chmod(script.c_str(), 0755);
     s.spawn("weston-terminal --shell=" + script);
-    expect_warped_picture(s, "wayland-terminal", "weston-terminal", 0.0005);
+    // Sixty lines of text: 27 % of S's samples differ from its commonest colour.
+    expect_warped_picture(s, "wayland-terminal", "weston-terminal", 0.1);
 }
 
 TEST(Clients, GtkWidgetFactoryIsAWarpedBubble) {

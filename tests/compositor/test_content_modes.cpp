@@ -80,7 +80,9 @@ const std::vector<Leaf>& every_leaf() {
 }
 
 TEST(ContentModes, EveryModeIsReachedByACompoundMarkWithoutTheMenuBeingDrawn) {
-    Table t;
+    // The menu waits ten seconds before it is drawn for a held press: a step of the virtual
+    // pointer that waits for a loaded machine is no press held still.
+    Table t("layout off\nedge-scroll off\nmenu-delay 10000\n");
     ASSERT_TRUE(t.s.started()) << t.s.compositor().err();
     const double up = -M_PI / 2; // the menu faces the bottom edge, nearest t.empty
     const json before = interaction(t.s);
@@ -226,7 +228,8 @@ TEST(ContentModes, AFreeformDragPreviewsOnAReducedGridAndCommitsTheFullWarpOnRel
     EXPECT_LT(p["grid"][1].get<int>(), t.bubble["grid"][1].get<int>());
     const auto during = t.s.settled_screenshot("preview-during");
     ASSERT_TRUE(during);
-    EXPECT_GT(changed_share(*before, *during, t.bubble), 0.01) << "the preview does not show";
+    // The preview changes 16 % of the bubble's box.
+    EXPECT_GT(changed_share(*before, *during, t.bubble), 0.08) << "the preview does not show";
     // Let go: the full warp of the committed shape.
     ASSERT_EQ(t.s.pointer("move " + at({l0.first + 50, l0.second}) + " release 272").status, 0);
     const auto committed = t.s.wait_list(

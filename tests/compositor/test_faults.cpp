@@ -43,13 +43,16 @@ void expect_witness_answers(Session& s, const Witness& w, const std::string& tex
         wait_until([&] { return read_text(w.file).find(text + "\n") != std::string::npos; }, 15))
         << "the witness got '" << read_text(w.file) << "'";
     std::optional<Image> after;
+    double share = 0;
     EXPECT_TRUE(wait_until(
         [&] {
             after = s.screenshot("witness-after-" + text);
-            return after && changed_share(*before, *after, w.bubble) > 0.0003;
+            share = after ? changed_share(*before, *after, w.bubble) : 0;
+            // The shortest line typed here changes 0.13 % of the box.
+            return share > 0.001;
         },
         10))
-        << "the witness did not draw what was typed";
+        << "the witness did not draw what was typed (" << 100 * share << " % of its box changed)";
     EXPECT_TRUE(s.compositor().alive());
 }
 
@@ -83,6 +86,9 @@ protected:
 };
 
 TEST_F(Faults, AClientCommittingTenThousandTimesASecondHarmsNoOther) {
+    // Commits handled before the client starts (it floods as soon as it has mapped).
+    const auto handled = [&] { return s.stats()["commits"].get<uint64_t>(); };
+    const uint64_t before = handled();
     Process& flood = s.spawn(tool("BAD_CLIENT", "bad-client") + " flood");
     ASSERT_TRUE(wait_said(flood, "mapped", 15)) << flood.err();
     // While it floods, the compositor answers.
@@ -90,7 +96,11 @@ TEST_F(Faults, AClientCommittingTenThousandTimesASecondHarmsNoOther) {
     EXPECT_EQ(during.status, 0) << "no answer during the flood: " << during.err;
     const auto flooded = wait_said(flood, "flooded ", 20);
     ASSERT_TRUE(flooded) << flood.out() << flood.err();
-    EXPECT_GE(std::stol(*flooded), 20000) << "the client did not get to flood";
+    const long sent = std::stol(*flooded);
+    EXPECT_GE(sent, 20000) << "the client did not get to flood";
+    // The compositor took every commit the client sent, not only the client its own count.
+    EXPECT_TRUE(wait_until([&] { return handled() - before >= uint64_t(sent); }, 15))
+        << "of " << sent << " commits the compositor handled " << handled() - before;
     EXPECT_TRUE(flood.alive()) << "a client that only commits often was cut off";
     expect_witness_answers(s, *witness, "after the flood");
 }

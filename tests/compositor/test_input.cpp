@@ -143,12 +143,14 @@ TEST(Input, APopupMenuOpensUnwarpedBesideItsButtonAndTakesInputThere) {
     Process& app = s.spawn(tool("GTK_BUTTONS", "gtk-buttons"));
     const auto b = s.wait_bubble("gtk-buttons", 30);
     ASSERT_TRUE(b) << s.compositor().err() << app.err();
-    for (int i = 0; i < 100 && app.out().find("ready") == std::string::npos; ++i) sleep_for(0.05);
+    ASSERT_TRUE(wait_until([&] { return app.out().find("ready") != std::string::npos; }, 10));
     const auto buttons = gtk_buttons_of(app.out());
     ASSERT_TRUE(buttons.count("menu")) << app.out();
     const uint32_t id = (*b)["id"].get<uint32_t>();
     const GtkButtonBox& menu = buttons.at("menu");
     const Point button = shown_at(s, id, menu.x, menu.y);
+    const auto closed = s.settled_screenshot("gtk-popup-closed");
+    ASSERT_TRUE(closed);
     ASSERT_EQ(s.click_at(button.first, button.second).status, 0);
     // The menu is a popup of the bubble, not a bubble of its own, nor a warped surface of it.
     const std::optional<json> with_popup = s.wait_list([&](const json& l) {
@@ -163,15 +165,27 @@ TEST(Input, APopupMenuOpensUnwarpedBesideItsButtonAndTakesInputThere) {
     EXPECT_LE(popup["y"].get<double>(), lower_edge.second + 1) << popup.dump();
     EXPECT_GE(popup["y"].get<double>() + popup["height"].get<double>(), lower_edge.second + 20)
         << popup.dump();
-    s.settled_screenshot("gtk-popup", 2);
+    // Drawn where it is listed: most of its box looks other than before it opened.
+    const auto shot = s.settled_screenshot("gtk-popup");
+    ASSERT_TRUE(shot);
+    const double px = popup["x"], py = popup["y"], pw = popup["width"], ph = popup["height"];
+    int inside = 0, changed = 0;
+    for (int y = int(py) + 4; y < int(py + ph) - 4; y += 2)
+        for (int x = int(px) + 4; x < int(px + pw) - 4; x += 2) {
+            if (!shot->contains(x, y)) continue;
+            ++inside;
+            if (shot->at(x, y) != closed->at(x, y)) ++changed;
+        }
+    EXPECT_GT(inside, 50);
+    EXPECT_GT(changed, inside / 2) << "the popup is not drawn where it is listed";
     // Its one item fills it: a click at its centre, on the table as it shows.
     ASSERT_EQ(s.click_at(popup["x"].get<double>() + popup["width"].get<double>() / 2,
                          popup["y"].get<double>() + popup["height"].get<double>() / 2)
                   .status,
               0);
-    for (int i = 0; i < 60 && app.out().find("activated menu-item") == std::string::npos; ++i)
-        sleep_for(0.05);
-    EXPECT_NE(app.out().find("activated menu-item"), std::string::npos) << app.out();
+    EXPECT_TRUE(
+        wait_until([&] { return app.out().find("activated menu-item") != std::string::npos; }, 10))
+        << app.out();
 }
 
 std::string read_text(const std::string& path) {

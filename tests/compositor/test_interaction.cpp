@@ -42,7 +42,9 @@ TEST(PieMenu, ARightClickAtEmptyTableDrawsItAndAClickFarOutsideRemovesItChanging
 }
 
 TEST(PieMenu, DeleteIsReachedByItsPathAndByItsMarkAndDeletesTheClickedBubble) {
-    Table t;
+    // A held press draws the menu after ten seconds, not 300 ms: the mark below is not raced
+    // by the timer on a loaded machine.
+    Table t("layout off\nedge-scroll off\nmenu-delay 10000\n");
     start_foot(t);
     // By the menu path: open, point at Delete.
     choose(t, open_menu(t), "Delete");
@@ -73,6 +75,27 @@ TEST(PieMenu, DeleteIsReachedByItsPathAndByItsMarkAndDeletesTheClickedBubble) {
     const int x = int(centre.first) - 60, y = int(centre.second) - 40;
     EXPECT_NE(shown->at(x, y), 0x202830u);
     EXPECT_EQ(gone->at(x, y), 0x202830u);
+}
+
+// A press held still at empty table: after the delay the menu is drawn, and let go at its
+// centre it stays to be pointed at.
+TEST(PieMenu, APressHeldStillDrawsTheMenuOnceTheDelayIsOver) {
+    Table t("layout off\nedge-scroll off\nmenu-delay 200\n");
+    const json before = interaction(t.s);
+    ASSERT_EQ(t.s.pointer("move " + at(t.empty) + " press 273").status, 0);
+    ASSERT_TRUE(wait_until(
+        [&] {
+            const json p = pointer_state(t.s, "mouse");
+            return p.is_object() && p.contains("menu") && p["menu"]["shown"] == true;
+        },
+        10))
+        << interaction(t.s).dump();
+    EXPECT_EQ(interaction(t.s)["menus_drawn"], before["menus_drawn"].get<int>() + 1);
+    ASSERT_EQ(t.s.pointer("release 273").status, 0);
+    const json menu = pointer_state(t.s, "mouse")["menu"];
+    ASSERT_TRUE(menu.is_object()) << interaction(t.s).dump();
+    EXPECT_TRUE(menu["shown"]);
+    EXPECT_EQ(interaction(t.s)["marks"], before["marks"]);
 }
 
 TEST(PieMenu, ASubmenuOpensInPlaceAndMoveDragsTheBubbleOnScreen) {
@@ -258,7 +281,8 @@ TEST(Modes, FocusAndPotentialChangeTheWarpOnScreen) {
     ASSERT_TRUE(varied) << t.s.list().dump() << " from " << v0;
     after = t.s.settled_screenshot("potential-after");
     ASSERT_TRUE(after);
-    EXPECT_GT(changed_share(*before, *after, t.bubble), 0.02);
+    // V_delta about halved changes 24 % of the bubble's box.
+    EXPECT_GT(changed_share(*before, *after, t.bubble), 0.1);
 }
 
 TEST(Modes, APushedBubbleFliesOffWithTheFlick) {
@@ -373,7 +397,8 @@ TEST(Modes, AFreeformDragCommitsWhatBubblectlEditDoesWithTheSamePoints) {
     ASSERT_TRUE(edited) << t.s.list().dump();
     const auto after = t.s.settled_screenshot("freeform-after");
     ASSERT_TRUE(before && after);
-    EXPECT_GT(changed_share(*before, *after, t.bubble), 0.01);
+    // Its outline 40 px further out changes 8 % of the box.
+    EXPECT_GT(changed_share(*before, *after, t.bubble), 0.04);
     // Undone, and done again by bubblectl with the same two points: the same shape.
     const std::string ctl = bubblectl(), id = std::to_string(t.id);
     ASSERT_EQ(t.s.run(ctl + " undo " + id).status, 0);

@@ -284,7 +284,9 @@ TEST(LaserPointers, AScriptPlaysThroughTheSameDevicesAndItsSpotShows) {
                 << ",0\n";
         out << 260 << ",2," << centre.first << "," << centre.second << ",1\n";
         out << 320 << ",2," << centre.first << "," << centre.second << ",0\n";
-        out << 3000 << ",2," << centre.first << "," << centre.second << ",0\n";
+        // It rests there for ten seconds: long past what the checks below take on a loaded
+        // machine, so that the lasers are still there when they are read.
+        out << 10000 << ",2," << centre.first << "," << centre.second << ",0\n";
     }
     const CommandResult played = s.run(ctl + " laser play " + script);
     ASSERT_EQ(played.status, 0) << played.err;
@@ -320,7 +322,7 @@ TEST(LaserPointers, AScriptPlaysThroughTheSameDevicesAndItsSpotShows) {
     EXPECT_GT(spot_pixels(*shot, centre, true), 30) << "no green spot at laser 2";
     EXPECT_GT(spot_pixels(*shot, {100, 100}, false), 30) << "no red spot at laser 1";
     // When the script ends, the lasers go, and so do their spots.
-    ASSERT_TRUE(wait_until([&] { return !laser_status(s)["playing"].get<bool>(); }, 10));
+    ASSERT_TRUE(wait_until([&] { return !laser_status(s)["playing"].get<bool>(); }, 20));
     EXPECT_FALSE(laser_status(s)["lasers"][1]["present"].get<bool>());
     const auto after = s.screenshot("laser-spots-gone");
     ASSERT_TRUE(after);

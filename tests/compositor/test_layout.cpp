@@ -3,6 +3,7 @@
 // gather, pinned ones stay; a screenshot sequence shows a bubble avoiding a moving obstacle.
 #include "harness.hpp"
 #include "picture_checks.hpp"
+#include "shipped_config.hpp"
 
 #include <cairo.h>
 #include <gtest/gtest.h>
@@ -292,18 +293,17 @@ TEST(Layout, SuperAndTheLeftButtonDragABubbleThatOthersGiveWayTo) {
     const json before = wait_rest(s);
     const double ax = list_entry(before, a)["pose"]["x"].get<double>();
     const double bx = list_entry(before, b)["pose"]["x"].get<double>();
-    // Super held (wtype keeps it down while it sleeps) while the pointer drags bubble a
-    // 500 px to the right, into bubble b's place.
-    Process& super = s.spawn("wtype -M logo -s 4000 -m logo");
-    ASSERT_TRUE(s.wait_modifier("logo")) << s.stats().dump();
+    // Super held while the pointer drags bubble a 500 px to the right, into bubble b's place.
+    HeldModifier super(s, "logo");
+    ASSERT_TRUE(super.held()) << s.stats().dump();
     std::ostringstream steps;
     steps << "move 500 540 press 272";
     for (int k = 1; k <= 25; ++k) steps << " move " << 500 + 20 * k << " 540";
     steps << " release 272";
     const CommandResult dragged = s.pointer(steps.str());
     ASSERT_EQ(dragged.status, 0) << dragged.err;
+    EXPECT_TRUE(super.let_go());
     const json after = wait_rest(s);
-    super.wait(5);
     // The dragged bubble went where the pointer took it, most of 500 px (the two part once
     // it is let go), and the other made way.
     EXPECT_GT(list_entry(after, a)["pose"]["x"].get<double>(), ax + 300);

@@ -43,6 +43,17 @@ std::optional<json> start_kept(Session& s) {
     return s.wait_bubble("kept");
 }
 
+// Waits until the state file holds one bubble, in the cut buffer.
+bool cut_saved(const std::string& file) {
+    return wait_until(
+        [&] {
+            const json doc = read_json(file);
+            return doc.is_object() && doc["bubbles"].size() == 1 &&
+                   doc["bubbles"][0]["cut"] == true;
+        },
+        10);
+}
+
 std::string id_of(const json& bubble) {
     return std::to_string(bubble["id"].get<uint32_t>());
 }
@@ -62,14 +73,16 @@ TEST(Persistence, ALayoutComesBackAfterTheCompositorIsKilled) {
         const std::string stroke = s.runtime_dir + "/stroke.json";
         std::ofstream(stroke) << "[[640, 420], [700, 420], [760, 430]]";
         ASSERT_EQ(s.ctl("annotate " + id + " " + stroke).status, 0);
-        for (int i = 0; i < 100; ++i) {
-            const json doc = read_json(file);
-            if (doc.is_object() && !doc["bubbles"].empty() && doc["bubbles"][0]["vdelta"] == 0.4 &&
-                doc["bubbles"][0]["pose"]["angle"].get<double>() != 0 &&
-                !doc["bubbles"][0]["strokes"].empty())
-                break;
-            sleep_for(0.05);
-        }
+        ASSERT_TRUE(wait_until(
+            [&] {
+                const json doc = read_json(file);
+                return doc.is_object() && !doc["bubbles"].empty() &&
+                       doc["bubbles"][0]["vdelta"] == 0.4 &&
+                       doc["bubbles"][0]["pose"]["angle"].get<double>() != 0 &&
+                       !doc["bubbles"][0]["strokes"].empty();
+            },
+            10))
+            << "the changes were not saved: " << read_json(file).dump();
         before = *s.wait_bubble("kept");
         s.compositor_may_end();
         s.compositor().signal(SIGKILL);
@@ -114,8 +127,7 @@ TEST(Persistence, LightsAreLitAgainAfterARestart) {
         const std::string id = id_of(json::parse(warm.out));
         ASSERT_EQ(s.ctl("light new 1300 700 --colour 255").status, 0);
         ASSERT_EQ(s.ctl("rotate " + id + " 20").status, 0);
-        for (int i = 0; i < 100 && saved_lights() < 2; ++i) sleep_for(0.05);
-        ASSERT_EQ(saved_lights(), 2);
+        ASSERT_TRUE(wait_until([&] { return saved_lights() == 2; }, 10)) << saved_lights();
         for (const auto& b : lights(s))
             if (id_of(b) == id) warm_pose = b["pose"];
         ASSERT_FALSE(warm_pose.is_null());
@@ -149,8 +161,7 @@ TEST(Persistence, LightsAreLitAgainAfterARestart) {
         EXPECT_NEAR(int((got >> 8) & 0xff), 0xa3, 2) << std::hex << got;
         EXPECT_NEAR(int(got & 0xff), 0x52, 2) << std::hex << got;
         ASSERT_EQ(s.ctl("delete " + id_of(*warm)).status, 0);
-        for (int i = 0; i < 100 && saved_lights() != 1; ++i) sleep_for(0.05);
-        EXPECT_EQ(saved_lights(), 1);
+        EXPECT_TRUE(wait_until([&] { return saved_lights() == 1; }, 10)) << saved_lights();
     }
     Session s("", {}, state);
     ASSERT_TRUE(s.started()) << s.compositor().err();
@@ -178,17 +189,19 @@ TEST(Persistence, GroupsAndPinsComeBackWithTheirBubbles) {
         const std::string ib = std::to_string((*b)["id"].get<uint32_t>());
         ASSERT_EQ(s.ctl("group " + ia + " " + ib).status, 0);
         ASSERT_EQ(s.ctl("pin " + ib + " on").status, 0);
-        for (int i = 0; i < 100; ++i) {
-            const json doc = read_json(file);
-            int grouped = 0, pinned = 0;
-            if (doc.is_object())
-                for (const auto& e : doc["bubbles"]) {
-                    grouped += e.contains("group") && e["group"] != "";
-                    pinned += e.contains("pinned") && e["pinned"] == true;
-                }
-            if (grouped == 2 && pinned == 1) break;
-            sleep_for(0.05);
-        }
+        ASSERT_TRUE(wait_until(
+            [&] {
+                const json doc = read_json(file);
+                int grouped = 0, pinned = 0;
+                if (doc.is_object())
+                    for (const auto& e : doc["bubbles"]) {
+                        grouped += e.contains("group") && e["group"] != "";
+                        pinned += e.contains("pinned") && e["pinned"] == true;
+                    }
+                return grouped == 2 && pinned == 1;
+            },
+            10))
+            << "the group and the pin were not saved: " << read_json(file).dump();
         s.compositor_may_end();
         s.compositor().signal(SIGKILL);
         s.compositor().wait(5);
@@ -234,13 +247,14 @@ TEST(Persistence, TheMatchingRuleDecidesWhetherARenamedAppGetsItsLayout) {
             ASSERT_EQ(
                 s.ctl("move " + std::to_string((*b)["id"].get<uint32_t>()) + " 500 300").status, 0);
             moved = (*s.wait_bubble("renamed"))["pose"];
-            for (int i = 0; i < 100; ++i) {
-                const json doc = read_json(file);
-                if (doc.is_object() && !doc["bubbles"].empty() &&
-                    doc["bubbles"][0]["pose"]["x"] == moved["x"])
-                    break;
-                sleep_for(0.05);
-            }
+            ASSERT_TRUE(wait_until(
+                [&] {
+                    const json doc = read_json(file);
+                    return doc.is_object() && !doc["bubbles"].empty() &&
+                           doc["bubbles"][0]["pose"]["x"] == moved["x"];
+                },
+                10))
+                << "the move was not saved: " << read_json(file).dump();
         }
         Session s(config, {}, state);
         s.spawn(app("second"));
@@ -267,12 +281,7 @@ TEST(Persistence, ACutBubbleGoesBackIntoTheCutBufferAfterARestart) {
         ASSERT_EQ(s.ctl("edit " + id + " 700 300 700 260").status, 0);
         shape = (*s.wait_bubble("kept"))["shape"];
         ASSERT_EQ(s.ctl("cut " + id).status, 0);
-        for (int i = 0; i < 100; ++i) {
-            const json doc = read_json(file);
-            if (doc.is_object() && doc["bubbles"].size() == 1 && doc["bubbles"][0]["cut"] == true)
-                break;
-            sleep_for(0.05);
-        }
+        ASSERT_TRUE(cut_saved(file)) << "the cut was not saved: " << read_json(file).dump();
         s.compositor_may_end();
         s.compositor().signal(SIGKILL);
         s.compositor().wait(5);
@@ -303,12 +312,7 @@ TEST(Persistence, ACutLightGoesBackIntoTheCutBufferAfterARestart) {
         const CommandResult made = s.ctl("--json light new 600 400 --colour 65280");
         ASSERT_EQ(made.status, 0) << made.err;
         ASSERT_EQ(s.ctl("cut " + id_of(json::parse(made.out))).status, 0);
-        for (int i = 0; i < 100; ++i) {
-            const json doc = read_json(file);
-            if (doc.is_object() && doc["bubbles"].size() == 1 && doc["bubbles"][0]["cut"] == true)
-                break;
-            sleep_for(0.05);
-        }
+        ASSERT_TRUE(cut_saved(file)) << "the cut was not saved: " << read_json(file).dump();
     }
     Session s("", {}, state);
     ASSERT_TRUE(s.started()) << s.compositor().err();

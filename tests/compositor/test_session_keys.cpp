@@ -4,36 +4,19 @@
 #include "harness.hpp"
 #include "interaction_helpers.hpp"
 #include "picture_checks.hpp"
+#include "shipped_config.hpp"
 
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <thread>
 
 namespace bubbles::test {
 namespace {
-
-// The installed configuration, and what a test adds after it.
-std::string shipped_config(const std::string& extra = "") {
-    std::ifstream in(BUBBLES_DEFAULT_CONFIG);
-    std::stringstream text;
-    text << in.rdbuf();
-    EXPECT_FALSE(text.str().empty()) << "cannot read " << BUBBLES_DEFAULT_CONFIG;
-    return text.str() + "\nedge-scroll off\n" + extra;
-}
-
-// Keys through wtype: modifiers held around one key.
-CommandResult keys(Session& s, const std::vector<std::string>& mods, const std::string& key) {
-    std::string cmd = "wtype";
-    for (const auto& m : mods) cmd += " -M " + m;
-    cmd += " -k " + key;
-    for (auto m = mods.rbegin(); m != mods.rend(); ++m) cmd += " -m " + *m;
-    return s.run(cmd);
-}
 
 std::optional<json> focused(Session& s) {
     for (const auto& b : s.list())
@@ -145,13 +128,17 @@ TEST(SessionKeys, SuperDOpensTheLauncherWhichTakesTheKeyboardAndStartsWhatIsType
     ASSERT_EQ(keys(s, {"logo"}, "d").status, 0);
     // The launcher shows (a layer surface over the table)...
     std::optional<Image> shown;
+    int changed = 0;
+    ASSERT_TRUE(before);
     ASSERT_TRUE(wait_until(
         [&] {
             shown = s.screenshot("launcher-shown");
-            return shown && before && shown->pixels != before->pixels;
+            changed = shown ? differing(*before, *shown, {960, 540}, 150) : 0;
+            // fuzzel's box covers the whole disc (70,681 of its 70,686 pixels changed).
+            return changed > 0.8 * M_PI * 150 * 150;
         },
         15))
-        << "fuzzel did not show";
+        << "fuzzel did not show: " << changed << " pixels changed about the output's centre";
     // ...and what is typed goes to it: foot, Return, and foot starts.
     ASSERT_EQ(s.run("wtype foot").status, 0);
     ASSERT_EQ(s.run("wtype -k Return").status, 0);
@@ -320,18 +307,18 @@ TEST(SessionKeys, SwayidleWaitsWhileKeysAreTypedAndFiresOnceTheyStop) {
     ASSERT_TRUE(s.started()) << s.compositor().err();
     const std::string typed = s.runtime_dir + "/typed", fired = s.runtime_dir + "/idle";
     ASSERT_TRUE(start_typist(s, typed));
-    Process& idle = s.spawn("swayidle -w timeout 1 'touch " + fired + "'");
-    // Idle for a second: it fires (so its timer runs).
+    Process& idle = s.spawn("swayidle -w timeout 2 'touch " + fired + "'");
+    // Idle for two seconds: it fires (so its timer runs).
     ASSERT_TRUE(wait_until([&] { return std::filesystem::exists(fired); }, 15)) << idle.err();
-    // Back from idle by a pointer's move; then a key every 300 ms for three seconds: every
-    // key is activity, so it never fires.
+    // Back from idle by a pointer's move; then sixteen keys 250 ms apart from one virtual
+    // keyboard (no program started between them), four seconds of typing: every key is
+    // activity, so it never fires.
     std::filesystem::remove(fired);
     ASSERT_EQ(s.pointer("move 100 100 move 101 101").status, 0);
     const auto typing = std::chrono::steady_clock::now();
-    while (std::chrono::steady_clock::now() - typing < std::chrono::seconds(3)) {
-        ASSERT_EQ(s.run("wtype -k a").status, 0);
-        std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    }
+    ASSERT_EQ(s.run("wtype -d 250 aaaaaaaaaaaaaaaa").status, 0);
+    EXPECT_GE(std::chrono::steady_clock::now() - typing, std::chrono::seconds(3))
+        << "the keys came faster than asked";
     EXPECT_FALSE(std::filesystem::exists(fired)) << "idle while typing";
     ASSERT_EQ(s.run("wtype -k Return").status, 0);
     EXPECT_TRUE(wait_until([&] { return read_file(typed).find("aaaa") != std::string::npos; }, 10))
@@ -368,73 +355,17 @@ TEST(SessionKeys, SuperFShowsTheFocusedBubbleAsItsWholeWindowAndAgainWarpsItBack
               cy = int((*corner)["y"].get<double>()) + 2;
     EXPECT_EQ(warped->at(cx, cy), 0x202830u) << "the warped bubble covered its corner already";
     EXPECT_NE(shot->at(cx, cy), 0x202830u) << "the window's corner does not show";
-    // Again: warped as before.
+    // Again: warped as before, the corner the window reached shows the table again.
     ASSERT_EQ(keys(s, {"logo"}, "f").status, 0);
     const auto back = s.wait_list(
         [&](const json& l) {
             return l.size() == 1 && l[0]["plain"] == false && l[0]["shape"] == (*b)["shape"];
         },
         10);
-    EXPECT_TRUE(back) << s.list().dump();
-}
-
-// One bubble, fullscreen, its window of the output's size.
-bool one_window_over_the_output(const json& l) {
-    return l.size() == 1 && l[0]["fill"] == "fullscreen" && l[0]["content"].is_object() &&
-           l[0]["content"]["width"] == 1920 && l[0]["content"]["height"] == 1080;
-}
-
-TEST(WindowStates, AFullscreenRequestShowsTheWindowUnwarpedOverTheWholeOutput) {
-    Session s("edge-scroll off\n");
-    ASSERT_TRUE(s.started()) << s.compositor().err();
-    Process& app = s.spawn(tool("GTK_BUTTONS", "gtk-buttons") + " --fullscreen");
-    // GTK asks before it maps: the bubble is fullscreen, and the window takes the output's
-    // size.
-    const auto full = s.wait_list(one_window_over_the_output, 30);
-    ASSERT_TRUE(full) << s.list().dump() << app.err();
-    ASSERT_TRUE(wait_until([&] { return app.out().find("ready") != std::string::npos; }, 15));
-    const uint32_t id = (*full)[0]["id"];
-    EXPECT_TRUE((*full)[0]["plain"]);
-    // 1:1 over the output: the window's corners are the output's.
-    for (const auto& [x, y] : {std::pair{3.0, 3.0}, std::pair{1917.0, 1077.0}}) {
-        const auto p = s.map_surface(id, x, y);
-        ASSERT_TRUE(p && p->is_object());
-        EXPECT_NEAR((*p)["x"].get<double>(), x, 0.5);
-        EXPECT_NEAR((*p)["y"].get<double>(), y, 0.5);
-    }
-    const auto shot = s.settled_screenshot("fullscreen");
-    ASSERT_TRUE(shot);
-    // The window everywhere: no table shows, not even in the corners.
-    for (const auto& [x, y] : {std::pair{2, 2}, std::pair{1917, 2}, std::pair{2, 1077},
-                               std::pair{1917, 1077}, std::pair{960, 540}})
-        EXPECT_NE(shot->at(x, y), 0x202830u) << x << "," << y;
-    // Off again (as the window's own request would): a bubble of its size, warped.
-    const CommandResult off = s.run(bubblectl() + " fullscreen " + std::to_string(id) + " off");
-    ASSERT_EQ(off.status, 0) << off.err;
-    const auto back = s.wait_list(
-        [](const json& l) {
-            return l.size() == 1 && l[0]["fill"] == "none" && l[0]["plain"] == false &&
-                   l[0]["content"]["width"] != 1920;
-        },
-        15);
     ASSERT_TRUE(back) << s.list().dump();
-    const auto after = s.settled_screenshot("fullscreen-off");
-    ASSERT_TRUE(after);
-    EXPECT_EQ(after->at(2, 2), 0x202830u);
-}
-
-TEST(WindowStates, AnX11WindowsFullscreenRequestFillsTheOutputToo) {
-    Session s("edge-scroll off\n");
-    ASSERT_TRUE(s.started()) << s.compositor().err();
-    // xterm asks through _NET_WM_STATE; the window is configured to the output's size.
-    Process& app = s.spawn("xterm -class fullscreen-xterm -fullscreen -e sleep 600");
-    const auto full = s.wait_list(one_window_over_the_output, 30);
-    ASSERT_TRUE(full) << s.list().dump() << app.err();
-    const uint32_t id = (*full)[0]["id"];
-    const auto corner = s.map_surface(id, 1917, 1077);
-    ASSERT_TRUE(corner && corner->is_object());
-    EXPECT_NEAR((*corner)["x"].get<double>(), 1917, 0.5);
-    EXPECT_NEAR((*corner)["y"].get<double>(), 1077, 0.5);
+    const auto warped_again = s.settled_screenshot("plain-off");
+    ASSERT_TRUE(warped_again);
+    EXPECT_EQ(warped_again->at(cx, cy), 0x202830u) << "the window still shows unwarped";
 }
 
 // The pointer goes from `from` to `to` in 20 steps, the button held, and lets it go.
@@ -542,8 +473,8 @@ TEST(WindowStates, AClientsTitleBarMovesItsBubbleAndItsCornerResizesIt) {
     EXPECT_TRUE(shows_content_as_mapped(s, "csd-resized-top-left", id));
 
     // Super and the right button resize any bubble by its nearest corner, as in sway.
-    Process& super = s.spawn("wtype -M logo -s 4000 -m logo");
-    ASSERT_TRUE(s.wait_modifier("logo")) << s.stats().dump();
+    HeldModifier super(s, "logo");
+    ASSERT_TRUE(super.held()) << s.stats().dump();
     const Point inner = shown_at(s, id, 600, 400);
     const Point grip_br{std::round(inner.first), std::round(inner.second)};
     ASSERT_EQ(s.pointer("move " + at(grip_br) + " press 273").status, 0);
@@ -557,7 +488,7 @@ TEST(WindowStates, AClientsTitleBarMovesItsBubbleAndItsCornerResizesIt) {
     const Point origin_kept = shown_at(s, id, 0, 0);
     EXPECT_NEAR(origin_kept.first, origin_moved.first, 1);
     EXPECT_NEAR(origin_kept.second, origin_moved.second, 1);
-    super.wait(6);
+    EXPECT_TRUE(super.let_go());
 }
 
 TEST(Outputs, AnAppRendersAtTheScaleOfTheOutputItsBubbleIsOn) {

@@ -28,6 +28,7 @@ TEST(Config, EveryDirectiveApplies) {
                                    "keyboard-model pc105\n"
                                    "repeat-rate 40\n"
                                    "repeat-delay 250\n"
+                                   "menu-delay 450\n"
                                    "focus-shape star\n"
                                    "vdelta 0.5\n"
                                    "background #102030   # trailing comment\n"
@@ -52,6 +53,7 @@ TEST(Config, EveryDirectiveApplies) {
     EXPECT_EQ(c.keyboard.model, "pc105");
     EXPECT_EQ(c.keyboard.repeat_rate, 40);
     EXPECT_EQ(c.keyboard.repeat_delay, 250);
+    EXPECT_EQ(c.menu_delay_ms, 450);
     EXPECT_EQ(c.focus_shape, "star");
     EXPECT_DOUBLE_EQ(c.V_delta, 0.5);
     EXPECT_EQ(c.background, 0xff102030u);
@@ -99,6 +101,19 @@ TEST(Config, EachBadLineIsReportedWithItsNumberAndSkipped) {
     EXPECT_EQ(c.focus_shape, "blob");
     EXPECT_EQ(c.problems[10].message, "'bond-length' wants a number from 0 to 2000, not '-3'");
     EXPECT_TRUE(c.layout.enabled);
+}
+
+TEST(Config, TheWarpFieldIsSetAndABadOneNamedWithTheDefaultKept) {
+    const Config fine = Config::parse("warp-field 40 30\n", "cfg");
+    EXPECT_TRUE(fine.problems.empty());
+    EXPECT_EQ(fine.field_columns, 40);
+    EXPECT_EQ(fine.field_rows, 30);
+    const Config bad = Config::parse("warp-field 8 30\nwarp-field 40\nwarp-field wide 30\n", "cfg");
+    ASSERT_EQ(bad.problems.size(), 3u);
+    EXPECT_EQ(bad.problems[0].text(),
+              "cfg:1: 'warp-field' wants COLUMNS ROWS (16 to 400, 12 to 300), not '8 30'");
+    EXPECT_EQ(bad.field_columns, 100);
+    EXPECT_EQ(bad.field_rows, 75);
 }
 
 TEST(Config, AnUnreadableFileIsAProblemNotACrash) {

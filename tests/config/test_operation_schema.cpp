@@ -7,10 +7,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -176,11 +179,16 @@ TEST(OperationSchema, TheSessionActionsOfBindLinesAreOperationsOfTheSchema) {
 namespace bubbles {
 namespace {
 
-// The control fuzzer's seeds, one document a line: every operation of the schema with its
-// required arguments, and again with all of them ("id" n is the fuzzer's n-th bubble).
-std::string fuzz_seeds() {
-    std::string out;
-    for (const auto& op : operation_schema())
+// The control fuzzer's seeds, a file each (one document, so that an input of the fuzzer
+// starts as one cheap operation and grows from there): every operation of the schema with its
+// required arguments ("schema-NAME"), and again with all of them ("schema-NAME-all"; "id" n
+// is the fuzzer's n-th bubble).
+std::map<std::string, std::string> fuzz_seeds() {
+    std::map<std::string, std::string> out;
+    for (const auto& op : operation_schema()) {
+        std::string base = std::string("schema-") + op.name;
+        std::replace(base.begin(), base.end(), ' ', '-');
+        std::string last;
         for (bool all : {false, true}) {
             json doc = {{"op", op.name}};
             for (const auto& a : op.positional) {
@@ -206,9 +214,11 @@ std::string fuzz_seeds() {
             }
             if (all)
                 for (const char* n : op.named) doc[n] = 1;
-            const std::string line = doc.dump() + "\n";
-            if (!out.ends_with(line)) out += line;
+            const std::string text = doc.dump() + "\n";
+            if (text != last) out[all ? base + "-all" : base] = text;
+            last = text;
         }
+    }
     return out;
 }
 
@@ -233,21 +243,36 @@ std::string file_text(const std::string& path) {
 TEST(OperationSchema, TheControlFuzzersSeedsAndDictionaryAreTheSchemas) {
     // A new operation or argument reaches the fuzzer: the files are written from the schema
     // (BUBBLES_WRITE_FUZZ_SEEDS=1 writes them) and must match it.
-    const std::string seeds = std::string(BUBBLES_FUZZ_DIR) + "/corpus/control/schema-operations";
+    namespace fs = std::filesystem;
+    const fs::path corpus = fs::path(BUBBLES_FUZZ_DIR) / "corpus" / "control";
     const std::string dict = std::string(BUBBLES_FUZZ_DIR) + "/control.dict";
+    const auto seeds = fuzz_seeds();
+    const auto written = [&] {
+        std::set<std::string> names;
+        for (const auto& entry : fs::directory_iterator(corpus))
+            if (entry.path().filename().string().starts_with("schema-"))
+                names.insert(entry.path().filename().string());
+        return names;
+    };
     if (std::getenv("BUBBLES_WRITE_FUZZ_SEEDS")) {
-        std::ofstream(seeds) << fuzz_seeds();
+        for (const auto& name : written()) fs::remove(corpus / name);
+        for (const auto& [name, text] : seeds) std::ofstream(corpus / name) << text;
         std::ofstream(dict) << fuzz_dictionary();
     }
-    EXPECT_EQ(file_text(seeds), fuzz_seeds()) << "write them with BUBBLES_WRITE_FUZZ_SEEDS=1";
+    std::set<std::string> expected;
+    for (const auto& [name, text] : seeds) {
+        expected.insert(name);
+        EXPECT_EQ(file_text(corpus / name), text)
+            << name << ": write the seeds with BUBBLES_WRITE_FUZZ_SEEDS=1";
+    }
+    EXPECT_EQ(written(), expected) << "write the seeds with BUBBLES_WRITE_FUZZ_SEEDS=1";
     EXPECT_EQ(file_text(dict), fuzz_dictionary()) << "write them with BUBBLES_WRITE_FUZZ_SEEDS=1";
     // Each seed is a document its operation takes.
-    std::istringstream lines(fuzz_seeds());
-    for (std::string line; std::getline(lines, line);) {
-        const json doc = json::parse(line);
+    for (const auto& [name, text] : seeds) {
+        const json doc = json::parse(text);
         const OperationSpec* op = find_operation_spec(doc["op"].get<std::string>());
-        ASSERT_NE(op, nullptr) << line;
-        expect_document_fits(*op, doc, line);
+        ASSERT_NE(op, nullptr) << name;
+        expect_document_fits(*op, doc, name);
     }
 }
 

@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace bubbles::sensing {
@@ -110,6 +111,56 @@ TEST(LaserTracking, BlinksDuringFastCurvingStrokesAreEachOnePressAndOneRelease) 
 
 TEST(LaserTracking, TwoDotsThatCrossWhileOneBlinksKeepTheirIdsAndTriggers) {
     expect_scene_meets_the_marks(crossing_blinks);
+}
+
+// The frame where the scene's two pointers come closest: where they cross.
+long crossing_frame(const TabletopSimulator& sim, long frames) {
+    long best = 0;
+    double nearest = 1e300;
+    for (long f = 0; f < frames; ++f) {
+        const auto truth = sim.pointers_at(double(f) / sim.scene().fps);
+        if (truth.size() != 2) continue;
+        const double d = (truth[0].at - truth[1].at).norm();
+        if (d < nearest) nearest = d, best = f;
+    }
+    return best;
+}
+
+// The rows as a tracker would give them that swapped the ids of its two tracks (the two
+// with the most rows) from frame `from` on.
+std::vector<test::TrackRow> ids_swapped_from(std::vector<test::TrackRow> rows, long from) {
+    std::map<int, long> count;
+    for (const auto& r : rows) ++count[r.track];
+    std::vector<std::pair<long, int>> most;
+    for (const auto& [id, n] : count) most.push_back({n, id});
+    if (most.size() < 2) return {};
+    std::sort(most.rbegin(), most.rend());
+    const int a = most[0].second, b = most[1].second;
+    for (auto& r : rows)
+        if (r.frame >= from) r.track = r.track == a ? b : r.track == b ? a : r.track;
+    return rows;
+}
+
+// The score sees a swap where the dots meet, and one a few frames later as they part: the
+// frames near the crossing are scored like any other, so a tracker that swaps there fails.
+TEST(LaserTracking, TheScoreCountsIdsSwappedAtTheCrossingAndAsTheDotsPart) {
+    for (const CameraScene& c : {CameraScene{"laser-two.json", 4.6, 2}, crossing_blinks}) {
+        const TabletopSimulator sim(scene(c.name));
+        const long frames = frames_of(sim, c.seconds);
+        const auto rows = track_directly(sim, frames);
+        const long crossing = crossing_frame(sim, frames);
+        ASSERT_GT(crossing, 0) << c.name;
+        const auto honest = test::score_tracks(sim, frames, rows);
+        EXPECT_EQ(honest.id_switches, (std::vector<int>{0, 0})) << c.name;
+        for (const long from : {crossing, crossing + 3}) {
+            const auto swapped = ids_swapped_from(rows, from);
+            ASSERT_FALSE(swapped.empty()) << c.name << ": two tracks";
+            const auto s = test::score_tracks(sim, frames, swapped);
+            ASSERT_EQ(s.id_switches.size(), 2u);
+            EXPECT_GE(s.id_switches[0], 1) << c.name << ", swapped from frame " << from;
+            EXPECT_GE(s.id_switches[1], 1) << c.name << ", swapped from frame " << from;
+        }
+    }
 }
 
 TEST(LaserTracking, ATremblingHandBlinksWithoutItsCoastRunningOff) {
